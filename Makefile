@@ -1,0 +1,32 @@
+# platoonsim: the two commands a new machine needs are `make reproduce` and `make test`.
+BUILD ?= build
+JOBS ?= 2
+CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
+
+.PHONY: deps configure build test test-all reproduce bench clean
+
+deps:
+	@bash scripts/install_deps.sh
+
+configure: deps
+	@cmake -S . -B $(BUILD) -G Ninja $(CMAKE_FLAGS) > /dev/null
+
+build: configure
+	@cmake --build $(BUILD) -j$(JOBS)
+
+# The test suite (labels unit, scenario, cli); long checks carry the label "slow".
+test: build
+	@ctest --test-dir $(BUILD) -LE slow -j$(JOBS) --output-on-failure
+
+test-all: build
+	@ctest --test-dir $(BUILD) -j$(JOBS) --output-on-failure
+
+# The paper's experiments on the embedded default scenarios, into results/.
+reproduce: build
+	@$(BUILD)/platoonsim reproduce --out results
+
+bench: build
+	@$(BUILD)/platoonsim_bench --benchmark_out=bench/latest.csv --benchmark_out_format=csv
+
+clean:
+	@rm -rf $(BUILD)

@@ -1,0 +1,42 @@
+// The subcommand table (ninja's kTools): each command registers its flags on a CLI11
+// subcommand and returns a handler run after parsing.
+#pragma once
+#include <CLI/CLI.hpp>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "io/class_file.hpp"
+#include "model/vehicle_class.hpp"
+
+namespace psim::app {
+
+using Handler = std::function<int()>;
+
+struct Command {
+  const char* name;
+  const char* help;
+  Handler (*setup)(CLI::App& sub);
+};
+
+const std::vector<Command>& commands();
+
+Handler setup_models(CLI::App& sub);
+Handler setup_discharge(CLI::App& sub);
+Handler setup_equilibrium(CLI::App& sub);
+Handler setup_reproduce(CLI::App& sub);
+
+// Flags shared by the commands that simulate: the class file, overrides and the preset.
+struct ClassOptions {
+  std::string class_file;
+  std::vector<std::string> overrides;  // --set CLASS.PARAM=VALUE
+  std::string preset = "paper-table";
+  double a_max = 0.0;                  // 0 = keep the class values
+  bool a_max_given = false;
+
+  void add_to(CLI::App& sub, bool with_amax = true);
+  // Defaults < preset < class file < --amax < --set. Throws InputError.
+  ClassTable build() const;
+};
+
+}  // namespace psim::app

@@ -1,0 +1,76 @@
+#include "core/diag.hpp"
+
+#include <algorithm>
+#include <sstream>
+
+namespace psim {
+
+std::string format_diagnostic(const Diagnostic& d) {
+  std::ostringstream out;
+  if (!d.file.empty()) {
+    out << d.file;
+    if (d.line > 0) out << ':' << d.line;
+    if (d.col > 0) out << ':' << d.col;
+    out << ": ";
+  }
+  out << "error: " << d.message;
+  if (!d.hint.empty()) out << " (" << d.hint << ")";
+  return out.str();
+}
+
+static std::string join_messages(const std::vector<Diagnostic>& diags) {
+  std::string s;
+  for (const auto& d : diags) {
+    if (!s.empty()) s += '\n';
+    s += format_diagnostic(d);
+  }
+  return s;
+}
+
+InputError::InputError(std::vector<Diagnostic> diags)
+    : std::runtime_error(join_messages(diags)), diags_(std::move(diags)) {}
+
+void assert_fail(const char* expr, const char* file, int line, const std::string& msg) {
+  std::ostringstream out;
+  out << file << ':' << line << ": internal error: assertion '" << expr << "' failed: " << msg;
+  throw std::logic_error(out.str());
+}
+
+static std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    cur[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t sub = prev[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1);
+      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, sub});
+    }
+    std::swap(prev, cur);
+  }
+  return prev[b.size()];
+}
+
+std::string closest_name(const std::string& name, const std::vector<std::string>& candidates) {
+  std::string best;
+  std::size_t best_d = name.size() / 2 + 2;  // only suggest reasonably close names
+  for (const auto& c : candidates) {
+    const std::size_t d = edit_distance(name, c);
+    if (d < best_d) {
+      best_d = d;
+      best = c;
+    }
+  }
+  return best;
+}
+
+Diagnostic unknown_name(const std::string& what, const std::string& name,
+                        const std::vector<std::string>& valid) {
+  std::string list;
+  for (const auto& v : valid) list += (list.empty() ? "" : ", ") + v;
+  Diagnostic d{"", 0, 0, "unknown " + what + " '" + name + "'; valid: " + list, ""};
+  const std::string near = closest_name(name, valid);
+  if (!near.empty()) d.hint = "did you mean '" + near + "'?";
+  return d;
+}
+
+}  // namespace psim

@@ -1,0 +1,131 @@
+#include "exp/queue_discharge.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+
+#include "core/diag.hpp"
+#include "core/rng.hpp"
+#include "net/network.hpp"
+
+namespace psim {
+
+const char* to_string(Downstream d) { return d == Downstream::kFree ? "free" : "red"; }
+
+void validate(const DischargeConfig& c, const ClassTable& classes) {
+  DiagnosticSink sink;
+  auto range = [&](const char* flag, double v, double lo, double hi, bool lo_open, const char* unit) {
+    const bool ok = std::isfinite(v) && (lo_open ? v > lo : v >= lo) && v <= hi;
+    if (!ok)
+      sink.error({"", 0, 0, fmt::format("{} {} is out of range; must be in {}{:g}, {:g}] {}", flag, v,
+                                        lo_open ? "(" : "[", lo, hi, unit), ""});
+  };
+  range("--distance", c.distance, 0.0, 1e5, true, "m");
+  range("--penetration", c.penetration, 0.0, 100.0, false, "%");
+  range("--duration", c.duration, 0.0, 86400.0, true, "s");
+  range("--dt", c.dt, 0.0, 1.0, true, "s");
+  if (c.vehicles < 1 || c.vehicles > 1000000)
+    sink.error({"", 0, 0, fmt::format("--vehicles {} is out of range; must be in [1, 1000000]", c.vehicles), ""});
+  if (std::isfinite(c.dt) && c.dt > 0 && std::isfinite(c.duration) &&
+      std::abs(c.duration / c.dt - std::round(c.duration / c.dt)) > 1e-6)
+    sink.error({"", 0, 0, fmt::format("--duration {} is not a whole number of steps of --dt {}", c.duration, c.dt), ""});
+  auto check_class = [&](const std::string& flag, const std::string& name) {
+    try {
+      classes.find(name);
+    } catch (const InputError& e) {
+      Diagnostic d = e.diagnostics().front();
+      d.message = flag + ": " + d.message;
+      sink.error(d);
+    }
+  };
+  check_class("--equipped", c.equipped);
+  for (const auto& p : c.pattern) check_class("--pattern", p);
+  check_class("discharge (blocking vehicle)", "ordinary");
+  sink.throw_if_any();
+}
+
+std::vector<ClassId> build_queue(const DischargeConfig& cfg, const ClassTable& classes) {
+  std::vector<ClassId> queue;
+  queue.reserve(static_cast<std::size_t>(cfg.vehicles));
+  if (!cfg.pattern.empty()) {
+    for (int k = 0; k < cfg.vehicles; ++k)
+      queue.push_back(classes.find(cfg.pattern[static_cast<std::size_t>(k) % cfg.pattern.size()]));
+    return queue;
+  }
+  const ClassId ordinary = classes.find("ordinary");
+  const ClassId equipped = classes.find(cfg.equipped);
+  RandomStream rng(cfg.experiment, cfg.seed);
+  const double p = cfg.penetration / 100.0;
+  for (int k = 0; k < cfg.vehicles; ++k) queue.push_back(rng.uniform() < p ? equipped : ordinary);
+  return queue;
+}
+
+DischargeResult run_discharge(const DischargeConfig& cfg, const ClassTable& classes) {
+  validate(cfg, classes);
+  DischargeResult result;
+  result.queue = build_queue(cfg, classes);
+
+  // Queue placement (SPEC section 3): the first front at the stop bar, each vehicle at the
+  // g_min of the model it uses behind its leader, so every initial acceleration is 0.
+  std::vector<double> x0(result.queue.size());
+  double v_max = 0.0;
+  for (std::size_t k = 0; k < result.queue.size(); ++k) {
+    v_max = std::max(v_max, kinematics(classes[result.queue[k]].model).v_max);
+    if (k == 0) continue;
+    const ClassId c = result.queue[k], lead = result.queue[k - 1];
+    x0[k] = x0[k - 1] - classes[lead].length - kinematics(classes.model_for(c, lead)).g_min;
+  }
+  const double queue_length = -x0.back() + classes[result.queue.back()].length;
+
+  // The network: approach lane ending at the stop bar (green from t = 0), then the
+  // downstream lane with the stop-bar detector at its start.
+  Network net;
+  const double approach_len = queue_length + 10.0;
+  const LinkId approach = net.add_link("approach");
+  const LinkId down = net.add_link("downstream");
+  const LaneId a_lane = net.add_lane(approach, approach_len, v_max);
+  const ClassId ordinary = classes.find("ordinary");
+  const double x_b = cfg.distance + kinematics(classes[ordinary].model).g_min + classes[ordinary].length;
+  const double down_len = cfg.downstream == Downstream::kRed ? x_b + 1.0 : v_max * cfg.duration * 1.5 + 200.0;
+  const LaneId d_lane = net.add_lane(down, down_len, v_max);
+  net.lane(a_lane).next = d_lane;
+  const SignalId upstream = net.add_signal({"stop_bar", 0.0, {{cfg.duration + 1.0, "G"}}});
+  net.lane(a_lane).stop = StopLine{upstream, 0};
+  net.add_detector("stop_bar", d_lane, 0.0);
+  if (cfg.downstream == Downstream::kRed) net.add_obstacle(d_lane, x_b, classes[ordinary].length);
+
+  SimConfig sc;
+  sc.dt = cfg.dt;
+  sc.seed = mix64(hash_name(cfg.experiment) ^ cfg.seed);
+  World world(net, classes, sc);
+  for (std::size_t k = 0; k < result.queue.size(); ++k)
+    world.add_vehicle(result.queue[k], a_lane, approach_len + x0[k], 0.0);
+
+  auto sample = [&]() {
+    const VehicleTable& vt = world.vehicles();
+    for (std::size_t k = 0; k < vt.size(); ++k) {
+      if (!vt.active[k]) continue;
+      const double offset = vt.lane[k] == a_lane ? -approach_len : 0.0;
+      result.trajectories.push_back({world.time(), static_cast<int>(k), vt.x[k] + offset, vt.v[k], vt.a[k]});
+    }
+  };
+  const Step n = static_cast<Step>(std::llround(cfg.duration / cfg.dt));
+  if (cfg.record) {
+    result.trajectories.reserve(static_cast<std::size_t>(n + 1) * result.queue.size());
+    sample();
+    for (Step k = 0; k < n; ++k) {
+      world.step();
+      sample();
+    }
+    world.find_leaders();
+  } else {
+    world.run(n);
+  }
+  result.crossings = world.crossings();
+  result.count = static_cast<int>(result.crossings.size());
+  result.steps = n;
+  result.vehicle_updates = world.vehicle_updates();
+  return result;
+}
+
+}  // namespace psim

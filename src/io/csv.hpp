@@ -1,0 +1,51 @@
+// Minimal CSV writing: a header, then rows of strings and numbers. Doubles are written in
+// the shortest form that reads back to the same value; NaN is an empty field.
+#pragma once
+#include <cmath>
+#include <fmt/format.h>
+#include <ostream>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace psim {
+
+class CsvWriter {
+ public:
+  explicit CsvWriter(std::ostream& out) : out_(out) {}
+
+  void header(const std::vector<std::string>& cols) {
+    for (std::size_t k = 0; k < cols.size(); ++k) out_ << (k ? "," : "") << cols[k];
+    out_ << '\n';
+  }
+
+  template <class... T>
+  void row(const T&... values) {
+    bool first = true;
+    ((out_ << (first ? "" : ",") << field(values), first = false), ...);
+    out_ << '\n';
+  }
+
+  static std::string field(double v) {
+    if (std::isnan(v)) return "";
+    return fmt::format("{}", v);
+  }
+  static std::string field(const std::string& s) { return quote(s); }
+  static std::string field(std::string_view s) { return quote(std::string(s)); }
+  static std::string field(const char* s) { return quote(s); }
+  template <class I, std::enable_if_t<std::is_integral_v<I>, int> = 0>
+  static std::string field(I v) {
+    return fmt::format("{}", v);
+  }
+
+ private:
+  static std::string quote(const std::string& s) {
+    if (s.find_first_of(",\"\n") == std::string::npos) return s;
+    std::string q = "\"";
+    for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+    return q + "\"";
+  }
+  std::ostream& out_;
+};
+
+}  // namespace psim

@@ -1,0 +1,62 @@
+#include "sim/world.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+#include <limits>
+
+#include "core/diag.hpp"
+
+namespace psim {
+
+World::World(const Network& net, const ClassTable& classes, SimConfig cfg)
+    : net_(net), classes_(classes), cfg_(cfg) {
+  validate(net_);
+  if (!(cfg_.dt > 0.0) || !std::isfinite(cfg_.dt)) throw InputError(fmt::format("dt = {} must be > 0", cfg_.dt));
+  ctx_.dt = cfg_.dt;
+  lane_order_.resize(net_.lanes.size());
+  lane_obstacles_.resize(net_.lanes.size());
+  lane_detectors_.resize(net_.lanes.size());
+  for (std::size_t k = 0; k < net_.obstacles.size(); ++k) lane_obstacles_[net_.obstacles[k].lane.index()].push_back(k);
+  for (auto& list : lane_obstacles_)
+    std::sort(list.begin(), list.end(),
+              [&](std::size_t p, std::size_t q) { return net_.obstacles[p].pos > net_.obstacles[q].pos; });
+  for (std::size_t k = 0; k < net_.detectors.size(); ++k)
+    lane_detectors_[net_.detectors[k].lane.index()].push_back(DetectorId(static_cast<int>(k)));
+  last_crossing_t_.assign(net_.detectors.size(), std::numeric_limits<double>::quiet_NaN());
+  signal_state_.resize(net_.signals.size());
+  update_signals();
+}
+
+void World::insert_sorted(LaneId lane, VehicleId i) {
+  auto& order = lane_order_[lane.index()];
+  order.push_back(i);
+  // bubble towards the front while the vehicle ahead in the list is behind it
+  for (std::size_t k = order.size() - 1; k > 0 && veh_.x[order[k - 1].index()] < veh_.x[i.index()]; --k)
+    std::swap(order[k - 1], order[k]);
+}
+
+VehicleId World::add_vehicle(ClassId cls, LaneId lane, double x, double v) {
+  if (!cls.valid() || cls.index() >= classes_.size()) throw InputError("add_vehicle: unknown class id");
+  if (!lane.valid() || lane.index() >= net_.lanes.size()) throw InputError("add_vehicle: unknown lane id");
+  const Lane& l = net_.lane(lane);
+  if (!(x >= 0.0 && x <= l.length) || !(v >= 0.0) || !std::isfinite(v))
+    throw InputError(fmt::format("vehicle at x = {} m, v = {} m/s does not fit lane '{}' of length {} m", x, v,
+                                 l.id, l.length));
+  const VehicleId id = veh_.push(cls, lane, x, v, classes_[cls].length, ctx_.step);
+  insert_sorted(lane, id);
+  return id;
+}
+
+void World::schedule(const Departure& d) {
+  auto it = std::upper_bound(pending_.begin(), pending_.end(), d.step,
+                             [](Step s, const Departure& e) { return s < e.step; });
+  pending_.insert(it, d);
+}
+
+void World::run(Step n) {
+  for (Step k = 0; k < n; ++k) step();
+  find_leaders();
+}
+
+}  // namespace psim

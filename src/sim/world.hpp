@@ -1,0 +1,104 @@
+// The mutable simulation state on an immutable network and class table
+// (MuJoCo's model/data split): vehicles, per-lane order, signal states, detector records.
+// One step is the phase list in step.cpp.
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/ids.hpp"
+#include "core/time.hpp"
+#include "model/vehicle_class.hpp"
+#include "net/network.hpp"
+#include "sim/vehicle_table.hpp"
+
+namespace psim {
+
+struct SimConfig {
+  double dt = 0.05;          // s, step length
+  double lookahead = 1000.0; // m, how far ahead leaders are searched across lanes
+  std::uint64_t seed = 0;    // key of the random stream of stochastic models (Krauss dawdling)
+};
+
+// One front-bumper crossing of a point detector (SPEC section 3).
+struct Crossing {
+  DetectorId detector;
+  VehicleId vehicle;
+  ClassId cls;
+  Step step;       // the step during which the front crossed: (t, t + dt]
+  double t;        // s, interpolated crossing time
+  double headway;  // s, since the previous crossing at this detector (NaN for the first)
+  double gap;      // m, gap to the leader at the start of the crossing step (inf: none)
+  double speed;    // m/s, at the crossing
+  double accel;    // m/s^2, applied during the crossing step
+};
+
+// A vehicle that waits to enter the network at its departure step.
+struct Departure {
+  Step step;
+  ClassId cls;
+  LaneId lane;
+  double x;  // m
+  double v;  // m/s
+};
+
+class World {
+ public:
+  World(const Network& net, const ClassTable& classes, SimConfig cfg);
+
+  // Place a vehicle now (initial conditions). Throws InputError if it overlaps.
+  VehicleId add_vehicle(ClassId cls, LaneId lane, double x, double v);
+  // Insert a vehicle at its departure step, or later if its entry point is occupied.
+  void schedule(const Departure& d);
+
+  void step();            // one step of the phase list (step.cpp)
+  void run(Step n);       // n steps, then the invariant check on the final state
+
+  const Network& network() const { return net_; }
+  const ClassTable& classes() const { return classes_; }
+  const VehicleTable& vehicles() const { return veh_; }
+  const StepContext& context() const { return ctx_; }
+  double time() const { return ctx_.t(); }
+  const std::vector<Crossing>& crossings() const { return crossings_; }
+  const std::vector<VehicleId>& lane_order(LaneId l) const { return lane_order_[l.index()]; }
+
+  std::int64_t vehicle_updates() const { return vehicle_updates_; }
+  std::int64_t delayed_insertions() const { return delayed_insertions_; }
+  std::size_t waiting() const { return pending_.size(); }
+
+  // The leader table for the current state; also checks "no collision".
+  void find_leaders();
+
+ private:
+  // Phases (step.cpp).
+  void insert_departures();
+  void update_signals();
+  void compute_accelerations();
+  void integrate_and_move();
+  // Detectors on `lane` crossed while the front moved over [from, to) in lane coordinates.
+  void detect(VehicleId i, LaneId lane, double from, double to, double v0, double a);
+
+  // Helpers (leaders.cpp).
+  bool stop_line_blocks(const Lane& lane, VehicleId i, double dist_to_line) const;
+  void leader_beyond(LaneId lane, VehicleId i, double dist_to_end);
+  void set_leader(VehicleId i, VehicleId leader, double gap, double v_l, double a_l);
+  void insert_sorted(LaneId lane, VehicleId i);
+  [[noreturn]] void collision(VehicleId i, VehicleId j, double gap) const;
+
+  const Network& net_;
+  const ClassTable& classes_;
+  SimConfig cfg_;
+  StepContext ctx_;
+  VehicleTable veh_;
+  std::vector<std::vector<VehicleId>> lane_order_;      // per lane, front first (x descending)
+  std::vector<std::vector<std::size_t>> lane_obstacles_;  // per lane, obstacle indices, pos descending
+  std::vector<std::vector<DetectorId>> lane_detectors_;
+  std::vector<std::string> signal_state_;                // per signal, state string at t
+  std::vector<double> last_crossing_t_;                  // per detector
+  std::vector<Crossing> crossings_;
+  std::vector<Departure> pending_;                       // sorted by step
+  std::int64_t vehicle_updates_ = 0;
+  std::int64_t delayed_insertions_ = 0;
+};
+
+}  // namespace psim
