@@ -1,6 +1,7 @@
 // platoonsim: the command-line program. Exit status: 0 success, 2 bad input
 // (a flag, a file, a parameter), 1 a runtime failure such as a broken invariant.
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <iostream>
 
 #include "command.hpp"
@@ -25,6 +26,15 @@ int main(int argc, char** argv) {
   CLI::App app{"platoonsim: microscopic simulation of mixed ordinary, ACC and CACC traffic"};
   app.require_subcommand(1);
   std::vector<std::pair<CLI::App*, app::Handler>> handlers;
+  // An unknown command gets the list of valid ones (CLI11 would only say one is required).
+  if (argc > 1 && argv[1][0] != '-') {
+    std::vector<std::string> names;
+    for (const auto& c : app::commands()) names.push_back(c.name);
+    if (std::find(names.begin(), names.end(), argv[1]) == names.end()) {
+      std::cerr << "platoonsim: " << format_diagnostic(unknown_name("command", argv[1], names)) << "\n";
+      return 2;
+    }
+  }
   try {
     for (const auto& c : app::commands()) {
       CLI::App* sub = app.add_subcommand(c.name, c.help);

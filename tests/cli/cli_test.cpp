@@ -1,0 +1,132 @@
+// The command-line program end to end: outputs, and bad input (exit status 2, one clear
+// message naming the problem, nothing half-written).
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CmdResult {
+  int status;
+  std::string out, err;
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+fs::path scratch(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("psim_cli_" + std::to_string(::getpid())) / name;
+  fs::remove_all(d);
+  fs::create_directories(d.parent_path());
+  return d;
+}
+
+CmdResult run_cli(const std::string& args) {
+  const fs::path base = scratch("run");
+  const std::string cmd = std::string(PSIM_BINARY) + " " + args + " > " + base.string() + ".out 2> " +
+                          base.string() + ".err < /dev/null";
+  const int rc = std::system(cmd.c_str());
+  return {WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, slurp(base.string() + ".out"), slurp(base.string() + ".err")};
+}
+
+void expect_bad_input(const std::string& args, const std::string& message) {
+  const CmdResult r = run_cli(args);
+  EXPECT_EQ(r.status, 2) << args << "\n" << r.err;
+  EXPECT_NE(r.err.find(message), std::string::npos) << args << "\nstderr: " << r.err;
+  EXPECT_TRUE(r.out.empty()) << args << "\nstdout: " << r.out;
+}
+
+TEST(Cli, DischargeJsonReportsCountPresetAndParameters) {
+  const CmdResult r = run_cli("discharge --json --amax 1.5");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["count"], 23);
+  EXPECT_EQ(j["preset"], "paper-table");
+  EXPECT_EQ(j["dt"], 0.05);
+  EXPECT_EQ(j["duration"], 60.0);
+  EXPECT_EQ(j["distance"], 300.0);
+  EXPECT_EQ(j["classes"]["ordinary"]["params"]["delta1"], 8.0);
+  EXPECT_EQ(j["classes"]["ordinary"]["params"]["a_max"], 1.5);
+  const CmdResult p = run_cli("discharge --json --downstream red --preset paper-printed --amax 0.8");
+  EXPECT_EQ(nlohmann::json::parse(p.out)["count"], 18);
+}
+
+TEST(Cli, DischargeWritesDetectorAndTrajectoryCsv) {
+  const fs::path out = scratch("out");
+  const CmdResult r = run_cli("discharge --downstream red --out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::istringstream det(slurp(out / "detector.csv"));
+  std::string line;
+  std::getline(det, line);
+  EXPECT_EQ(line, "t,vehicle,class,headway,flow,gap,speed,accel");
+  int rows = 0;
+  while (std::getline(det, line)) ++rows;
+  EXPECT_EQ(rows, 21);
+  std::istringstream traj(slurp(out / "trajectories.csv"));
+  std::getline(traj, line);
+  EXPECT_EQ(line, "t,vehicle,class,x,v,a");
+  std::getline(traj, line);
+  EXPECT_EQ(line, "0,0,ordinary,0,0,0");
+  EXPECT_EQ(nlohmann::json::parse(slurp(out / "summary.json"))["count"], 21);
+}
+
+TEST(Cli, EquilibriumJson) {
+  const CmdResult r = run_cli("equilibrium --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_NEAR(j["classes"][0]["flow_veh_h"].get<double>(), 1440.0, 1e-9);
+  EXPECT_NEAR(j["classes"][1]["flow_veh_h"].get<double>(), 2400.0, 1e-9);
+  EXPECT_NEAR(j["classes"][2]["flow_veh_h"].get<double>(), 3000.0, 1e-9);
+}
+
+TEST(Cli, ModelsListsEveryModelAndPreset) {
+  const CmdResult r = run_cli("models");
+  ASSERT_EQ(r.status, 0);
+  for (const char* name : {"iidm-paper", "iidm-book", "idm", "cacc", "krauss", "paper-table", "paper-printed", "sigma"})
+    EXPECT_NE(r.out.find(name), std::string::npos) << name;
+}
+
+TEST(Cli, BadFlagsAndValues) {
+  expect_bad_input("discharge --frobnicate", "frobnicate");
+  expect_bad_input("discharge --amax -1", "--amax");
+  expect_bad_input("discharge --dt nan", "--dt");
+  expect_bad_input("discharge --penetration 140", "--penetration 140 is out of range");
+  expect_bad_input("discharge --preset paper", "unknown preset 'paper'");
+  expect_bad_input("discharge --equipped truck", "unknown vehicle class 'truck'");
+  expect_bad_input("discharge --downstream blue", "unknown --downstream value 'blue'");
+  expect_bad_input("discharge --pattern O,,C", "--pattern");
+  expect_bad_input("discharge --amax abc", "--amax");
+  expect_bad_input("discharge --set acc.tua=1", "did you mean 'tau'");
+  expect_bad_input("flyaway", "flyaway");
+}
+
+TEST(Cli, BadClassFilesNameFileAndLine) {
+  const fs::path dir = scratch("toml");
+  fs::create_directories(dir);
+  std::ofstream(dir / "broken.toml") << "[class.acc]\ntau = = 1\n";
+  std::ofstream(dir / "typed.toml") << "[class.acc]\ng_min = \"three\"\n";
+  std::ofstream(dir / "model.toml") << "[class.acc]\nmodel = \"kraus\"\n";
+  expect_bad_input("discharge --classes " + (dir / "broken.toml").string(), "broken.toml:2");
+  expect_bad_input("discharge --classes " + (dir / "typed.toml").string(), "typed.toml:2:9: error: 'g_min' must be a number");
+  expect_bad_input("discharge --classes " + (dir / "model.toml").string(), "did you mean 'krauss'");
+  expect_bad_input("discharge --classes " + (dir / "missing.toml").string(), "cannot read file");
+}
+
+TEST(Cli, NothingHalfWrittenOnBadInput) {
+  const fs::path out = scratch("never");
+  const CmdResult r = run_cli("discharge --penetration 140 --out " + out.string());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_FALSE(fs::exists(out));
+}
+
+}  // namespace

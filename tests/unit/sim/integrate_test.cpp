@@ -1,0 +1,166 @@
+// The integrator against closed-form ballistic predictions, stop-inside-the-step included,
+// at several step sizes (the Jolt pattern), directly and through the engine.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/diag.hpp"
+#include "sim/integrate.hpp"
+#include "sim/world.hpp"
+
+namespace psim {
+namespace {
+
+const double kSteps[] = {0.01, 0.05, 0.5};
+
+TEST(Integrate, ConstantAccelerationIsExact) {
+  for (double dt : kSteps) {
+    double x = 0.0, v = 2.0;
+    const double a = 1.5;
+    const int n = static_cast<int>(std::lround(4.0 / dt));
+    for (int k = 0; k < n; ++k) {
+      const Motion m = ballistic_step(v, a, dt);
+      x += m.dx;
+      v = m.v1;
+    }
+    EXPECT_NEAR(x, 2.0 * 4.0 + 0.5 * a * 16.0, 1e-9) << dt;
+    EXPECT_NEAR(v, 2.0 + a * 4.0, 1e-9) << dt;
+  }
+}
+
+TEST(Integrate, StopInsideTheStep) {
+  // v0 = 10 m/s, a = -3 m/s^2: stops after 10/3 s and 100/6 m, never goes backwards
+  for (double dt : kSteps) {
+    double x = 0.0, v = 10.0;
+    for (int k = 0; k < static_cast<int>(std::lround(6.0 / dt)); ++k) {
+      const Motion m = ballistic_step(v, -3.0, dt);
+      EXPECT_GE(m.v1, 0.0);
+      EXPECT_GE(m.dx, 0.0);
+      x += m.dx;
+      v = m.v1;
+    }
+    EXPECT_NEAR(x, 100.0 / 6.0, 1e-9) << dt;
+    EXPECT_EQ(v, 0.0);
+  }
+  // the step in which it stops: dx = -v^2 / (2a)
+  const Motion m = ballistic_step(1.0, -3.0, 0.5);
+  EXPECT_EQ(m.v1, 0.0);
+  EXPECT_NEAR(m.dx, 1.0 / 6.0, 1e-15);
+}
+
+TEST(Integrate, TimeToCoverInvertsTheMotion) {
+  EXPECT_NEAR(time_to_cover(0.0, 2.0, 0.25, 1.0, false), 0.5, 1e-12);     // a t^2 / 2 = d
+  EXPECT_NEAR(time_to_cover(4.0, 0.0, 1.0, 1.0, false), 0.25, 1e-12);     // v t = d
+  EXPECT_NEAR(time_to_cover(4.0, -2.0, 3.0, 1.0, false), 1.0, 1e-12);     // 4t - t^2 = 3
+  EXPECT_NEAR(time_to_cover(0.0, 10.0, 0.05, 0.1, true), 0.05, 1e-12);  // Euler: x moves at v(t+dt) = 1
+  EXPECT_NEAR(time_to_cover(0.0, 10.0, 0.5, 0.1, true), 0.1, 1e-12);    // beyond the step: clamped to dt
+}
+
+// A single-class world: one lane, given model.
+struct OneLane {
+  Network net;
+  ClassTable classes;
+  LaneId lane;
+  OneLane(const std::string& model, ParamValues params, double length, bool ring = false) {
+    VehicleClassSpec s{"test", "T", model, std::move(params), 5.0, false, ""};
+    classes = build_class_table({s}, "");
+    lane = net.add_lane(net.add_link("L"), length, 20.0);
+    if (ring) net.lane(lane).next = lane;
+  }
+};
+
+// Through the engine: iidm-paper with delta2 = 50 gives a = a_max to 1e-15 below 10 m/s,
+// so a vehicle from rest follows x = a t^2 / 2; a detector at p is crossed at sqrt(2p/a).
+TEST(Engine, FreeStartMatchesClosedForm) {
+  for (double dt : kSteps) {
+    OneLane w("iidm-paper", {{"delta2", 50.0}, {"a_max", 1.5}}, 1000.0);
+    w.net.add_detector("d", w.lane, 3.0);
+    World world(w.net, w.classes, SimConfig{dt});
+    world.add_vehicle(ClassId(0), w.lane, 0.0, 0.0);
+    const int n = static_cast<int>(std::lround(6.0 / dt));
+    world.run(n);
+    const double t = n * dt;
+    EXPECT_NEAR(world.vehicles().x[0], 0.75 * t * t, 1e-9) << dt;
+    EXPECT_NEAR(world.vehicles().v[0], 1.5 * t, 1e-9) << dt;
+    ASSERT_EQ(world.crossings().size(), 1u);
+    EXPECT_NEAR(world.crossings()[0].t, std::sqrt(2.0 * 3.0 / 1.5), 1e-9) << dt;
+    EXPECT_NEAR(world.crossings()[0].speed, 1.5 * std::sqrt(4.0), 1e-9) << dt;
+  }
+}
+
+// Braking at the emergency bound -b_max in front of an obstacle: the vehicle stops inside a
+// step after exactly v^2 / (2 b_max) and stays there.
+TEST(Engine, EmergencyStopInsideTheStep) {
+  for (double dt : kSteps) {
+    OneLane w("idm", {}, 100.0);
+    w.net.add_obstacle(w.lane, 16.0, 5.0);  // tail at 11 m
+    World world(w.net, w.classes, SimConfig{dt});
+    world.add_vehicle(ClassId(0), w.lane, 5.0, 10.0);  // gap 6 m at 10 m/s
+    world.run(static_cast<int>(std::lround(3.0 / dt)));
+    EXPECT_NEAR(world.vehicles().x[0], 5.0 + 100.0 / 18.0, 1e-9) << dt;
+    EXPECT_EQ(world.vehicles().v[0], 0.0);
+  }
+}
+
+TEST(Engine, CollisionStopsTheRunNamingVehicleAndStep) {
+  OneLane w("idm", {}, 100.0);
+  World world(w.net, w.classes, SimConfig{0.05});
+  world.add_vehicle(ClassId(0), w.lane, 50.0, 0.0);
+  world.add_vehicle(ClassId(0), w.lane, 47.0, 0.0);  // overlaps: gap -2 m
+  try {
+    world.step();
+    FAIL() << "no violation";
+  } catch (const InvariantViolation& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("collision at step 0"), std::string::npos) << m;
+    EXPECT_NE(m.find("vehicle 1"), std::string::npos) << m;
+    EXPECT_NE(m.find("gap -2"), std::string::npos) << m;
+  }
+}
+
+// A ring (lane successor is itself): leaders wrap around; vehicles keep their order, none
+// collides, and with equal spacing all settle at the equilibrium speed of that spacing.
+TEST(Engine, RingRoadLeadersWrapAround) {
+  OneLane w("iidm-paper", {{"delta1", 8.0}, {"delta2", 4.0}}, 400.0, true);
+  World world(w.net, w.classes, SimConfig{0.05});
+  for (int k = 0; k < 10; ++k) world.add_vehicle(ClassId(0), w.lane, 400.0 - 40.0 * k - 1.0, 0.0);
+  world.run(20 * 60 * 5);  // 5 minutes
+  ASSERT_EQ(world.lane_order(w.lane).size(), 10u);
+  // spacing 40 m, gap 35 m = g_min + v tau  =>  v = 31 / 2.05 (below v_max)
+  for (int k = 0; k < 10; ++k) EXPECT_NEAR(world.vehicles().v[k], 31.0 / 2.05, 1e-3);
+  EXPECT_EQ(world.vehicle_updates(), 10 * 20 * 60 * 5);
+}
+
+// A red stop line holds the vehicle with its front at the line; green releases it.
+TEST(Engine, RedStopLineHoldsThenGreenReleases) {
+  OneLane w("iidm-paper", {{"delta1", 8.0}, {"delta2", 4.0}}, 200.0);
+  const LaneId after = w.net.add_lane(w.net.add_link("M"), 500.0, 20.0);
+  w.net.lane(w.lane).next = after;
+  const SignalId s = w.net.add_signal({"tl", 0.0, {{60.0, "r"}, {60.0, "G"}}});
+  w.net.lane(w.lane).stop = StopLine{s, 0};
+  w.net.add_detector("bar", after, 0.0);
+  World world(w.net, w.classes, SimConfig{0.05});
+  world.add_vehicle(ClassId(0), w.lane, 0.0, 10.0);
+  world.run(20 * 59);
+  EXPECT_TRUE(world.crossings().empty());
+  EXPECT_LT(world.vehicles().v[0], 0.05);
+  EXPECT_NEAR(world.vehicles().x[0], 200.0, 0.5);
+  EXPECT_LE(world.vehicles().x[0], 200.0);
+  world.run(20 * 20);
+  ASSERT_EQ(world.crossings().size(), 1u);
+  EXPECT_GT(world.crossings()[0].t, 60.0);
+}
+
+TEST(Engine, DelayedInsertionWhenTheEntryIsOccupied) {
+  OneLane w("iidm-paper", {}, 500.0);
+  World world(w.net, w.classes, SimConfig{0.05});
+  world.add_vehicle(ClassId(0), w.lane, 6.0, 0.0);  // standing near the entry
+  world.schedule({0, ClassId(0), w.lane, 0.0, 0.0});
+  world.step();
+  EXPECT_EQ(world.waiting(), 1u);
+  EXPECT_EQ(world.delayed_insertions(), 1);
+  EXPECT_EQ(world.vehicles().size(), 1u);
+}
+
+}  // namespace
+}  // namespace psim
