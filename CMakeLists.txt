@@ -15,6 +15,8 @@ option(PSIM_BUILD_TESTS "Build the test suite" ON)
 option(PSIM_BUILD_BENCH "Build the benchmarks" ON)
 
 add_compile_options(-Wall -Wextra)
+# errno is never read: lets sqrt and friends compile to single instructions in the kernels
+add_compile_options(-fno-math-errno)
 if(PSIM_WERROR)
   add_compile_options(-Werror)
 endif()

@@ -24,13 +24,6 @@ std::vector<std::string> ClassTable::names() const {
   return n;
 }
 
-const CarFollowingModel& ClassTable::model_for(ClassId c, ClassId leader) const {
-  const VehicleClass& vc = classes_[c.index()];
-  if (!vc.cooperative || !vc.standalone.valid()) return vc.model;
-  const bool leader_cooperative = leader.valid() && classes_[leader.index()].cooperative;
-  return leader_cooperative ? vc.model : classes_[vc.standalone.index()].model;
-}
-
 ClassTable build_class_table(const std::vector<VehicleClassSpec>& specs, const std::string& preset_name) {
   DiagnosticSink sink;
   const Preset* preset = preset_name.empty() ? nullptr : &find_preset(preset_name);

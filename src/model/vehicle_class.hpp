@@ -55,7 +55,12 @@ class ClassTable {
 
   // The model a vehicle of class c uses behind a leader of class leader (invalid: no
   // vehicle leader, i.e. free road or an obstacle).
-  const CarFollowingModel& model_for(ClassId c, ClassId leader) const;
+  const CarFollowingModel& model_for(ClassId c, ClassId leader) const {
+    const VehicleClass& vc = classes_[c.index()];
+    if (!vc.cooperative || !vc.standalone.valid()) return vc.model;
+    const bool leader_cooperative = leader.valid() && classes_[leader.index()].cooperative;
+    return leader_cooperative ? vc.model : classes_[vc.standalone.index()].model;
+  }
 
  private:
   std::vector<VehicleClass> classes_;

@@ -22,7 +22,7 @@ void World::detect(VehicleId i, LaneId lane, double from, double to, double v0, 
     const double headway = std::isnan(last) ? std::numeric_limits<double>::quiet_NaN() : t - last;
     last = t;
     crossings_.push_back({d, i, veh_.cls[n], ctx_.step, t, headway,
-                          veh_.has_leader[n] ? veh_.gap[n] : std::numeric_limits<double>::infinity(),
+                          veh_.gap[n],
                           std::max(0.0, speed), a});
   }
 }

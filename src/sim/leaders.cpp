@@ -13,15 +13,6 @@
 
 namespace psim {
 
-void World::set_leader(VehicleId i, VehicleId leader, double gap, double v_l, double a_l) {
-  const std::size_t k = i.index();
-  veh_.has_leader[k] = 1;
-  veh_.leader[k] = leader;
-  veh_.gap[k] = gap;
-  veh_.leader_v[k] = v_l;
-  veh_.leader_a[k] = a_l;
-}
-
 bool World::stop_line_blocks(const Lane& lane, VehicleId i, double dist_to_line) const {
   if (!lane.stop) return false;
   const char s = signal_state_[lane.stop->signal.index()][static_cast<std::size_t>(lane.stop->link_index)];
@@ -33,16 +24,24 @@ bool World::stop_line_blocks(const Lane& lane, VehicleId i, double dist_to_line)
   return v * v / (2.0 * b) <= dist_to_line;
 }
 
-void World::leader_beyond(LaneId lane_id, VehicleId i, double dist_to_end) {
+double World::obstacle_gap(std::size_t lane, double x) const {
+  double gap = kNoGap;
+  for (std::size_t q : lane_obstacles_[lane]) {
+    const Obstacle& o = net_.obstacles[q];
+    if (o.pos >= x) gap = std::min(gap, o.pos - o.length - x);
+  }
+  return gap;
+}
+
+World::Ahead World::leader_beyond(LaneId lane_id, VehicleId i, double dist_to_end) const {
   const double g_min = kinematics(classes_[veh_.cls[i.index()]].model).g_min;
   const Lane* lane = &net_.lane(lane_id);
   double offset = dist_to_end;  // distance from the front of i to the end of `lane`
   for (int hops = 0; hops < 64; ++hops) {
     if (stop_line_blocks(*lane, i, offset)) {
-      set_leader(i, VehicleId(), offset + g_min, 0.0, 0.0);
-      return;
+      return {VehicleId(), offset + g_min};
     }
-    if (!lane->next.valid() || offset > cfg_.lookahead) return;
+    if (!lane->next.valid() || offset > cfg_.lookahead) return {};
     const LaneId next_id = lane->next;
     const Lane& next = net_.lane(next_id);
     // the rearmost vehicle and the rearmost obstacle of the next lane
@@ -62,18 +61,11 @@ void World::leader_beyond(LaneId lane_id, VehicleId i, double dist_to_end) {
         who = VehicleId();
       }
     }
-    if (std::isfinite(best)) {
-      if (who.valid()) {
-        const std::size_t w = who.index();
-        set_leader(i, who, best, veh_.v[w], (veh_.v[w] - veh_.v_prev[w]) / ctx_.dt);
-      } else {
-        set_leader(i, VehicleId(), best, 0.0, 0.0);
-      }
-      return;
-    }
+    if (std::isfinite(best)) return {who, best};
     offset += next.length;
     lane = &next;
   }
+  return {};
 }
 
 void World::collision(VehicleId i, VehicleId j, double gap) const {
@@ -89,44 +81,8 @@ void World::collision(VehicleId i, VehicleId j, double gap) const {
 }
 
 void World::find_leaders() {
-  constexpr double kTolerance = 1e-9;  // m, rounding allowance of the no-collision check
-  for (std::size_t l = 0; l < lane_order_.size(); ++l) {
-    const auto& order = lane_order_[l];
-    if (order.empty()) continue;
-    const Lane& lane = net_.lanes[l];
-    const auto& obs = lane_obstacles_[l];
-    for (std::size_t k = 0; k < order.size(); ++k) {
-      const VehicleId i = order[k];
-      const std::size_t n = i.index();
-      const double x = veh_.x[n];
-      veh_.has_leader[n] = 0;
-      veh_.leader[n] = VehicleId();
-      veh_.gap[n] = std::numeric_limits<double>::infinity();
-      // nearest obstacle whose front is ahead (obstacles are few: a linear scan)
-      double obs_gap = std::numeric_limits<double>::infinity();
-      for (std::size_t q : obs) {
-        const Obstacle& o = net_.obstacles[q];
-        if (o.pos >= x) obs_gap = std::min(obs_gap, o.pos - o.length - x);
-      }
-      if (k > 0) {
-        const VehicleId j = order[k - 1];
-        const std::size_t m = j.index();
-        const double g = veh_.x[m] - veh_.length[m] - x;
-        if (g <= obs_gap) {
-          if (g < -kTolerance) collision(i, j, g);
-          set_leader(i, j, g, veh_.v[m], (veh_.v[m] - veh_.v_prev[m]) / ctx_.dt);
-          continue;
-        }
-      }
-      if (std::isfinite(obs_gap)) {
-        if (obs_gap < -kTolerance) collision(i, VehicleId(), obs_gap);
-        set_leader(i, VehicleId(), obs_gap, 0.0, 0.0);
-        continue;
-      }
-      if (k == 0) leader_beyond(LaneId(static_cast<int>(l)), i, lane.length - x);
-      if (veh_.has_leader[n] && veh_.gap[n] < -kTolerance) collision(i, veh_.leader[n], veh_.gap[n]);
-    }
-  }
+  for (std::size_t l = 0; l < lane_order_.size(); ++l)
+    for (std::size_t k = 0; k < lane_order_[l].size(); ++k) store_leader(lane_order_[l][k], nearest_ahead(l, k));
 }
 
 }  // namespace psim

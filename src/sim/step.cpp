@@ -2,7 +2,8 @@
 //   1. insert       vehicles whose departure step has come, if their entry point is free
 //   2. signals      every signal program's state at t
 //   3. leaders      nearest vehicle, obstacle or holding stop line ahead, from the state at t
-//   4. accelerate   every kernel from the state at t into a_next (synchronous update)
+//   4. accelerate   every kernel from the state at t into `a` (synchronous update: nothing moves
+//                   before every vehicle has its acceleration; 3 and 4 share one pass per lane)
 //   5. integrate    all vehicles move at once; lane changes at lane ends; exits; detectors
 //   6. ++step       t = step * dt is computed, never accumulated
 // Invariants are checked on the way: a NaN or infinite acceleration (phase 4), a negative
@@ -20,8 +21,7 @@ namespace psim {
 void World::step() {
   insert_departures();
   update_signals();
-  find_leaders();
-  compute_accelerations();
+  leaders_and_accelerations();
   integrate_and_move();
   ++ctx_.step;
 }
@@ -68,23 +68,29 @@ void World::update_signals() {
   }
 }
 
-void World::compute_accelerations() {
+void World::leaders_and_accelerations() {
   const double dt = ctx_.dt;
+  const double inv_dt = 1.0 / dt;
   for (std::size_t l = 0; l < lane_order_.size(); ++l) {
+    const auto& order = lane_order_[l];
     const double v_limit = net_.lanes[l].speed_limit;
-    for (const VehicleId i : lane_order_[l]) {
+    for (std::size_t k = 0; k < order.size(); ++k) {
+      const VehicleId i = order[k];
       const std::size_t n = i.index();
-      const VehicleId lead = veh_.leader[n];
-      const ClassId lead_cls = lead.valid() ? veh_.cls[lead.index()] : ClassId();
-      const CarFollowingModel& m = classes_.model_for(veh_.cls[n], lead_cls);
+      const Ahead ahead = nearest_ahead(l, k);
+      store_leader(i, ahead);
+      const VehicleId lead = ahead.leader;
+      const CarFollowingModel& m = classes_.model_for(veh_.cls[n], lead.valid() ? veh_.cls[lead.index()] : ClassId());
       Situation s;
       s.v = veh_.v[n];
-      s.v_l = veh_.leader_v[n];
-      s.g = veh_.gap[n];
-      s.a_l = veh_.leader_a[n];
+      if (lead.valid()) {
+        s.v_l = veh_.v[lead.index()];
+        s.a_l = (s.v_l - veh_.v_prev[lead.index()]) * inv_dt;  // effective, over the last step
+      }
+      s.g = ahead.gap;
       s.v_limit = v_limit;
       s.dt = dt;
-      s.has_leader = veh_.has_leader[n] != 0;
+      s.has_leader = ahead.gap != kNoGap;
       const bool speed_model = kind(m) == ModelKind::kNextSpeed;
       if (speed_model) {
         // one independent draw per (seed, vehicle, step): same on any thread count
@@ -99,7 +105,7 @@ void World::compute_accelerations() {
             "Situation{{v = {}, v_l = {}, g = {}, a_l = {}, v_limit = {}, has_leader = {}}}",
             ctx_.step, ctx_.t(), i.value, classes_[veh_.cls[n]].name, a, s.v, s.v_l, s.g, s.a_l, s.v_limit,
             s.has_leader));
-      veh_.a_next[n] = a;
+      veh_.a[n] = a;
       veh_.speed_model[n] = speed_model ? 1 : 0;
     }
   }
@@ -113,7 +119,7 @@ void World::integrate_and_move() {
     for (const VehicleId i : order) {
       const std::size_t n = i.index();
       const double v0 = veh_.v[n];
-      const double a = veh_.a_next[n];
+      const double a = veh_.a[n];
       const Motion m = veh_.speed_model[n] ? euler_speed_step(v0, a, dt) : ballistic_step(v0, a, dt);
       if (!(m.v1 >= 0.0) || !std::isfinite(m.dx))
         throw InvariantViolation(fmt::format(
@@ -123,7 +129,6 @@ void World::integrate_and_move() {
       veh_.x_prev[n] = x0;
       veh_.v_prev[n] = v0;
       veh_.v[n] = m.v1;
-      veh_.a[n] = a;
       veh_.x[n] = x0 + m.dx;
       if (has_detectors) detect(i, LaneId(static_cast<int>(l)), x0, x0 + m.dx, v0, a);
     }

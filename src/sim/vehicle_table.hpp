@@ -2,6 +2,7 @@
 // Slots are never reused: a vehicle that leaves stays in the table, inactive.
 #pragma once
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "core/ids.hpp"
@@ -14,20 +15,19 @@ struct VehicleTable {
   std::vector<double> x;       // m, front bumper, lane-local position
   std::vector<double> x_prev;  // m, x one step earlier, in the coordinates of the lane it was on
   std::vector<double> v;       // m/s, speed
-  std::vector<double> a;       // m/s^2, acceleration applied in the last step
-  std::vector<double> a_next;  // m/s^2, acceleration computed from the state at t
+  std::vector<double> a;       // m/s^2, acceleration from the state at t, applied from t to t + dt
+                               // (computed for all vehicles before any moves: synchronous update;
+                               // no kernel reads another vehicle's a, the CAH uses v - v_prev)
   std::vector<double> v_prev;  // m/s, speed one step earlier (leader acceleration for the CAH)
   std::vector<double> length;  // m
   std::vector<LaneId> lane;
   std::vector<ClassId> cls;
   std::vector<std::uint8_t> speed_model;  // 1: the model used this step is speed-based (Krauss)
 
-  // The nearest thing ahead, found at the start of each step from the state at t.
-  std::vector<std::uint8_t> has_leader;  // 0: free road within the look-ahead
-  std::vector<VehicleId> leader;         // leading vehicle; invalid for an obstacle or stop line
-  std::vector<double> gap;               // m, to the leader's tail (obstacle, virtual stop vehicle)
-  std::vector<double> leader_v;          // m/s
-  std::vector<double> leader_a;          // m/s^2, effective over the last step
+  // The nearest thing ahead, found at the start of each step from the state at t. The
+  // leader's speed and acceleration are read from its own columns (0 for obstacles).
+  std::vector<VehicleId> leader;  // leading vehicle; invalid for an obstacle, a stop line or none
+  std::vector<double> gap;        // m, to the leader's tail (obstacle, virtual stop vehicle); inf: none
 
   // Cold bookkeeping.
   std::vector<std::uint8_t> active;  // 0 once the vehicle has left the network
@@ -42,17 +42,13 @@ struct VehicleTable {
     x_prev.push_back(pos);
     v.push_back(speed);
     a.push_back(0.0);
-    a_next.push_back(0.0);
     v_prev.push_back(speed);
     length.push_back(len);
     lane.push_back(l);
     cls.push_back(c);
     speed_model.push_back(0);
-    has_leader.push_back(0);
     leader.push_back(VehicleId());
-    gap.push_back(0.0);
-    leader_v.push_back(0.0);
-    leader_a.push_back(0.0);
+    gap.push_back(std::numeric_limits<double>::infinity());
     active.push_back(1);
     depart_step.push_back(now);
     arrive_step.push_back(-1);

@@ -3,6 +3,7 @@
 // One step is the phase list in step.cpp.
 #pragma once
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -70,18 +71,33 @@ class World {
   void find_leaders();
 
  private:
+  // The nearest thing ahead of the k-th vehicle (front first) of lane l, from the state at t.
+  struct Ahead {
+    VehicleId leader;       // invalid: an obstacle, a holding stop line, or nothing
+    double gap = kNoGap;    // m; kNoGap: free road within the look-ahead
+  };
+  static constexpr double kNoGap = std::numeric_limits<double>::infinity();
+  Ahead nearest_ahead(std::size_t l, std::size_t k) const;
+  // Records the leader columns; a negative gap is a collision (InvariantViolation).
+  void store_leader(VehicleId i, Ahead a) {
+    constexpr double kTolerance = 1e-9;  // m, rounding allowance of the no-collision check
+    veh_.leader[i.index()] = a.leader;
+    veh_.gap[i.index()] = a.gap;
+    if (a.gap < -kTolerance) collision(i, a.leader, a.gap);
+  }
+
   // Phases (step.cpp).
   void insert_departures();
   void update_signals();
-  void compute_accelerations();
+  void leaders_and_accelerations();
   void integrate_and_move();
   // Detectors on `lane` crossed while the front moved over [from, to) in lane coordinates.
   void detect(VehicleId i, LaneId lane, double from, double to, double v0, double a);
 
   // Helpers (leaders.cpp).
   bool stop_line_blocks(const Lane& lane, VehicleId i, double dist_to_line) const;
-  void leader_beyond(LaneId lane, VehicleId i, double dist_to_end);
-  void set_leader(VehicleId i, VehicleId leader, double gap, double v_l, double a_l);
+  double obstacle_gap(std::size_t lane, double x) const;
+  Ahead leader_beyond(LaneId lane, VehicleId i, double dist_to_end) const;
   void insert_sorted(LaneId lane, VehicleId i);
   [[noreturn]] void collision(VehicleId i, VehicleId j, double gap) const;
 
@@ -100,5 +116,21 @@ class World {
   std::int64_t vehicle_updates_ = 0;
   std::int64_t delayed_insertions_ = 0;
 };
+
+// Inline: the common case (a vehicle ahead on the same lane, no obstacle) is a subtraction.
+inline World::Ahead World::nearest_ahead(std::size_t l, std::size_t k) const {
+  const auto& order = lane_order_[l];
+  const double x = veh_.x[order[k].index()];
+  Ahead a;
+  if (!lane_obstacles_[l].empty()) a.gap = obstacle_gap(l, x);
+  if (k > 0) {
+    const VehicleId j = order[k - 1];
+    const double g = veh_.x[j.index()] - veh_.length[j.index()] - x;
+    if (g <= a.gap) a = {j, g};
+  } else if (a.gap == kNoGap) {
+    a = leader_beyond(LaneId(static_cast<int>(l)), order[k], net_.lanes[l].length - x);
+  }
+  return a;
+}
 
 }  // namespace psim

@@ -37,7 +37,7 @@ struct IidmBook {
     if (v <= v0) {
       if (z >= 1.0) a = a_max * (1.0 - z * z);
       else if (a_free <= 0.0) a = 0.0;  // v = v0: limit of the second branch
-      else a = a_free * (1.0 - std::pow(z, 2.0 * a_max / a_free));
+      else a = a_free * (1.0 - pow_unit(z, 2.0 * a_max / a_free));
     } else {
       a = z >= 1.0 ? a_free + a_max * (1.0 - z * z) : a_free;
     }

@@ -55,7 +55,7 @@ struct IidmPaper {
     } else if (a_free <= 0.0) {
       a = 0.0;  // a* -> 0 at v = v0: the second branch tends to 0
     } else {
-      a = a_free * (1.0 - std::pow(z, delta1 * a_max / a_free));  // eq. 3 second branch
+      a = a_free * (1.0 - pow_unit(z, delta1 * a_max / a_free));  // eq. 3 second branch
     }
     return std::max(a, -b_max);
   }
