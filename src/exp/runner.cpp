@@ -1,0 +1,290 @@
+#include "exp/runner.hpp"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cmath>
+#include <exception>
+#include <filesystem>
+#include <fmt/format.h>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <thread>
+
+#include "core/diag.hpp"
+#include "exp/progress.hpp"
+#include "io/csv.hpp"
+#include "io/output_dir.hpp"
+
+namespace psim {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string partial_header(const Plan& plan) {
+  return fmt::format("# platoonsim sweep {} {:016x}\n", plan.spec.name, plan.hash);
+}
+
+// Axes whose values are tables get a label column; plain axes are already parameter columns.
+std::vector<std::size_t> label_axes(const Plan& plan) {
+  std::vector<std::size_t> idx;
+  for (std::size_t a = 0; a < plan.axis_names.size(); ++a)
+    if (!plan.kind->find_param(plan.axis_names[a])) idx.push_back(a);
+  return idx;
+}
+
+std::string runs_header(const Plan& plan) {
+  std::vector<std::string> cols = {"run", "case", "replicate"};
+  for (std::size_t a : label_axes(plan)) cols.push_back(plan.axis_names[a]);
+  for (const auto& p : plan.kind->params) cols.push_back(p.name);
+  for (const auto& m : plan.kind->metrics) cols.push_back(m);
+  std::ostringstream s;
+  CsvWriter(s).header(cols);
+  return s.str();
+}
+
+std::string csv_field(const ParamValue& v) {
+  if (const auto* d = std::get_if<double>(&v)) return CsvWriter::field(*d);
+  return CsvWriter::field(std::get<std::string>(v));
+}
+
+std::string run_row(const Plan& plan, const RunSpec& r, const RunOutput& out) {
+  const CaseSpec& c = plan.cases[r.case_index];
+  std::string row = fmt::format("{},{},{}", r.index, r.case_index, r.replicate);
+  for (std::size_t a : label_axes(plan)) row += "," + CsvWriter::field(c.labels[a]);
+  for (const auto& p : plan.kind->params) row += "," + csv_field(c.params.at(p.name));
+  for (double m : out.metrics) row += "," + CsvWriter::field(m);
+  return row + "\n";
+}
+
+// Every complete row of every rank's partial file, by run index.
+std::map<std::size_t, std::string> read_partials(const fs::path& dir, const Plan& plan) {
+  std::map<std::size_t, std::string> rows;
+  if (!fs::is_directory(dir)) return rows;
+  const std::string header = partial_header(plan);
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    if (entry.path().extension() != ".csv") continue;
+    std::ifstream in(entry.path(), std::ios::binary);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    const std::string text = ss.str();
+    if (text.empty()) continue;
+    if (text.compare(0, header.size(), header) != 0)
+      throw InputError(Diagnostic{entry.path().string(), 1, 0,
+                                  "this unfinished sweep was started from a different sweep file or version; "
+                                  "remove " + dir.string() + " to start again",
+                                  ""});
+    std::size_t pos = header.size();
+    while (true) {
+      const std::size_t end = text.find('\n', pos);
+      if (end == std::string::npos) break;  // an incomplete last row (killed mid-write) is dropped
+      const std::string line = text.substr(pos, end + 1 - pos);
+      pos = end + 1;
+      const std::size_t comma = line.find(',');
+      if (comma == std::string::npos) continue;
+      const std::size_t index = std::stoul(line.substr(0, comma));
+      if (index < plan.runs.size()) rows.emplace(index, line);
+    }
+  }
+  return rows;
+}
+
+std::vector<double> metric_of(const Plan& plan, const std::map<std::size_t, std::string>& rows) {
+  const std::size_t m = plan.kind->metrics.size();
+  std::vector<double> first(plan.runs.size(), std::nan(""));
+  for (const auto& [index, line] : rows) {
+    // metrics are the last m fields, plain numbers
+    std::size_t end = line.size() - 1, start = end;
+    for (std::size_t k = 0; k < m; ++k) start = line.rfind(',', start - 1);
+    const std::size_t stop = line.find(',', start + 1);
+    first[index] = std::stod(line.substr(start + 1, (stop == std::string::npos ? end : stop) - start - 1));
+  }
+  return first;
+}
+
+class PartialWriter {
+ public:
+  PartialWriter(const fs::path& path, const std::string& header) {
+    fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+    if (fd_ < 0) throw std::runtime_error("cannot write " + path.string());
+    if (::lseek(fd_, 0, SEEK_END) == 0) append(header);
+  }
+  ~PartialWriter() {
+    if (fd_ >= 0) ::close(fd_);
+  }
+  // One write() per row: a kill leaves whole rows and at most one incomplete last row.
+  void append(const std::string& line) {
+    std::lock_guard<std::mutex> lock(mu_);
+    std::size_t off = 0;
+    while (off < line.size()) {
+      const ssize_t n = ::write(fd_, line.data() + off, line.size() - off);
+      if (n < 0) throw std::runtime_error("write failed on the sweep's partial file");
+      off += static_cast<std::size_t>(n);
+    }
+  }
+
+ private:
+  int fd_ = -1;
+  std::mutex mu_;
+};
+
+void write_file_atomically(const fs::path& path, const std::string& content) {
+  const fs::path tmp = path.string() + ".tmp." + std::to_string(::getpid());
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    out << content;
+    if (!out) throw std::runtime_error("cannot write " + path.string());
+  }
+  fs::rename(tmp, path);
+}
+
+void write_results(const Plan& plan, const fs::path& dir, const std::map<std::size_t, std::string>& rows) {
+  OutputDir out(dir);
+  std::ostream& runs = out.open("runs.csv");
+  runs << runs_header(plan);
+  for (const auto& [index, line] : rows) runs << line;
+
+  const std::vector<CaseSummary> cases = summarize_cases(plan, metric_of(plan, rows));
+  std::vector<std::string> cols = {"case"};
+  for (const auto& a : plan.axis_names) cols.push_back(a);
+  for (const char* c : {"runs", "median", "q1", "q3", "min", "max", "mean", "equilibrium"}) cols.push_back(c);
+  std::ostream& summary = out.open("summary.csv");
+  CsvWriter(summary).header(cols);
+  nlohmann::json j = {{"experiment", plan.spec.name},
+                      {"kind", plan.kind->name},
+                      {"description", plan.spec.description},
+                      {"metric", plan.kind->metrics.front()},
+                      {"runs", plan.runs.size()},
+                      {"cases", nlohmann::json::array()}};
+  for (const auto& c : cases) {
+    const Summary& s = c.stats;
+    std::string line = CsvWriter::field(c.spec->index);
+    nlohmann::json axes = nlohmann::json::object();
+    for (std::size_t a = 0; a < plan.axis_names.size(); ++a) {
+      line += "," + CsvWriter::field(c.spec->labels[a]);
+      axes[plan.axis_names[a]] = c.spec->labels[a];
+    }
+    line += "," + CsvWriter::field(s.n);
+    for (double v : {s.median, s.q1, s.q3, s.min, s.max, s.mean, c.equilibrium}) line += "," + CsvWriter::field(v);
+    summary << line << '\n';
+    auto num_or_null = [](double v) { return std::isnan(v) ? nlohmann::json(nullptr) : nlohmann::json(v); };
+    j["cases"].push_back({{"case", c.spec->index},
+                          {"axes", axes},
+                          {"runs", s.n},
+                          {"median", num_or_null(s.median)},
+                          {"q1", num_or_null(s.q1)},
+                          {"q3", num_or_null(s.q3)},
+                          {"min", num_or_null(s.min)},
+                          {"max", num_or_null(s.max)},
+                          {"mean", num_or_null(s.mean)},
+                          {"equilibrium", num_or_null(c.equilibrium)}});
+  }
+  out.write("summary.json", j.dump(2) + "\n");
+  out.commit();
+}
+
+}  // namespace
+
+std::vector<CaseSummary> summarize_cases(const Plan& plan, const std::vector<double>& metric_by_run) {
+  std::vector<CaseSummary> out;
+  for (const auto& c : plan.cases) {
+    std::vector<double> sample;
+    for (std::size_t r = c.first_run; r < c.first_run + c.runs; ++r) sample.push_back(metric_by_run[r]);
+    out.push_back({&c, summarize(sample), plan.kind->equilibrium(c.params)});
+  }
+  return out;
+}
+
+SweepOutcome run_sweep(const Plan& plan, const std::string& out_dir, const RunnerOptions& opt, Communicator& comm) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const fs::path dir(out_dir), partial = dir / ".partial", runs_dir = dir / "runs";
+  const bool saves_files = plan.spec.save_detector || plan.spec.save_trajectories;
+
+  // Directories: rank 0 prepares, everyone learns whether that worked.
+  std::string problem;
+  if (comm.rank() == 0) {
+    std::error_code ec;
+    fs::create_directories(dir, ec);
+    if (ec) problem = "cannot create output directory: " + ec.message();
+    else if (fs::exists(partial) && !opt.resume)
+      problem = "holds an unfinished sweep; rerun with --resume to finish it, or remove " + partial.string();
+    if (problem.empty()) {
+      if (!opt.resume) fs::remove_all(runs_dir);
+      fs::create_directories(partial);
+      if (saves_files) fs::create_directories(runs_dir);
+    }
+  }
+  if (!comm.all(problem.empty()))
+    throw InputError(Diagnostic{dir.string(), 0, 0, problem.empty() ? "rank 0 could not prepare it" : problem, ""});
+
+  // What is already done (any rank's rows), and this rank's share of the rest.
+  const std::map<std::size_t, std::string> before = read_partials(partial, plan);
+  std::vector<std::size_t> todo;
+  for (const auto& r : plan.runs)
+    if (!before.count(r.index) && r.index % static_cast<std::size_t>(comm.size()) == static_cast<std::size_t>(comm.rank()))
+      todo.push_back(r.index);
+
+  // Threads take runs in index order; each finished run is one row in this rank's file.
+  PartialWriter writer(partial / fmt::format("rank{}.csv", comm.rank()), partial_header(plan));
+  int threads = opt.threads > 0 ? opt.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  threads = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(threads), std::max<std::size_t>(todo.size(), 1)));
+  Progress progress(plan.spec.name, todo.size(), opt.progress && comm.rank() == 0);
+  std::atomic<std::size_t> next{0};
+  std::atomic<bool> failed{false};
+  std::exception_ptr error;
+  std::mutex error_mu;
+  auto worker = [&] {
+    for (std::size_t k; !failed && (k = next++) < todo.size();) {
+      try {
+        const RunSpec& r = plan.runs[todo[k]];
+        const RunContext ctx{plan.spec.name, r.index, plan.spec.save_detector, plan.spec.save_trajectories};
+        const RunOutput out = plan.kind->run(plan.params_of(r), ctx);
+        for (const auto& [name, content] : out.files)
+          write_file_atomically(runs_dir / fmt::format("{:06d}.{}", r.index, name), content);
+        writer.append(run_row(plan, r, out));
+        progress.tick();
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(error_mu);
+        if (!error) error = std::current_exception();
+        failed = true;
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
+  worker();
+  for (auto& t : pool) t.join();
+  progress.finish();
+  if (!comm.all(!error)) {
+    if (error) std::rethrow_exception(error);
+    throw std::runtime_error("a run failed on another rank");
+  }
+
+  // Rank 0 merges every rank's rows into the final files, sorted by run index.
+  comm.barrier();
+  std::string merge_problem;
+  if (comm.rank() == 0) {
+    const auto rows = read_partials(partial, plan);
+    if (rows.size() != plan.runs.size())
+      merge_problem = fmt::format("{} of {} runs are missing after the sweep", plan.runs.size() - rows.size(), plan.runs.size());
+    else {
+      write_results(plan, dir, rows);
+      fs::remove_all(partial);
+    }
+  }
+  if (!comm.all(merge_problem.empty())) throw std::runtime_error(merge_problem.empty() ? "merge failed on rank 0" : merge_problem);
+
+  SweepOutcome o;
+  o.runs_total = plan.runs.size();
+  o.runs_resumed = before.size();
+  o.runs_now = plan.runs.size() - before.size();
+  o.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return o;
+}
+
+}  // namespace psim
