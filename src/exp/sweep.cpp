@@ -52,12 +52,12 @@ Plan make_plan(SweepSpec spec) {
 
   // Base parameters, then every axis value, by name and by value.
   for (const auto& [k, l] : spec.base)
-    if (check_key(k, l.line, l.col, "parameter in [base] of kind " + kind->name)) check_value(k, l);
+    if (check_key(k, l.line, l.col, "parameter in [base]")) check_value(k, l);
   for (const auto& axis : spec.axes) {
     for (const auto& v : axis.values) {
       for (const auto& [k, l] : v.params) {
         const bool plain = v.params.size() == 1 && k == axis.name;
-        if (check_key(k, l.line, l.col, plain ? "axis of kind " + kind->name : "parameter in axis '" + axis.name + "'"))
+        if (check_key(k, l.line, l.col, plain ? std::string("axis") : "parameter in axis '" + axis.name + "'"))
           check_value(k, l);
       }
     }

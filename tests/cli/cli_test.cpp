@@ -1,50 +1,14 @@
 // The command-line program end to end: outputs, and bad input (exit status 2, one clear
 // message naming the problem, nothing half-written).
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
+
+#include "cli_util.hpp"
 
 namespace {
 
-namespace fs = std::filesystem;
-
-struct CmdResult {
-  int status;
-  std::string out, err;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-fs::path scratch(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("psim_cli_" + std::to_string(::getpid())) / name;
-  fs::remove_all(d);
-  fs::create_directories(d.parent_path());
-  return d;
-}
-
-CmdResult run_cli(const std::string& args) {
-  const fs::path base = scratch("run");
-  const std::string cmd = std::string(PSIM_BINARY) + " " + args + " > " + base.string() + ".out 2> " +
-                          base.string() + ".err < /dev/null";
-  const int rc = std::system(cmd.c_str());
-  return {WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, slurp(base.string() + ".out"), slurp(base.string() + ".err")};
-}
-
-void expect_bad_input(const std::string& args, const std::string& message) {
-  const CmdResult r = run_cli(args);
-  EXPECT_EQ(r.status, 2) << args << "\n" << r.err;
-  EXPECT_NE(r.err.find(message), std::string::npos) << args << "\nstderr: " << r.err;
-  EXPECT_TRUE(r.out.empty()) << args << "\nstdout: " << r.out;
-}
+using namespace psim::test;
 
 TEST(Cli, DischargeJsonReportsCountPresetAndParameters) {
   const CmdResult r = run_cli("discharge --json --amax 1.5");

@@ -1,0 +1,134 @@
+// platoonsim sweep end to end: the same bytes on 1, 2 and 7 threads and on 2 MPI ranks; a
+// sweep killed with SIGKILL part-way and resumed gives the files of an uninterrupted one;
+// bad sweep files get exit status 2 and no output.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <spawn.h>
+
+#include <chrono>
+#include <thread>
+
+#include "cli_util.hpp"
+
+extern char** environ;
+
+namespace {
+
+using namespace psim::test;
+
+const char* kDeterminism = R"(
+[experiment]
+name = "determinism"
+kind = "discharge"
+[sweep]
+downstream = ["free", "red"]
+equipped = ["acc", "cacc"]
+penetration = [25, 50, 75]
+[replicates]
+count = 10
+[output]
+detector = true
+)";
+
+std::string files_of(const fs::path& dir) {
+  std::string all;
+  for (const char* f : {"runs.csv", "summary.csv", "summary.json", "runs/000007.detector.csv"}) all += slurp(dir / f) + "\x1f";
+  return all;
+}
+
+TEST(SweepCli, ByteIdenticalForAnyThreadCountAndMpiRanks) {
+  const fs::path file = scratch("det") / "det.toml";
+  write_text(file, kDeterminism);
+  std::string reference;
+  for (int threads : {1, 2, 7}) {
+    const fs::path out = scratch("det_t" + std::to_string(threads));
+    const CmdResult r = run_cli("sweep " + file.string() + " --quiet --threads " + std::to_string(threads) + " --out " + out.string());
+    ASSERT_EQ(r.status, 0) << r.err;
+    const std::string files = files_of(out);
+    EXPECT_GT(files.size(), 1000u);
+    if (reference.empty()) reference = files;
+    EXPECT_EQ(files, reference) << threads << " threads";
+  }
+  if (std::string(PSIM_MPIEXEC).empty()) GTEST_SKIP() << "built without MPI: the 2-rank comparison is skipped";
+  const fs::path out = scratch("det_mpi");
+  const CmdResult r = run_cli("sweep " + file.string() + " --quiet --out " + out.string(),
+                              "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 " + std::string(PSIM_MPIEXEC) +
+                                  " -n 2 --oversubscribe ");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("on 2 rank(s)"), std::string::npos) << r.out;
+  EXPECT_EQ(files_of(out), reference) << "mpirun -n 2";
+}
+
+TEST(SweepCli, KilledAndResumedEqualsUninterrupted) {
+  const fs::path file = scratch("kill") / "kill.toml";
+  write_text(file, R"(
+[experiment]
+name = "resume"
+kind = "discharge"
+[base]
+equipped = "cacc"
+[sweep]
+downstream = ["free", "red"]
+penetration = [10, 50, 90]
+[replicates]
+count = 300
+)");
+  const fs::path whole = scratch("kill_whole");
+  ASSERT_EQ(run_cli("sweep " + file.string() + " --quiet --threads 2 --out " + whole.string()).status, 0);
+
+  // Start the same sweep, kill it with SIGKILL once some rows are written.
+  const fs::path cut = scratch("kill_cut");
+  const std::string bin = PSIM_BINARY;
+  std::vector<std::string> args = {bin, "sweep", file.string(), "--quiet", "--threads", "1", "--out", cut.string()};
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  ASSERT_EQ(posix_spawn(&pid, bin.c_str(), nullptr, nullptr, argv.data(), environ), 0);
+  const fs::path partial = cut / ".partial" / "rank0.csv";
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+  std::size_t rows = 0;
+  while (std::chrono::steady_clock::now() < deadline) {
+    const std::string text = slurp(partial);
+    rows = static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
+    if (rows > 200) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  ::kill(pid, SIGKILL);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFSIGNALED(status)) << "the sweep finished before it could be killed";
+  EXPECT_FALSE(fs::exists(cut / "runs.csv"));
+  EXPECT_GT(rows, 200u);
+
+  // Without --resume the unfinished sweep is refused; with it, the rest is run.
+  const CmdResult refused = run_cli("sweep " + file.string() + " --quiet --out " + cut.string());
+  EXPECT_EQ(refused.status, 2);
+  EXPECT_NE(refused.err.find("--resume"), std::string::npos) << refused.err;
+  const CmdResult resumed = run_cli("sweep " + file.string() + " --quiet --resume --threads 2 --out " + cut.string());
+  ASSERT_EQ(resumed.status, 0) << resumed.err;
+  EXPECT_NE(resumed.out.find("1800 runs"), std::string::npos) << resumed.out;
+  EXPECT_EQ(resumed.out.find("(1800 now"), std::string::npos) << "nothing was resumed: " << resumed.out;
+  EXPECT_EQ(slurp(cut / "runs.csv"), slurp(whole / "runs.csv"));
+  EXPECT_EQ(slurp(cut / "summary.csv"), slurp(whole / "summary.csv"));
+  EXPECT_EQ(slurp(cut / "summary.json"), slurp(whole / "summary.json"));
+  EXPECT_FALSE(fs::exists(cut / ".partial"));
+}
+
+TEST(SweepCli, BadSweepFilesWriteNothing) {
+  const fs::path dir = scratch("bad");
+  const std::string head = "[experiment]\nname = \"bad\"\nkind = \"discharge\"\n";
+  write_text(dir / "axis.toml", head + "[sweep]\npenetraton = [10]\n");
+  write_text(dir / "empty.toml", head + "[sweep]\npenetration = []\n");
+  write_text(dir / "range.toml", head + "[sweep]\npenetration = [10, 140]\n");
+  write_text(dir / "typo.toml", head + "[base]\ndurration = 60\n");
+  const fs::path out = dir / "out";
+  expect_bad_input("sweep " + (dir / "axis.toml").string() + " --out " + out.string(), "axis.toml:5:15: error: unknown axis 'penetraton'");
+  expect_bad_input("sweep " + (dir / "empty.toml").string() + " --out " + out.string(), "empty.toml:5");
+  expect_bad_input("sweep " + (dir / "range.toml").string() + " --out " + out.string(), "penetration = 140 is out of range");
+  expect_bad_input("sweep " + (dir / "typo.toml").string() + " --out " + out.string(), "did you mean 'duration'");
+  expect_bad_input("sweep " + (dir / "none.toml").string() + " --out " + out.string(), "cannot read file");
+  EXPECT_FALSE(fs::exists(out));
+}
+
+}  // namespace
