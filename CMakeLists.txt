@@ -34,7 +34,17 @@ find_package(Threads REQUIRED)
 # The library: src/{core,model,net,sim,io,exp}; dependencies run one way
 # core <- model <- net <- sim <- io <- exp (CONVENTIONS).
 file(GLOB_RECURSE PSIM_SOURCES CONFIGURE_DEPENDS src/*.cpp)
-add_library(platoonsim_core STATIC ${PSIM_SOURCES})
+# The paper's scenarios, embedded so that `platoonsim reproduce` needs no files beside it.
+file(GLOB PSIM_PAPER_SCENARIOS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/scenarios/paper/*.toml)
+set(PSIM_EMBEDDED ${CMAKE_BINARY_DIR}/generated/embedded_scenarios.cpp)
+add_custom_command(
+  OUTPUT ${PSIM_EMBEDDED}
+  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${PSIM_EMBEDDED} "-DFILES=${PSIM_PAPER_SCENARIOS}" -P
+          ${CMAKE_SOURCE_DIR}/cmake/embed_files.cmake
+  DEPENDS ${PSIM_PAPER_SCENARIOS} ${CMAKE_SOURCE_DIR}/cmake/embed_files.cmake
+  COMMENT "Embedding scenarios/paper/*.toml"
+  VERBATIM)
+add_library(platoonsim_core STATIC ${PSIM_SOURCES} ${PSIM_EMBEDDED})
 target_include_directories(platoonsim_core PUBLIC src)
 target_link_libraries(platoonsim_core PUBLIC fmt::fmt nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus
                                              Threads::Threads)

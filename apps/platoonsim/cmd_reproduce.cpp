@@ -1,48 +1,49 @@
-// platoonsim reproduce: the paper's Section 3 (Table 2 under both presets) and the
-// equilibrium table, with the paper's numbers beside ours.
+// platoonsim reproduce: the paper's Sections 3-4 from one command (docs/reproduce.md).
 #include <fmt/format.h>
 #include <iostream>
 #include <memory>
 
 #include "command.hpp"
-#include "exp/equilibrium_table.hpp"
-#include "exp/table2.hpp"
-#include "io/output_dir.hpp"
+#include "core/diag.hpp"
+#include "exp/reproduce.hpp"
+#include "mpi_comm.hpp"
 
 namespace psim::app {
 
 namespace {
 
-struct ReproduceOptions {
-  std::string out = "results";
-};
-
-int run(const ReproduceOptions& o) {
-  OutputDir out(o.out);
-  std::vector<Table2Row> rows;
-  for (const auto& preset : {"paper-table", "paper-printed"}) {
-    auto part = table2(preset);
-    rows.insert(rows.end(), part.begin(), part.end());
+int run(ReproduceOptions o, bool no_plots, bool quiet) {
+  std::unique_ptr<Communicator> comm = make_communicator(nullptr, nullptr);
+  o.plots = !no_plots;
+  o.progress = !quiet;
+  try {
+    if (o.threads < 0 || o.threads > 4096) throw InputError(fmt::format("--threads {} must be in [0, 4096]", o.threads));
+    const ReproduceTiming t = reproduce(o, *comm);
+    if (comm->rank() == 0)
+      std::cout << fmt::format("reproduce: simulation {:.2f} s, figures {:.2f} s, total {:.2f} s; see {}/report.md\n",
+                               t.simulation_s, t.plotting_s, t.total_s, o.out);
+    return 0;
+  } catch (const InputError&) {
+    if (comm->rank() != 0) return 2;
+    throw;
   }
-  write_table2_csv(out.open("table2.csv"), rows);
-
-  std::vector<VehicleClassSpec> specs = default_class_specs();
-  const ClassTable classes = build_class_table(specs, "paper-table");
-  const EquilibriumTable eq = equilibrium_table(classes, 300.0, 1, 0.05);
-  write_csv(out.open("equilibrium_classes.csv"), out.open("equilibrium_curves.csv"), eq);
-  const std::string report = table2_markdown(rows) + "\n" + equilibrium_markdown(eq);
-  out.write("report.md", report);
-  out.commit();
-  std::cout << report << "\nwrote " << o.out << "/{table2.csv,equilibrium_classes.csv,equilibrium_curves.csv,report.md}\n";
-  return 0;
 }
 
 }  // namespace
 
 Handler setup_reproduce(CLI::App& sub) {
   auto o = std::make_shared<ReproduceOptions>();
+  auto no_plots = std::make_shared<bool>(false);
+  auto quiet = std::make_shared<bool>(false);
+  o->plot_script = std::string(PSIM_SOURCE_DIR) + "/tools/plot/all.py";
   sub.add_option("--out", o->out, "output directory (results)");
-  return [o] { return run(*o); };
+  sub.add_option("--threads", o->threads, "worker threads (default: all cores)");
+  sub.add_option("--scenarios", o->scenarios, "directory of sweep files instead of the embedded scenarios/paper");
+  sub.add_option("--plot-script", o->plot_script, "figure script (default: tools/plot/all.py of the source tree)");
+  sub.add_option("--python", o->python, "Python with matplotlib (default /usr/bin/python3)");
+  sub.add_flag("--no-plots", *no_plots, "write tables and report without figures");
+  sub.add_flag("--quiet", *quiet, "no progress on stderr");
+  return [o, no_plots, quiet] { return run(*o, *no_plots, *quiet); };
 }
 
 }  // namespace psim::app

@@ -143,7 +143,7 @@ void write_file_atomically(const fs::path& path, const std::string& content) {
   fs::rename(tmp, path);
 }
 
-void write_results(const Plan& plan, const fs::path& dir, const std::map<std::size_t, std::string>& rows) {
+std::vector<CaseSummary> write_results(const Plan& plan, const fs::path& dir, const std::map<std::size_t, std::string>& rows) {
   OutputDir out(dir);
   std::ostream& runs = out.open("runs.csv");
   runs << runs_header(plan);
@@ -186,6 +186,7 @@ void write_results(const Plan& plan, const fs::path& dir, const std::map<std::si
   }
   out.write("summary.json", j.dump(2) + "\n");
   out.commit();
+  return cases;
 }
 
 }  // namespace
@@ -268,18 +269,18 @@ SweepOutcome run_sweep(const Plan& plan, const std::string& out_dir, const Runne
   // Rank 0 merges every rank's rows into the final files, sorted by run index.
   comm.barrier();
   std::string merge_problem;
+  SweepOutcome o;
   if (comm.rank() == 0) {
     const auto rows = read_partials(partial, plan);
     if (rows.size() != plan.runs.size())
       merge_problem = fmt::format("{} of {} runs are missing after the sweep", plan.runs.size() - rows.size(), plan.runs.size());
     else {
-      write_results(plan, dir, rows);
+      o.cases = write_results(plan, dir, rows);
       fs::remove_all(partial);
     }
   }
   if (!comm.all(merge_problem.empty())) throw std::runtime_error(merge_problem.empty() ? "merge failed on rank 0" : merge_problem);
 
-  SweepOutcome o;
   o.runs_total = plan.runs.size();
   o.runs_resumed = before.size();
   o.runs_now = plan.runs.size() - before.size();

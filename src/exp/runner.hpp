@@ -22,21 +22,23 @@ struct RunnerOptions {
   bool progress = true;
 };
 
-struct SweepOutcome {
-  std::size_t runs_total = 0;
-  std::size_t runs_now = 0;      // run by this call (all ranks)
-  std::size_t runs_resumed = 0;  // found finished in .partial
-  double wall_s = 0.0;
-};
-
-SweepOutcome run_sweep(const Plan& plan, const std::string& out_dir, const RunnerOptions& opt, Communicator& comm);
-
-// The per-case summary of a finished sweep directory's runs (first metric).
+// The per-case summary of a sweep (first metric).
 struct CaseSummary {
   const CaseSpec* spec;
   Summary stats;
   double equilibrium;
 };
+
+struct SweepOutcome {
+  std::size_t runs_total = 0;
+  std::size_t runs_now = 0;      // run by this call (all ranks)
+  std::size_t runs_resumed = 0;  // found finished in .partial
+  double wall_s = 0.0;
+  std::vector<CaseSummary> cases;  // on rank 0
+};
+
+SweepOutcome run_sweep(const Plan& plan, const std::string& out_dir, const RunnerOptions& opt, Communicator& comm);
+
 std::vector<CaseSummary> summarize_cases(const Plan& plan, const std::vector<double>& metric_by_run);
 
 }  // namespace psim

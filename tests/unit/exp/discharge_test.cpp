@@ -3,7 +3,8 @@
 
 #include "core/diag.hpp"
 #include "exp/queue_discharge.hpp"
-#include "exp/table2.hpp"
+#include "exp/scenarios.hpp"
+#include "exp/sweep.hpp"
 
 namespace psim {
 namespace {
@@ -40,10 +41,29 @@ TEST(Discharge, PaperPrintedPresetCountsAsComputedInSpec) {
   EXPECT_EQ(count(2.5, Downstream::kRed, "paper-printed"), 22);
 }
 
-TEST(Discharge, Table2RowsCarryThePaperValues) {
-  const auto rows = table2("paper-table");
-  ASSERT_EQ(rows.size(), 6u);
-  for (const auto& r : rows) EXPECT_EQ(r.count, r.paper) << r.a_max << " " << r.downstream;
+// The embedded scenarios/paper/table2.toml: every [[paper]] value is what its case gives
+// under paper-table.
+TEST(Discharge, EmbeddedTable2ScenarioMatchesItsPaperValues) {
+  const SweepSpec* table2 = nullptr;
+  const auto specs = load_paper_scenarios("");
+  for (const auto& s : specs)
+    if (s.name == "table2") table2 = &s;
+  ASSERT_NE(table2, nullptr);
+  const Plan plan = make_plan(*table2);
+  ASSERT_EQ(plan.spec.paper.size(), 6u);
+  int checked = 0;
+  for (const auto& c : plan.cases) {
+    if (str(c.params, "preset") != "paper-table") continue;
+    for (const auto& entry : plan.spec.paper) {
+      if (to_text(entry.at("a_max").value) != to_text(c.params.at("a_max")) ||
+          to_text(entry.at("downstream").value) != to_text(c.params.at("downstream")))
+        continue;
+      const RunOutput out = plan.kind->run(c.params, RunContext{"table2", c.first_run, false, false});
+      EXPECT_EQ(out.metrics[0], std::get<double>(entry.at("value").value));
+      ++checked;
+    }
+  }
+  EXPECT_EQ(checked, 6);
 }
 
 // Every queued vehicle stands at the g_min of the model it uses behind its leader, so the

@@ -1,0 +1,315 @@
+#include "exp/reproduce.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fmt/format.h>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <nlohmann/json.hpp>
+
+#include "core/diag.hpp"
+#include "exp/equilibrium_table.hpp"
+#include "exp/runner.hpp"
+#include "exp/scenarios.hpp"
+#include "io/csv.hpp"
+#include "io/output_dir.hpp"
+
+namespace psim {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+struct SweepResult {
+  Plan plan;
+  SweepOutcome outcome;
+};
+
+// The summary of the case whose parameters have the given text values (nullptr if none).
+const CaseSummary* find_case(const SweepResult& r, const std::map<std::string, std::string>& want) {
+  for (const auto& c : r.outcome.cases) {
+    bool ok = true;
+    for (const auto& [k, v] : want) {
+      auto it = c.spec->params.find(k);
+      ok = ok && it != c.spec->params.end() && to_text(it->second) == v;
+    }
+    if (ok) return &c;
+  }
+  return nullptr;
+}
+
+double median_of(const SweepResult& r, const std::map<std::string, std::string>& want) {
+  const CaseSummary* c = find_case(r, want);
+  return c ? c->stats.median : std::nan("");
+}
+
+// The paper's value for a case: the [[paper]] entry whose parameters all match.
+double paper_value(const Plan& plan, const CaseSpec& c) {
+  for (const auto& entry : plan.spec.paper) {
+    bool ok = true;
+    for (const auto& [k, l] : entry)
+      if (k != "value") ok = ok && c.params.count(k) && to_text(c.params.at(k)) == to_text(l.value);
+    if (ok) return std::get<double>(entry.at("value").value);
+  }
+  return std::nan("");
+}
+
+std::string cell(double v) { return std::isnan(v) ? "-" : fmt::format("{:g}", v); }
+
+const char* kPresets[] = {"paper-table", "paper-printed"};
+
+struct Report {
+  std::string md;
+  void line(const std::string& s = "") { md += s + "\n"; }
+};
+
+void table2_section(Report& r, const SweepResult& t2, std::ostream& csv) {
+  CsvWriter w(csv);
+  w.header({"preset", "a_max", "downstream", "count", "paper", "equilibrium"});
+  int matches[2] = {0, 0}, cells = 0;
+  r.line("## Table 2: vehicles through the stop bar in the first minute (all ordinary, IIDM)");
+  r.line();
+  r.line("| a_max (m/s²) | downstream | paper | paper-table (δ1=8, δ2=4) | paper-printed (δ1=4, δ2=8) |");
+  r.line("|---|---|---|---|---|");
+  for (double a : {0.8, 1.5, 2.5})
+    for (const char* d : {"free", "red"}) {
+      double ours[2];
+      double paper = std::nan("");
+      for (int p = 0; p < 2; ++p) {
+        const CaseSummary* c = find_case(t2, {{"preset", kPresets[p]}, {"a_max", fmt::format("{}", a)}, {"downstream", d}});
+        ours[p] = c ? c->stats.median : std::nan("");
+        if (c) {
+          paper = paper_value(t2.plan, *c->spec);
+          w.row(std::string(kPresets[p]), a, std::string(d), ours[p], paper, c->equilibrium);
+          matches[p] += ours[p] == paper;
+        }
+      }
+      ++cells;
+      r.line(fmt::format("| {} | {} | {} | {} | {} |", a, d, cell(paper), cell(ours[0]), cell(ours[1])));
+    }
+  r.line();
+  r.line(fmt::format("**Finding.** With the exponents as printed in the paper (δ1 = 4, δ2 = 8) {} of {} cells match "
+                     "Table 2; with the two swapped (δ1 = 8, δ2 = 4, preset `paper-table`) {} of {} match. "
+                     "The paper's Table 2 was evidently computed with the swapped exponents.",
+                     matches[1], cells, matches[0], cells));
+  r.line();
+}
+
+void mixed_section(Report& r, const SweepResult& mq) {
+  r.line("## Mixed queues (Section 4): vehicles per minute against the share of ACC / CACC");
+  r.line();
+  r.line("Median over random queues (each vehicle equipped independently), with [q1, q3] and (min–max); "
+         "0 % and 100 % are deterministic (one run). Equilibrium: eq. 15 (free) and eq. 16 (red, Δ = 300 m, k = 1).");
+  r.line();
+  r.line("| downstream | equipped | share | runs | paper-table | paper-printed | equilibrium |");
+  r.line("|---|---|---|---|---|---|---|");
+  for (const char* d : {"free", "red"})
+    for (const char* e : {"acc", "cacc"})
+      for (double p : {0, 10, 25, 50, 75, 90, 100}) {
+        std::string cols[2];
+        double eq = std::nan("");
+        std::size_t runs = 0;
+        for (int k = 0; k < 2; ++k) {
+          const CaseSummary* c = find_case(mq, {{"preset", kPresets[k]}, {"downstream", d}, {"equipped", e},
+                                                {"penetration", fmt::format("{}", p)}});
+          if (!c) continue;
+          const Summary& s = c->stats;
+          cols[k] = fmt::format("{:g} [{:g}, {:g}] ({:g}–{:g})", s.median, s.q1, s.q3, s.min, s.max);
+          eq = c->equilibrium;
+          runs = s.n;
+        }
+        if (runs) r.line(fmt::format("| {} | {} | {:g} % | {} | {} | {} | {:.2f} |", d, e, p, runs, cols[0], cols[1], eq));
+      }
+  r.line();
+}
+
+void interleave_section(Report& r, const SweepResult& il, std::ostream& csv) {
+  CsvWriter w(csv);
+  w.header({"preset", "downstream", "pattern", "count", "equilibrium"});
+  r.line("## Interleaving check (Section 4)");
+  r.line();
+  r.line("The paper: 50 % CACC interleaved with ordinary vehicles gains nothing over 50 % ACC, because a CACC vehicle "
+         "behind an ordinary one drives as ACC.");
+  r.line();
+  r.line("| preset | downstream | O,C,O,C,… | O,A,O,A,… | O,O,C,C,… | O,O,A,A,… | O,C = O,A? |");
+  r.line("|---|---|---|---|---|---|---|");
+  for (const char* p : kPresets)
+    for (const char* d : {"free", "red"}) {
+      double v[4];
+      const char* patterns[] = {"O,C", "O,A", "O,O,C,C", "O,O,A,A"};
+      for (int k = 0; k < 4; ++k) {
+        const CaseSummary* c = find_case(il, {{"preset", p}, {"downstream", d}, {"pattern", patterns[k]}});
+        v[k] = c ? c->stats.median : std::nan("");
+        if (c) w.row(std::string(p), std::string(d), std::string(patterns[k]), v[k], c->equilibrium);
+      }
+      r.line(fmt::format("| {} | {} | {} | {} | {} | {} | {} |", p, d, cell(v[0]), cell(v[1]), cell(v[2]), cell(v[3]),
+                         v[0] == v[1] ? "yes" : "no"));
+    }
+  r.line();
+}
+
+void claim_section(Report& r, const SweepResult& mq, std::ostream& csv) {
+  CsvWriter w(csv);
+  w.header({"preset", "downstream", "count_0", "median_cacc_50", "gain_percent", "equilibrium_gain_percent"});
+  r.line("## The paper's claim: \"at 50 % CACC, 24 to 44 % more intersection throughput\"");
+  r.line();
+  r.line("Gain of the median count at 50 % CACC over the all-ordinary queue (0 %), by downstream condition.");
+  r.line();
+  r.line("| preset | downstream | 0 % | 50 % CACC (median) | gain | equilibrium gain (eqs. 15-16) |");
+  r.line("|---|---|---|---|---|---|");
+  double lo = 1e9, hi = -1e9;
+  for (const char* p : kPresets)
+    for (const char* d : {"free", "red"}) {
+      const CaseSummary* zero = find_case(mq, {{"preset", p}, {"downstream", d}, {"equipped", "cacc"}, {"penetration", "0"}});
+      const CaseSummary* half = find_case(mq, {{"preset", p}, {"downstream", d}, {"equipped", "cacc"}, {"penetration", "50"}});
+      if (!zero || !half) continue;
+      const double gain = 100.0 * (half->stats.median / zero->stats.median - 1.0);
+      const double eq_gain = 100.0 * (half->equilibrium / zero->equilibrium - 1.0);
+      w.row(std::string(p), std::string(d), zero->stats.median, half->stats.median, gain, eq_gain);
+      r.line(fmt::format("| {} | {} | {:g} | {:g} | {:+.1f} % | {:+.1f} % |", p, d, zero->stats.median, half->stats.median,
+                         gain, eq_gain));
+      lo = std::min(lo, gain);
+      hi = std::max(hi, gain);
+    }
+  r.line();
+  if (lo <= hi)
+    r.line(fmt::format("**Our numbers:** {:+.1f} % to {:+.1f} % at 50 % CACC (paper: +24 % to +44 %): {}.", lo, hi,
+                       (lo >= 24.0 && hi <= 44.0) ? "within the paper's range"
+                       : (hi < 24.0 || lo > 44.0) ? "outside the paper's range"
+                                                  : "overlapping the paper's range but not inside it"));
+  r.line();
+}
+
+struct Figure {
+  const char* file;
+  const char* caption;
+};
+
+const Figure kFigures[] = {
+    {"fig2_trajectories", "Trajectories, speeds and accelerations of the first ten vehicles: free road (left), red light at 300 m (right); paper Fig. 2."},
+    {"fig3_models", "Stop-bar detector: flow, gap, speed and acceleration per vehicle under each car-following model, free road; paper Fig. 3."},
+    {"fig4_amax", "Stop-bar flows for a_max = 0.8, 1.5 and 2.5 m/s², free road (left) and red light (right); paper Fig. 4."},
+    {"fig5_penetration_free", "Stop-bar measurements at 0, 50 and 100 % ACC and CACC, free road; paper Fig. 5."},
+    {"fig6_penetration_red", "Stop-bar measurements at 0, 50 and 100 % ACC and CACC, red light at 300 m; paper Fig. 6."},
+    {"fig7_throughput", "Vehicles per minute against the ACC (top) / CACC (bottom) share, free road (left) and red light (right): median and quartiles of 100 random queues, with the equilibrium curve of eqs. 15-16; paper Fig. 7."},
+};
+
+}  // namespace
+
+ReproduceTiming reproduce(const ReproduceOptions& opt, Communicator& comm) {
+  const auto t0 = Clock::now();
+  ReproduceTiming timing;
+  // Every file is checked before anything runs.
+  std::vector<Plan> plans;
+  for (auto& spec : load_paper_scenarios(opt.scenarios)) plans.push_back(make_plan(std::move(spec)));
+
+  // Every sweep, each into DIR/<name>/ (a fresh start: leftovers of an interrupted run go).
+  std::map<std::string, SweepResult> results;
+  for (auto& plan : plans) {
+    const fs::path dir = fs::path(opt.out) / plan.spec.name;
+    if (comm.rank() == 0) fs::remove_all(dir / ".partial");
+    comm.barrier();
+    RunnerOptions ro;
+    ro.threads = opt.threads;
+    ro.progress = opt.progress;
+    SweepOutcome o = run_sweep(plan, dir.string(), ro, comm);
+    const std::string name = plan.spec.name;
+    results.emplace(name, SweepResult{std::move(plan), std::move(o)});
+  }
+  timing.simulation_s = seconds_since(t0);
+  if (comm.rank() != 0) return timing;
+  // CaseSummary points into the plan: fix the pointers after the move
+  for (auto& [name, r] : results)
+    for (std::size_t k = 0; k < r.outcome.cases.size(); ++k) r.outcome.cases[k].spec = &r.plan.cases[k];
+  auto need = [&](const char* name) -> const SweepResult& {
+    auto it = results.find(name);
+    if (it == results.end()) throw InputError(fmt::format("the scenario set has no sweep named '{}'", name));
+    return it->second;
+  };
+
+  // Tables beside the paper's numbers, and the report.
+  OutputDir out(opt.out);
+  Report r;
+  r.line("# platoonsim reproduce: Askari et al., \"Effect of Adaptive and Cooperative Adaptive Cruise Control on "
+         "Throughput of Signalized Arterials\", Sections 3-4");
+  r.line();
+  r.line("Presets of the paper's IIDM (SPEC section 3): `paper-table` (δ1 = 8, δ2 = 4: reproduces Table 2; the default) "
+         "and `paper-printed` (δ1 = 4, δ2 = 8: the exponents as printed). Every table shows both. All runs: dt = 0.05 s, "
+         "one minute, 60 queued vehicles, ordinary τ = 2.05 s / g_min = 4 m, ACC 1.1 s / 3 m, CACC 0.8 s / 3 m.");
+  r.line();
+  table2_section(r, need("table2"), out.open("table2.csv"));
+  {
+    const fs::path src = fs::path(opt.out) / "mixed_queues" / "summary.csv";
+    std::ifstream in(src, std::ios::binary);
+    out.open("mixed_queues.csv") << in.rdbuf();
+  }
+  mixed_section(r, need("mixed_queues"));
+  {
+    const ClassTable classes = build_class_table(default_class_specs(), "paper-table");
+    const EquilibriumTable eq = equilibrium_table(classes, 300.0, 1, 0.01);
+    write_csv(out.open("equilibrium_classes.csv"), out.open("equilibrium_curves.csv"), eq);
+    r.line("## Equilibrium headway and flow per class (eq. 6)");
+    r.line();
+    r.line("| class | τ (s) | g_min (m) | headway (s) | flow (veh/h) |");
+    r.line("|---|---|---|---|---|");
+    for (const auto& c : eq.classes)
+      r.line(fmt::format("| {} | {} | {} | {:.3f} | {:.0f} |", c.name, c.tau, c.g_min, c.headway_eq6, c.flow_veh_h));
+    r.line();
+  }
+  interleave_section(r, need("interleave"), out.open("interleave.csv"));
+  claim_section(r, need("mixed_queues"), out.open("claim.csv"));
+  out.commit();
+
+  // Figures, from the CSV files alone.
+  const auto tp = Clock::now();
+  std::string plot_status = "not drawn (--no-plots)";
+  if (opt.plots) {
+    if (!fs::exists(opt.plot_script))
+      throw std::runtime_error("plot script not found: " + opt.plot_script + " (give --plot-script)");
+    const std::string cmd = fmt::format("\"{}\" \"{}\" \"{}\"", opt.python, opt.plot_script, opt.out);
+    const int rc = std::system(cmd.c_str());
+    if (rc != 0)
+      throw std::runtime_error(fmt::format("plotting failed ({}); the CSV files in {} are complete. Is python3-matplotlib "
+                                           "installed (scripts/install_deps.sh)?", cmd, opt.out));
+    plot_status = "drawn";
+  }
+  timing.plotting_s = seconds_since(tp);
+
+  Report figs;
+  figs.line("## Figures");
+  figs.line();
+  for (const auto& f : kFigures) {
+    if (!fs::exists(fs::path(opt.out) / "figures" / (std::string(f.file) + ".png"))) continue;
+    figs.line(fmt::format("![{}](figures/{}.png)", f.file, f.file));
+    figs.line();
+    figs.line(fmt::format("*{}* ([SVG](figures/{}.svg))", f.caption, f.file));
+    figs.line();
+  }
+  timing.total_s = seconds_since(t0);
+  figs.line("## Timing");
+  figs.line();
+  figs.line(fmt::format("Simulation {:.2f} s ({} sweeps, {} runs), figures {:.2f} s ({}), total {:.2f} s.",
+                        timing.simulation_s, results.size(),
+                        [&] {
+                          std::size_t n = 0;
+                          for (const auto& [k, v] : results) n += v.outcome.runs_total;
+                          return n;
+                        }(),
+                        timing.plotting_s, plot_status, timing.total_s));
+  OutputDir final_out(opt.out);
+  final_out.write("report.md", r.md + figs.md);
+  final_out.write("timing.json", nlohmann::json({{"simulation_s", timing.simulation_s},
+                                                 {"plotting_s", timing.plotting_s},
+                                                 {"total_s", timing.total_s}})
+                                         .dump(2) +
+                                     "\n");
+  final_out.commit();
+  return timing;
+}
+
+}  // namespace psim
