@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace psim::test {
 
@@ -46,6 +47,16 @@ inline CmdResult run_cli(const std::string& args, const std::string& prefix = ""
 inline void write_text(const fs::path& p, const std::string& text) {
   fs::create_directories(p.parent_path());
   std::ofstream(p, std::ios::binary) << text;
+}
+
+// The fields of a CSV line without quoted commas.
+inline std::vector<std::string> split_csv_line(const std::string& line) {
+  std::vector<std::string> f(1);
+  for (char c : line) {
+    if (c == ',') f.emplace_back();
+    else f.back().push_back(c);
+  }
+  return f;
 }
 
 // Bad input: exit status 2, the message on stderr, nothing on stdout.

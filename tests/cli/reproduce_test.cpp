@@ -1,0 +1,57 @@
+// platoonsim reproduce end to end: tables beside the paper, figures and the report.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "cli_util.hpp"
+
+namespace {
+
+using namespace psim::test;
+
+TEST(ReproduceCli, WritesTablesFiguresAndReport) {
+  const fs::path out = scratch("reproduce");
+  const CmdResult r = run_cli("reproduce --quiet --threads 2 --out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+
+  // Table 2 under paper-table equals the paper's values, cell by cell.
+  std::istringstream t2(slurp(out / "table2.csv"));
+  std::string line;
+  std::getline(t2, line);
+  EXPECT_EQ(line, "preset,a_max,downstream,count,paper,equilibrium");
+  int table_rows = 0;
+  while (std::getline(t2, line)) {
+    const std::vector<std::string> f = split_csv_line(line);  // preset,a_max,downstream,count,paper,...
+    if (f[0] != "paper-table") continue;
+    EXPECT_EQ(f[3], f[4]) << line;
+    ++table_rows;
+  }
+  EXPECT_EQ(table_rows, 6);
+
+  // The mixed cases: 2 presets x 2 downstream x 2 classes x 7 shares, 100 runs where random.
+  std::istringstream mq(slurp(out / "mixed_queues.csv"));
+  std::getline(mq, line);
+  EXPECT_EQ(line, "case,preset,downstream,equipped,penetration,runs,median,q1,q3,min,max,mean,equilibrium");
+  int cases = 0, hundred = 0;
+  while (std::getline(mq, line)) {
+    ++cases;
+    hundred += line.find(",100,") != std::string::npos;
+  }
+  EXPECT_EQ(cases, 56);
+  EXPECT_GE(hundred, 40);
+
+  for (const char* f : {"fig2_trajectories", "fig3_models", "fig4_amax", "fig5_penetration_free",
+                        "fig6_penetration_red", "fig7_throughput"}) {
+    EXPECT_GT(fs::file_size(out / "figures" / (std::string(f) + ".png")), 10000u) << f;
+    EXPECT_TRUE(fs::exists(out / "figures" / (std::string(f) + ".svg"))) << f;
+  }
+  const std::string report = slurp(out / "report.md");
+  for (const char* s : {"## Table 2", "paper-printed", "6 of 6 match", "## The paper's claim", "fig7_throughput.png",
+                        "## Interleaving check", "## Timing"})
+    EXPECT_NE(report.find(s), std::string::npos) << s;
+  const auto timing = nlohmann::json::parse(slurp(out / "timing.json"));
+  EXPECT_GT(timing["simulation_s"].get<double>(), 0.0);
+  EXPECT_GT(timing["plotting_s"].get<double>(), 0.0);
+}
+
+}  // namespace
