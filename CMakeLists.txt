@@ -48,6 +48,13 @@ add_library(platoonsim_core STATIC ${PSIM_SOURCES} ${PSIM_EMBEDDED})
 target_include_directories(platoonsim_core PUBLIC src)
 target_link_libraries(platoonsim_core PUBLIC fmt::fmt nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus
                                              Threads::Threads)
+# The vectorized kernel loops (src/sim/accel_batch.cpp): the kernels have no branches, and
+# without FP-trap semantics the compiler may evaluate both sides of a selection; the vector
+# exp/log/tanh come from glibc's libmvec.
+set_source_files_properties(src/sim/accel_batch.cpp PROPERTIES COMPILE_OPTIONS "-fno-trapping-math;-fopt-info-vec-missed=${CMAKE_BINARY_DIR}/vectorize.log")
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64")
+  target_link_libraries(platoonsim_core PUBLIC mvec)
+endif()
 
 file(GLOB PSIM_APP_SOURCES CONFIGURE_DEPENDS apps/platoonsim/*.cpp)
 add_executable(platoonsim ${PSIM_APP_SOURCES})

@@ -66,11 +66,46 @@ void run_bench(benchmark::State& state, double share_cacc) {
   state.SetItemsProcessed(state.iterations() * n * kStepsPerIteration);
 }
 
-void BM_LaneStepIidm(benchmark::State& state) { run_bench(state, -1.0); }
-void BM_LaneStepMixedAccCacc(benchmark::State& state) { run_bench(state, 0.5); }
+void BM_RingIidm(benchmark::State& state) { run_bench(state, -1.0); }
+void BM_RingMixedAccCacc(benchmark::State& state) { run_bench(state, 0.5); }
 
-BENCHMARK(BM_LaneStepIidm)->Arg(1000)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_LaneStepMixedAccCacc)->Arg(1000)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond);
+// A queue of n vehicles standing at g_min behind a stop line that turns green at t = 0 (the
+// paper's experiment, long): each iteration is the first 200 s of the discharge, so the start
+// wave runs through about 1000 vehicles and the front ones reach free flow.
+void run_queue(benchmark::State& state, double share_cacc) {
+  const int n = static_cast<int>(state.range(0));
+  const ClassTable classes = build_class_table(default_class_specs(), "paper-table");
+  RandomStream rng("lane-step-queue", static_cast<std::uint64_t>(n));
+  std::vector<ClassId> cls;
+  for (int k = 0; k < n; ++k) cls.push_back(ClassId(share_cacc < 0 ? 0 : (rng.uniform() < share_cacc ? 2 : 1)));
+  Network net;
+  const LaneId lane = net.add_lane(net.add_link("queue"), 10.0 * n + 10.0, 20.0);
+  const LaneId exit = net.add_lane(net.add_link("downstream"), 5000.0, 20.0);
+  net.lane(lane).next = exit;
+  constexpr int kSteps = 4000;  // 200 s
+  for (auto _ : state) {
+    state.PauseTiming();
+    World w(net, classes, SimConfig{0.05});
+    double x = 10.0 * n + 10.0;
+    for (int k = 0; k < n; ++k) {
+      if (k > 0) x -= classes[cls[k - 1]].length + kinematics(classes.model_for(cls[k], cls[k - 1])).g_min;
+      w.add_vehicle(cls[k], lane, x, 0.0);
+    }
+    state.ResumeTiming();
+    for (int s = 0; s < kSteps; ++s) w.step();
+    state.counters["vehicle_updates"] = static_cast<double>(w.vehicle_updates());
+    benchmark::DoNotOptimize(w.vehicles().x.data());
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(n) * kSteps);
+}
+
+void BM_QueueIidm(benchmark::State& state) { run_queue(state, -1.0); }
+void BM_QueueMixedAccCacc(benchmark::State& state) { run_queue(state, 0.5); }
+
+BENCHMARK(BM_RingIidm)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_RingMixedAccCacc)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_QueueIidm)->Arg(2000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_QueueMixedAccCacc)->Arg(2000)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace psim

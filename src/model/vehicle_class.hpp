@@ -55,11 +55,13 @@ class ClassTable {
 
   // The model a vehicle of class c uses behind a leader of class leader (invalid: no
   // vehicle leader, i.e. free road or an obstacle).
-  const CarFollowingModel& model_for(ClassId c, ClassId leader) const {
+  const CarFollowingModel& model_for(ClassId c, ClassId leader) const { return classes_[model_class(c, leader).index()].model; }
+  // The class whose model that is: c itself, or its standalone class.
+  ClassId model_class(ClassId c, ClassId leader) const {
     const VehicleClass& vc = classes_[c.index()];
-    if (!vc.cooperative || !vc.standalone.valid()) return vc.model;
+    if (!vc.cooperative || !vc.standalone.valid()) return c;
     const bool leader_cooperative = leader.valid() && classes_[leader.index()].cooperative;
-    return leader_cooperative ? vc.model : classes_[vc.standalone.index()].model;
+    return leader_cooperative ? c : vc.standalone;
   }
 
  private:

@@ -3,7 +3,9 @@
 //   2. signals      every signal program's state at t
 //   3. leaders      nearest vehicle, obstacle or holding stop line ahead, from the state at t
 //   4. accelerate   every kernel from the state at t into `a` (synchronous update: nothing moves
-//                   before every vehicle has its acceleration; 3 and 4 share one pass per lane)
+//                   before every vehicle has its acceleration); phase 3 sorts the situations by
+//                   model, and each model's kernel then runs over its vehicles in one vectorized
+//                   loop (accel_batch.cpp)
 //   5. integrate    all vehicles move at once; lane changes at lane ends; exits; detectors
 //   6. ++step       t = step * dt is computed, never accumulated
 // Invariants are checked on the way: a NaN or infinite acceleration (phase 4), a negative
@@ -71,6 +73,8 @@ void World::update_signals() {
 void World::leaders_and_accelerations() {
   const double dt = ctx_.dt;
   const double inv_dt = 1.0 / dt;
+  for (auto& b : batches_) b.clear();
+  // Leaders, and each vehicle's situation into the batch of the model it uses now.
   for (std::size_t l = 0; l < lane_order_.size(); ++l) {
     const auto& order = lane_order_[l];
     const double v_limit = net_.lanes[l].speed_limit;
@@ -80,7 +84,7 @@ void World::leaders_and_accelerations() {
       const Ahead ahead = nearest_ahead(l, k);
       store_leader(i, ahead);
       const VehicleId lead = ahead.leader;
-      const CarFollowingModel& m = classes_.model_for(veh_.cls[n], lead.valid() ? veh_.cls[lead.index()] : ClassId());
+      const ClassId owner = classes_.model_class(veh_.cls[n], lead.valid() ? veh_.cls[lead.index()] : ClassId());
       Situation s;
       s.v = veh_.v[n];
       if (lead.valid()) {
@@ -91,22 +95,33 @@ void World::leaders_and_accelerations() {
       s.v_limit = v_limit;
       s.dt = dt;
       s.has_leader = ahead.gap != kNoGap;
-      const bool speed_model = kind(m) == ModelKind::kNextSpeed;
-      if (speed_model) {
+      if (kind(classes_[owner].model) == ModelKind::kNextSpeed) {
         // one independent draw per (seed, vehicle, step): same on any thread count
         s.xi = RandomStream(cfg_.seed ^ mix64(static_cast<std::uint64_t>(n) * 0x100000001b3ULL +
                                               static_cast<std::uint64_t>(ctx_.step)))
                    .uniform();
       }
-      const double a = accel(m, s);
+      batches_[owner.index()].push(i, s);
+    }
+  }
+  // Every model over its vehicles at once (vectorized), then the results into `a`.
+  for (std::size_t c = 0; c < batches_.size(); ++c) {
+    SituationBatch& b = batches_[c];
+    if (b.size() == 0) continue;
+    const CarFollowingModel& m = classes_.all()[c].model;
+    accel_batch(m, dt, b);
+    const std::uint8_t speed_model = kind(m) == ModelKind::kNextSpeed ? 1 : 0;
+    for (std::size_t k = 0; k < b.size(); ++k) {
+      const std::size_t n = b.vehicle[k].index();
+      const double a = b.a[k];
       if (!std::isfinite(a))
         throw InvariantViolation(fmt::format(
-            "non-finite acceleration at step {} (t = {:.2f} s): vehicle {} (class {}) got a = {} from "
-            "Situation{{v = {}, v_l = {}, g = {}, a_l = {}, v_limit = {}, has_leader = {}}}",
-            ctx_.step, ctx_.t(), i.value, classes_[veh_.cls[n]].name, a, s.v, s.v_l, s.g, s.a_l, s.v_limit,
-            s.has_leader));
+            "non-finite acceleration at step {} (t = {:.2f} s): vehicle {} (class {}, model of class {}) got a = {} "
+            "from Situation{{v = {}, v_l = {}, g = {}, a_l = {}, v_limit = {}, has_leader = {}}}",
+            ctx_.step, ctx_.t(), n, classes_[veh_.cls[n]].name, classes_.all()[c].name, a, b.v[k], b.v_l[k], b.g[k],
+            b.a_l[k], b.v_limit[k], b.has_leader[k] != 0));
       veh_.a[n] = a;
-      veh_.speed_model[n] = speed_model ? 1 : 0;
+      veh_.speed_model[n] = speed_model;
     }
   }
 }

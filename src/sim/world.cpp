@@ -25,6 +25,7 @@ World::World(const Network& net, const ClassTable& classes, SimConfig cfg)
     lane_detectors_[net_.detectors[k].lane.index()].push_back(DetectorId(static_cast<int>(k)));
   last_crossing_t_.assign(net_.detectors.size(), std::numeric_limits<double>::quiet_NaN());
   signal_state_.resize(net_.signals.size());
+  batches_.resize(classes_.size());
   update_signals();
 }
 

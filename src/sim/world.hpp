@@ -11,6 +11,7 @@
 #include "core/time.hpp"
 #include "model/vehicle_class.hpp"
 #include "net/network.hpp"
+#include "sim/accel_batch.hpp"
 #include "sim/vehicle_table.hpp"
 
 namespace psim {
@@ -113,6 +114,7 @@ class World {
   std::vector<double> last_crossing_t_;                  // per detector
   std::vector<Crossing> crossings_;
   std::vector<Departure> pending_;                       // sorted by step
+  std::vector<SituationBatch> batches_;                  // per class: the vehicles using its model
   std::int64_t vehicle_updates_ = 0;
   std::int64_t delayed_insertions_ = 0;
 };

@@ -2,7 +2,7 @@
 // built from the paper's IIDM (with the CACC vehicle's own tau, g_min) and the CAH:
 //   a = a_IIDM                                                  if a_CAH <= a_IIDM
 //   a = (1 - c) a_IIDM + c (a_CAH + b tanh((a_IIDM - a_CAH) / b))   otherwise
-// c = 1 gives the paper's eq. 12.
+// c = 1 gives the paper's eq. 12. No branches (math.hpp).
 #pragma once
 #include <algorithm>
 #include <cmath>
@@ -18,11 +18,10 @@ struct Cacc {
 
   double accel(const Situation& s) const {
     const double a_iidm = iidm.accel(s);
-    if (!s.has_leader) return a_iidm;
     const double a_cah = cah_accel(s.v, s.v_l, s.g, s.a_l, iidm.a_max);
-    if (a_cah <= a_iidm) return a_iidm;
     const double blended = a_cah + iidm.b * std::tanh((a_iidm - a_cah) / iidm.b);
-    return std::max((1.0 - c) * a_iidm + c * blended, -iidm.b_max);
+    const double a = std::max((1.0 - c) * a_iidm + c * blended, -iidm.b_max);
+    return !s.has_leader || a_cah <= a_iidm ? a_iidm : a;
   }
 };
 

@@ -1,6 +1,7 @@
 // The Intelligent Driver Model (Treiber, Hennecke, Helbing 2000).
 //   a = a_max [1 - (v/v0)^delta - (s*(v, dv) / g)^2]
 //   s* = g_min + max(0, v tau + v dv / (2 sqrt(a_max b)))
+// Written without branches (math.hpp); g <= 0 gives -b_max, the lower bound of every result.
 #pragma once
 #include <algorithm>
 #include <cmath>
@@ -23,11 +24,10 @@ struct Idm {
     const double v0 = std::min(v_max, s.v_limit);
     const double v = s.v;
     const double free_term = pow_nonneg(v / v0, delta);
-    if (!s.has_leader) return std::max(a_max * (1.0 - free_term), -b_max);
-    if (s.g <= 0.0) return -b_max;
     const double s_star = g_min + std::max(0.0, v * tau + v * (v - s.v_l) / (2.0 * std::sqrt(a_max * b)));
-    const double z = s_star / s.g;
-    return std::max(a_max * (1.0 - free_term - z * z), -b_max);
+    const double z = s_star / std::max(s.g, 1e-300);
+    const double a = !s.has_leader ? a_max * (1.0 - free_term) : s.g <= 0.0 ? -b_max : a_max * (1.0 - free_term - z * z);
+    return std::max(a, -b_max);
   }
 };
 

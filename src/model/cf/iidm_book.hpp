@@ -6,6 +6,7 @@
 //             a = a_free (1 - z^(2 a_max / a_free))          otherwise
 //   v > v0:   a = a_free + a_max (1 - z^2)                   if z >= 1
 //             a = a_free                                     otherwise
+// Written without branches (math.hpp); g <= 0 gives -b_max, the lower bound of every result.
 #pragma once
 #include <algorithm>
 #include <cmath>
@@ -27,20 +28,16 @@ struct IidmBook {
   double accel(const Situation& s) const {
     const double v0 = std::min(v_max, s.v_limit);
     const double v = s.v;
-    const double a_free = v <= v0 ? a_max * (1.0 - pow_nonneg(v / v0, delta))
-                                  : -b * (1.0 - std::pow(v0 / v, a_max * delta / b));
-    if (!s.has_leader) return std::max(a_free, -b_max);
-    if (s.g <= 0.0) return -b_max;
+    const bool above = v > v0;
+    const double a_free = above ? -b * (1.0 - pow_unit(v0 / std::max(v, v0), a_max * delta / b))
+                                : a_max * (1.0 - pow_nonneg(v / v0, delta));
     const double s_star = g_min + std::max(0.0, v * tau + v * (v - s.v_l) / (2.0 * std::sqrt(a_max * b)));
-    const double z = s_star / s.g;
-    double a;
-    if (v <= v0) {
-      if (z >= 1.0) a = a_max * (1.0 - z * z);
-      else if (a_free <= 0.0) a = 0.0;  // v = v0: limit of the second branch
-      else a = a_free * (1.0 - pow_unit(z, 2.0 * a_max / a_free));
-    } else {
-      a = z >= 1.0 ? a_free + a_max * (1.0 - z * z) : a_free;
-    }
+    const double z = s_star / std::max(s.g, 1e-300);
+    const double a_int = a_max * (1.0 - z * z);  // interaction term for z >= 1
+    const double p = pow_unit(std::min(z, 1.0), 2.0 * a_max / std::max(a_free, 1e-300));
+    const double a_below = z >= 1.0 ? a_int : a_free > 0.0 ? a_free * (1.0 - p) : 0.0;
+    const double a_above = z >= 1.0 ? a_free + a_int : a_free;
+    const double a = !s.has_leader ? a_free : s.g <= 0.0 ? -b_max : above ? a_above : a_below;
     return std::max(a, -b_max);
   }
 };

@@ -28,10 +28,13 @@ struct IidmPaper {
   double delta2 = 8.0;  // exponent on v / v_max
   double b_max = 9.0;   // m/s^2, emergency deceleration (lower bound of a)
 
-  // Free-road acceleration a* (eq. 4), with the book's branch above v0.
+  // Free-road acceleration a* (eq. 4), with the book's branch above v0: one power of
+  // v / v0 (below) or v0 / v (above).
   double free_accel(double v, double v0) const {
-    if (v <= v0) return a_max * (1.0 - pow_nonneg(v / v0, delta2));
-    return -b * (1.0 - std::pow(v0 / v, a_max * delta2 / b));
+    const bool above = v > v0;
+    const double u = above ? v0 / v : v / v0;
+    const double p = exp_log(u, above ? a_max * delta2 / b : delta2);
+    return above ? -b * (1.0 - p) : a_max * (1.0 - pow_exact_or(u, delta2, p));
   }
 
   // Desired gap g_d (eq. 5).
@@ -42,21 +45,16 @@ struct IidmPaper {
   double accel(const Situation& s) const {
     const double v0 = std::min(v_max, s.v_limit);
     const double v = s.v;
+    const bool above = v > v0;
     const double a_free = free_accel(v, v0);
-    if (!s.has_leader) return std::max(a_free, -b_max);
-    if (s.g <= 0.0) return -b_max;
-    const double z = desired_gap(v, s.v_l) / s.g;
-    double a;
-    if (z > 1.0) {
-      // eq. 3 first branch; above v0 the free deceleration adds (book form)
-      a = a_max * (1.0 - pow_nonneg(z, delta1)) + (v > v0 ? a_free : 0.0);
-    } else if (v > v0) {
-      a = a_free;
-    } else if (a_free <= 0.0) {
-      a = 0.0;  // a* -> 0 at v = v0: the second branch tends to 0
-    } else {
-      a = a_free * (1.0 - pow_unit(z, delta1 * a_max / a_free));  // eq. 3 second branch
-    }
+    const double z = desired_gap(v, s.v_l) / std::max(s.g, 1e-300);
+    // one power of z: z^delta1 for the first branch of eq. 3, z^(delta1 a_max / a*) for the second
+    const double p = exp_log(z, z > 1.0 ? delta1 : delta1 * a_max / std::max(a_free, 1e-300));
+    // eq. 3, first branch (z > 1); above v0 the free deceleration adds (book form)
+    const double a_brake = a_max * (1.0 - pow_exact_or(z, delta1, p)) + (above ? a_free : 0.0);
+    // eq. 3, second branch (z <= 1); it tends to 0 as a* -> 0 at v = v0
+    const double a_follow = above ? a_free : a_free > 0.0 ? a_free * (1.0 - p) : 0.0;
+    const double a = !s.has_leader ? a_free : s.g <= 0.0 ? -b_max : z > 1.0 ? a_brake : a_follow;
     return std::max(a, -b_max);
   }
 };

@@ -3,7 +3,7 @@
 //   v_safe = v_l + (g' - v_l tau) / ((v + v_l) / (2 b) + tau),   g' = g - g_min
 //   v_des  = max(0, min(v + a_max dt, v0, v_safe))
 //   v'     = max(0, v_des - sigma a_max dt xi),   xi ~ U[0, 1)   (dawdling)
-// The kernel returns (v' - v) / dt, bounded below by -b_max.
+// The kernel returns (v' - v) / dt, bounded below by -b_max. No branches (math.hpp).
 #pragma once
 #include <algorithm>
 #include <limits>
@@ -23,13 +23,10 @@ struct Krauss {
 
   double accel(const Situation& s) const {
     const double v0 = std::min(v_max, s.v_limit);
-    double v_des = std::min(s.v + a_max * s.dt, v0);
-    if (s.has_leader) {
-      const double g = s.g - g_min;
-      const double v_safe = s.v_l + (g - s.v_l * tau) / ((s.v + s.v_l) / (2.0 * b) + tau);
-      v_des = std::min(v_des, v_safe);
-    }
-    v_des = std::max(v_des, 0.0);
+    const double v_free = std::min(s.v + a_max * s.dt, v0);
+    const double g = s.g - g_min;
+    const double v_safe = s.v_l + (g - s.v_l * tau) / ((s.v + s.v_l) / (2.0 * b) + tau);
+    const double v_des = std::max(s.has_leader ? std::min(v_free, v_safe) : v_free, 0.0);
     const double v_next = std::max(0.0, v_des - sigma * a_max * s.dt * s.xi);
     return std::max((v_next - s.v) / s.dt, -b_max);
   }

@@ -1,27 +1,48 @@
-// Small numeric helpers shared by the kernels.
+// Numeric helpers shared by the kernels. The kernels are written without branches (every
+// case is computed, then selected) so that the engine's per-model loops vectorize; the
+// transcendental functions then come from glibc's vector math library (libmvec), declared
+// below the way glibc's own <math.h> declares them under -ffast-math.
 #pragma once
+#include <algorithm>
 #include <cmath>
+#include <limits>
+
+#if defined(__GLIBC__) && defined(__x86_64__) && !defined(__FAST_MATH__)
+extern "C" {
+__attribute__((__simd__("notinbranch"))) double exp(double) noexcept;
+__attribute__((__simd__("notinbranch"))) double log(double) noexcept;
+__attribute__((__simd__("notinbranch"))) double tanh(double) noexcept;
+}
+#endif
 
 namespace psim {
 
-// x^e for x >= 0; exact repeated multiplication for small integer exponents
-// (the paper's delta1, delta2 are 4 and 8), std::pow otherwise.
-inline double pow_nonneg(double x, double e) {
-  if (e == 2.0) return x * x;
-  if (e == 4.0) {
-    const double x2 = x * x;
-    return x2 * x2;
-  }
-  if (e == 8.0) {
-    const double x2 = x * x;
-    const double x4 = x2 * x2;
-    return x4 * x4;
-  }
-  return std::pow(x, e);
+// exp(e ln x) for x >= 0 and e > 0, kept away from the inputs that send the vector functions
+// to a slow per-element path (ln 0; exp beyond +-700). Results below e^-700 are 0 and above
+// e^700 are +inf. The guards are arithmetic (multiplying by 0 or 1), not max/min or ?: on
+// the arguments, which the compiler would move past the calls.
+inline double exp_log(double x, double e) {
+  const double zero = x <= 0.0;                    // 1 where x = 0: use ln 1 instead
+  const double y = e * std::log(x + zero);
+  const double under = y < -700.0;                 // 1 where the result is below e^-700
+  const double over = y > 700.0;                   // 1 where it is above e^700
+  const double r = std::exp(y * (1.0 - under - over));
+  return zero + under > 0.0 ? 0.0 : over > 0.0 ? std::numeric_limits<double>::infinity() : r;
 }
 
-// x^e for 0 < x <= 1 and a real exponent, as exp(e ln x): about a quarter faster than
-// std::pow in the kernels' hot path, with a relative error of order e |ln x| 1e-16.
-inline double pow_unit(double x, double e) { return std::exp(e * std::log(x)); }
+// x^e for 0 <= x <= 1 and a real exponent e > 0.
+inline double pow_unit(double x, double e) { return exp_log(x, e); }
+
+// x^e for x >= 0 given general = exp(e ln x): the exact product for the exponents the models
+// use (the paper's delta1, delta2 are 4 and 8), `general` otherwise; a selection, no branch.
+inline double pow_exact_or(double x, double e, double general) {
+  const double x2 = x * x;
+  const double x4 = x2 * x2;
+  const double x8 = x4 * x4;
+  return e == 2.0 ? x2 : e == 4.0 ? x4 : e == 8.0 ? x8 : general;
+}
+
+// x^e for x >= 0.
+inline double pow_nonneg(double x, double e) { return pow_exact_or(x, e, exp_log(x, e)); }
 
 }  // namespace psim

@@ -1,0 +1,74 @@
+#include "sim/accel_batch.hpp"
+
+namespace psim {
+
+void SituationBatch::clear() {
+  vehicle.clear();
+  v.clear();
+  v_l.clear();
+  g.clear();
+  a_l.clear();
+  v_limit.clear();
+  xi.clear();
+  has_leader.clear();
+}
+
+namespace {
+
+// One kernel over the columns; inlined into each clone below so that it vectorizes.
+template <class Model>
+[[gnu::always_inline]] inline void run(const Model& m, double dt, std::size_t n, const double* v, const double* v_l,
+                                        const double* g, const double* a_l, const double* v_limit, const double* xi,
+                                        const std::uint8_t* has_leader, double* out) {
+#pragma GCC ivdep
+  for (std::size_t k = 0; k < n; ++k) {
+    Situation s;
+    s.v = v[k];
+    s.v_l = v_l[k];
+    s.g = g[k];
+    s.a_l = a_l[k];
+    s.v_limit = v_limit[k];
+    s.dt = dt;
+    s.xi = xi[k];
+    s.has_leader = has_leader[k] != 0;
+    out[k] = m.accel(s);
+  }
+}
+
+#if defined(__x86_64__) && defined(__GLIBC__)
+#define PSIM_CLONES __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
+#else
+#define PSIM_CLONES
+#endif
+
+#define PSIM_BATCH_FOR(Model)                                                                                      \
+  PSIM_CLONES void batch_##Model(const Model& m, double dt, std::size_t n, const double* v, const double* v_l,    \
+                                 const double* g, const double* a_l, const double* v_limit, const double* xi,    \
+                                 const std::uint8_t* has_leader, double* out) {                                  \
+    run(m, dt, n, v, v_l, g, a_l, v_limit, xi, has_leader, out);                                                 \
+  }
+
+PSIM_BATCH_FOR(IidmPaper)
+PSIM_BATCH_FOR(IidmBook)
+PSIM_BATCH_FOR(Idm)
+PSIM_BATCH_FOR(Cacc)
+PSIM_BATCH_FOR(Krauss)
+
+}  // namespace
+
+void accel_batch(const CarFollowingModel& m, double dt, SituationBatch& b) {
+  const std::size_t n = b.size();
+  b.a.resize(n);
+  auto args = [&](auto fn, const auto& model) {
+    fn(model, dt, n, b.v.data(), b.v_l.data(), b.g.data(), b.a_l.data(), b.v_limit.data(), b.xi.data(),
+       b.has_leader.data(), b.a.data());
+  };
+  // one alternative per model of the closed set (model.hpp)
+  if (const auto* k = std::get_if<IidmPaper>(&m)) args(batch_IidmPaper, *k);
+  else if (const auto* k = std::get_if<IidmBook>(&m)) args(batch_IidmBook, *k);
+  else if (const auto* k = std::get_if<Idm>(&m)) args(batch_Idm, *k);
+  else if (const auto* k = std::get_if<Cacc>(&m)) args(batch_Cacc, *k);
+  else args(batch_Krauss, std::get<Krauss>(m));
+}
+
+}  // namespace psim

@@ -1,0 +1,39 @@
+// Phase 4 of the step, vectorized: the situations of all vehicles that use one model are
+// gathered into columns, and that model's kernel runs over them in one loop, which the
+// compiler turns into SIMD code (the kernels have no branches; glibc's libmvec supplies vector
+// exp, log and tanh). The loop is built for AVX-512, AVX2 and baseline x86-64, and the best one
+// the CPU has is chosen when the program starts.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "core/ids.hpp"
+#include "model/cf/model.hpp"
+
+namespace psim {
+
+// The situations of the vehicles that use one model, as columns (SPEC section 1 units).
+struct SituationBatch {
+  std::vector<VehicleId> vehicle;
+  std::vector<double> v, v_l, g, a_l, v_limit, xi;
+  std::vector<std::uint8_t> has_leader;
+  std::vector<double> a;  // output, m/s^2
+
+  std::size_t size() const { return vehicle.size(); }
+  void clear();
+  void push(VehicleId id, const Situation& s) {
+    vehicle.push_back(id);
+    v.push_back(s.v);
+    v_l.push_back(s.v_l);
+    g.push_back(s.g);
+    a_l.push_back(s.a_l);
+    v_limit.push_back(s.v_limit);
+    xi.push_back(s.xi);
+    has_leader.push_back(s.has_leader ? 1 : 0);
+  }
+};
+
+// b.a[k] = accel(m, situation k) for every k, with time step dt.
+void accel_batch(const CarFollowingModel& m, double dt, SituationBatch& b);
+
+}  // namespace psim
