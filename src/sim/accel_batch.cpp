@@ -1,16 +1,14 @@
 #include "sim/accel_batch.hpp"
 
+#include <algorithm>
+
 namespace psim {
 
-void SituationBatch::clear() {
-  vehicle.clear();
-  v.clear();
-  v_l.clear();
-  g.clear();
-  a_l.clear();
-  v_limit.clear();
-  xi.clear();
-  has_leader.clear();
+void SituationBatch::grow() {
+  const std::size_t cap = std::max<std::size_t>(64, 2 * vehicle.size());
+  vehicle.resize(cap);
+  for (auto* col : {&v, &v_l, &g, &a_l, &v_limit, &xi, &a}) col->resize(cap);
+  has_leader.resize(cap);
 }
 
 namespace {
@@ -58,7 +56,6 @@ PSIM_BATCH_FOR(Krauss)
 
 void accel_batch(const CarFollowingModel& m, double dt, SituationBatch& b) {
   const std::size_t n = b.size();
-  b.a.resize(n);
   auto args = [&](auto fn, const auto& model) {
     fn(model, dt, n, b.v.data(), b.v_l.data(), b.g.data(), b.a_l.data(), b.v_limit.data(), b.xi.data(),
        b.has_leader.data(), b.a.data());

@@ -13,24 +13,31 @@
 namespace psim {
 
 // The situations of the vehicles that use one model, as columns (SPEC section 1 units).
+// The columns only grow: size() is the number in use this step.
 struct SituationBatch {
   std::vector<VehicleId> vehicle;
   std::vector<double> v, v_l, g, a_l, v_limit, xi;
   std::vector<std::uint8_t> has_leader;
   std::vector<double> a;  // output, m/s^2
 
-  std::size_t size() const { return vehicle.size(); }
-  void clear();
+  std::size_t size() const { return n_; }
+  void clear() { n_ = 0; }
   void push(VehicleId id, const Situation& s) {
-    vehicle.push_back(id);
-    v.push_back(s.v);
-    v_l.push_back(s.v_l);
-    g.push_back(s.g);
-    a_l.push_back(s.a_l);
-    v_limit.push_back(s.v_limit);
-    xi.push_back(s.xi);
-    has_leader.push_back(s.has_leader ? 1 : 0);
+    if (n_ == vehicle.size()) grow();
+    vehicle[n_] = id;
+    v[n_] = s.v;
+    v_l[n_] = s.v_l;
+    g[n_] = s.g;
+    a_l[n_] = s.a_l;
+    v_limit[n_] = s.v_limit;
+    xi[n_] = s.xi;
+    has_leader[n_] = s.has_leader ? 1 : 0;
+    ++n_;
   }
+
+ private:
+  void grow();
+  std::size_t n_ = 0;
 };
 
 // b.a[k] = accel(m, situation k) for every k, with time step dt.

@@ -95,7 +95,7 @@ void World::leaders_and_accelerations() {
       s.v_limit = v_limit;
       s.dt = dt;
       s.has_leader = ahead.gap != kNoGap;
-      if (kind(classes_[owner].model) == ModelKind::kNextSpeed) {
+      if (speed_model_[owner.index()]) {
         // one independent draw per (seed, vehicle, step): same on any thread count
         s.xi = RandomStream(cfg_.seed ^ mix64(static_cast<std::uint64_t>(n) * 0x100000001b3ULL +
                                               static_cast<std::uint64_t>(ctx_.step)))
@@ -110,7 +110,7 @@ void World::leaders_and_accelerations() {
     if (b.size() == 0) continue;
     const CarFollowingModel& m = classes_.all()[c].model;
     accel_batch(m, dt, b);
-    const std::uint8_t speed_model = kind(m) == ModelKind::kNextSpeed ? 1 : 0;
+    const std::uint8_t speed_model = speed_model_[c];
     for (std::size_t k = 0; k < b.size(); ++k) {
       const std::size_t n = b.vehicle[k].index();
       const double a = b.a[k];

@@ -26,6 +26,7 @@ World::World(const Network& net, const ClassTable& classes, SimConfig cfg)
   last_crossing_t_.assign(net_.detectors.size(), std::numeric_limits<double>::quiet_NaN());
   signal_state_.resize(net_.signals.size());
   batches_.resize(classes_.size());
+  for (const auto& c : classes_.all()) speed_model_.push_back(kind(c.model) == ModelKind::kNextSpeed ? 1 : 0);
   update_signals();
 }
 

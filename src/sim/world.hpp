@@ -115,6 +115,7 @@ class World {
   std::vector<Crossing> crossings_;
   std::vector<Departure> pending_;                       // sorted by step
   std::vector<SituationBatch> batches_;                  // per class: the vehicles using its model
+  std::vector<std::uint8_t> speed_model_;                // per class: 1 if its model is speed-based
   std::int64_t vehicle_updates_ = 0;
   std::int64_t delayed_insertions_ = 0;
 };
