@@ -1,6 +1,7 @@
 #include "sim/accel_batch.hpp"
 
 #include <algorithm>
+#include <limits>
 
 namespace psim {
 
@@ -8,7 +9,6 @@ void SituationBatch::grow() {
   const std::size_t cap = std::max<std::size_t>(64, 2 * vehicle.size());
   vehicle.resize(cap);
   for (auto* col : {&v, &v_l, &g, &a_l, &v_limit, &xi, &a}) col->resize(cap);
-  has_leader.resize(cap);
 }
 
 namespace {
@@ -17,7 +17,7 @@ namespace {
 template <class Model>
 [[gnu::always_inline]] inline void run(const Model& m, double dt, std::size_t n, const double* v, const double* v_l,
                                         const double* g, const double* a_l, const double* v_limit, const double* xi,
-                                        const std::uint8_t* has_leader, double* out) {
+                                        double* out) {
 #pragma GCC ivdep
   for (std::size_t k = 0; k < n; ++k) {
     Situation s;
@@ -28,7 +28,7 @@ template <class Model>
     s.v_limit = v_limit[k];
     s.dt = dt;
     s.xi = xi[k];
-    s.has_leader = has_leader[k] != 0;
+    s.has_leader = g[k] != std::numeric_limits<double>::infinity();
     out[k] = m.accel(s);
   }
 }
@@ -42,8 +42,8 @@ template <class Model>
 #define PSIM_BATCH_FOR(Model)                                                                                      \
   PSIM_CLONES void batch_##Model(const Model& m, double dt, std::size_t n, const double* v, const double* v_l,    \
                                  const double* g, const double* a_l, const double* v_limit, const double* xi,    \
-                                 const std::uint8_t* has_leader, double* out) {                                  \
-    run(m, dt, n, v, v_l, g, a_l, v_limit, xi, has_leader, out);                                                 \
+                                 double* out) {                                                                  \
+    run(m, dt, n, v, v_l, g, a_l, v_limit, xi, out);                                                 \
   }
 
 PSIM_BATCH_FOR(IidmPaper)
@@ -57,8 +57,7 @@ PSIM_BATCH_FOR(Krauss)
 void accel_batch(const CarFollowingModel& m, double dt, SituationBatch& b) {
   const std::size_t n = b.size();
   auto args = [&](auto fn, const auto& model) {
-    fn(model, dt, n, b.v.data(), b.v_l.data(), b.g.data(), b.a_l.data(), b.v_limit.data(), b.xi.data(),
-       b.has_leader.data(), b.a.data());
+    fn(model, dt, n, b.v.data(), b.v_l.data(), b.g.data(), b.a_l.data(), b.v_limit.data(), b.xi.data(), b.a.data());
   };
   // one alternative per model of the closed set (model.hpp)
   if (const auto* k = std::get_if<IidmPaper>(&m)) args(batch_IidmPaper, *k);

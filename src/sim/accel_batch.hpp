@@ -13,16 +13,16 @@
 namespace psim {
 
 // The situations of the vehicles that use one model, as columns (SPEC section 1 units).
-// The columns only grow: size() is the number in use this step.
+// The columns only grow: size() is the number in use this step. All are 8 bytes wide (no
+// vehicle has a leader where g is infinite), so the loop vectorizes 8 at a time, not 64.
 struct SituationBatch {
   std::vector<VehicleId> vehicle;
   std::vector<double> v, v_l, g, a_l, v_limit, xi;
-  std::vector<std::uint8_t> has_leader;
   std::vector<double> a;  // output, m/s^2
 
   std::size_t size() const { return n_; }
   void clear() { n_ = 0; }
-  void push(VehicleId id, const Situation& s) {
+  void push(VehicleId id, const Situation& s) {  // s.has_leader must be s.g < infinity
     if (n_ == vehicle.size()) grow();
     vehicle[n_] = id;
     v[n_] = s.v;
@@ -31,7 +31,6 @@ struct SituationBatch {
     a_l[n_] = s.a_l;
     v_limit[n_] = s.v_limit;
     xi[n_] = s.xi;
-    has_leader[n_] = s.has_leader ? 1 : 0;
     ++n_;
   }
 

@@ -119,7 +119,7 @@ void World::leaders_and_accelerations() {
             "non-finite acceleration at step {} (t = {:.2f} s): vehicle {} (class {}, model of class {}) got a = {} "
             "from Situation{{v = {}, v_l = {}, g = {}, a_l = {}, v_limit = {}, has_leader = {}}}",
             ctx_.step, ctx_.t(), n, classes_[veh_.cls[n]].name, classes_.all()[c].name, a, b.v[k], b.v_l[k], b.g[k],
-            b.a_l[k], b.v_limit[k], b.has_leader[k] != 0));
+            b.a_l[k], b.v_limit[k], b.g[k] != kNoGap));
       veh_.a[n] = a;
       veh_.speed_model[n] = speed_model;
     }
