@@ -93,7 +93,6 @@ void run_queue(benchmark::State& state, double share_cacc) {
     }
     state.ResumeTiming();
     for (int s = 0; s < kSteps; ++s) w.step();
-    state.counters["vehicle_updates"] = static_cast<double>(w.vehicle_updates());
     benchmark::DoNotOptimize(w.vehicles().x.data());
   }
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(n) * kSteps);

@@ -8,7 +8,7 @@ namespace psim {
 void SituationBatch::grow() {
   const std::size_t cap = std::max<std::size_t>(64, 2 * vehicle.size());
   vehicle.resize(cap);
-  for (auto* col : {&v, &v_l, &g, &a_l, &v_limit, &xi, &a}) col->resize(cap);
+  for (auto* col : {&v, &v_l, &g, &a_l, &v_limit, &xi}) col->resize(cap);
 }
 
 namespace {
@@ -17,7 +17,7 @@ namespace {
 template <class Model>
 [[gnu::always_inline]] inline void run(const Model& m, double dt, std::size_t n, const double* v, const double* v_l,
                                         const double* g, const double* a_l, const double* v_limit, const double* xi,
-                                        double* out) {
+                                        const VehicleId* vehicle, double* a_out) {
 #pragma GCC ivdep
   for (std::size_t k = 0; k < n; ++k) {
     Situation s;
@@ -29,7 +29,7 @@ template <class Model>
     s.dt = dt;
     s.xi = xi[k];
     s.has_leader = g[k] != std::numeric_limits<double>::infinity();
-    out[k] = m.accel(s);
+    a_out[vehicle[k].index()] = m.accel(s);
   }
 }
 
@@ -42,8 +42,8 @@ template <class Model>
 #define PSIM_BATCH_FOR(Model)                                                                                      \
   PSIM_CLONES void batch_##Model(const Model& m, double dt, std::size_t n, const double* v, const double* v_l,    \
                                  const double* g, const double* a_l, const double* v_limit, const double* xi,    \
-                                 double* out) {                                                                  \
-    run(m, dt, n, v, v_l, g, a_l, v_limit, xi, out);                                                 \
+                                 const VehicleId* vehicle, double* a_out) {                                      \
+    run(m, dt, n, v, v_l, g, a_l, v_limit, xi, vehicle, a_out);                                                 \
   }
 
 PSIM_BATCH_FOR(IidmPaper)
@@ -54,10 +54,10 @@ PSIM_BATCH_FOR(Krauss)
 
 }  // namespace
 
-void accel_batch(const CarFollowingModel& m, double dt, SituationBatch& b) {
+void accel_batch(const CarFollowingModel& m, double dt, const SituationBatch& b, double* a_out) {
   const std::size_t n = b.size();
   auto args = [&](auto fn, const auto& model) {
-    fn(model, dt, n, b.v.data(), b.v_l.data(), b.g.data(), b.a_l.data(), b.v_limit.data(), b.xi.data(), b.a.data());
+    fn(model, dt, n, b.v.data(), b.v_l.data(), b.g.data(), b.a_l.data(), b.v_limit.data(), b.xi.data(), b.vehicle.data(), a_out);
   };
   // one alternative per model of the closed set (model.hpp)
   if (const auto* k = std::get_if<IidmPaper>(&m)) args(batch_IidmPaper, *k);

@@ -18,7 +18,6 @@ namespace psim {
 struct SituationBatch {
   std::vector<VehicleId> vehicle;
   std::vector<double> v, v_l, g, a_l, v_limit, xi;
-  std::vector<double> a;  // output, m/s^2
 
   std::size_t size() const { return n_; }
   void clear() { n_ = 0; }
@@ -39,7 +38,7 @@ struct SituationBatch {
   std::size_t n_ = 0;
 };
 
-// b.a[k] = accel(m, situation k) for every k, with time step dt.
-void accel_batch(const CarFollowingModel& m, double dt, SituationBatch& b);
+// a_out[vehicle k] = accel(m, situation k) for every k of b, with time step dt.
+void accel_batch(const CarFollowingModel& m, double dt, const SituationBatch& b, double* a_out);
 
 }  // namespace psim

@@ -102,26 +102,25 @@ void World::leaders_and_accelerations() {
                    .uniform();
       }
       batches_[owner.index()].push(i, s);
+      veh_.speed_model[n] = speed_model_[owner.index()];
     }
   }
-  // Every model over its vehicles at once (vectorized), then the results into `a`.
+  // Every model over its vehicles at once (vectorized), straight into `a`.
   for (std::size_t c = 0; c < batches_.size(); ++c) {
-    SituationBatch& b = batches_[c];
-    if (b.size() == 0) continue;
-    const CarFollowingModel& m = classes_.all()[c].model;
-    accel_batch(m, dt, b);
-    const std::uint8_t speed_model = speed_model_[c];
+    const SituationBatch& b = batches_[c];
+    if (b.size() > 0) accel_batch(classes_.all()[c].model, dt, b, veh_.a.data());
+  }
+  // A NaN or infinite acceleration stops the run with the vehicle and its inputs.
+  for (std::size_t c = 0; c < batches_.size(); ++c) {
+    const SituationBatch& b = batches_[c];
     for (std::size_t k = 0; k < b.size(); ++k) {
       const std::size_t n = b.vehicle[k].index();
-      const double a = b.a[k];
-      if (!std::isfinite(a))
-        throw InvariantViolation(fmt::format(
-            "non-finite acceleration at step {} (t = {:.2f} s): vehicle {} (class {}, model of class {}) got a = {} "
-            "from Situation{{v = {}, v_l = {}, g = {}, a_l = {}, v_limit = {}, has_leader = {}}}",
-            ctx_.step, ctx_.t(), n, classes_[veh_.cls[n]].name, classes_.all()[c].name, a, b.v[k], b.v_l[k], b.g[k],
-            b.a_l[k], b.v_limit[k], b.g[k] != kNoGap));
-      veh_.a[n] = a;
-      veh_.speed_model[n] = speed_model;
+      if (std::isfinite(veh_.a[n])) continue;
+      throw InvariantViolation(fmt::format(
+          "non-finite acceleration at step {} (t = {:.2f} s): vehicle {} (class {}, model of class {}) got a = {} "
+          "from Situation{{v = {}, v_l = {}, g = {}, a_l = {}, v_limit = {}, has_leader = {}}}",
+          ctx_.step, ctx_.t(), n, classes_[veh_.cls[n]].name, classes_.all()[c].name, veh_.a[n], b.v[k], b.v_l[k],
+          b.g[k], b.a_l[k], b.v_limit[k], b.g[k] != kNoGap));
     }
   }
 }
