@@ -8,8 +8,9 @@ CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 deps:
 	@bash scripts/install_deps.sh
 
+# Configure once; afterwards the build re-runs CMake by itself when a CMakeLists.txt changes.
 configure: deps
-	@cmake -S . -B $(BUILD) -G Ninja $(CMAKE_FLAGS) > /dev/null
+	@test -f $(BUILD)/CMakeCache.txt || cmake -S . -B $(BUILD) -G Ninja $(CMAKE_FLAGS) > /dev/null
 
 build: configure
 	@cmake --build $(BUILD) -j$(JOBS)
@@ -26,7 +27,8 @@ reproduce: build
 	@$(BUILD)/platoonsim reproduce --out results
 
 bench: build
-	@$(BUILD)/platoonsim_bench --benchmark_out=bench/latest.csv --benchmark_out_format=csv
+	@$(BUILD)/platoonsim_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true \
+	  --benchmark_out=bench/latest.csv --benchmark_out_format=csv
 
 clean:
 	@rm -rf $(BUILD)

@@ -1,7 +1,6 @@
 #!/usr/bin/env bash
 # Install the Debian packages platoonsim needs, only those that are missing.
 # Idempotent: a second run installs nothing and only checks.
-# Usage: scripts/install_deps.sh [--with-mpi] [--with-plots]   (default: everything)
 set -euo pipefail
 
 packages=(
@@ -12,11 +11,11 @@ packages=(
   python3-matplotlib python3-numpy
 )
 
+# one dpkg-query for all: "name status" per installed package
+installed=$(dpkg-query -W -f='${Package} ${Status}\n' "${packages[@]}" 2>/dev/null | awk '/install ok installed/ {print $1}') || true
 missing=()
 for p in "${packages[@]}"; do
-  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
-    missing+=("$p")
-  fi
+  grep -qx "$p" <<< "$installed" || missing+=("$p")
 done
 
 if [ ${#missing[@]} -eq 0 ]; then
