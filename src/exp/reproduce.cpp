@@ -43,11 +43,6 @@ const CaseSummary* find_case(const SweepResult& r, const std::map<std::string, s
   return nullptr;
 }
 
-double median_of(const SweepResult& r, const std::map<std::string, std::string>& want) {
-  const CaseSummary* c = find_case(r, want);
-  return c ? c->stats.median : std::nan("");
-}
-
 // The paper's value for a case: the [[paper]] entry whose parameters all match.
 double paper_value(const Plan& plan, const CaseSpec& c) {
   for (const auto& entry : plan.spec.paper) {

@@ -55,11 +55,12 @@ std::string csv_field(const ParamValue& v) {
 
 std::string run_row(const Plan& plan, const RunSpec& r, const RunOutput& out) {
   const CaseSpec& c = plan.cases[r.case_index];
-  std::string row = fmt::format("{},{},{}", r.index, r.case_index, r.replicate);
-  for (std::size_t a : label_axes(plan)) row += "," + CsvWriter::field(c.labels[a]);
-  for (const auto& p : plan.kind->params) row += "," + csv_field(c.params.at(p.name));
-  for (double m : out.metrics) row += "," + CsvWriter::field(m);
-  return row + "\n";
+  std::vector<std::string> fields = {CsvWriter::field(r.index), CsvWriter::field(r.case_index),
+                                     CsvWriter::field(r.replicate)};
+  for (std::size_t a : label_axes(plan)) fields.push_back(CsvWriter::field(c.labels[a]));
+  for (const auto& p : plan.kind->params) fields.push_back(csv_field(c.params.at(p.name)));
+  for (double m : out.metrics) fields.push_back(CsvWriter::field(m));
+  return CsvWriter::line(fields);
 }
 
 // Every complete row of every rank's partial file, by run index.
@@ -163,15 +164,15 @@ std::vector<CaseSummary> write_results(const Plan& plan, const fs::path& dir, co
                       {"cases", nlohmann::json::array()}};
   for (const auto& c : cases) {
     const Summary& s = c.stats;
-    std::string line = CsvWriter::field(c.spec->index);
+    std::vector<std::string> fields = {CsvWriter::field(c.spec->index)};
     nlohmann::json axes = nlohmann::json::object();
     for (std::size_t a = 0; a < plan.axis_names.size(); ++a) {
-      line += "," + CsvWriter::field(c.spec->labels[a]);
+      fields.push_back(CsvWriter::field(c.spec->labels[a]));
       axes[plan.axis_names[a]] = c.spec->labels[a];
     }
-    line += "," + CsvWriter::field(s.n);
-    for (double v : {s.median, s.q1, s.q3, s.min, s.max, s.mean, c.equilibrium}) line += "," + CsvWriter::field(v);
-    summary << line << '\n';
+    fields.push_back(CsvWriter::field(s.n));
+    for (double v : {s.median, s.q1, s.q3, s.min, s.max, s.mean, c.equilibrium}) fields.push_back(CsvWriter::field(v));
+    summary << CsvWriter::line(fields);
     auto num_or_null = [](double v) { return std::isnan(v) ? nlohmann::json(nullptr) : nlohmann::json(v); };
     j["cases"].push_back({{"case", c.spec->index},
                           {"axes", axes},

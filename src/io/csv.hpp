@@ -14,9 +14,17 @@ class CsvWriter {
  public:
   explicit CsvWriter(std::ostream& out) : out_(out) {}
 
-  void header(const std::vector<std::string>& cols) {
-    for (std::size_t k = 0; k < cols.size(); ++k) out_ << (k ? "," : "") << cols[k];
-    out_ << '\n';
+  void header(const std::vector<std::string>& cols) { out_ << line(cols); }
+
+  // Fields (already formatted by field()) joined into one line, newline included.
+  static std::string line(const std::vector<std::string>& fields) {
+    std::string s;
+    for (std::size_t k = 0; k < fields.size(); ++k) {
+      if (k) s += ',';
+      s += fields[k];
+    }
+    s += '\n';
+    return s;
   }
 
   template <class... T>
