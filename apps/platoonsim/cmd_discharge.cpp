@@ -7,6 +7,7 @@
 
 #include "command.hpp"
 #include "core/diag.hpp"
+#include "core/strings.hpp"
 #include "exp/discharge_output.hpp"
 #include "exp/queue_discharge.hpp"
 
@@ -24,17 +25,7 @@ struct DischargeOptions {
 };
 
 std::vector<std::string> split_pattern(const std::string& s) {
-  std::vector<std::string> parts;
-  std::string cur;
-  for (char c : s) {
-    if (c == ',') {
-      parts.push_back(cur);
-      cur.clear();
-    } else if (c != ' ') {
-      cur += c;
-    }
-  }
-  parts.push_back(cur);
+  std::vector<std::string> parts = split_list(s, ',');
   for (const auto& p : parts)
     if (p.empty()) throw InputError("--pattern '" + s + "': empty entry; expected e.g. O,A,C");
   return parts;

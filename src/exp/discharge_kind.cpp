@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "core/diag.hpp"
+#include "core/strings.hpp"
 #include "exp/discharge_output.hpp"
 #include "exp/experiment.hpp"
 #include "exp/queue_discharge.hpp"
@@ -28,28 +29,13 @@ std::vector<std::string> model_names() {
   return n;
 }
 
-std::vector<std::string> split(const std::string& s, char sep) {
-  std::vector<std::string> parts;
-  std::string cur;
-  for (char c : s) {
-    if (c == sep) {
-      parts.push_back(cur);
-      cur.clear();
-    } else if (c != ' ') {
-      cur += c;
-    }
-  }
-  if (!cur.empty() || !parts.empty()) parts.push_back(cur);
-  return parts;
-}
-
 // Classes of a run: defaults, the ordinary class's model, the preset, a_max, `set` overrides.
 ClassTable classes_of(const RunParams& p) {
   std::vector<VehicleClassSpec> specs = default_class_specs();
   for (auto& s : specs)
     if (s.name == "ordinary") s.model = str(p, "ordinary_model");
   set_param_everywhere(specs, "a_max", num(p, "a_max"));
-  for (const auto& a : split(str(p, "set"), ',')) apply_class_override(specs, a, "set");
+  for (const auto& a : split_list(str(p, "set"), ',')) apply_class_override(specs, a, "set");
   return build_class_table(specs, str(p, "preset"));
 }
 
@@ -59,7 +45,7 @@ DischargeConfig config_of(const RunParams& p) {
   c.distance = num(p, "distance");
   c.equipped = str(p, "equipped");
   c.penetration = num(p, "penetration");
-  c.pattern = split(str(p, "pattern"), ',');
+  c.pattern = split_list(str(p, "pattern"), ',');
   c.duration = num(p, "duration");
   c.dt = num(p, "dt");
   c.vehicles = static_cast<int>(num(p, "vehicles"));
@@ -118,7 +104,7 @@ double equilibrium(const RunParams& p) {
   const ClassId ordinary = classes.find("ordinary");
   ClassId equipped = classes.find(str(p, "equipped"));
   double lambda = num(p, "penetration") / 100.0;
-  const auto pattern = split(str(p, "pattern"), ',');
+  const auto pattern = split_list(str(p, "pattern"), ',');
   if (!pattern.empty()) {
     int n_eq = 0;
     ClassId other;
