@@ -39,8 +39,10 @@ template <class Model>
 #define PSIM_CLONES
 #endif
 
+// One overload per model of the closed set (model.hpp); std::visit below fails to compile if
+// a model has none.
 #define PSIM_BATCH_FOR(Model)                                                                                      \
-  PSIM_CLONES void batch_##Model(const Model& m, double dt, std::size_t n, const double* v, const double* v_l,    \
+  PSIM_CLONES void batch(const Model& m, double dt, std::size_t n, const double* v, const double* v_l,    \
                                  const double* g, const double* a_l, const double* v_limit, const double* xi,    \
                                  const VehicleId* vehicle, double* a_out) {                                      \
     run(m, dt, n, v, v_l, g, a_l, v_limit, xi, vehicle, a_out);                                                 \
@@ -55,16 +57,12 @@ PSIM_BATCH_FOR(Krauss)
 }  // namespace
 
 void accel_batch(const CarFollowingModel& m, double dt, const SituationBatch& b, double* a_out) {
-  const std::size_t n = b.size();
-  auto args = [&](auto fn, const auto& model) {
-    fn(model, dt, n, b.v.data(), b.v_l.data(), b.g.data(), b.a_l.data(), b.v_limit.data(), b.xi.data(), b.vehicle.data(), a_out);
-  };
-  // one alternative per model of the closed set (model.hpp)
-  if (const auto* k = std::get_if<IidmPaper>(&m)) args(batch_IidmPaper, *k);
-  else if (const auto* k = std::get_if<IidmBook>(&m)) args(batch_IidmBook, *k);
-  else if (const auto* k = std::get_if<Idm>(&m)) args(batch_Idm, *k);
-  else if (const auto* k = std::get_if<Cacc>(&m)) args(batch_Cacc, *k);
-  else args(batch_Krauss, std::get<Krauss>(m));
+  std::visit(
+      [&](const auto& model) {
+        batch(model, dt, b.size(), b.v.data(), b.v_l.data(), b.g.data(), b.a_l.data(), b.v_limit.data(), b.xi.data(),
+              b.vehicle.data(), a_out);
+      },
+      m);
 }
 
 }  // namespace psim

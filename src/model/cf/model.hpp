@@ -1,5 +1,6 @@
 // The closed set of car-following models (value semantics, no heap, no inheritance).
-// Adding a model: one kernel file, one alternative here, one row in registry.cpp.
+// Adding a model: one kernel file, one alternative here, one row in registry.cpp and one
+// PSIM_BATCH_FOR line in sim/accel_batch.cpp (the build fails without it).
 #pragma once
 #include <variant>
 
