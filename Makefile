@@ -3,7 +3,7 @@ BUILD ?= build
 JOBS ?= 2
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 
-.PHONY: deps configure build test test-all reproduce bench clean
+.PHONY: deps configure build test test-all test-asan reproduce bench clean
 
 deps:
 	@bash scripts/install_deps.sh
@@ -21,6 +21,11 @@ test: build
 
 test-all: build
 	@ctest --test-dir $(BUILD) -j$(JOBS) --output-on-failure
+
+# The whole suite under AddressSanitizer and UBSan (slow to build: about 6 minutes here).
+test-asan: deps
+	@cmake --preset debug-asan > /dev/null && cmake --build --preset debug-asan
+	@ctest --preset debug-asan -j$(JOBS) --output-on-failure
 
 # The paper's experiments on the embedded default scenarios, into results/.
 reproduce: build
