@@ -1,6 +1,6 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
-file(GLOB_RECURSE PSIM_TEST_SOURCES CONFIGURE_DEPENDS unit/*.cpp cli/*.cpp)
+file(GLOB_RECURSE PSIM_TEST_SOURCES CONFIGURE_DEPENDS unit/*.cpp cli/*.cpp scenario/*.cpp)
 add_executable(platoonsim_tests ${PSIM_TEST_SOURCES})
 target_link_libraries(platoonsim_tests PRIVATE platoonsim_core GTest::gtest GTest::gtest_main)
 target_compile_definitions(platoonsim_tests PRIVATE PSIM_BINARY="$<TARGET_FILE:platoonsim>"
