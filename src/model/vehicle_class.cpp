@@ -12,6 +12,18 @@ std::vector<VehicleClassSpec> default_class_specs() {
   };
 }
 
+ClassTable::ClassTable(std::vector<VehicleClass> classes) : classes_(std::move(classes)) {
+  for (const auto& vc : classes_) cooperative_.push_back(vc.cooperative ? 1 : 0);
+  for (std::size_t c = 0; c < classes_.size(); ++c) {
+    const VehicleClass& vc = classes_[c];
+    const ClassId self(static_cast<int>(c));
+    // SPEC section 2: a cooperative class uses its own model only behind a cooperative leader
+    const ClassId alone = vc.cooperative && vc.standalone.valid() ? vc.standalone : self;
+    owner_.push_back(alone);  // leader not cooperative (or none)
+    owner_.push_back(self);   // leader cooperative
+  }
+}
+
 ClassId ClassTable::find(const std::string& key) const {
   for (std::size_t i = 0; i < classes_.size(); ++i)
     if (classes_[i].name == key || classes_[i].letter == key) return ClassId(static_cast<int>(i));

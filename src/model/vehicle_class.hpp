@@ -7,6 +7,7 @@
 // Parameter precedence, lowest first: model schema default < preset < class file / class
 // defaults < command-line overrides. Every value used is kept in VehicleClass::params.
 #pragma once
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -44,7 +45,7 @@ struct VehicleClass {
 class ClassTable {
  public:
   ClassTable() = default;
-  explicit ClassTable(std::vector<VehicleClass> classes) : classes_(std::move(classes)) {}
+  explicit ClassTable(std::vector<VehicleClass> classes);
 
   const VehicleClass& operator[](ClassId id) const { return classes_[id.index()]; }
   std::size_t size() const { return classes_.size(); }
@@ -56,16 +57,17 @@ class ClassTable {
   // The model a vehicle of class c uses behind a leader of class leader (invalid: no
   // vehicle leader, i.e. free road or an obstacle).
   const CarFollowingModel& model_for(ClassId c, ClassId leader) const { return classes_[model_class(c, leader).index()].model; }
-  // The class whose model that is: c itself, or its standalone class.
+  // The class whose model that is: c itself, or its standalone class. A table look-up (no
+  // branch on the classes: in a random mix of classes those branches would be mispredicted).
   ClassId model_class(ClassId c, ClassId leader) const {
-    const VehicleClass& vc = classes_[c.index()];
-    if (!vc.cooperative || !vc.standalone.valid()) return c;
-    const bool leader_cooperative = leader.valid() && classes_[leader.index()].cooperative;
-    return leader_cooperative ? c : vc.standalone;
+    const std::size_t leader_coop = leader.valid() ? cooperative_[leader.index()] : 0;
+    return owner_[2 * c.index() + leader_coop];
   }
 
  private:
   std::vector<VehicleClass> classes_;
+  std::vector<std::uint8_t> cooperative_;  // per class
+  std::vector<ClassId> owner_;             // [2 c + leader cooperative]: whose model class c uses
 };
 
 // Resolve specs with a preset (may be "") into a validated table. Throws InputError.
