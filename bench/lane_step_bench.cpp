@@ -12,6 +12,7 @@
 #include <memory>
 
 #include "core/rng.hpp"
+#include "exp/queue_discharge.hpp"
 #include "sim/world.hpp"
 
 namespace psim {
@@ -82,15 +83,12 @@ void run_queue(benchmark::State& state, double share_cacc) {
   const LaneId lane = net.add_lane(net.add_link("queue"), 10.0 * n + 10.0, 20.0);
   const LaneId exit = net.add_lane(net.add_link("downstream"), 5000.0, 20.0);
   net.lane(lane).next = exit;
+  const std::vector<double> x0 = queue_positions(cls, classes);
   constexpr int kSteps = 4000;  // 200 s
   for (auto _ : state) {
     state.PauseTiming();
     World w(net, classes, SimConfig{0.05});
-    double x = 10.0 * n + 10.0;
-    for (int k = 0; k < n; ++k) {
-      if (k > 0) x -= classes[cls[k - 1]].length + kinematics(classes.model_for(cls[k], cls[k - 1])).g_min;
-      w.add_vehicle(cls[k], lane, x, 0.0);
-    }
+    for (int k = 0; k < n; ++k) w.add_vehicle(cls[k], lane, 10.0 * n + 10.0 + x0[k], 0.0);
     state.ResumeTiming();
     for (int s = 0; s < kSteps; ++s) w.step();
     benchmark::DoNotOptimize(w.vehicles().x.data());

@@ -60,21 +60,24 @@ std::vector<ClassId> build_queue(const DischargeConfig& cfg, const ClassTable& c
   return queue;
 }
 
+std::vector<double> queue_positions(const std::vector<ClassId>& queue, const ClassTable& classes) {
+  std::vector<double> x(queue.size(), 0.0);
+  for (std::size_t k = 1; k < queue.size(); ++k) {
+    const ClassId c = queue[k], lead = queue[k - 1];
+    x[k] = x[k - 1] - classes[lead].length - kinematics(classes.model_for(c, lead)).g_min;
+  }
+  return x;
+}
+
 DischargeResult run_discharge(const DischargeConfig& cfg, const ClassTable& classes) {
   validate(cfg, classes);
   DischargeResult result;
   result.queue = build_queue(cfg, classes);
 
-  // Queue placement (SPEC section 3): the first front at the stop bar, each vehicle at the
-  // g_min of the model it uses behind its leader, so every initial acceleration is 0.
-  std::vector<double> x0(result.queue.size());
+  // Queue placement: the first front at the stop bar.
+  const std::vector<double> x0 = queue_positions(result.queue, classes);
   double v_max = 0.0;
-  for (std::size_t k = 0; k < result.queue.size(); ++k) {
-    v_max = std::max(v_max, kinematics(classes[result.queue[k]].model).v_max);
-    if (k == 0) continue;
-    const ClassId c = result.queue[k], lead = result.queue[k - 1];
-    x0[k] = x0[k - 1] - classes[lead].length - kinematics(classes.model_for(c, lead)).g_min;
-  }
+  for (ClassId c : result.queue) v_max = std::max(v_max, kinematics(classes[c].model).v_max);
   const double queue_length = -x0.back() + classes[result.queue.back()].length;
 
   // The network: approach lane ending at the stop bar (green from t = 0), then the

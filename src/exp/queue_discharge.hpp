@@ -54,6 +54,11 @@ struct DischargeResult {
 // probability penetration/100 from the stream (experiment, seed).
 std::vector<ClassId> build_queue(const DischargeConfig& cfg, const ClassTable& classes);
 
+// Front positions of a standing queue relative to its first front (0, then negative): each
+// vehicle at the g_min of the model it uses behind its leader, so every initial acceleration
+// is exactly 0 (SPEC section 3).
+std::vector<double> queue_positions(const std::vector<ClassId>& queue, const ClassTable& classes);
+
 DischargeResult run_discharge(const DischargeConfig& cfg, const ClassTable& classes);
 
 }  // namespace psim
