@@ -134,16 +134,6 @@ class PartialWriter {
   std::mutex mu_;
 };
 
-void write_file_atomically(const fs::path& path, const std::string& content) {
-  const fs::path tmp = path.string() + ".tmp." + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out << content;
-    if (!out) throw std::runtime_error("cannot write " + path.string());
-  }
-  fs::rename(tmp, path);
-}
-
 std::vector<CaseSummary> write_results(const Plan& plan, const fs::path& dir, const std::map<std::size_t, std::string>& rows) {
   OutputDir out(dir);
   std::ostream& runs = out.open("runs.csv");
@@ -246,8 +236,11 @@ SweepOutcome run_sweep(const Plan& plan, const std::string& out_dir, const Runne
         const RunSpec& r = plan.runs[todo[k]];
         const RunContext ctx{plan.spec.name, r.index, plan.spec.save_detector, plan.spec.save_trajectories};
         const RunOutput out = plan.kind->run(plan.params_of(r), ctx);
-        for (const auto& [name, content] : out.files)
-          write_file_atomically(runs_dir / fmt::format("{:06d}.{}", r.index, name), content);
+        if (!out.files.empty()) {
+          OutputDir files(runs_dir);  // the run's files appear together, or not at all
+          for (const auto& [name, content] : out.files) files.write(fmt::format("{:06d}.{}", r.index, name), content);
+          files.commit();
+        }
         writer.append(run_row(plan, r, out));
         progress.tick();
       } catch (...) {
