@@ -48,7 +48,7 @@ std::unique_ptr<RingScenario> make_ring(int n, double share_cacc) {
   }
   const double length = -pos;
   r->lane = r->net.add_lane(r->net.add_link("ring"), length, 20.0);
-  r->net.lane(r->lane).next = r->lane;
+  r->net.connect(r->lane, r->lane);
   for (auto& x : r->x) x += length;
   return r;
 }
@@ -58,7 +58,7 @@ void run_bench(benchmark::State& state, double share_cacc) {
   const auto ring = make_ring(n, share_cacc);
   for (auto _ : state) {
     state.PauseTiming();
-    World w(ring->net, ring->classes, SimConfig{0.05});
+    World w(ring->net, ring->classes, SimConfig::with_dt(0.05));
     for (int k = 0; k < n; ++k) w.add_vehicle(ring->cls[k], ring->lane, ring->x[k], ring->v[k]);
     state.ResumeTiming();
     for (int s = 0; s < kStepsPerIteration; ++s) w.step();
@@ -82,12 +82,12 @@ void run_queue(benchmark::State& state, double share_cacc) {
   Network net;
   const LaneId lane = net.add_lane(net.add_link("queue"), 10.0 * n + 10.0, 20.0);
   const LaneId exit = net.add_lane(net.add_link("downstream"), 5000.0, 20.0);
-  net.lane(lane).next = exit;
+  net.connect(lane, exit);
   const std::vector<double> x0 = queue_positions(cls, classes);
   constexpr int kSteps = 4000;  // 200 s
   for (auto _ : state) {
     state.PauseTiming();
-    World w(net, classes, SimConfig{0.05});
+    World w(net, classes, SimConfig::with_dt(0.05));
     for (int k = 0; k < n; ++k) w.add_vehicle(cls[k], lane, 10.0 * n + 10.0 + x0[k], 0.0);
     state.ResumeTiming();
     for (int s = 0; s < kSteps; ++s) w.step();

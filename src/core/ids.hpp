@@ -24,5 +24,8 @@ using SignalId = Id<struct SignalTag>;
 using ClassId = Id<struct ClassTag>;
 using DetectorId = Id<struct DetectorTag>;
 using ObstacleId = Id<struct ObstacleTag>;
+using NodeId = Id<struct NodeTag>;
+using ConnectionId = Id<struct ConnectionTag>;
+using RouteId = Id<struct RouteTag>;
 
 }  // namespace psim

@@ -91,15 +91,15 @@ DischargeResult run_discharge(const DischargeConfig& cfg, const ClassTable& clas
   const double x_b = cfg.distance + kinematics(classes[ordinary].model).g_min + classes[ordinary].length;
   const double down_len = cfg.downstream == Downstream::kRed ? x_b + 1.0 : v_max * cfg.duration * 1.5 + 200.0;
   const LaneId d_lane = net.add_lane(down, down_len, v_max);
-  net.lane(a_lane).next = d_lane;
   const SignalId upstream = net.add_signal({"stop_bar", 0.0, {{cfg.duration + 1.0, "G"}}});
-  net.lane(a_lane).stop = StopLine{upstream, 0};
+  net.connect(a_lane, d_lane, 's', StopLine{upstream, 0});
   net.add_detector("stop_bar", d_lane, 0.0);
   if (cfg.downstream == Downstream::kRed) net.add_obstacle(d_lane, x_b, classes[ordinary].length);
 
   SimConfig sc;
   sc.dt = cfg.dt;
   sc.seed = mix64(hash_name(cfg.experiment) ^ cfg.seed);
+  sc.gridlock_time = std::numeric_limits<double>::infinity();  // standing behind the red light is the experiment
   World world(net, classes, sc);
   for (std::size_t k = 0; k < result.queue.size(); ++k)
     world.add_vehicle(result.queue[k], a_lane, approach_len + x0[k], 0.0);

@@ -1,5 +1,6 @@
 #include "net/network.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
 
@@ -15,7 +16,7 @@ double SignalProgram::cycle() const {
 
 char SignalProgram::state_at(double t, int link_index) const {
   const double c = cycle();
-  double tc = std::fmod(t + offset, c);
+  double tc = std::fmod(t - offset, c);
   if (tc < 0.0) tc += c;
   for (const auto& p : phases) {
     if (tc < p.duration) return p.state[static_cast<std::size_t>(link_index)];
@@ -24,9 +25,21 @@ char SignalProgram::state_at(double t, int link_index) const {
   return phases.back().state[static_cast<std::size_t>(link_index)];
 }
 
-LinkId Network::add_link(std::string id) {
-  links.push_back({std::move(id), {}});
-  return LinkId(static_cast<int>(links.size() - 1));
+NodeId Network::add_node(std::string id, double x, double y) {
+  Node n;
+  n.id = std::move(id);
+  n.x = x;
+  n.y = y;
+  nodes.push_back(std::move(n));
+  return NodeId(static_cast<int>(nodes.size() - 1));
+}
+
+LinkId Network::add_link(std::string id, NodeId from, NodeId to, bool internal) {
+  const LinkId lid(static_cast<int>(links.size()));
+  links.push_back({std::move(id), from, to, internal, {}});
+  if (from.valid() && from.index() < nodes.size()) nodes[from.index()].outgoing.push_back(lid);
+  if (to.valid() && to.index() < nodes.size()) nodes[to.index()].incoming.push_back(lid);
+  return lid;
 }
 
 LaneId Network::add_lane(LinkId link, double length, double speed_limit) {
@@ -41,6 +54,34 @@ LaneId Network::add_lane(LinkId link, double length, double speed_limit) {
   lanes.push_back(lane);
   l.lanes.push_back(id);
   return id;
+}
+
+ConnectionId Network::connect(LaneId from, LaneId to, char dir, std::optional<StopLine> stop, LaneId via) {
+  const ConnectionId id(static_cast<int>(connections.size()));
+  connections.push_back({from, to, via, dir, stop});
+  lane(from).out.push_back(id);
+  if (via.valid()) {
+    lane(via).in.push_back(id);
+    const ConnectionId inner(static_cast<int>(connections.size()));
+    connections.push_back({via, to, LaneId(), dir, std::nullopt});
+    lane(via).out.push_back(inner);
+    lane(to).in.push_back(inner);
+  } else {
+    lane(to).in.push_back(id);
+  }
+  return id;
+}
+
+double Network::link_length(LinkId id) const {
+  double len = 0.0;
+  for (LaneId l : links[id.index()].lanes) len = std::max(len, lane(l).length);
+  return len;
+}
+
+LinkId Network::find_link(const std::string& id) const {
+  for (std::size_t k = 0; k < links.size(); ++k)
+    if (links[k].id == id) return LinkId(static_cast<int>(k));
+  return LinkId();
 }
 
 SignalId Network::add_signal(SignalProgram program) {
@@ -75,23 +116,65 @@ void validate(const Network& net) {
           err(fmt::format("signal '{}' phase {} has unknown state character '{}'", s.id, i, c));
     }
   }
+  auto check_stop = [&](const std::string& where, const StopLine& sl) {
+    if (!sl.signal.valid() || sl.signal.index() >= net.signals.size()) {
+      err(fmt::format("{} has a stop line on a signal that does not exist", where));
+      return;
+    }
+    const auto& prog = net.signals[sl.signal.index()];
+    if (!prog.phases.empty() &&
+        (sl.link_index < 0 || static_cast<std::size_t>(sl.link_index) >= prog.phases.front().state.size()))
+      err(fmt::format("{} uses link index {} of signal '{}', which has {} links", where, sl.link_index, prog.id,
+                      prog.phases.front().state.size()));
+  };
   for (const auto& l : net.lanes) {
     if (!(l.length > 0.0) || !std::isfinite(l.length))
       err(fmt::format("lane '{}' has length {}; must be > 0", l.id, l.length));
     if (!(l.speed_limit > 0.0) || !std::isfinite(l.speed_limit))
       err(fmt::format("lane '{}' has speed limit {}; must be > 0", l.id, l.speed_limit));
-    if (l.next.valid() && !lane_ok(l.next)) err(fmt::format("lane '{}' has a successor that does not exist", l.id));
-    if (l.stop) {
-      const auto& sl = *l.stop;
-      if (!sl.signal.valid() || sl.signal.index() >= net.signals.size()) {
-        err(fmt::format("lane '{}' has a stop line on a signal that does not exist", l.id));
-      } else {
-        const auto& prog = net.signals[sl.signal.index()];
-        if (!prog.phases.empty() &&
-            (sl.link_index < 0 || static_cast<std::size_t>(sl.link_index) >= prog.phases.front().state.size()))
-          err(fmt::format("lane '{}' uses link index {} of signal '{}', which has {} links", l.id, sl.link_index,
-                          prog.id, prog.phases.front().state.size()));
+  }
+  for (const auto& c : net.connections) {
+    if (!lane_ok(c.from) || !lane_ok(c.to) || (c.via.valid() && !lane_ok(c.via))) {
+      err("a connection names a lane that does not exist");
+      continue;
+    }
+    const std::string where =
+        fmt::format("connection '{}' -> '{}'", net.lane(c.from).id, net.lane(c.to).id);
+    if (c.stop) check_stop(where, *c.stop);
+  }
+  if (!sink.empty()) sink.throw_if_any();
+  // Merging inside junctions is not modelled: a lane entered from several lanes must have
+  // them all on one signal, never two of them allowed to go (green or yellow) together.
+  for (const auto& l : net.lanes) {
+    if (l.in.size() < 2) continue;
+    std::vector<const Connection*> feeders;
+    for (ConnectionId cid : l.in) {
+      const Connection* c = &net.connection(cid);
+      // a junction lane's own connection: the movement is the one that enters the junction lane
+      if (!c->stop && net.lane(c->from).in.size() == 1 && net.link(net.lane(c->from).link).internal)
+        c = &net.connection(net.lane(c->from).in.front());
+      feeders.push_back(c);
+    }
+    const Connection& first = *feeders.front();
+    bool ok = true;
+    for (const Connection* c : feeders) ok = ok && c->stop && c->stop->signal == first.stop->signal;
+    if (!ok) {
+      err(fmt::format("lane '{}' is entered from {} lanes without one signal controlling them all; merging "
+                      "at junctions is not modelled",
+                      l.id, feeders.size()));
+      continue;
+    }
+    const auto& prog = net.signals[first.stop->signal.index()];
+    for (std::size_t p = 0; p < prog.phases.size(); ++p) {
+      int going = 0;
+      for (const Connection* c : feeders) {
+        const char s = prog.phases[p].state[static_cast<std::size_t>(c->stop->link_index)];
+        going += (!is_stop_state(s) || s == 'y') ? 1 : 0;
       }
+      if (going > 1)
+        err(fmt::format("signal '{}' phase {} lets {} movements into lane '{}' at once; merging at junctions is "
+                        "not modelled",
+                        prog.id, p, going, l.id));
     }
   }
   for (const auto& o : net.obstacles) {

@@ -1,11 +1,12 @@
-// The road network as index tables (CONVENTIONS "net"): links made of lanes, lane
-// successors, stop lines controlled by fixed-time signal programs, standing obstacles
-// and point detectors. Positions are lane-local: 0 at the lane start, `length` at its end
-// (where the stop line, if any, is).
+// The road network as index tables (CONVENTIONS "net"): nodes, links made of lanes,
+// lane-to-lane connections through junctions, fixed-time signal programs, standing
+// obstacles and point detectors. Positions are lane-local: 0 at the lane start, `length`
+// at its end (where the stop line of a controlled connection is).
 //
-// The layout follows what SUMO networks hold, so that a later reader can fill it in:
-// a link is an edge, a stop line names (signal, link index) and a signal program is a
-// list of phases with one state character per link index ('G', 'g', 'y', 'r', 'O').
+// The layout holds what SUMO networks hold, so that a reader of .net.xml can fill it in:
+// a link is an edge (junction-internal edges have `internal` set), a connection is SUMO's
+// <connection from fromLane to toLane via dir tl linkIndex>, and a signal program is a list
+// of phases with one state character per link index ('G', 'g', 'y', 'r', 'O').
 #pragma once
 #include <optional>
 #include <string>
@@ -22,7 +23,7 @@ struct SignalPhase {
 
 struct SignalProgram {
   std::string id;
-  double offset = 0.0;  // s, the program's time at t = 0 is -offset (SUMO's offset)
+  double offset = 0.0;  // s, phase 0 begins at t = offset (mod the cycle), as SUMO's offset
   std::vector<SignalPhase> phases;
 
   double cycle() const;
@@ -38,19 +39,41 @@ struct StopLine {
   int link_index = 0;
 };
 
+enum class NodeKind { kPriority, kTrafficLight };
+
+struct Node {
+  std::string id;
+  double x = 0.0, y = 0.0;  // m
+  NodeKind kind = NodeKind::kPriority;
+  SignalId signal;           // the program of a traffic-light node
+  std::vector<LinkId> incoming, outgoing;
+};
+
 struct Lane {
   std::string id;
   LinkId link;
-  int index = 0;              // 0 = rightmost
-  double length = 0.0;        // m
-  double speed_limit = 0.0;   // m/s
-  LaneId next;                // successor lane; invalid: vehicles leave the network at the end
-  std::optional<StopLine> stop;  // stop line at the lane end
+  int index = 0;             // 0 = rightmost
+  double length = 0.0;       // m
+  double speed_limit = 0.0;  // m/s
+  std::vector<ConnectionId> out;  // connections leaving this lane's end (the first: default successor)
+  std::vector<ConnectionId> in;   // connections whose next lane is this one
 };
 
 struct Link {
   std::string id;
+  NodeId from, to;        // invalid for links built without nodes (single-lane experiments)
+  bool internal = false;  // a lane inside a junction (SUMO's function="internal")
   std::vector<LaneId> lanes;
+};
+
+// A movement from the end of `from` to the start of `to`, through the junction lane `via`
+// if there is one. Vehicles on `from` that take it stop at its stop line when it holds.
+struct Connection {
+  LaneId from, to;
+  LaneId via;      // invalid: `to` follows `from` directly
+  char dir = 's';  // SUMO's dir: s(traight), l(eft), r(ight), t(urn), L, R (partial)
+  std::optional<StopLine> stop;
+  LaneId next() const { return via.valid() ? via : to; }
 };
 
 // A standing obstacle: its front at `pos` on `lane`, its tail at pos - length
@@ -69,20 +92,33 @@ struct Detector {
 };
 
 struct Network {
+  std::vector<Node> nodes;
   std::vector<Link> links;
   std::vector<Lane> lanes;
+  std::vector<Connection> connections;
   std::vector<SignalProgram> signals;
   std::vector<Obstacle> obstacles;
   std::vector<Detector> detectors;
 
-  LinkId add_link(std::string id);
+  NodeId add_node(std::string id, double x, double y);
+  LinkId add_link(std::string id, NodeId from = NodeId(), NodeId to = NodeId(), bool internal = false);
   LaneId add_lane(LinkId link, double length, double speed_limit);
+  // Connects `from` to `to` (through `via` when given; the junction lane then gets its own
+  // plain connection to `to`). Returns the connection from `from`.
+  ConnectionId connect(LaneId from, LaneId to, char dir = 's', std::optional<StopLine> stop = std::nullopt,
+                       LaneId via = LaneId());
   SignalId add_signal(SignalProgram program);
   DetectorId add_detector(std::string id, LaneId lane, double pos);
   void add_obstacle(LaneId lane, double pos, double length);
 
   const Lane& lane(LaneId id) const { return lanes[id.index()]; }
   Lane& lane(LaneId id) { return lanes[id.index()]; }
+  const Link& link(LinkId id) const { return links[id.index()]; }
+  const Connection& connection(ConnectionId id) const { return connections[id.index()]; }
+  // The link's length (its lanes' longest), m.
+  double link_length(LinkId id) const;
+  // Index of the link with this id, or an invalid id.
+  LinkId find_link(const std::string& id) const;
 };
 
 // Checks every reference and value; throws InputError with all problems found.

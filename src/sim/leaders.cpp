@@ -1,8 +1,9 @@
 // Phase "find leaders": for every vehicle, the nearest thing ahead from the state at t:
-// the vehicle ahead on its lane, a standing obstacle, a stop line that holds it, or,
-// for the first vehicle of a lane, the same beyond the lane end along successor lanes
-// up to the look-ahead distance. A red stop line is a standing virtual vehicle whose
-// tail lies g_min beyond the line, so that each vehicle stops with its front at the line.
+// the vehicle ahead on its lane, a standing obstacle, a stop line that holds it, the end
+// of a lane it must leave by a lane change, or, for the first vehicle of a lane, the same
+// beyond the lane end along the connections its route takes, up to the look-ahead
+// distance. A red stop line is a standing virtual vehicle whose tail lies g_min beyond the
+// line, so that each vehicle stops with its front at the line (issue 4, "Traffic on networks").
 #include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
@@ -13,9 +14,23 @@
 
 namespace psim {
 
-bool World::stop_line_blocks(const Lane& lane, VehicleId i, double dist_to_line) const {
-  if (!lane.stop) return false;
-  const char s = signal_state_[lane.stop->signal.index()][static_cast<std::size_t>(lane.stop->link_index)];
+ConnectionId World::next_connection(VehicleId i, LaneId lane_id, std::int32_t pos, bool* leaves) const {
+  const Lane& lane = net_.lane(lane_id);
+  const RouteId r = veh_.route[i.index()];
+  *leaves = false;
+  if (!r.valid() || net_.link(lane.link).internal) {
+    if (lane.out.empty()) *leaves = true;
+    return lane.out.empty() ? ConnectionId() : lane.out.front();
+  }
+  const auto& at = plans_[r.index()].at;
+  const ConnectionId c = at[static_cast<std::size_t>(pos)][static_cast<std::size_t>(lane.index)].conn;
+  if (!c.valid() && static_cast<std::size_t>(pos) + 1 == at.size()) *leaves = true;
+  return c;
+}
+
+bool World::stop_line_blocks(const Connection& c, VehicleId i, double dist_to_line) const {
+  if (!c.stop) return false;
+  const char s = signal_state_[c.stop->signal.index()][static_cast<std::size_t>(c.stop->link_index)];
   if (!is_stop_state(s)) return false;
   if (s != 'y') return true;
   // yellow: stop if the line can be reached at the comfortable deceleration b, else go
@@ -35,15 +50,21 @@ double World::obstacle_gap(std::size_t lane, double x) const {
 
 World::Ahead World::leader_beyond(LaneId lane_id, VehicleId i, double dist_to_end) const {
   const double g_min = kinematics(classes_[veh_.cls[i.index()]].model).g_min;
-  const Lane* lane = &net_.lane(lane_id);
-  double offset = dist_to_end;  // distance from the front of i to the end of `lane`
+  std::int32_t pos = veh_.route_pos[i.index()];
+  double offset = dist_to_end;  // distance from the front of i to the end of `lane_id`
   for (int hops = 0; hops < 64; ++hops) {
-    if (stop_line_blocks(*lane, i, offset)) {
-      return {VehicleId(), offset + g_min};
+    bool leaves = false;
+    const ConnectionId cid = next_connection(i, lane_id, pos, &leaves);
+    if (!cid.valid()) {
+      if (leaves) return {};
+      return {VehicleId(), offset + g_min};  // the lane ends for this route: stop at its end
     }
-    if (!lane->next.valid() || offset > cfg_.lookahead) return {};
-    const LaneId next_id = lane->next;
+    const Connection& c = net_.connection(cid);
+    if (stop_line_blocks(c, i, offset)) return {VehicleId(), offset + g_min};
+    if (offset > cfg_.lookahead) return {};
+    const LaneId next_id = c.next();
     const Lane& next = net_.lane(next_id);
+    if (!net_.link(next.link).internal) ++pos;
     // the rearmost vehicle and the rearmost obstacle of the next lane
     double best = std::numeric_limits<double>::infinity();
     const auto& order = lane_order_[next_id.index()];
@@ -63,7 +84,7 @@ World::Ahead World::leader_beyond(LaneId lane_id, VehicleId i, double dist_to_en
     }
     if (std::isfinite(best)) return {who, best};
     offset += next.length;
-    lane = &next;
+    lane_id = next_id;
   }
   return {};
 }

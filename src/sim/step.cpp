@@ -1,15 +1,18 @@
 // One simulation step: the only place the update order lives (CONVENTIONS "step").
 //   1. insert       vehicles whose departure step has come, if their entry point is free
 //   2. signals      every signal program's state at t
-//   3. leaders      nearest vehicle, obstacle or holding stop line ahead, from the state at t
-//   4. accelerate   every kernel from the state at t into `a` (synchronous update: nothing moves
+//   3. lane change  each vehicle every lc_every_ steps (staggered): mandatory or MOBIL, applied
+//                   one at a time in lane order so that no two vehicles take the same gap
+//   4. leaders      nearest vehicle, obstacle or holding stop line ahead, from the state at t
+//   5. accelerate   every kernel from the state at t into `a` (synchronous update: nothing moves
 //                   before every vehicle has its acceleration); phase 3 sorts the situations by
 //                   model, and each model's kernel then runs over its vehicles in one vectorized
 //                   loop (accel_batch.cpp)
-//   5. integrate    all vehicles move at once; lane changes at lane ends; exits; detectors
-//   6. ++step       t = step * dt is computed, never accumulated
+//   6. integrate    all vehicles move at once; moves across connections at lane ends; exits;
+//                   detectors; trip statistics and the gridlock watch
+//   7. ++step       t = step * dt is computed, never accumulated
 // Invariants are checked on the way: a NaN or infinite acceleration (phase 4), a negative
-// speed or non-finite position (phase 5), a negative gap (phase 3, and after the last step).
+// speed or non-finite position (phase 6), a negative gap (phase 4, and after the last step).
 #include <cmath>
 #include <fmt/format.h>
 
@@ -23,41 +26,10 @@ namespace psim {
 void World::step() {
   insert_departures();
   update_signals();
+  change_lanes();
   leaders_and_accelerations();
   integrate_and_move();
   ++ctx_.step;
-}
-
-void World::insert_departures() {
-  if (pending_.empty() || pending_.front().step > ctx_.step) return;
-  std::vector<Departure> still_waiting;
-  std::vector<char> lane_blocked(net_.lanes.size(), 0);
-  for (const Departure& d : pending_) {
-    if (d.step > ctx_.step) {
-      still_waiting.push_back(d);
-      continue;
-    }
-    // Policy: first come, first served per lane; a vehicle enters only if the vehicle
-    // behind which it would stand is at least its equilibrium gap g_min + v tau ahead.
-    bool fits = !lane_blocked[d.lane.index()];
-    if (fits) {
-      const Kinematics k = kinematics(classes_[d.cls].model);
-      for (VehicleId j : lane_order_[d.lane.index()]) {
-        const double tail = veh_.x[j.index()] - veh_.length[j.index()];
-        const double front = veh_.x[j.index()];
-        if (front >= d.x && tail - d.x < k.g_min + d.v * k.tau) fits = false;
-        if (front < d.x && d.x - classes_[d.cls].length - front < k.g_min) fits = false;
-      }
-    }
-    if (fits) {
-      add_vehicle(d.cls, d.lane, d.x, d.v);
-    } else {
-      if (d.step == ctx_.step) ++delayed_insertions_;
-      lane_blocked[d.lane.index()] = 1;
-      still_waiting.push_back(d);
-    }
-  }
-  pending_.swap(still_waiting);
 }
 
 void World::update_signals() {
@@ -70,9 +42,37 @@ void World::update_signals() {
   }
 }
 
+Situation World::situation_for(VehicleId i, const Ahead& ahead, double v_limit, ClassId* owner) const {
+  const std::size_t n = i.index();
+  const VehicleId lead = ahead.leader;
+  *owner = classes_.model_class(veh_.cls[n], lead.valid() ? veh_.cls[lead.index()] : ClassId());
+  Situation s;
+  s.v = veh_.v[n];
+  if (lead.valid()) {
+    s.v_l = veh_.v[lead.index()];
+    s.a_l = (s.v_l - veh_.v_prev[lead.index()]) * (1.0 / ctx_.dt);  // effective, over the last step
+  }
+  s.g = ahead.gap;
+  s.v_limit = v_limit;
+  s.dt = ctx_.dt;
+  s.has_leader = ahead.gap != kNoGap;
+  if (speed_model_[owner->index()]) {
+    // one independent draw per (seed, vehicle, step): same on any thread count
+    s.xi = RandomStream(cfg_.seed ^ mix64(static_cast<std::uint64_t>(n) * 0x100000001b3ULL +
+                                          static_cast<std::uint64_t>(ctx_.step)))
+               .uniform();
+  }
+  return s;
+}
+
+double World::accel_behind(VehicleId i, const Ahead& a, double v_limit) const {
+  ClassId owner;
+  const Situation s = situation_for(i, a, v_limit, &owner);
+  return accel(classes_[owner].model, s);
+}
+
 void World::leaders_and_accelerations() {
   const double dt = ctx_.dt;
-  const double inv_dt = 1.0 / dt;
   for (auto& b : batches_) b.clear();
   // Leaders, and each vehicle's situation into the batch of the model it uses now.
   for (std::size_t l = 0; l < lane_order_.size(); ++l) {
@@ -83,24 +83,8 @@ void World::leaders_and_accelerations() {
       const std::size_t n = i.index();
       const Ahead ahead = nearest_ahead(l, k);
       store_leader(i, ahead);
-      const VehicleId lead = ahead.leader;
-      const ClassId owner = classes_.model_class(veh_.cls[n], lead.valid() ? veh_.cls[lead.index()] : ClassId());
-      Situation s;
-      s.v = veh_.v[n];
-      if (lead.valid()) {
-        s.v_l = veh_.v[lead.index()];
-        s.a_l = (s.v_l - veh_.v_prev[lead.index()]) * inv_dt;  // effective, over the last step
-      }
-      s.g = ahead.gap;
-      s.v_limit = v_limit;
-      s.dt = dt;
-      s.has_leader = ahead.gap != kNoGap;
-      if (speed_model_[owner.index()]) {
-        // one independent draw per (seed, vehicle, step): same on any thread count
-        s.xi = RandomStream(cfg_.seed ^ mix64(static_cast<std::uint64_t>(n) * 0x100000001b3ULL +
-                                              static_cast<std::uint64_t>(ctx_.step)))
-                   .uniform();
-      }
+      ClassId owner;
+      const Situation s = situation_for(i, ahead, v_limit, &owner);
       batches_[owner.index()].push(i, s);
       veh_.speed_model[n] = speed_model_[owner.index()];
     }
@@ -127,9 +111,12 @@ void World::leaders_and_accelerations() {
 
 void World::integrate_and_move() {
   const double dt = ctx_.dt;
+  constexpr double kStopped = 0.1;  // m/s, SUMO's "waiting" speed
+  const auto gridlock_steps = static_cast<std::int32_t>(std::min(cfg_.gridlock_time / dt, 2e9));
   for (std::size_t l = 0; l < lane_order_.size(); ++l) {
     auto& order = lane_order_[l];
     const bool has_detectors = !lane_detectors_[l].empty();
+    const double v_limit = net_.lanes[l].speed_limit;
     for (const VehicleId i : order) {
       const std::size_t n = i.index();
       const double v0 = veh_.v[n];
@@ -145,12 +132,24 @@ void World::integrate_and_move() {
       veh_.v[n] = m.v1;
       veh_.x[n] = x0 + m.dx;
       if (has_detectors) detect(i, LaneId(static_cast<int>(l)), x0, x0 + m.dx, v0, a);
+      // trip statistics (SUMO's tripinfo definitions) and the gridlock watch
+      veh_.distance[n] += m.dx;
+      const double v_allowed = std::min(v_limit, class_v_max_[veh_.cls[n].index()]);
+      veh_.time_loss[n] += dt * std::max(0.0, 1.0 - m.v1 / v_allowed);
+      if (m.v1 < kStopped) {
+        veh_.waiting[n] += dt;
+        if (v0 >= kStopped) ++veh_.stops[n];
+        if (++veh_.standing[n] > gridlock_steps) gridlock(i);
+      } else {
+        veh_.standing[n] = 0;
+      }
     }
     vehicle_updates_ += static_cast<std::int64_t>(order.size());
   }
-  // Lane ends: the front vehicles of each lane that passed its end move on or leave.
-  // Lanes are handled one by one; a vehicle moved onto a later lane is not moved twice
-  // because it enters behind that lane's vehicles and its position is lane-local.
+  // Lane ends: the front vehicles of each lane that passed its end move on along the
+  // connection their route takes, or leave. Lanes are handled one by one; a vehicle moved
+  // onto a later lane is not moved twice because it enters behind that lane's vehicles and
+  // its position is lane-local.
   for (std::size_t l = 0; l < lane_order_.size(); ++l) {
     auto& order = lane_order_[l];
     std::size_t passed = 0;
@@ -166,20 +165,35 @@ void World::integrate_and_move() {
       bool left = false;
       while (x > net_.lane(lane).length) {
         const double len = net_.lane(lane).length;
-        const LaneId next = net_.lane(lane).next;
-        if (!next.valid()) {
+        bool leaves = false;
+        const ConnectionId cid = next_connection(i, lane, veh_.route_pos[n], &leaves);
+        if (leaves) {
           left = true;
           break;
         }
+        if (!cid.valid()) {
+          // the lane ends for this route and the vehicle stopped at its end (up to rounding)
+          constexpr double kOvershoot = 1e-6;  // m
+          if (x - len > kOvershoot)
+            throw InvariantViolation(fmt::format(
+                "vehicle {} drove {:.6f} m past the end of lane '{}', which does not continue on its route",
+                i.value, x - len, net_.lane(lane).id));
+          veh_.distance[n] -= x - len;
+          x = len;
+          break;
+        }
+        const LaneId next = net_.connection(cid).next();
         x -= len;
         from -= len;
         lane = next;
+        if (!net_.link(net_.lane(next).link).internal && veh_.route[n].valid()) ++veh_.route_pos[n];
         // detectors on the lanes entered this step
         if (!lane_detectors_[lane.index()].empty()) detect(i, lane, from, x, veh_.v_prev[n], veh_.a[n]);
       }
       if (left) {
         veh_.active[n] = 0;
         veh_.arrive_step[n] = ctx_.step + 1;
+        arrivals_.push_back(i);
         continue;
       }
       veh_.x[n] = x;
@@ -187,6 +201,18 @@ void World::integrate_and_move() {
       insert_sorted(lane, i);
     }
   }
+}
+
+void World::gridlock(VehicleId i) const {
+  const std::size_t n = i.index();
+  const Lane& lane = net_.lane(veh_.lane[n]);
+  const Link& link = net_.link(lane.link);
+  const std::string node = link.to.valid() ? net_.nodes[link.to.index()].id : std::string("(none)");
+  throw Gridlock(fmt::format(
+      "gridlock at t = {:.2f} s: vehicle {} (class {}, trip {}) has stood for {:.0f} s on lane '{}' at x = {:.2f} of "
+      "{:.2f} m, before node '{}', {} vehicles queued on the lane",
+      ctx_.t(), i.value, classes_[veh_.cls[n]].name, veh_.trip[n], cfg_.gridlock_time, lane.id, veh_.x[n],
+      lane.length, node, lane_order_[veh_.lane[n].index()].size()));
 }
 
 }  // namespace psim

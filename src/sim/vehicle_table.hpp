@@ -29,10 +29,24 @@ struct VehicleTable {
   std::vector<VehicleId> leader;  // leading vehicle; invalid for an obstacle, a stop line or none
   std::vector<double> gap;        // m, to the leader's tail (obstacle, virtual stop vehicle); inf: none
 
-  // Cold bookkeeping.
+  // Route: the link sequence it follows and its position on it (invalid route: the
+  // vehicle takes each lane's first connection and leaves where there is none).
+  std::vector<RouteId> route;
+  std::vector<std::int32_t> route_pos;  // index in the route of the current link (or of the
+                                        // last one before the junction lane it is on)
+
+  // Cold bookkeeping: the trip record (io/trip_output) and the gridlock watch.
   std::vector<std::uint8_t> active;  // 0 once the vehicle has left the network
-  std::vector<Step> depart_step;
+  std::vector<std::int32_t> trip;    // demand index (same across scenario variants), -1: none
+  std::vector<Step> planned_depart;  // the departure step asked for
+  std::vector<Step> depart_step;     // the step it entered (later when the entry was occupied)
   std::vector<Step> arrive_step;     // -1 while in the network
+  std::vector<double> distance;      // m driven since insertion
+  std::vector<double> time_loss;     // s, integral of 1 - v / v_allowed (SUMO's timeLoss)
+  std::vector<double> waiting;       // s with v < 0.1 m/s (SUMO's waitingTime)
+  std::vector<std::int32_t> stops;   // times the speed fell below 0.1 m/s
+  std::vector<std::int32_t> standing;     // consecutive steps below 0.1 m/s (gridlock watch)
+  std::vector<Step> last_lane_change;     // step of the last lane change, -1: none
 
   std::size_t size() const { return x.size(); }
 
@@ -49,9 +63,19 @@ struct VehicleTable {
     speed_model.push_back(0);
     leader.push_back(VehicleId());
     gap.push_back(std::numeric_limits<double>::infinity());
+    route.push_back(RouteId());
+    route_pos.push_back(0);
     active.push_back(1);
+    trip.push_back(-1);
+    planned_depart.push_back(now);
     depart_step.push_back(now);
     arrive_step.push_back(-1);
+    distance.push_back(0.0);
+    time_loss.push_back(0.0);
+    waiting.push_back(0.0);
+    stops.push_back(0);
+    standing.push_back(0);
+    last_lane_change.push_back(-1);
     return id;
   }
 };

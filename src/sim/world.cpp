@@ -26,7 +26,16 @@ World::World(const Network& net, const ClassTable& classes, SimConfig cfg)
   last_crossing_t_.assign(net_.detectors.size(), std::numeric_limits<double>::quiet_NaN());
   signal_state_.resize(net_.signals.size());
   batches_.resize(classes_.size());
-  for (const auto& c : classes_.all()) speed_model_.push_back(kind(c.model) == ModelKind::kNextSpeed ? 1 : 0);
+  for (const auto& c : classes_.all()) {
+    speed_model_.push_back(kind(c.model) == ModelKind::kNextSpeed ? 1 : 0);
+    class_v_max_.push_back(kinematics(c.model).v_max);
+  }
+  if (!(cfg_.gridlock_time > 0.0)) throw InputError(fmt::format("gridlock time = {} must be > 0", cfg_.gridlock_time));
+  const LaneChangeConfig& lc = cfg_.lane_change;
+  if (!(lc.interval > 0.0) || !(lc.cooldown >= 0.0) || !(lc.mandatory_distance >= 0.0) ||
+      !(lc.mobil.b_safe > 0.0) || !(lc.mobil.politeness >= 0.0))
+    throw InputError("lane change: interval and b_safe must be > 0; cooldown, mandatory distance and politeness >= 0");
+  lc_every_ = std::max<Step>(1, static_cast<Step>(std::llround(lc.interval / cfg_.dt)));
   update_signals();
 }
 
@@ -38,19 +47,37 @@ void World::insert_sorted(LaneId lane, VehicleId i) {
     std::swap(order[k - 1], order[k]);
 }
 
-VehicleId World::add_vehicle(ClassId cls, LaneId lane, double x, double v) {
+RouteId World::add_route(Route route) {
+  for (LinkId l : route.links)
+    if (!l.valid() || l.index() >= net_.links.size() || net_.link(l).internal)
+      throw InputError(fmt::format("route '{}' names a link that does not exist or is inside a junction", route.id));
+  plans_.push_back(plan_route(net_, route));
+  routes_.push_back(std::move(route));
+  return RouteId(static_cast<int>(routes_.size() - 1));
+}
+
+VehicleId World::add_vehicle(ClassId cls, LaneId lane, double x, double v, RouteId route) {
   if (!cls.valid() || cls.index() >= classes_.size()) throw InputError("add_vehicle: unknown class id");
   if (!lane.valid() || lane.index() >= net_.lanes.size()) throw InputError("add_vehicle: unknown lane id");
   const Lane& l = net_.lane(lane);
   if (!(x >= 0.0 && x <= l.length) || !(v >= 0.0) || !std::isfinite(v))
     throw InputError(fmt::format("vehicle at x = {} m, v = {} m/s does not fit lane '{}' of length {} m", x, v,
                                  l.id, l.length));
+  if (route.valid() && (route.index() >= routes_.size() || routes_[route.index()].links.front() != l.link))
+    throw InputError(fmt::format("vehicle on lane '{}' is not on the first link of its route", l.id));
   const VehicleId id = veh_.push(cls, lane, x, v, classes_[cls].length, ctx_.step);
+  veh_.route[id.index()] = route;
   insert_sorted(lane, id);
   return id;
 }
 
 void World::schedule(const Departure& d) {
+  if (!d.cls.valid() || d.cls.index() >= classes_.size()) throw InputError("schedule: unknown class id");
+  if (d.route.valid() ? d.route.index() >= routes_.size() : !d.lane.valid())
+    throw InputError("schedule: a departure needs a known route or a lane");
+  if (d.lane.valid() && (d.lane.index() >= net_.lanes.size() ||
+                         (d.route.valid() && net_.lane(d.lane).link != routes_[d.route.index()].links.front())))
+    throw InputError("schedule: the departure lane is not on the first link of the route");
   auto it = std::upper_bound(pending_.begin(), pending_.end(), d.step,
                              [](Step s, const Departure& e) { return s < e.step; });
   pending_.insert(it, d);

@@ -7,19 +7,46 @@
 #include <string>
 #include <vector>
 
+#include "core/diag.hpp"
 #include "core/ids.hpp"
 #include "core/time.hpp"
+#include "model/lane_change/mobil.hpp"
 #include "model/vehicle_class.hpp"
 #include "net/network.hpp"
+#include "net/route.hpp"
 #include "sim/accel_batch.hpp"
 #include "sim/vehicle_table.hpp"
 
 namespace psim {
 
+// Lane changing (sim/lane_change.cpp): MOBIL for discretionary changes, and mandatory
+// changes towards the lanes that continue on the route.
+struct LaneChangeConfig {
+  bool enabled = true;
+  MobilParams mobil;
+  double interval = 0.5;             // s, each vehicle considers a change this often (staggered)
+  double cooldown = 3.0;             // s, no discretionary change this soon after the last one
+  double mandatory_distance = 250.0; // m, a lane that leaves the route within this is left
+};
+
 struct SimConfig {
   double dt = 0.05;          // s, step length
   double lookahead = 1000.0; // m, how far ahead leaders are searched across lanes
   std::uint64_t seed = 0;    // key of the random stream of stochastic models (Krauss dawdling)
+  LaneChangeConfig lane_change;
+  double gridlock_time = 300.0;  // s, a vehicle standing this long stops the run as gridlock
+
+  static SimConfig with_dt(double dt) {
+    SimConfig c;
+    c.dt = dt;
+    return c;
+  }
+};
+
+// The run stopped because a vehicle stood still for gridlock_time; says where.
+class Gridlock : public InvariantViolation {
+ public:
+  using InvariantViolation::InvariantViolation;
 };
 
 // One front-bumper crossing of a point detector (SPEC section 3).
@@ -39,9 +66,11 @@ struct Crossing {
 struct Departure {
   Step step;
   ClassId cls;
-  LaneId lane;
-  double x;  // m
-  double v;  // m/s
+  LaneId lane;                // invalid: the best lane of the route's first link
+  double x = -1.0;            // m, front position; < 0: the vehicle's length (tail at the lane start)
+  double v = -1.0;            // m/s; < 0: the fastest safe speed up to the speed limit
+  RouteId route = RouteId();  // invalid: no route (follow first connections)
+  std::int32_t trip = -1;     // demand index, kept in the trip record
 };
 
 class World {
@@ -49,7 +78,9 @@ class World {
   World(const Network& net, const ClassTable& classes, SimConfig cfg);
 
   // Place a vehicle now (initial conditions). Throws InputError if it overlaps.
-  VehicleId add_vehicle(ClassId cls, LaneId lane, double x, double v);
+  VehicleId add_vehicle(ClassId cls, LaneId lane, double x, double v, RouteId route = RouteId());
+  // A route vehicles can follow; throws InputError if its links are not connected.
+  RouteId add_route(Route route);
   // Insert a vehicle at its departure step, or later if its entry point is occupied.
   void schedule(const Departure& d);
 
@@ -64,9 +95,18 @@ class World {
   const std::vector<Crossing>& crossings() const { return crossings_; }
   const std::vector<VehicleId>& lane_order(LaneId l) const { return lane_order_[l.index()]; }
 
+  const std::vector<Route>& routes() const { return routes_; }
+  const RoutePlan& plan(RouteId r) const { return plans_[r.index()]; }
+  // Vehicles that left the network, in the order they left.
+  const std::vector<VehicleId>& arrivals() const { return arrivals_; }
+
   std::int64_t vehicle_updates() const { return vehicle_updates_; }
   std::int64_t delayed_insertions() const { return delayed_insertions_; }
+  std::int64_t lane_changes() const { return lane_changes_; }
   std::size_t waiting() const { return pending_.size(); }
+  std::size_t inserted() const { return veh_.size(); }
+  std::size_t arrived() const { return arrivals_.size(); }
+  std::size_t in_network() const { return veh_.size() - arrivals_.size(); }
 
   // The leader table for the current state; also checks "no collision".
   void find_leaders();
@@ -79,6 +119,9 @@ class World {
   };
   static constexpr double kNoGap = std::numeric_limits<double>::infinity();
   Ahead nearest_ahead(std::size_t l, std::size_t k) const;
+  // The nearest thing ahead of vehicle i if its front were at x on lane l, where
+  // `first_ahead` is the index in l's order of the first vehicle with position >= x.
+  Ahead ahead_at(LaneId l, double x, VehicleId i, std::size_t first_ahead) const;
   // Records the leader columns; a negative gap is a collision (InvariantViolation).
   void store_leader(VehicleId i, Ahead a) {
     constexpr double kTolerance = 1e-9;  // m, rounding allowance of the no-collision check
@@ -90,17 +133,31 @@ class World {
   // Phases (step.cpp).
   void insert_departures();
   void update_signals();
+  void change_lanes();
   void leaders_and_accelerations();
   void integrate_and_move();
   // Detectors on `lane` crossed while the front moved over [from, to) in lane coordinates.
   void detect(VehicleId i, LaneId lane, double from, double to, double v0, double a);
 
   // Helpers (leaders.cpp).
-  bool stop_line_blocks(const Lane& lane, VehicleId i, double dist_to_line) const;
+  // The connection vehicle i takes at the end of `lane` when it is at route position pos;
+  // invalid: none (`leaves` tells whether it leaves the network there or must change lanes).
+  ConnectionId next_connection(VehicleId i, LaneId lane, std::int32_t pos, bool* leaves) const;
+  bool stop_line_blocks(const Connection& c, VehicleId i, double dist_to_line) const;
   double obstacle_gap(std::size_t lane, double x) const;
   Ahead leader_beyond(LaneId lane, VehicleId i, double dist_to_end) const;
+  // What the kernel of vehicle i sees behind `a` on a lane with speed limit v_limit, and
+  // the class whose model it uses there; accel_behind evaluates it (lane changes).
+  Situation situation_for(VehicleId i, const Ahead& a, double v_limit, ClassId* owner) const;
+  double accel_behind(VehicleId i, const Ahead& a, double v_limit) const;
   void insert_sorted(LaneId lane, VehicleId i);
+  // Lane changing (lane_change.cpp).
+  void consider_lane_change(VehicleId i);
+  bool try_change(VehicleId i, std::size_t k, int target, bool mandatory);
+  // Insertion (insert.cpp).
+  bool try_insert(const Departure& d);
   [[noreturn]] void collision(VehicleId i, VehicleId j, double gap) const;
+  [[noreturn]] void gridlock(VehicleId i) const;
 
   const Network& net_;
   const ClassTable& classes_;
@@ -114,10 +171,16 @@ class World {
   std::vector<double> last_crossing_t_;                  // per detector
   std::vector<Crossing> crossings_;
   std::vector<Departure> pending_;                       // sorted by step
+  std::vector<Route> routes_;
+  std::vector<RoutePlan> plans_;
+  std::vector<VehicleId> arrivals_;
   std::vector<SituationBatch> batches_;                  // per class: the vehicles using its model
   std::vector<std::uint8_t> speed_model_;                // per class: 1 if its model is speed-based
+  std::vector<double> class_v_max_;                      // per class: desired speed (time loss)
   std::int64_t vehicle_updates_ = 0;
   std::int64_t delayed_insertions_ = 0;
+  std::int64_t lane_changes_ = 0;
+  Step lc_every_ = 1;  // steps between two lane-change considerations of one vehicle
 };
 
 // Inline: the common case (a vehicle ahead on the same lane, no obstacle) is a subtraction.
@@ -132,6 +195,19 @@ inline World::Ahead World::nearest_ahead(std::size_t l, std::size_t k) const {
     if (g <= a.gap) a = {j, g};
   } else if (a.gap == kNoGap) {
     a = leader_beyond(LaneId(static_cast<int>(l)), order[k], net_.lanes[l].length - x);
+  }
+  return a;
+}
+
+inline World::Ahead World::ahead_at(LaneId l, double x, VehicleId i, std::size_t first_ahead) const {
+  Ahead a;
+  if (!lane_obstacles_[l.index()].empty()) a.gap = obstacle_gap(l.index(), x);
+  if (first_ahead > 0) {
+    const VehicleId j = lane_order_[l.index()][first_ahead - 1];
+    const double g = veh_.x[j.index()] - veh_.length[j.index()] - x;
+    if (g <= a.gap) a = {j, g};
+  } else if (a.gap == kNoGap) {
+    a = leader_beyond(l, i, net_.lane(l).length - x);
   }
   return a;
 }

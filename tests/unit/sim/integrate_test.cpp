@@ -65,7 +65,7 @@ struct OneLane {
     VehicleClassSpec s{"test", "T", model, std::move(params), 5.0, false, ""};
     classes = build_class_table({s}, "");
     lane = net.add_lane(net.add_link("L"), length, 20.0);
-    if (ring) net.lane(lane).next = lane;
+    if (ring) net.connect(lane, lane);
   }
 };
 
@@ -75,7 +75,7 @@ TEST(Engine, FreeStartMatchesClosedForm) {
   for (double dt : kSteps) {
     OneLane w("iidm-paper", {{"delta2", 50.0}, {"a_max", 1.5}}, 1000.0);
     w.net.add_detector("d", w.lane, 3.0);
-    World world(w.net, w.classes, SimConfig{dt});
+    World world(w.net, w.classes, SimConfig::with_dt(dt));
     world.add_vehicle(ClassId(0), w.lane, 0.0, 0.0);
     const int n = static_cast<int>(std::lround(6.0 / dt));
     world.run(n);
@@ -94,7 +94,7 @@ TEST(Engine, EmergencyStopInsideTheStep) {
   for (double dt : kSteps) {
     OneLane w("idm", {}, 100.0);
     w.net.add_obstacle(w.lane, 16.0, 5.0);  // tail at 11 m
-    World world(w.net, w.classes, SimConfig{dt});
+    World world(w.net, w.classes, SimConfig::with_dt(dt));
     world.add_vehicle(ClassId(0), w.lane, 5.0, 10.0);  // gap 6 m at 10 m/s
     world.run(static_cast<int>(std::lround(3.0 / dt)));
     EXPECT_NEAR(world.vehicles().x[0], 5.0 + 100.0 / 18.0, 1e-9) << dt;
@@ -104,7 +104,7 @@ TEST(Engine, EmergencyStopInsideTheStep) {
 
 TEST(Engine, CollisionStopsTheRunNamingVehicleAndStep) {
   OneLane w("idm", {}, 100.0);
-  World world(w.net, w.classes, SimConfig{0.05});
+  World world(w.net, w.classes, SimConfig::with_dt(0.05));
   world.add_vehicle(ClassId(0), w.lane, 50.0, 0.0);
   world.add_vehicle(ClassId(0), w.lane, 47.0, 0.0);  // overlaps: gap -2 m
   try {
@@ -122,7 +122,7 @@ TEST(Engine, CollisionStopsTheRunNamingVehicleAndStep) {
 // collides, and with equal spacing all settle at the equilibrium speed of that spacing.
 TEST(Engine, RingRoadLeadersWrapAround) {
   OneLane w("iidm-paper", {{"delta1", 8.0}, {"delta2", 4.0}}, 400.0, true);
-  World world(w.net, w.classes, SimConfig{0.05});
+  World world(w.net, w.classes, SimConfig::with_dt(0.05));
   for (int k = 0; k < 10; ++k) world.add_vehicle(ClassId(0), w.lane, 400.0 - 40.0 * k - 1.0, 0.0);
   world.run(20 * 60 * 5);  // 5 minutes
   ASSERT_EQ(world.lane_order(w.lane).size(), 10u);
@@ -135,11 +135,10 @@ TEST(Engine, RingRoadLeadersWrapAround) {
 TEST(Engine, RedStopLineHoldsThenGreenReleases) {
   OneLane w("iidm-paper", {{"delta1", 8.0}, {"delta2", 4.0}}, 200.0);
   const LaneId after = w.net.add_lane(w.net.add_link("M"), 500.0, 20.0);
-  w.net.lane(w.lane).next = after;
   const SignalId s = w.net.add_signal({"tl", 0.0, {{60.0, "r"}, {60.0, "G"}}});
-  w.net.lane(w.lane).stop = StopLine{s, 0};
+  w.net.connect(w.lane, after, 's', StopLine{s, 0});
   w.net.add_detector("bar", after, 0.0);
-  World world(w.net, w.classes, SimConfig{0.05});
+  World world(w.net, w.classes, SimConfig::with_dt(0.05));
   world.add_vehicle(ClassId(0), w.lane, 0.0, 10.0);
   world.run(20 * 59);
   EXPECT_TRUE(world.crossings().empty());
@@ -153,9 +152,9 @@ TEST(Engine, RedStopLineHoldsThenGreenReleases) {
 
 TEST(Engine, DelayedInsertionWhenTheEntryIsOccupied) {
   OneLane w("iidm-paper", {}, 500.0);
-  World world(w.net, w.classes, SimConfig{0.05});
+  World world(w.net, w.classes, SimConfig::with_dt(0.05));
   world.add_vehicle(ClassId(0), w.lane, 6.0, 0.0);  // standing near the entry
-  world.schedule({0, ClassId(0), w.lane, 0.0, 0.0});
+  world.schedule({0, ClassId(0), w.lane, 0.0, 0.0, RouteId(), -1});
   world.step();
   EXPECT_EQ(world.waiting(), 1u);
   EXPECT_EQ(world.delayed_insertions(), 1);
