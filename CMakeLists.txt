@@ -34,15 +34,27 @@ find_package(Threads REQUIRED)
 # The library: src/{core,model,net,sim,io,exp}; dependencies run one way
 # core <- model <- net <- sim <- io <- exp (CONVENTIONS).
 file(GLOB_RECURSE PSIM_SOURCES CONFIGURE_DEPENDS src/*.cpp)
-# The paper's scenarios, embedded so that `platoonsim reproduce` needs no files beside it.
+# The paper's sweep files and the network scenarios, embedded so that `platoonsim reproduce`
+# and `platoonsim run NAME` need no files beside the binary.
 file(GLOB PSIM_PAPER_SCENARIOS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/scenarios/paper/*.toml)
-set(PSIM_EMBEDDED ${CMAKE_BINARY_DIR}/generated/embedded_scenarios.cpp)
+file(GLOB PSIM_NETWORK_SCENARIOS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/scenarios/arterial/*.toml)
+set(PSIM_EMBEDDED ${CMAKE_BINARY_DIR}/generated/embedded_scenarios.cpp
+                  ${CMAKE_BINARY_DIR}/generated/embedded_networks.cpp)
 add_custom_command(
-  OUTPUT ${PSIM_EMBEDDED}
-  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${PSIM_EMBEDDED} "-DFILES=${PSIM_PAPER_SCENARIOS}" -P
+  OUTPUT ${CMAKE_BINARY_DIR}/generated/embedded_scenarios.cpp
+  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${CMAKE_BINARY_DIR}/generated/embedded_scenarios.cpp
+          -DFUNCTION=embedded_paper_scenarios "-DFILES=${PSIM_PAPER_SCENARIOS}" -P
           ${CMAKE_SOURCE_DIR}/cmake/embed_files.cmake
   DEPENDS ${PSIM_PAPER_SCENARIOS} ${CMAKE_SOURCE_DIR}/cmake/embed_files.cmake
   COMMENT "Embedding scenarios/paper/*.toml"
+  VERBATIM)
+add_custom_command(
+  OUTPUT ${CMAKE_BINARY_DIR}/generated/embedded_networks.cpp
+  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${CMAKE_BINARY_DIR}/generated/embedded_networks.cpp
+          -DFUNCTION=embedded_network_scenarios "-DFILES=${PSIM_NETWORK_SCENARIOS}" -P
+          ${CMAKE_SOURCE_DIR}/cmake/embed_files.cmake
+  DEPENDS ${PSIM_NETWORK_SCENARIOS} ${CMAKE_SOURCE_DIR}/cmake/embed_files.cmake
+  COMMENT "Embedding scenarios/arterial/*.toml"
   VERBATIM)
 add_library(platoonsim_core STATIC ${PSIM_SOURCES} ${PSIM_EMBEDDED})
 target_include_directories(platoonsim_core PUBLIC src)

@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <filesystem>
 
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
 #include "core/diag.hpp"
 
 namespace psim {
@@ -24,6 +27,22 @@ std::vector<SweepSpec> load_paper_scenarios(const std::string& dir) {
   }
   std::sort(specs.begin(), specs.end(), [](const SweepSpec& a, const SweepSpec& b) { return a.file < b.file; });
   return specs;
+}
+
+ScenarioSpec load_network_scenario(const std::string& path_or_name) {
+  if (std::filesystem::exists(path_or_name)) return read_scenario_file(path_or_name);
+  std::vector<std::string> names;
+  for (const auto& f : embedded_network_scenarios()) {
+    std::string name = f.name;
+    name = name.substr(0, name.rfind('.'));
+    if (name == path_or_name || f.name == path_or_name)
+      return parse_scenario_toml(f.content, std::string("scenarios/arterial/") + f.name);
+    names.push_back(name);
+  }
+  Diagnostic d = unknown_name("scenario", path_or_name, names);
+  d.message = fmt::format("'{}' is neither a scenario file nor an embedded scenario ({})", path_or_name,
+                          fmt::join(names, ", "));
+  throw InputError(d);
 }
 
 }  // namespace psim

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "io/scenario_file.hpp"
 #include "io/sweep_file.hpp"
 
 namespace psim {
@@ -14,6 +15,10 @@ struct EmbeddedFile {
 };
 
 const std::vector<EmbeddedFile>& embedded_paper_scenarios();
+const std::vector<EmbeddedFile>& embedded_network_scenarios();  // scenarios/arterial/*.toml
+
+// A network scenario by path, or by the name of an embedded one ("arterial").
+ScenarioSpec load_network_scenario(const std::string& path_or_name);
 
 // Every sweep of the set, sorted by file name: embedded ones, or DIR/*.toml.
 std::vector<SweepSpec> load_paper_scenarios(const std::string& dir);

@@ -69,22 +69,26 @@ bool World::try_insert(const Departure& d) {
 }
 
 void World::insert_departures() {
-  if (pending_.empty() || pending_.front().step > ctx_.step) return;
-  std::vector<Departure> still_waiting;
+  // the ones already waiting first, then those due now, each in order
+  while (next_pending_ < pending_.size() && pending_[next_pending_].step <= ctx_.step)
+    waiting_.push_back(pending_[next_pending_++]);
+  if (next_pending_ == pending_.size() && next_pending_ > 0) {
+    pending_.clear();
+    next_pending_ = 0;
+  }
+  if (waiting_.empty()) return;
   std::vector<char> lane_blocked(net_.lanes.size(), 0), link_blocked(net_.links.size(), 0);
-  for (const Departure& d : pending_) {
-    if (d.step > ctx_.step) {
-      still_waiting.push_back(d);
-      continue;
-    }
+  std::size_t kept = 0;
+  for (std::size_t k = 0; k < waiting_.size(); ++k) {
+    const Departure& d = waiting_[k];
     char* blocked = d.lane.valid() ? &lane_blocked[d.lane.index()]
                                    : &link_blocked[routes_[d.route.index()].links.front().index()];
     if (!*blocked && try_insert(d)) continue;
     if (d.step == ctx_.step) ++delayed_insertions_;
     *blocked = 1;
-    still_waiting.push_back(d);
+    waiting_[kept++] = d;
   }
-  pending_.swap(still_waiting);
+  waiting_.resize(kept);
 }
 
 }  // namespace psim

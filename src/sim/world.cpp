@@ -78,7 +78,8 @@ void World::schedule(const Departure& d) {
   if (d.lane.valid() && (d.lane.index() >= net_.lanes.size() ||
                          (d.route.valid() && net_.lane(d.lane).link != routes_[d.route.index()].links.front())))
     throw InputError("schedule: the departure lane is not on the first link of the route");
-  auto it = std::upper_bound(pending_.begin(), pending_.end(), d.step,
+  if (d.step < ctx_.step) throw InputError("schedule: the departure step has passed");
+  auto it = std::upper_bound(pending_.begin() + static_cast<std::ptrdiff_t>(next_pending_), pending_.end(), d.step,
                              [](Step s, const Departure& e) { return s < e.step; });
   pending_.insert(it, d);
 }

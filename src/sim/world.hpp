@@ -103,7 +103,9 @@ class World {
   std::int64_t vehicle_updates() const { return vehicle_updates_; }
   std::int64_t delayed_insertions() const { return delayed_insertions_; }
   std::int64_t lane_changes() const { return lane_changes_; }
-  std::size_t waiting() const { return pending_.size(); }
+  // Departures that are due but wait for room at their entry, and those not yet due.
+  std::size_t waiting() const { return waiting_.size(); }
+  std::size_t not_yet_due() const { return pending_.size() - next_pending_; }
   std::size_t inserted() const { return veh_.size(); }
   std::size_t arrived() const { return arrivals_.size(); }
   std::size_t in_network() const { return veh_.size() - arrivals_.size(); }
@@ -170,7 +172,9 @@ class World {
   std::vector<std::string> signal_state_;                // per signal, state string at t
   std::vector<double> last_crossing_t_;                  // per detector
   std::vector<Crossing> crossings_;
-  std::vector<Departure> pending_;                       // sorted by step
+  std::vector<Departure> pending_;                       // sorted by step; [next_pending_, end) not yet due
+  std::size_t next_pending_ = 0;
+  std::vector<Departure> waiting_;                       // due, waiting for room, in order
   std::vector<Route> routes_;
   std::vector<RoutePlan> plans_;
   std::vector<VehicleId> arrivals_;

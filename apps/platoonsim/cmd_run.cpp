@@ -1,0 +1,81 @@
+// platoonsim run SCENARIO --out DIR: one network scenario (issue 4; docs/scenarios.md).
+#include <fmt/format.h>
+#include <iostream>
+#include <memory>
+
+#include "command.hpp"
+#include "core/diag.hpp"
+#include "exp/network_output.hpp"
+#include "exp/network_scenario.hpp"
+#include "exp/scenarios.hpp"
+
+namespace psim::app {
+
+namespace {
+
+struct RunOptions {
+  ClassOptions classes;
+  std::string scenario, out;
+  double share = -1.0;
+  std::string equipped;
+  bool json = false;
+  bool no_trajectories = false;
+  const CLI::Option* preset = nullptr;
+};
+
+int run(RunOptions& o) {
+  const ScenarioSpec spec = load_network_scenario(o.scenario);
+  if (o.preset->count() == 0) o.classes.preset = spec.preset;
+  const ClassTable classes = o.classes.build();
+  if (!o.equipped.empty()) classes.find(o.equipped);
+  std::unique_ptr<OutputDir> out;
+  if (!o.out.empty()) out = std::make_unique<OutputDir>(o.out);
+  NetworkRunOptions opt;
+  opt.share = o.share;
+  opt.equipped_class = o.equipped;
+  opt.record_trajectories = !o.no_trajectories;
+  const NetworkRunResult r = run_network(spec, classes, opt);
+  if (out) {
+    write_network_outputs(*out, r, spec);
+    out->commit();
+  }
+  if (o.json) {
+    std::cout << network_summary_json(r).dump(2) << "\n";
+    return 0;
+  }
+  std::cout << fmt::format("scenario {}: {} % {} vehicles, {:.0f} s simulated in {:.2f} s ({:.1f} M vehicle-updates/s)\n",
+                           r.scenario, r.share, r.equipped_class, r.sim_time, r.wall_s,
+                           r.wall_s > 0 ? 1e-6 * static_cast<double>(r.vehicle_updates) / r.wall_s : 0.0);
+  std::cout << fmt::format("trips: {} in the demand, {} inserted ({} delayed at entry), {} arrived, {} in the "
+                           "network, {} waiting to enter, {} not yet due\n",
+                           r.demand, r.inserted, r.delayed_insertions, r.arrived, r.in_network, r.waiting,
+                           r.not_yet_due);
+  std::cout << fmt::format("lane changes: {}; most vehicles at once: {}\n", r.lane_changes, r.peak_vehicles);
+  for (const ReportSpec& rep : spec.reports) {
+    const GroupStats g = group_stats(r, rep.from, rep.to);
+    std::cout << fmt::format("{} ({} -> {}): ", rep.name, rep.from, rep.to);
+    for (const auto& [name, s] : {std::pair{"ordinary", g.ordinary}, {"equipped", g.equipped}, {"all", g.all}})
+      std::cout << fmt::format("{} {} trips, MTT {:.1f} s, STD {:.1f} s; ", name, s.trips, s.mtt, s.std);
+    std::cout << "\n";
+  }
+  if (out) std::cout << "wrote " << o.out << "/{trips,route_stats,class_stats,reports,detectors,link_counts}.csv, summary.json\n";
+  return 0;
+}
+
+}  // namespace
+
+Handler setup_run(CLI::App& sub) {
+  auto o = std::make_shared<RunOptions>();
+  sub.add_option("scenario", o->scenario, "scenario file (TOML), or an embedded scenario: arterial")->required();
+  o->classes.add_to(sub, false);
+  o->preset = sub.get_option("--preset");
+  sub.add_option("--out", o->out, "directory for trips.csv and the other outputs (docs/outputs.md)");
+  sub.add_option("--share", o->share, "percent of equipped vehicles, 0-100 (default: the scenario's)")
+      ->check(CLI::Range(0.0, 100.0));
+  sub.add_option("--equipped", o->equipped, "class of the equipped vehicles: acc | cacc (default: the scenario's)");
+  sub.add_flag("--no-trajectories", o->no_trajectories, "do not record the time-space path");
+  sub.add_flag("--json", o->json, "print one JSON summary object");
+  return [o] { return run(*o); };
+}
+
+}  // namespace psim::app

@@ -1,0 +1,123 @@
+#include "exp/network_output.hpp"
+
+#include <cmath>
+#include <limits>
+#include <map>
+#include <sstream>
+
+#include "io/csv.hpp"
+
+namespace psim {
+
+TravelStats travel_stats(const std::vector<double>& tt) {
+  TravelStats s;
+  s.trips = tt.size();
+  if (tt.empty()) {
+    s.mtt = s.std = std::numeric_limits<double>::quiet_NaN();
+    return s;
+  }
+  double sum = 0.0;
+  for (double x : tt) sum += x;
+  s.mtt = sum / static_cast<double>(tt.size());
+  double ss = 0.0;
+  for (double x : tt) ss += (x - s.mtt) * (x - s.mtt);
+  s.std = tt.size() > 1 ? std::sqrt(ss / static_cast<double>(tt.size() - 1)) : std::numeric_limits<double>::quiet_NaN();
+  return s;
+}
+
+GroupStats group_stats(const NetworkRunResult& r, const std::string& from, const std::string& to) {
+  std::vector<double> ord, eq, all;
+  for (const TripRecord& t : r.trips) {
+    if (t.origin != from || t.destination != to) continue;
+    (t.equipped ? eq : ord).push_back(t.travel_time);
+    all.push_back(t.travel_time);
+  }
+  return {travel_stats(ord), travel_stats(eq), travel_stats(all)};
+}
+
+nlohmann::json network_summary_json(const NetworkRunResult& r) {
+  return {{"scenario", r.scenario},
+          {"equipped", r.equipped_class},
+          {"share", r.share},
+          {"demand", r.demand},
+          {"inserted", r.inserted},
+          {"arrived", r.arrived},
+          {"in_network", r.in_network},
+          {"waiting", r.waiting},
+          {"not_yet_due", r.not_yet_due},
+          {"delayed_insertions", r.delayed_insertions},
+          {"lane_changes", r.lane_changes},
+          {"peak_vehicles", r.peak_vehicles},
+          {"steps", r.steps},
+          {"sim_time", r.sim_time},
+          {"vehicle_updates", r.vehicle_updates},
+          {"wall_s", r.wall_s},
+          {"updates_per_s", r.wall_s > 0.0 ? static_cast<double>(r.vehicle_updates) / r.wall_s : 0.0}};
+}
+
+std::string trips_csv(const NetworkRunResult& r) {
+  std::ostringstream os;
+  CsvWriter w(os);
+  w.header({"id", "class", "equipped", "origin", "destination", "route", "depart_planned", "depart", "arrival",
+            "travel_time", "route_length", "time_loss", "waiting_time", "stops"});
+  for (const TripRecord& t : r.trips)
+    w.row(t.trip, t.cls, t.equipped ? 1 : 0, t.origin, t.destination, t.route, t.depart_planned, t.depart, t.arrival,
+          t.travel_time, t.route_length, t.time_loss, t.waiting, t.stops);
+  return os.str();
+}
+
+void write_network_outputs(OutputDir& out, const NetworkRunResult& r, const ScenarioSpec& spec) {
+  out.write("trips.csv", trips_csv(r));
+  // per route and per class
+  std::map<std::string, std::vector<double>> by_route, by_class;
+  for (const TripRecord& t : r.trips) {
+    by_route[t.route].push_back(t.travel_time);
+    by_class[t.cls].push_back(t.travel_time);
+  }
+  {
+    CsvWriter w(out.open("route_stats.csv"));
+    w.header({"route", "trips", "mtt", "std"});
+    for (const auto& [k, v] : by_route) {
+      const TravelStats s = travel_stats(v);
+      w.row(k, s.trips, s.mtt, s.std);
+    }
+  }
+  {
+    CsvWriter w(out.open("class_stats.csv"));
+    w.header({"class", "trips", "mtt", "std"});
+    for (const auto& [k, v] : by_class) {
+      const TravelStats s = travel_stats(v);
+      w.row(k, s.trips, s.mtt, s.std);
+    }
+  }
+  {
+    CsvWriter w(out.open("reports.csv"));
+    w.header({"report", "from", "to", "class", "trips", "mtt", "std"});
+    for (const ReportSpec& rep : spec.reports) {
+      const GroupStats g = group_stats(r, rep.from, rep.to);
+      for (const auto& [name, s] : {std::pair{"ordinary", g.ordinary}, {"equipped", g.equipped}, {"all", g.all}})
+        w.row(rep.name, rep.from, rep.to, name, s.trips, s.mtt, s.std);
+    }
+  }
+  {
+    CsvWriter w(out.open("detectors.csv"));
+    w.header({"detector", "t", "vehicle", "speed"});
+    for (const Crossing& c : r.crossings) w.row(r.detector_ids[c.detector.index()], c.t, c.vehicle.value, c.speed);
+  }
+  {
+    CsvWriter w(out.open("link_counts.csv"));
+    w.header({"link", "vehicles"});
+    for (const auto& [k, v] : r.link_counts) w.row(k, v);
+  }
+  if (!r.trajectories.empty()) {
+    CsvWriter w(out.open("trajectories.csv"));
+    w.header({"t", "trip", "class", "pos", "v"});
+    for (const TrajectoryPoint& p : r.trajectories) w.row(p.t, p.trip, p.cls, p.pos, p.v);
+    CsvWriter s(out.open("signals.csv"));
+    s.header({"t", "node", "pos", "state"});
+    for (const SignalSample& g : r.signals) s.row(g.t, g.node, g.pos, std::string(1, g.state));
+  }
+  out.write("summary.json", network_summary_json(r).dump(2) + "\n");
+}
+
+}  // namespace psim

@@ -1,0 +1,33 @@
+// What a network run writes (docs/outputs.md, "platoonsim run"): per-trip records, per-route
+// and per-class travel-time statistics, report groups, detector crossings, link counts, the
+// time-space record and a summary object.
+#pragma once
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "exp/network_scenario.hpp"
+#include "io/output_dir.hpp"
+
+namespace psim {
+
+struct TravelStats {
+  std::size_t trips = 0;
+  double mtt = 0.0, std = 0.0;  // s: mean travel time and its sample standard deviation (NaN if < 2 trips)
+};
+TravelStats travel_stats(const std::vector<double>& tt);
+
+// Trips of a report group (origin and destination links), by class: "ordinary", "equipped", "all".
+struct GroupStats {
+  TravelStats ordinary, equipped, all;
+};
+GroupStats group_stats(const NetworkRunResult& r, const std::string& from, const std::string& to);
+
+nlohmann::json network_summary_json(const NetworkRunResult& r);
+
+// trips.csv, route_stats.csv, class_stats.csv, reports.csv, detectors.csv, link_counts.csv,
+// trajectories.csv and signals.csv (when recorded), summary.json.
+void write_network_outputs(OutputDir& out, const NetworkRunResult& r, const ScenarioSpec& spec);
+std::string trips_csv(const NetworkRunResult& r);
+
+}  // namespace psim

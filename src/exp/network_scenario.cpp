@@ -1,0 +1,298 @@
+#include "exp/network_scenario.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <fmt/format.h>
+#include <map>
+
+#include "core/diag.hpp"
+#include "core/rng.hpp"
+#include "net/routing.hpp"
+
+namespace psim {
+
+namespace {
+
+Diagnostic at(const ScenarioSpec& s, int line, std::string msg, std::string hint = "") {
+  return {s.file, line, 0, std::move(msg), std::move(hint)};
+}
+
+std::vector<std::string> link_names(const BuiltNetwork& b) {
+  std::vector<std::string> v;
+  for (const auto& [k, _] : b.links) v.push_back(k);
+  std::sort(v.begin(), v.end());
+  return v;
+}
+
+}  // namespace
+
+std::vector<Trip> make_trips(const ScenarioSpec& spec, const BuiltNetwork& built, World& world) {
+  DiagnosticSink sink;
+  const Router router(built.net);
+  std::map<std::pair<std::string, std::string>, RouteId> od_routes;
+  struct Pending {
+    double t;
+    std::size_t row;
+    RouteId route;
+  };
+  std::vector<Pending> all;
+  auto lookup = [&](const std::string& id, int line) -> const BuiltNetwork::Segments* {
+    const auto* seg = built.find(id);
+    if (!seg) {
+      Diagnostic d = unknown_name("link", id, link_names(built));
+      sink.error(at(spec, line, fmt::format("demand names link '{}', which does not exist", id), d.hint));
+    }
+    return seg;
+  };
+  for (std::size_t r = 0; r < spec.demand.size(); ++r) {
+    const DemandSpec& d = spec.demand[r];
+    RouteId route;
+    if (d.route.empty()) {
+      const auto* from = lookup(d.from, d.line);
+      const auto* to = lookup(d.to, d.line);
+      if (!from || !to) continue;
+      auto key = std::make_pair(d.from, d.to);
+      if (auto it = od_routes.find(key); it != od_routes.end()) {
+        route = it->second;
+      } else {
+        Route rt = router.shortest(from->first, to->last);
+        if (rt.links.empty()) {
+          sink.error(at(spec, d.line, fmt::format("destination '{}' cannot be reached from '{}'", d.to, d.from)));
+          continue;
+        }
+        rt.id = d.from + ">" + d.to;
+        route = world.add_route(std::move(rt));
+        od_routes[key] = route;
+      }
+    } else {
+      Route rt;
+      rt.id = fmt::format("route@{}", d.line);
+      bool ok = true;
+      for (const std::string& id : d.route) {
+        const auto* seg = lookup(id, d.line);
+        if (!seg) {
+          ok = false;
+          continue;
+        }
+        rt.links.push_back(seg->first);
+        if (seg->last != seg->first) rt.links.push_back(seg->last);
+      }
+      if (!ok) continue;
+      try {
+        route = world.add_route(std::move(rt));
+      } catch (const InputError& e) {
+        sink.error(at(spec, d.line, e.diagnostics().front().message));
+        continue;
+      }
+    }
+    // Poisson departures of this row, from its own stream: the same for every share
+    RandomStream rng(fmt::format("{}:demand", spec.name), spec.seed * 1000003ULL + r);
+    const double rate = d.flow / 3600.0;
+    for (double t = d.begin;;) {
+      t += -std::log1p(-rng.uniform()) / rate;
+      if (t >= d.end) break;
+      all.push_back({t, r, route});
+    }
+  }
+  sink.throw_if_any();
+  std::stable_sort(all.begin(), all.end(), [](const Pending& a, const Pending& b) { return a.t < b.t; });
+  std::vector<Trip> trips;
+  trips.reserve(all.size());
+  for (std::size_t k = 0; k < all.size(); ++k) {
+    const DemandSpec& d = spec.demand[all[k].row];
+    Trip t;
+    t.id = static_cast<std::int32_t>(k);
+    t.depart = static_cast<Step>(std::llround(all[k].t / spec.dt));
+    t.route = all[k].route;
+    t.u = RandomStream(fmt::format("{}:equipment", spec.name), spec.seed * 1000003ULL + k).uniform();
+    t.share = d.share;
+    t.origin = d.route.empty() ? d.from : d.route.front();
+    t.destination = d.route.empty() ? d.to : d.route.back();
+    trips.push_back(t);
+  }
+  return trips;
+}
+
+NetworkRunResult run_network(const ScenarioSpec& spec, const ClassTable& classes, const NetworkRunOptions& opt) {
+  const BuiltNetwork built = [&] {
+    // detectors are part of the network; they name described links
+    BuiltNetwork b = build_network(spec.network);
+    DiagnosticSink sink;
+    for (const DetectorSpec& d : spec.detectors) {
+      const auto* seg = b.find(d.link);
+      if (!seg) {
+        sink.error(at(spec, d.line, fmt::format("detector '{}' is on link '{}', which does not exist", d.id, d.link)));
+        continue;
+      }
+      const Link& link = b.net.link(seg->first);
+      if (d.lane < 0 || d.lane >= static_cast<int>(link.lanes.size()) || !(d.pos >= 0.0) ||
+          !(d.pos < b.net.lane(link.lanes[static_cast<std::size_t>(d.lane)]).length)) {
+        sink.error(at(spec, d.line, fmt::format("detector '{}': lane {} at {} m is not on link '{}'", d.id, d.lane,
+                                                d.pos, d.link)));
+        continue;
+      }
+      b.net.add_detector(d.id, link.lanes[static_cast<std::size_t>(d.lane)], d.pos);
+    }
+    sink.throw_if_any();
+    return b;
+  }();
+  const double share = opt.share >= 0.0 ? opt.share : spec.share;
+  const std::string equipped_name = opt.equipped_class.empty() ? spec.equipped_class : opt.equipped_class;
+  const ClassId base = classes.find(spec.base_class);
+  const ClassId equipped = classes.find(equipped_name);
+
+  SimConfig cfg = spec.sim;
+  cfg.dt = spec.dt;
+  cfg.seed = mix64(hash_name(spec.name) ^ spec.seed);
+  World world(built.net, classes, cfg);
+  const std::vector<Trip> trips = make_trips(spec, built, world);
+  std::vector<char> is_equipped(trips.size(), 0);
+  for (const Trip& t : trips) {
+    const double s = t.share >= 0.0 ? t.share : share;
+    is_equipped[static_cast<std::size_t>(t.id)] = t.u * 100.0 < s ? 1 : 0;
+    world.schedule({t.depart, is_equipped[static_cast<std::size_t>(t.id)] ? equipped : base, LaneId(), -1.0, -1.0,
+                    t.route, t.id});
+  }
+
+  // Reports and the time-space path: where each lane lies along the path.
+  NetworkRunResult res;
+  std::vector<double> lane_offset(built.net.lanes.size(), std::numeric_limits<double>::quiet_NaN());
+  struct PathSignal {
+    std::string node;
+    double pos;
+    ConnectionId conn;
+  };
+  std::vector<PathSignal> path_signals;
+  const TrajectorySpec& tr = spec.trajectories;
+  if (opt.record_trajectories && !tr.path.empty()) {
+    std::vector<LinkId> path;
+    for (const std::string& id : tr.path) {
+      const auto* seg = built.find(id);
+      if (!seg) throw InputError(at(spec, tr.line, fmt::format("trajectory path names link '{}', which does not exist", id)));
+      path.push_back(seg->first);
+      if (seg->last != seg->first) path.push_back(seg->last);
+    }
+    double offset = 0.0;
+    for (std::size_t k = 0; k < path.size(); ++k) {
+      const Link& link = built.net.link(path[k]);
+      for (LaneId l : link.lanes) lane_offset[l.index()] = offset;
+      const double len = built.net.link_length(path[k]);
+      if (k + 1 < path.size()) {
+        bool joined = false;
+        for (LaneId l : link.lanes)
+          for (ConnectionId cid : built.net.lane(l).out) {
+            const Connection& c = built.net.connection(cid);
+            if (built.net.lane(c.to).link != path[k + 1]) continue;
+            joined = true;
+            if (c.via.valid()) lane_offset[c.via.index()] = offset + len;
+            if (c.stop && (path_signals.empty() || path_signals.back().pos != offset + len) && c.dir == 's')
+              path_signals.push_back({built.net.nodes[link.to.index()].id, offset + len, cid});
+          }
+        if (!joined)
+          throw InputError(at(spec, tr.line, fmt::format("trajectory path: link '{}' does not lead to '{}'", link.id,
+                                                         built.net.link(path[k + 1]).id)));
+        double via = 0.0;
+        for (LaneId l : link.lanes)
+          for (ConnectionId cid : built.net.lane(l).out)
+            if (built.net.connection(cid).via.valid() && built.net.lane(built.net.connection(cid).to).link == path[k + 1])
+              via = built.net.lane(built.net.connection(cid).via).length;
+        offset += len + via;
+      } else {
+        offset += len;
+      }
+    }
+  }
+  const Step rec_begin = static_cast<Step>(std::llround(tr.begin / spec.dt));
+  const Step rec_end = static_cast<Step>(std::llround(tr.end / spec.dt));
+  const Step rec_every = std::max<Step>(1, static_cast<Step>(std::llround(tr.every / spec.dt)));
+  auto record = [&]() {
+    const Step s = world.context().step;
+    if (s < rec_begin || s > rec_end || (s - rec_begin) % rec_every != 0) return;
+    const VehicleTable& vt = world.vehicles();
+    for (std::size_t n = 0; n < vt.size(); ++n) {
+      if (!vt.active[n]) continue;
+      const double off = lane_offset[vt.lane[n].index()];
+      if (std::isnan(off)) continue;
+      res.trajectories.push_back({world.time(), vt.trip[n], classes[vt.cls[n]].name, off + vt.x[n], vt.v[n]});
+    }
+    for (const PathSignal& ps : path_signals) {
+      const Connection& c = built.net.connection(ps.conn);
+      res.signals.push_back({world.time(), ps.node, ps.pos,
+                             built.net.signals[c.stop->signal.index()].state_at(world.time(), c.stop->link_index)});
+    }
+  };
+  const bool recording = opt.record_trajectories && !tr.path.empty();
+
+  // The run: until every trip is done, or the scenario's end.
+  const auto start = std::chrono::steady_clock::now();
+  const Step last = static_cast<Step>(std::llround(spec.end / spec.dt));
+  while (world.context().step < last) {
+    if (recording) record();
+    world.step();
+    res.peak_vehicles = std::max(res.peak_vehicles, world.in_network());
+    if (world.not_yet_due() == 0 && world.waiting() == 0 && world.in_network() == 0) break;
+  }
+  world.find_leaders();  // the no-collision check on the final state
+  res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  // Conservation: every inserted vehicle has arrived or is still in the network, and every
+  // due trip has been inserted or is waiting to enter.
+  const std::size_t due = trips.size() - world.not_yet_due();
+  if (world.inserted() != world.arrived() + world.in_network() || due != world.inserted() + world.waiting())
+    throw InvariantViolation(fmt::format("conservation broken: {} due, {} inserted, {} arrived, {} in the network, "
+                                         "{} waiting",
+                                         due, world.inserted(), world.arrived(), world.in_network(), world.waiting()));
+
+  res.scenario = spec.name;
+  res.equipped_class = equipped_name;
+  res.share = share;
+  res.demand = trips.size();
+  res.inserted = world.inserted();
+  res.arrived = world.arrived();
+  res.in_network = world.in_network();
+  res.waiting = world.waiting();
+  res.not_yet_due = world.not_yet_due();
+  res.delayed_insertions = world.delayed_insertions();
+  res.lane_changes = world.lane_changes();
+  res.vehicle_updates = world.vehicle_updates();
+  res.steps = world.context().step;
+  res.sim_time = world.time();
+  res.crossings = world.crossings();
+  for (const Detector& d : built.net.detectors) res.detector_ids.push_back(d.id);
+
+  // Trip records and link counts.
+  const VehicleTable& vt = world.vehicles();
+  std::vector<std::int64_t> entered(built.net.links.size(), 0);
+  for (std::size_t n = 0; n < vt.size(); ++n) {
+    const Route& rt = world.routes()[vt.route[n].index()];
+    for (std::int32_t p = 0; p <= vt.route_pos[n]; ++p) ++entered[rt.links[static_cast<std::size_t>(p)].index()];
+  }
+  for (std::size_t k = 0; k < built.net.links.size(); ++k)
+    if (!built.net.links[k].internal) res.link_counts.emplace_back(built.net.links[k].id, entered[k]);
+  for (const VehicleId i : world.arrivals()) {
+    const std::size_t n = i.index();
+    const Trip& t = trips[static_cast<std::size_t>(vt.trip[n])];
+    TripRecord r;
+    r.trip = t.id;
+    r.cls = classes[vt.cls[n]].name;
+    r.origin = t.origin;
+    r.destination = t.destination;
+    r.route = world.routes()[t.route.index()].id;
+    auto seconds = [&](Step s) { return std::round(static_cast<double>(s) * spec.dt * 1e6) / 1e6; };
+    r.depart_planned = seconds(vt.planned_depart[n]);
+    r.depart = seconds(vt.depart_step[n]);
+    r.arrival = seconds(vt.arrive_step[n]);
+    r.travel_time = r.arrival - r.depart;
+    r.route_length = vt.distance[n];
+    r.time_loss = vt.time_loss[n];
+    r.waiting = vt.waiting[n];
+    r.stops = vt.stops[n];
+    r.equipped = is_equipped[static_cast<std::size_t>(t.id)] != 0;
+    res.trips.push_back(r);
+  }
+  std::sort(res.trips.begin(), res.trips.end(), [](const TripRecord& a, const TripRecord& b) { return a.trip < b.trip; });
+  return res;
+}
+
+}  // namespace psim

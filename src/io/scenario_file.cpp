@@ -1,0 +1,313 @@
+#include "io/scenario_file.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+#include <fstream>
+#include <sstream>
+#include <toml++/toml.h>
+
+#include "core/diag.hpp"
+
+namespace psim {
+
+namespace {
+
+// Typed access to TOML values that reports every problem as file:line.
+class Reader {
+ public:
+  explicit Reader(std::string file) : file_(std::move(file)) {}
+
+  int line(const toml::node& n) const { return static_cast<int>(n.source().begin.line); }
+  void error(const toml::node& n, std::string msg, std::string hint = "") {
+    sink_.error({file_, line(n), static_cast<int>(n.source().begin.column), std::move(msg), std::move(hint)});
+  }
+  void throw_if_any() const { sink_.throw_if_any(); }
+
+  void keys(const toml::table& t, const std::vector<std::string>& valid, const std::string& where) {
+    for (const auto& [k, v] : t) {
+      if (std::find(valid.begin(), valid.end(), std::string(k.str())) != valid.end()) continue;
+      Diagnostic d = unknown_name("key in " + where, std::string(k.str()), valid);
+      error(v, d.message, d.hint);
+    }
+  }
+
+  void number(const toml::table& t, const std::string& key, double& out) {
+    const toml::node* n = t.get(key);
+    if (!n) return;
+    if (auto d = n->value<double>()) {
+      if (!std::isfinite(*d)) error(*n, fmt::format("'{}' must be a finite number", key));
+      out = *d;
+    } else {
+      error(*n, fmt::format("'{}' must be a number", key));
+    }
+  }
+  void integer(const toml::table& t, const std::string& key, int& out) {
+    const toml::node* n = t.get(key);
+    if (!n) return;
+    if (auto d = n->value<std::int64_t>(); d && n->is_integer()) {
+      out = static_cast<int>(*d);
+    } else {
+      error(*n, fmt::format("'{}' must be an integer", key));
+    }
+  }
+  void boolean(const toml::table& t, const std::string& key, bool& out) {
+    const toml::node* n = t.get(key);
+    if (!n) return;
+    if (auto b = n->value<bool>()) out = *b;
+    else error(*n, fmt::format("'{}' must be true or false", key));
+  }
+  void text(const toml::table& t, const std::string& key, std::string& out, bool required = false,
+            const toml::node* parent = nullptr) {
+    const toml::node* n = t.get(key);
+    if (!n) {
+      if (required) error(parent ? *parent : t, fmt::format("missing '{}'", key));
+      return;
+    }
+    if (auto s = n->value<std::string>()) out = *s;
+    else error(*n, fmt::format("'{}' must be a string", key));
+  }
+  void texts(const toml::table& t, const std::string& key, std::vector<std::string>& out) {
+    const toml::node* n = t.get(key);
+    if (!n) return;
+    const toml::array* a = n->as_array();
+    if (!a) {
+      error(*n, fmt::format("'{}' must be an array of strings", key));
+      return;
+    }
+    for (const auto& e : *a) {
+      if (auto s = e.value<std::string>()) out.push_back(*s);
+      else error(e, fmt::format("'{}' must hold strings", key));
+    }
+  }
+  // The tables of [[key]]; a lone [key] table is an error (it must be an array of tables).
+  std::vector<const toml::table*> tables(const toml::table& root, const std::string& key) {
+    std::vector<const toml::table*> out;
+    const toml::node* n = root.get(key);
+    if (!n) return out;
+    const toml::array* a = n->as_array();
+    if (!a) {
+      error(*n, fmt::format("'{}' must be written as [[{}]] tables", key, key));
+      return out;
+    }
+    for (const auto& e : *a) {
+      if (const toml::table* t = e.as_table()) out.push_back(t);
+      else error(e, fmt::format("'{}' entries must be tables", key));
+    }
+    return out;
+  }
+  const toml::table* table(const toml::table& root, const std::string& key) {
+    const toml::node* n = root.get(key);
+    if (!n) return nullptr;
+    if (const toml::table* t = n->as_table()) return t;
+    error(*n, fmt::format("'{}' must be a table [{}]", key, key));
+    return nullptr;
+  }
+
+ private:
+  std::string file_;
+  DiagnosticSink sink_;
+};
+
+void read_network(Reader& r, const toml::table& root, NetworkSpec& net) {
+  for (const toml::table* t : r.tables(root, "node")) {
+    NodeSpec n;
+    n.line = r.line(*t);
+    r.keys(*t, {"id", "x", "y", "type", "radius"}, "[[node]]");
+    r.text(*t, "id", n.id, true, t);
+    r.number(*t, "x", n.x);
+    r.number(*t, "y", n.y);
+    r.number(*t, "radius", n.radius);
+    std::string type = "priority";
+    r.text(*t, "type", type);
+    if (type == "traffic_light") n.signal = true;
+    else if (type != "priority")
+      r.error(*t->get("type"), fmt::format("node type '{}' is not known; expected \"priority\" or \"traffic_light\"", type));
+    net.nodes.push_back(n);
+  }
+  for (const toml::table* t : r.tables(root, "link")) {
+    LinkSpec l;
+    l.line = r.line(*t);
+    r.keys(*t, {"id", "from", "to", "lanes", "speed", "length", "pocket_lanes", "pocket_length"}, "[[link]]");
+    r.text(*t, "id", l.id, true, t);
+    r.text(*t, "from", l.from, true, t);
+    r.text(*t, "to", l.to, true, t);
+    r.integer(*t, "lanes", l.lanes);
+    r.number(*t, "speed", l.speed);
+    r.number(*t, "length", l.length);
+    if (t->get("length") && !(l.length > 0.0))
+      r.error(*t->get("length"), fmt::format("link '{}' has length {}; must be > 0 m", l.id, l.length));
+    r.integer(*t, "pocket_lanes", l.pocket_lanes);
+    r.number(*t, "pocket_length", l.pocket_length);
+    net.links.push_back(l);
+  }
+  for (const toml::table* t : r.tables(root, "connection")) {
+    ConnectionSpec c;
+    c.line = r.line(*t);
+    r.keys(*t, {"from", "from_lane", "to", "to_lane", "dir"}, "[[connection]]");
+    r.text(*t, "from", c.from, true, t);
+    r.text(*t, "to", c.to, true, t);
+    r.integer(*t, "from_lane", c.from_lane);
+    r.integer(*t, "to_lane", c.to_lane);
+    std::string dir;
+    r.text(*t, "dir", dir);
+    if (!dir.empty()) {
+      if (dir.size() != 1 || std::string("slrtLR").find(dir[0]) == std::string::npos)
+        r.error(*t->get("dir"), fmt::format("dir '{}' is not one of s, l, r, t, L, R", dir));
+      else
+        c.dir = dir[0];
+    }
+    net.connections.push_back(c);
+  }
+  for (const toml::table* t : r.tables(root, "signal")) {
+    SignalSpec s;
+    s.line = r.line(*t);
+    r.keys(*t, {"node", "offset", "yellow", "all_red", "phase"}, "[[signal]]");
+    r.text(*t, "node", s.node, true, t);
+    r.number(*t, "offset", s.offset);
+    r.number(*t, "yellow", s.yellow);
+    r.number(*t, "all_red", s.all_red);
+    for (const toml::table* p : r.tables(*t, "phase")) {
+      PhaseSpec ph;
+      ph.line = r.line(*p);
+      r.keys(*p, {"duration", "state", "green"}, "[[signal.phase]]");
+      if (!p->get("duration")) r.error(*p, "a phase needs a 'duration' (s)");
+      r.number(*p, "duration", ph.duration);
+      r.text(*p, "state", ph.state);
+      r.texts(*p, "green", ph.green);
+      if (p->get("state") && p->get("green")) r.error(*p, "a phase has either 'state' or 'green', not both");
+      if (!p->get("state") && !p->get("green")) r.error(*p, "a phase needs 'state' or 'green'");
+      s.phases.push_back(ph);
+    }
+    net.signals.push_back(s);
+  }
+}
+
+void read_sim(Reader& r, const toml::table& root, ScenarioSpec& s) {
+  if (const toml::table* t = r.table(root, "scenario")) {
+    r.keys(*t, {"name", "dt", "end", "seed", "preset", "gridlock_time", "lookahead"}, "[scenario]");
+    r.text(*t, "name", s.name);
+    r.number(*t, "dt", s.dt);
+    r.number(*t, "end", s.end);
+    int seed = static_cast<int>(s.seed);
+    r.integer(*t, "seed", seed);
+    s.seed = static_cast<std::uint64_t>(seed);
+    r.text(*t, "preset", s.preset);
+    r.number(*t, "gridlock_time", s.sim.gridlock_time);
+    r.number(*t, "lookahead", s.sim.lookahead);
+    if (!(s.dt > 0.0 && s.dt <= 1.0)) r.error(*t, fmt::format("dt = {} s must be in (0, 1]", s.dt));
+    if (!(s.end > 0.0)) r.error(*t, fmt::format("end = {} s must be > 0", s.end));
+    if (!(s.sim.gridlock_time > 0.0)) r.error(*t, "gridlock_time must be > 0 s");
+  }
+  s.sim.dt = s.dt;
+  if (const toml::table* t = r.table(root, "equipment")) {
+    r.keys(*t, {"base", "class", "share"}, "[equipment]");
+    r.text(*t, "base", s.base_class);
+    r.text(*t, "class", s.equipped_class);
+    r.number(*t, "share", s.share);
+    if (!(s.share >= 0.0 && s.share <= 100.0)) r.error(*t, fmt::format("share = {} must be in [0, 100] (%)", s.share));
+  }
+  if (const toml::table* t = r.table(root, "lane_change")) {
+    LaneChangeConfig& lc = s.sim.lane_change;
+    r.keys(*t, {"enabled", "politeness", "threshold", "b_safe", "interval", "cooldown", "mandatory_distance"},
+           "[lane_change]");
+    r.boolean(*t, "enabled", lc.enabled);
+    r.number(*t, "politeness", lc.mobil.politeness);
+    r.number(*t, "threshold", lc.mobil.threshold);
+    r.number(*t, "b_safe", lc.mobil.b_safe);
+    r.number(*t, "interval", lc.interval);
+    r.number(*t, "cooldown", lc.cooldown);
+    r.number(*t, "mandatory_distance", lc.mandatory_distance);
+    if (!(lc.interval > 0.0) || !(lc.mobil.b_safe > 0.0) || !(lc.cooldown >= 0.0) || !(lc.mobil.politeness >= 0.0) ||
+        !(lc.mandatory_distance >= 0.0))
+      r.error(*t, "lane_change: interval and b_safe must be > 0; politeness, cooldown and mandatory_distance >= 0");
+  }
+}
+
+void read_traffic(Reader& r, const toml::table& root, ScenarioSpec& s) {
+  for (const toml::table* t : r.tables(root, "demand")) {
+    DemandSpec d;
+    d.line = r.line(*t);
+    r.keys(*t, {"from", "to", "route", "flow", "begin", "end", "share"}, "[[demand]]");
+    r.text(*t, "from", d.from);
+    r.text(*t, "to", d.to);
+    r.texts(*t, "route", d.route);
+    r.number(*t, "flow", d.flow);
+    r.number(*t, "begin", d.begin);
+    r.number(*t, "end", d.end);
+    r.number(*t, "share", d.share);
+    if (d.route.empty() && (d.from.empty() || d.to.empty()))
+      r.error(*t, "a demand needs 'from' and 'to' links, or a 'route'");
+    if (!d.route.empty() && (!d.from.empty() || !d.to.empty()))
+      r.error(*t, "a demand has either 'from'/'to' or 'route', not both");
+    if (!(d.flow > 0.0)) r.error(*t, fmt::format("flow = {} veh/h must be > 0", d.flow));
+    if (!(d.begin >= 0.0 && d.end > d.begin)) r.error(*t, fmt::format("begin = {} s and end = {} s: need 0 <= begin < end", d.begin, d.end));
+    if (t->get("share") && !(d.share >= 0.0 && d.share <= 100.0))
+      r.error(*t->get("share"), fmt::format("share = {} must be in [0, 100] (%)", d.share));
+    s.demand.push_back(d);
+  }
+  for (const toml::table* t : r.tables(root, "detector")) {
+    DetectorSpec d;
+    d.line = r.line(*t);
+    r.keys(*t, {"id", "link", "lane", "pos"}, "[[detector]]");
+    r.text(*t, "id", d.id, true, t);
+    r.text(*t, "link", d.link, true, t);
+    r.integer(*t, "lane", d.lane);
+    r.number(*t, "pos", d.pos);
+    s.detectors.push_back(d);
+  }
+  for (const toml::table* t : r.tables(root, "report")) {
+    ReportSpec rep;
+    rep.line = r.line(*t);
+    r.keys(*t, {"name", "from", "to"}, "[[report]]");
+    r.text(*t, "name", rep.name, true, t);
+    r.text(*t, "from", rep.from, true, t);
+    r.text(*t, "to", rep.to, true, t);
+    s.reports.push_back(rep);
+  }
+  if (const toml::table* t = r.table(root, "trajectories")) {
+    TrajectorySpec& tr = s.trajectories;
+    tr.line = r.line(*t);
+    r.keys(*t, {"path", "begin", "end", "every"}, "[trajectories]");
+    r.texts(*t, "path", tr.path);
+    r.number(*t, "begin", tr.begin);
+    r.number(*t, "end", tr.end);
+    r.number(*t, "every", tr.every);
+    if (tr.path.empty()) r.error(*t, "trajectories need a 'path' of links");
+    if (!(tr.end > tr.begin) || !(tr.every > 0.0)) r.error(*t, "trajectories need begin < end and every > 0 s");
+  }
+}
+
+}  // namespace
+
+ScenarioSpec parse_scenario_toml(const std::string& text, const std::string& file) {
+  toml::table root;
+  try {
+    root = toml::parse(text, file);
+  } catch (const toml::parse_error& e) {
+    throw InputError(Diagnostic{file, static_cast<int>(e.source().begin.line),
+                                static_cast<int>(e.source().begin.column), std::string(e.description()), ""});
+  }
+  Reader r(file);
+  r.keys(root, {"scenario", "equipment", "lane_change", "node", "link", "connection", "signal", "demand", "detector",
+                "report", "trajectories"},
+         "the scenario file");
+  ScenarioSpec s;
+  s.file = file;
+  s.network.file = file;
+  read_sim(r, root, s);
+  read_network(r, root, s.network);
+  read_traffic(r, root, s);
+  r.throw_if_any();
+  return s;
+}
+
+ScenarioSpec read_scenario_file(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(Diagnostic{path, 0, 0, "cannot open the scenario file", ""});
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return parse_scenario_toml(ss.str(), path);
+}
+
+}  // namespace psim
