@@ -47,6 +47,7 @@ nlohmann::json network_summary_json(const NetworkRunResult& r) {
           {"not_yet_due", r.not_yet_due},
           {"delayed_insertions", r.delayed_insertions},
           {"lane_changes", r.lane_changes},
+          {"wall_overshoots", r.wall_overshoots},
           {"peak_vehicles", r.peak_vehicles},
           {"steps", r.steps},
           {"sim_time", r.sim_time},

@@ -255,6 +255,7 @@ NetworkRunResult run_network(const ScenarioSpec& spec, const ClassTable& classes
   res.not_yet_due = world.not_yet_due();
   res.delayed_insertions = world.delayed_insertions();
   res.lane_changes = world.lane_changes();
+  res.wall_overshoots = world.wall_overshoots();
   res.vehicle_updates = world.vehicle_updates();
   res.steps = world.context().step;
   res.sim_time = world.time();

@@ -209,7 +209,8 @@ void read_sim(Reader& r, const toml::table& root, ScenarioSpec& s) {
   }
   if (const toml::table* t = r.table(root, "lane_change")) {
     LaneChangeConfig& lc = s.sim.lane_change;
-    r.keys(*t, {"enabled", "politeness", "threshold", "b_safe", "interval", "cooldown", "mandatory_distance"},
+    r.keys(*t, {"enabled", "politeness", "threshold", "b_safe", "interval", "cooldown", "mandatory_distance",
+            "b_safe_mandatory", "force_after"},
            "[lane_change]");
     r.boolean(*t, "enabled", lc.enabled);
     r.number(*t, "politeness", lc.mobil.politeness);
@@ -218,9 +219,11 @@ void read_sim(Reader& r, const toml::table& root, ScenarioSpec& s) {
     r.number(*t, "interval", lc.interval);
     r.number(*t, "cooldown", lc.cooldown);
     r.number(*t, "mandatory_distance", lc.mandatory_distance);
-    if (!(lc.interval > 0.0) || !(lc.mobil.b_safe > 0.0) || !(lc.cooldown >= 0.0) || !(lc.mobil.politeness >= 0.0) ||
+    r.number(*t, "b_safe_mandatory", lc.b_safe_mandatory);
+    r.number(*t, "force_after", lc.force_after);
+    if (!(lc.interval > 0.0) || !(lc.mobil.b_safe > 0.0) || !(lc.b_safe_mandatory > 0.0) || !(lc.cooldown >= 0.0) || !(lc.mobil.politeness >= 0.0) ||
         !(lc.mandatory_distance >= 0.0))
-      r.error(*t, "lane_change: interval and b_safe must be > 0; politeness, cooldown and mandatory_distance >= 0");
+      r.error(*t, "lane_change: interval, b_safe and b_safe_mandatory must be > 0; politeness, cooldown and mandatory_distance >= 0");
   }
 }
 

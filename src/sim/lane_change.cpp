@@ -3,7 +3,7 @@
 //   mandatory     its lane leaves the route within min(best, mandatory_distance) of where it
 //                 is, where `best` is the farthest any lane of the link continues on the route
 //                 (net/route.hpp): it moves one lane towards such a lane as soon as that is safe
-//                 (MOBIL's safety rule; no incentive needed);
+//                 (MOBIL's safety rule with the larger b_safe_mandatory; no incentive needed);
 //   discretionary otherwise, to a neighbour lane that also continues far enough, when MOBIL's
 //                 safety and incentive rules hold (model/lane_change/mobil.hpp), and not within
 //                 `cooldown` of its last change.
@@ -31,41 +31,93 @@ void World::change_lanes() {
   for (const VehicleId i : candidates) consider_lane_change(i);
 }
 
-void World::consider_lane_change(VehicleId i) {
+World::LaneNeed World::lane_need(VehicleId i) const {
   const std::size_t n = i.index();
   const Lane& lane = net_.lane(veh_.lane[n]);
   const Link& link = net_.link(lane.link);
+  // How far each lane of the link continues on the route from here (infinite: no route).
+  const int m = static_cast<int>(link.lanes.size());
+  LaneNeed need;
+  need.rem.assign(static_cast<std::size_t>(m), std::numeric_limits<double>::infinity());
+  if (veh_.route[n].valid()) {
+    const auto& at = plans_[veh_.route[n].index()].at[static_cast<std::size_t>(veh_.route_pos[n])];
+    for (int q = 0; q < m; ++q)
+      need.rem[static_cast<std::size_t>(q)] =
+          at[static_cast<std::size_t>(q)].run -
+          veh_.x[n] * net_.lane(link.lanes[static_cast<std::size_t>(q)]).length / lane.length;
+  }
+  const double best = *std::max_element(need.rem.begin(), need.rem.end());
+  need.enough = std::min(best, cfg_.lane_change.mandatory_distance);
+  if (need.rem[static_cast<std::size_t>(lane.index)] >= need.enough) return need;
+  // mandatory: one lane towards the nearest lane that continues far enough
+  for (int d = 1; d < m && need.mandatory_target < 0; ++d) {
+    if (lane.index + d < m && need.rem[static_cast<std::size_t>(lane.index + d)] >= need.enough)
+      need.mandatory_target = lane.index + 1;
+    else if (lane.index - d >= 0 && need.rem[static_cast<std::size_t>(lane.index - d)] >= need.enough)
+      need.mandatory_target = lane.index - 1;
+  }
+  return need;
+}
+
+void World::consider_lane_change(VehicleId i) {
+  const std::size_t n = i.index();
+  const Lane& lane = net_.lane(veh_.lane[n]);
   const auto& order = lane_order_[veh_.lane[n].index()];
   const auto it = std::partition_point(order.begin(), order.end(),
                                        [&](VehicleId j) { return veh_.x[j.index()] > veh_.x[n]; });
   const std::size_t k = static_cast<std::size_t>(it - order.begin());
   PSIM_ASSERT(k < order.size() && order[k] == i, "lane order out of sync");
-  // How far each lane of the link continues on the route from here (infinite: no route).
-  const int m = static_cast<int>(link.lanes.size());
-  std::vector<double> rem(static_cast<std::size_t>(m), std::numeric_limits<double>::infinity());
-  if (veh_.route[n].valid()) {
-    const auto& at = plans_[veh_.route[n].index()].at[static_cast<std::size_t>(veh_.route_pos[n])];
-    for (int q = 0; q < m; ++q)
-      rem[static_cast<std::size_t>(q)] =
-          at[static_cast<std::size_t>(q)].run - veh_.x[n] * net_.lane(link.lanes[static_cast<std::size_t>(q)]).length / lane.length;
-  }
-  const double best = *std::max_element(rem.begin(), rem.end());
-  const double need = std::min(best, cfg_.lane_change.mandatory_distance);
-  auto enough = [&](int q) { return rem[static_cast<std::size_t>(q)] >= need; };
-  if (!enough(lane.index)) {
-    // mandatory: one lane towards the nearest lane that continues far enough
-    int target = -1;
-    for (int d = 1; d < m && target < 0; ++d) {
-      if (lane.index + d < m && enough(lane.index + d)) target = lane.index + 1;
-      else if (lane.index - d >= 0 && enough(lane.index - d)) target = lane.index - 1;
-    }
-    if (target >= 0) try_change(i, k, target, true);
+  const LaneNeed need = lane_need(i);
+  if (need.rem[static_cast<std::size_t>(lane.index)] < need.enough) {
+    if (need.mandatory_target >= 0) try_change(i, k, need.mandatory_target, true);
     return;
   }
   const Step last = veh_.last_lane_change[n];
   if (last >= 0 && static_cast<double>(ctx_.step - last) * ctx_.dt < cfg_.lane_change.cooldown) return;
+  const int m = static_cast<int>(need.rem.size());
   for (int target : {lane.index + 1, lane.index - 1})
-    if (target >= 0 && target < m && enough(target) && try_change(i, k, target, false)) return;
+    if (target >= 0 && target < m && need.rem[static_cast<std::size_t>(target)] >= need.enough &&
+        try_change(i, k, target, false))
+      return;
+}
+
+// Two standing vehicles side by side that each must move into the other's lane trade
+// places (SUMO's swap), or else neither could ever go.
+bool World::try_swap(VehicleId i, VehicleId j) {
+  constexpr double kStanding = 0.5;  // m/s
+  const std::size_t n = i.index(), o = j.index();
+  if (veh_.v[n] > kStanding || veh_.v[o] > kStanding) return false;
+  const LaneId li = veh_.lane[n], lj = veh_.lane[o];
+  if (lane_need(j).mandatory_target != net_.lane(li).index) return false;
+  auto& oi = lane_order_[li.index()];
+  auto& oj = lane_order_[lj.index()];
+  const auto ki = std::find(oi.begin(), oi.end(), i) - oi.begin();
+  const auto kj = std::find(oj.begin(), oj.end(), j) - oj.begin();
+  // each takes the other's place in the lane order and keeps its own position (so its
+  // distance to the lane end, where both must stop, does not change)
+  oi[static_cast<std::size_t>(ki)] = j;
+  oj[static_cast<std::size_t>(kj)] = i;
+  veh_.lane[n] = lj;
+  veh_.lane[o] = li;
+  // undo if that makes anyone overlap
+  auto fits = [&](const std::vector<VehicleId>& order, std::size_t k) {
+    const std::size_t q = order[k].index();
+    if (k > 0 && veh_.x[order[k - 1].index()] - veh_.length[order[k - 1].index()] - veh_.x[q] < 0.0) return false;
+    if (k + 1 < order.size() && veh_.x[q] - veh_.length[q] - veh_.x[order[k + 1].index()] < 0.0) return false;
+    return true;
+  };
+  if (!fits(oi, static_cast<std::size_t>(ki)) || !fits(oj, static_cast<std::size_t>(kj))) {
+    oi[static_cast<std::size_t>(ki)] = i;
+    oj[static_cast<std::size_t>(kj)] = j;
+    veh_.lane[n] = li;
+    veh_.lane[o] = lj;
+    return false;
+  }
+  update_wall(i);
+  update_wall(j);
+  veh_.last_lane_change[n] = veh_.last_lane_change[o] = ctx_.step;
+  lane_changes_ += 2;
+  return true;
 }
 
 bool World::try_change(VehicleId i, std::size_t k, int target, bool mandatory) {
@@ -83,8 +135,8 @@ bool World::try_change(VehicleId i, std::size_t k, int target, bool mandatory) {
       order_t.begin());
 
   // room ahead and behind on the target lane
-  const Ahead lead_after = ahead_at(to, x_t, i, ahead);
-  if (!(lead_after.gap > 0.0)) return false;
+  const Ahead lead_after = ahead_at(to, x_t, i, ahead, wall_on(i, to));
+  if (!(lead_after.gap > 0.0)) return mandatory && lead_after.leader.valid() && try_swap(i, lead_after.leader);
   VehicleId follower;
   Ahead follower_now;
   double follower_gap = kNoGap;
@@ -92,7 +144,7 @@ bool World::try_change(VehicleId i, std::size_t k, int target, bool mandatory) {
   if (ahead < order_t.size()) {
     follower = order_t[ahead];
     follower_gap = x_t - len - veh_.x[follower.index()];
-    follower_now = ahead_at(to, veh_.x[follower.index()], follower, ahead);
+    follower_now = ahead_at(to, veh_.x[follower.index()], follower, ahead, veh_.wall[follower.index()]);
   } else {
     for (const ConnectionId cid : tl.in) {  // the first vehicle of a lane feeding the target lane
       const LaneId up = net_.connection(cid).from;
@@ -108,7 +160,8 @@ bool World::try_change(VehicleId i, std::size_t k, int target, bool mandatory) {
       }
     }
   }
-  if (follower.valid() && !(follower_gap > 0.0)) return false;
+  if (follower.valid() && !(follower_gap > 0.0))
+    return mandatory && ahead < order_t.size() && try_swap(i, follower);
 
   // MOBIL (model/lane_change/mobil.hpp)
   LaneChangeAccels acc;
@@ -127,8 +180,18 @@ bool World::try_change(VehicleId i, std::size_t k, int target, bool mandatory) {
     const Ahead o_after = lead_now.gap == kNoGap ? Ahead{} : Ahead{lead_now.leader, lead_now.gap + x - x_o};
     acc.old_follower_after = accel_behind(o, o_after, lane.speed_limit);
   }
-  const MobilParams& p = cfg_.lane_change.mobil;
-  if (!mobil_safe(p, acc)) return false;
+  MobilParams p = cfg_.lane_change.mobil;
+  if (mandatory) p.b_safe = cfg_.lane_change.b_safe_mandatory;
+  // A vehicle that has stood at the end of its lane for `force_after` takes any gap the new
+  // follower can still stop behind at its comfortable deceleration b (drivers let it in).
+  const bool forced = mandatory && static_cast<double>(veh_.standing[n]) * ctx_.dt >= cfg_.lane_change.force_after;
+  bool follower_can_stop = true;
+  if (follower.valid()) {
+    const double v_f = veh_.v[follower.index()];
+    constexpr double kMargin = 0.5;  // m
+    follower_can_stop = follower_gap > v_f * v_f / (2.0 * class_b_[veh_.cls[follower.index()].index()]) + kMargin;
+  }
+  if (!(forced && follower_can_stop) && !mobil_safe(p, acc)) return false;
   if (!mandatory && !(mobil_advantage(p, acc) > 0.0)) return false;
 
   // apply: the vehicle moves sideways to the same relative position
@@ -138,6 +201,7 @@ bool World::try_change(VehicleId i, std::size_t k, int target, bool mandatory) {
   veh_.x_prev[n] += x_t - x;
   veh_.x[n] = x_t;
   veh_.lane[n] = to;
+  update_wall(i);
   veh_.last_lane_change[n] = ctx_.step;
   ++lane_changes_;
   return true;

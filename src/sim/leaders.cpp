@@ -28,6 +28,12 @@ ConnectionId World::next_connection(VehicleId i, LaneId lane_id, std::int32_t po
   return c;
 }
 
+double World::wall_on(VehicleId i, LaneId l) const {
+  bool leaves = false;
+  const ConnectionId c = next_connection(i, l, veh_.route_pos[i.index()], &leaves);
+  return c.valid() || leaves ? kNoGap : net_.lane(l).length;
+}
+
 bool World::stop_line_blocks(const Connection& c, VehicleId i, double dist_to_line) const {
   if (!c.stop) return false;
   const char s = signal_state_[c.stop->signal.index()][static_cast<std::size_t>(c.stop->link_index)];
@@ -48,19 +54,65 @@ double World::obstacle_gap(std::size_t lane, double x) const {
   return gap;
 }
 
+// Merging inside a junction, first come first served: where several junction lanes lead into
+// one lane, the vehicle nearer to the merge point goes first, and the one behind follows it
+// as if it were ahead on the same lane (its gap never below zero: side by side it waits).
+void World::merge_leader(LaneId via, VehicleId i, double offset, double& best, VehicleId& who) const {
+  const Lane& v = net_.lane(via);
+  if (v.out.empty()) return;
+  const Lane& to = net_.lane(net_.connection(v.out.front()).to);
+  if (to.in.size() < 2) return;
+  const double mine = offset + v.length;  // from the front of i to the merge point
+  for (ConnectionId cid : to.in) {
+    const LaneId f = net_.connection(cid).from;
+    if (f == via) continue;
+    const auto& order = lane_order_[f.index()];
+    if (order.empty() || order.front() == i) continue;
+    const VehicleId j = order.front();
+    const double theirs = net_.lane(f).length - veh_.x[j.index()];
+    if (theirs >= mine) continue;
+    const double g = std::max(0.0, mine - theirs - veh_.length[j.index()]);
+    if (g < best) {
+      best = g;
+      who = j;
+    }
+  }
+}
+
+void World::tail_beyond(const Connection& c, VehicleId i, double offset, Ahead& a) const {
+  const auto& order = lane_order_[c.next().index()];
+  if (order.empty() || order.back() == i) return;
+  const VehicleId j = order.back();
+  // taken as standing (a stays an obstacle): never less cautious than either alone
+  a.gap = std::min(a.gap, offset + veh_.x[j.index()] - veh_.length[j.index()]);
+}
+
 World::Ahead World::leader_beyond(LaneId lane_id, VehicleId i, double dist_to_end) const {
   const double g_min = kinematics(classes_[veh_.cls[i.index()]].model).g_min;
   std::int32_t pos = veh_.route_pos[i.index()];
   double offset = dist_to_end;  // distance from the front of i to the end of `lane_id`
+  // on a junction lane: the vehicles merging from the others come first
+  Ahead merging;
+  if (net_.link(net_.lane(lane_id).link).internal) {
+    merge_leader(lane_id, i, dist_to_end - net_.lane(lane_id).length, merging.gap, merging.leader);
+    if (merging.leader.valid()) return merging;
+  }
   for (int hops = 0; hops < 64; ++hops) {
     bool leaves = false;
     const ConnectionId cid = next_connection(i, lane_id, pos, &leaves);
     if (!cid.valid()) {
       if (leaves) return {};
-      return {VehicleId(), offset + g_min};  // the lane ends for this route: stop at its end
+      // the lane ends for this route: stop at its end, behind whoever is still crossing it
+      Ahead a{VehicleId(), offset + g_min};
+      for (ConnectionId other : net_.lane(lane_id).out) tail_beyond(net_.connection(other), i, offset, a);
+      return a;
     }
     const Connection& c = net_.connection(cid);
-    if (stop_line_blocks(c, i, offset)) return {VehicleId(), offset + g_min};
+    if (stop_line_blocks(c, i, offset)) {
+      Ahead a{VehicleId(), offset + g_min};
+      tail_beyond(c, i, offset, a);
+      return a;
+    }
     if (offset > cfg_.lookahead) return {};
     const LaneId next_id = c.next();
     const Lane& next = net_.lane(next_id);
@@ -82,6 +134,7 @@ World::Ahead World::leader_beyond(LaneId lane_id, VehicleId i, double dist_to_en
         who = VehicleId();
       }
     }
+    if (net_.link(next.link).internal) merge_leader(next_id, i, offset, best, who);
     if (std::isfinite(best)) return {who, best};
     offset += next.length;
     lane_id = next_id;

@@ -172,12 +172,17 @@ void World::integrate_and_move() {
           break;
         }
         if (!cid.valid()) {
-          // the lane ends for this route and the vehicle stopped at its end (up to rounding)
-          constexpr double kOvershoot = 1e-6;  // m
+          // The lane ends for this route: the vehicle stops at its end. A short overshoot (a
+          // lane change close to the end) is held at the end and counted; a long one is a bug.
+          constexpr double kRounding = 1e-6, kOvershoot = 0.5;  // m
           if (x - len > kOvershoot)
             throw InvariantViolation(fmt::format(
                 "vehicle {} drove {:.6f} m past the end of lane '{}', which does not continue on its route",
                 i.value, x - len, net_.lane(lane).id));
+          if (x - len > kRounding) {
+            ++wall_overshoots_;
+            veh_.v[n] = 0.0;
+          }
           veh_.distance[n] -= x - len;
           x = len;
           break;
@@ -198,6 +203,7 @@ void World::integrate_and_move() {
       }
       veh_.x[n] = x;
       veh_.lane[n] = lane;
+      update_wall(i);
       insert_sorted(lane, i);
     }
   }

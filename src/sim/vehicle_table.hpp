@@ -34,6 +34,8 @@ struct VehicleTable {
   std::vector<RouteId> route;
   std::vector<std::int32_t> route_pos;  // index in the route of the current link (or of the
                                         // last one before the junction lane it is on)
+  std::vector<double> wall;  // m, lane-local end of the lane when the route leaves it there
+                             // (a lane change is due), inf otherwise
 
   // Cold bookkeeping: the trip record (io/trip_output) and the gridlock watch.
   std::vector<std::uint8_t> active;  // 0 once the vehicle has left the network
@@ -65,6 +67,7 @@ struct VehicleTable {
     gap.push_back(std::numeric_limits<double>::infinity());
     route.push_back(RouteId());
     route_pos.push_back(0);
+    wall.push_back(std::numeric_limits<double>::infinity());
     active.push_back(1);
     trip.push_back(-1);
     planned_depart.push_back(now);

@@ -29,6 +29,8 @@ World::World(const Network& net, const ClassTable& classes, SimConfig cfg)
   for (const auto& c : classes_.all()) {
     speed_model_.push_back(kind(c.model) == ModelKind::kNextSpeed ? 1 : 0);
     class_v_max_.push_back(kinematics(c.model).v_max);
+    class_g_min_.push_back(kinematics(c.model).g_min);
+    class_b_.push_back(kinematics(c.model).b);
   }
   if (!(cfg_.gridlock_time > 0.0)) throw InputError(fmt::format("gridlock time = {} must be > 0", cfg_.gridlock_time));
   const LaneChangeConfig& lc = cfg_.lane_change;
@@ -67,6 +69,7 @@ VehicleId World::add_vehicle(ClassId cls, LaneId lane, double x, double v, Route
     throw InputError(fmt::format("vehicle on lane '{}' is not on the first link of its route", l.id));
   const VehicleId id = veh_.push(cls, lane, x, v, classes_[cls].length, ctx_.step);
   veh_.route[id.index()] = route;
+  update_wall(id);
   insert_sorted(lane, id);
   return id;
 }

@@ -27,6 +27,10 @@ struct LaneChangeConfig {
   double interval = 0.5;             // s, each vehicle considers a change this often (staggered)
   double cooldown = 3.0;             // s, no discretionary change this soon after the last one
   double mandatory_distance = 250.0; // m, a lane that leaves the route within this is left
+  double b_safe_mandatory = 8.0;     // m/s^2, MOBIL's b_safe for mandatory changes (drivers accept
+                                     // shorter gaps when they must leave the lane)
+  double force_after = 10.0;         // s standing at the lane end, after which any gap the new
+                                     // follower can stop behind is taken
 };
 
 struct SimConfig {
@@ -103,6 +107,8 @@ class World {
   std::int64_t vehicle_updates() const { return vehicle_updates_; }
   std::int64_t delayed_insertions() const { return delayed_insertions_; }
   std::int64_t lane_changes() const { return lane_changes_; }
+  // Vehicles held at the end of a lane they overran by up to 0.5 m (reported, not hidden).
+  std::int64_t wall_overshoots() const { return wall_overshoots_; }
   // Departures that are due but wait for room at their entry, and those not yet due.
   std::size_t waiting() const { return waiting_.size(); }
   std::size_t not_yet_due() const { return pending_.size() - next_pending_; }
@@ -122,8 +128,24 @@ class World {
   static constexpr double kNoGap = std::numeric_limits<double>::infinity();
   Ahead nearest_ahead(std::size_t l, std::size_t k) const;
   // The nearest thing ahead of vehicle i if its front were at x on lane l, where
-  // `first_ahead` is the index in l's order of the first vehicle with position >= x.
-  Ahead ahead_at(LaneId l, double x, VehicleId i, std::size_t first_ahead) const;
+  // `first_ahead` is the number of vehicles of l ahead of x and `wall` is where l ends for
+  // i's route (wall_on).
+  Ahead ahead_at(LaneId l, double x, VehicleId i, std::size_t first_ahead, double wall) const;
+  // A vehicle whose lane does not continue on its route must stop at the lane end (its
+  // "wall", kept in veh_.wall) even while it follows a vehicle that goes on: the wall
+  // replaces the leader when it is nearer than where that leader could stop.
+  void apply_wall(Ahead& a, VehicleId i, double dist_to_wall) const {
+    const std::size_t c = veh_.cls[i.index()].index();
+    const double g = dist_to_wall + class_g_min_[c];
+    if (!(g < a.gap)) return;
+    if (a.leader.valid()) {
+      const double v_l = veh_.v[a.leader.index()];
+      if (g > a.gap + v_l * v_l / (2.0 * class_b_[c])) return;
+    }
+    a = {VehicleId(), g};
+  }
+  double wall_on(VehicleId i, LaneId l) const;  // lane-local x of l's end if i must leave l, else inf
+  void update_wall(VehicleId i) { veh_.wall[i.index()] = wall_on(i, veh_.lane[i.index()]); }
   // Records the leader columns; a negative gap is a collision (InvariantViolation).
   void store_leader(VehicleId i, Ahead a) {
     constexpr double kTolerance = 1e-9;  // m, rounding allowance of the no-collision check
@@ -148,13 +170,26 @@ class World {
   bool stop_line_blocks(const Connection& c, VehicleId i, double dist_to_line) const;
   double obstacle_gap(std::size_t lane, double x) const;
   Ahead leader_beyond(LaneId lane, VehicleId i, double dist_to_end) const;
+  // The gap of the stop ahead `a` shrinks to the tail of the rearmost vehicle past connection
+  // c when that is nearer (a vehicle still crossing the end of a lane where i must stop).
+  void tail_beyond(const Connection& c, VehicleId i, double offset, Ahead& a) const;
+  // A vehicle on another junction lane into the same lane, nearer to the merge point than i
+  // (which is `offset` from the start of junction lane `via`), becomes i's leader if nearer.
+  void merge_leader(LaneId via, VehicleId i, double offset, double& best, VehicleId& who) const;
   // What the kernel of vehicle i sees behind `a` on a lane with speed limit v_limit, and
   // the class whose model it uses there; accel_behind evaluates it (lane changes).
   Situation situation_for(VehicleId i, const Ahead& a, double v_limit, ClassId* owner) const;
   double accel_behind(VehicleId i, const Ahead& a, double v_limit) const;
   void insert_sorted(LaneId lane, VehicleId i);
   // Lane changing (lane_change.cpp).
+  struct LaneNeed {
+    std::vector<double> rem;   // per lane of the link: m it continues on the route from here
+    double enough = 0.0;       // m a lane must continue to be kept
+    int mandatory_target = -1; // lane index to move to now, -1: no mandatory change
+  };
+  LaneNeed lane_need(VehicleId i) const;
   void consider_lane_change(VehicleId i);
+  bool try_swap(VehicleId i, VehicleId j);
   bool try_change(VehicleId i, std::size_t k, int target, bool mandatory);
   // Insertion (insert.cpp).
   bool try_insert(const Departure& d);
@@ -181,37 +216,46 @@ class World {
   std::vector<SituationBatch> batches_;                  // per class: the vehicles using its model
   std::vector<std::uint8_t> speed_model_;                // per class: 1 if its model is speed-based
   std::vector<double> class_v_max_;                      // per class: desired speed (time loss)
+  std::vector<double> class_g_min_, class_b_;            // per class: g_min and b of its model
   std::int64_t vehicle_updates_ = 0;
   std::int64_t delayed_insertions_ = 0;
   std::int64_t lane_changes_ = 0;
+  std::int64_t wall_overshoots_ = 0;
   Step lc_every_ = 1;  // steps between two lane-change considerations of one vehicle
 };
 
 // Inline: the common case (a vehicle ahead on the same lane, no obstacle) is a subtraction.
 inline World::Ahead World::nearest_ahead(std::size_t l, std::size_t k) const {
   const auto& order = lane_order_[l];
-  const double x = veh_.x[order[k].index()];
+  const VehicleId i = order[k];
+  const double x = veh_.x[i.index()];
   Ahead a;
   if (!lane_obstacles_[l].empty()) a.gap = obstacle_gap(l, x);
   if (k > 0) {
     const VehicleId j = order[k - 1];
     const double g = veh_.x[j.index()] - veh_.length[j.index()] - x;
     if (g <= a.gap) a = {j, g};
+    if (veh_.wall[i.index()] != kNoGap) apply_wall(a, i, veh_.wall[i.index()] - x);
   } else if (a.gap == kNoGap) {
-    a = leader_beyond(LaneId(static_cast<int>(l)), order[k], net_.lanes[l].length - x);
+    a = leader_beyond(LaneId(static_cast<int>(l)), i, net_.lanes[l].length - x);
+  } else if (veh_.wall[i.index()] != kNoGap) {
+    apply_wall(a, i, veh_.wall[i.index()] - x);
   }
   return a;
 }
 
-inline World::Ahead World::ahead_at(LaneId l, double x, VehicleId i, std::size_t first_ahead) const {
+inline World::Ahead World::ahead_at(LaneId l, double x, VehicleId i, std::size_t first_ahead, double wall) const {
   Ahead a;
   if (!lane_obstacles_[l.index()].empty()) a.gap = obstacle_gap(l.index(), x);
   if (first_ahead > 0) {
     const VehicleId j = lane_order_[l.index()][first_ahead - 1];
     const double g = veh_.x[j.index()] - veh_.length[j.index()] - x;
     if (g <= a.gap) a = {j, g};
+    if (wall != kNoGap) apply_wall(a, i, wall - x);
   } else if (a.gap == kNoGap) {
     a = leader_beyond(l, i, net_.lane(l).length - x);
+  } else if (wall != kNoGap) {
+    apply_wall(a, i, wall - x);
   }
   return a;
 }
