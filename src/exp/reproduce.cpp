@@ -12,7 +12,9 @@
 #include "core/diag.hpp"
 #include "exp/equilibrium_table.hpp"
 #include "exp/runner.hpp"
+#include "exp/network_output.hpp"
 #include "exp/scenarios.hpp"
+#include "exp/table4.hpp"
 #include "io/csv.hpp"
 #include "io/output_dir.hpp"
 
@@ -191,8 +193,80 @@ const Figure kFigures[] = {
     {"fig4_amax", "Stop-bar flows for a_max = 0.8, 1.5 and 2.5 m/s², free road (left) and red light (right); paper Fig. 4."},
     {"fig5_penetration_free", "Stop-bar measurements at 0, 50 and 100 % ACC and CACC, free road; paper Fig. 5."},
     {"fig6_penetration_red", "Stop-bar measurements at 0, 50 and 100 % ACC and CACC, red light at 300 m; paper Fig. 6."},
+    {"fig8_arterial_travel_times", "Travel times on the west-to-east through route of the arterial by share of ACC (left) and CACC (right), ordinary and equipped vehicles; the distributions behind Table 4."},
+    {"fig9_timespace", "Time-space diagram of the west-to-east direction of the arterial at 50 % CACC, with the through signal state at each stop line (green, yellow, red)."},
     {"fig7_throughput", "Vehicles per minute against the ACC (top) / CACC (bottom) share, free road (left) and red light (right): median and quartiles of 100 random queues, with the equilibrium curve of eqs. 15-16; paper Fig. 7."},
 };
+
+}  // namespace
+
+namespace {
+
+void table4_section(Report& r, OutputDir& out, const Table4& t) {
+  {
+    CsvWriter w(out.open("table4.csv"));
+    w.header({"equipped", "share", "class", "trips", "mtt", "std", "paper_mtt", "paper_std"});
+    for (const Table4Row& row : t.rows)
+      w.row(row.equipped, row.share, row.cls, row.trips, row.mtt, row.std, row.paper_mtt, row.paper_std);
+  }
+  for (const Table4Case& c : t.cases) {
+    out.write(fmt::format("arterial_trips_{}_{:g}.csv", c.share > 0 ? c.equipped : "none", c.share), trips_csv(c.result));
+    out.write(fmt::format("arterial_summary_{}_{:g}.json", c.share > 0 ? c.equipped : "none", c.share),
+              network_summary_json(c.result).dump(2) + "\n");
+    if (c.result.trajectories.empty()) continue;
+    CsvWriter w(out.open("arterial_timespace.csv"));
+    w.header({"t", "trip", "class", "pos", "v"});
+    for (const TrajectoryPoint& p : c.result.trajectories) w.row(p.t, p.trip, p.cls, p.pos, p.v);
+    CsvWriter g(out.open("arterial_timespace_signals.csv"));
+    g.header({"t", "node", "pos", "state"});
+    for (const SignalSample& s : c.result.signals) g.row(s.t, s.node, s.pos, std::string(1, s.state));
+  }
+  r.line("## Table 4: travel time on the west-to-east through route of the arterial (Section 5)");
+  r.line();
+  r.line("`scenarios/arterial/` (13 signalized intersections over 6.4 km; its README gives every number). Every share "
+         "inserts the same vehicles at the same times; only the class differs, and equipment is nested across shares. "
+         "CACC is the CACC law without platoon management. MTT and STD in seconds; paper values in parentheses.");
+  r.line();
+  r.line("| share | class | trips | ACC MTT | ACC STD | CACC MTT | CACC STD |");
+  r.line("|---|---|---|---|---|---|---|");
+  for (const Table4Row& a : t.rows) {
+    if (a.equipped != "acc") continue;
+    for (const Table4Row& c : t.rows) {
+      if (c.equipped != "cacc" || c.share != a.share || c.cls != a.cls) continue;
+      r.line(fmt::format("| {:g} % | {} | {} | {:.0f} ({}) | {:.0f} ({}) | {:.0f} ({}) | {:.0f} ({}) |", a.share, a.cls,
+                         a.trips, a.mtt, cell(a.paper_mtt), a.std, cell(a.paper_std), c.mtt, cell(c.paper_mtt), c.std,
+                         cell(c.paper_std)));
+    }
+  }
+  r.line();
+  // The paper's findings, checked on our numbers.
+  auto value = [&](const std::string& e, double share, const std::string& cls, bool std_dev) {
+    for (const Table4Row& row : t.rows)
+      if (row.equipped == e && row.share == share && row.cls == cls) return std_dev ? row.std : row.mtt;
+    return std::nan("");
+  };
+  int falls = 0, checks = 0, cacc_better = 0;
+  for (const char* e : {"acc", "cacc"})
+    for (const char* cls : {"ordinary", "all"})
+      for (bool sd : {false, true}) {
+        const double v0 = value(e, 0, "ordinary", sd), v75 = value(e, 75, cls, sd);
+        ++checks;
+        falls += v75 < v0 ? 1 : 0;
+      }
+  for (double s : {25.0, 50.0, 75.0}) cacc_better += value("cacc", s, "all", false) <= value("acc", s, "all", false);
+  r.line(fmt::format("**Findings.** MTT and STD at 75 % below 0 % (ordinary and all, ACC and CACC): {} of {}. CACC "
+                     "at least as good as ACC (all vehicles, MTT): {} of 3 shares. Network runs: {}.",
+                     falls, checks, cacc_better,
+                     [&] {
+                       std::string s;
+                       for (const Table4Case& c : t.cases)
+                         s += fmt::format("{}{} {:g} %: {} trips, {:.1f} M updates/s", s.empty() ? "" : "; ",
+                                          c.share > 0 ? c.equipped : "none", c.share, c.result.arrived,
+                                          1e-6 * static_cast<double>(c.result.vehicle_updates) / c.result.wall_s);
+                       return s;
+                     }()));
+  r.line();
+}
 
 }  // namespace
 
@@ -216,8 +290,12 @@ ReproduceTiming reproduce(const ReproduceOptions& opt, Communicator& comm) {
     const std::string name = plan.spec.name;
     results.emplace(name, SweepResult{std::move(plan), std::move(o)});
   }
+  if (comm.rank() != 0) {
+    timing.simulation_s = seconds_since(t0);
+    return timing;
+  }
+  const Table4 table4 = run_table4("arterial", opt.threads);
   timing.simulation_s = seconds_since(t0);
-  if (comm.rank() != 0) return timing;
   // CaseSummary points into the plan: fix the pointers after the move
   for (auto& [name, r] : results)
     for (std::size_t k = 0; k < r.outcome.cases.size(); ++k) r.outcome.cases[k].spec = &r.plan.cases[k];
@@ -231,7 +309,7 @@ ReproduceTiming reproduce(const ReproduceOptions& opt, Communicator& comm) {
   OutputDir out(opt.out);
   Report r;
   r.line("# platoonsim reproduce: Askari et al., \"Effect of Adaptive and Cooperative Adaptive Cruise Control on "
-         "Throughput of Signalized Arterials\", Sections 3-4");
+         "Throughput of Signalized Arterials\", Sections 3-5");
   r.line();
   r.line("Presets of the paper's IIDM (SPEC section 3): `paper-table` (δ1 = 8, δ2 = 4: reproduces Table 2; the default) "
          "and `paper-printed` (δ1 = 4, δ2 = 8: the exponents as printed). Every table shows both. All runs: dt = 0.05 s, "
@@ -258,6 +336,7 @@ ReproduceTiming reproduce(const ReproduceOptions& opt, Communicator& comm) {
   }
   interleave_section(r, need("interleave"), out.open("interleave.csv"));
   claim_section(r, need("mixed_queues"), out.open("claim.csv"));
+  table4_section(r, out, table4);
   out.commit();
 
   // Figures, from the CSV files alone.

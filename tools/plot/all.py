@@ -12,10 +12,13 @@ import fig3_models  # noqa: E402
 import fig4_amax  # noqa: E402
 import fig56_penetration  # noqa: E402
 import fig7_throughput  # noqa: E402
+import fig8_arterial_travel_times  # noqa: E402
+import fig9_timespace  # noqa: E402
 from common import main  # noqa: E402
 
 # the slowest first, so that the two workers finish together
-FIGURES = [fig56_penetration, fig2_trajectories, fig7_throughput, fig3_models, fig4_amax]
+FIGURES = [fig56_penetration, fig9_timespace, fig2_trajectories, fig7_throughput, fig3_models, fig4_amax,
+           fig8_arterial_travel_times]
 
 
 def _draw_one(args):

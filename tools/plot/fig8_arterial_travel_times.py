@@ -1,0 +1,30 @@
+"""Travel times on the arterial's west-to-east through route by share (issue 4), from
+RESULTS/arterial_trips_<equipped>_<share>.csv: the distributions behind table4.csv."""
+import os
+
+from common import main, num, plt, read_csv, save
+
+FROM, TO = "eb_0", "eb_13"
+
+
+def draw(results):
+    fig, axes = plt.subplots(1, 2, figsize=(10, 4), sharey=True)
+    for ax, eq in zip(axes, ["acc", "cacc"]):
+        data, labels = [], []
+        for share in [0, 25, 50, 75]:
+            name = f"arterial_trips_none_0.csv" if share == 0 else f"arterial_trips_{eq}_{share}.csv"
+            rows = [r for r in read_csv(os.path.join(results, name)) if r["origin"] == FROM and r["destination"] == TO]
+            for cls, flag in [("ordinary", "0"), ("equipped", "1")]:
+                tt = [num(r["travel_time"]) for r in rows if r["equipped"] == flag]
+                if tt:
+                    data.append(tt)
+                    labels.append(f"{share}%\n{cls[:3]}")
+        ax.boxplot(data, labels=labels, showmeans=True)
+        ax.set_title(f"{eq.upper()} share")
+        ax.set_xlabel("share, class")
+    axes[0].set_ylabel("travel time west to east (s)")
+    save(fig, results, "fig8_arterial_travel_times")
+
+
+if __name__ == "__main__":
+    main(draw)
