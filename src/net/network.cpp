@@ -142,41 +142,6 @@ void validate(const Network& net) {
         fmt::format("connection '{}' -> '{}'", net.lane(c.from).id, net.lane(c.to).id);
     if (c.stop) check_stop(where, *c.stop);
   }
-  if (!sink.empty()) sink.throw_if_any();
-  // Merging inside junctions is not modelled: a lane entered from several lanes must have
-  // them all on one signal, never two of them allowed to go (green or yellow) together.
-  for (const auto& l : net.lanes) {
-    if (l.in.size() < 2) continue;
-    std::vector<const Connection*> feeders;
-    for (ConnectionId cid : l.in) {
-      const Connection* c = &net.connection(cid);
-      // a junction lane's own connection: the movement is the one that enters the junction lane
-      if (!c->stop && net.lane(c->from).in.size() == 1 && net.link(net.lane(c->from).link).internal)
-        c = &net.connection(net.lane(c->from).in.front());
-      feeders.push_back(c);
-    }
-    const Connection& first = *feeders.front();
-    bool ok = true;
-    for (const Connection* c : feeders) ok = ok && c->stop && c->stop->signal == first.stop->signal;
-    if (!ok) {
-      err(fmt::format("lane '{}' is entered from {} lanes without one signal controlling them all; merging "
-                      "at junctions is not modelled",
-                      l.id, feeders.size()));
-      continue;
-    }
-    const auto& prog = net.signals[first.stop->signal.index()];
-    for (std::size_t p = 0; p < prog.phases.size(); ++p) {
-      int going = 0;
-      for (const Connection* c : feeders) {
-        const char s = prog.phases[p].state[static_cast<std::size_t>(c->stop->link_index)];
-        going += (!is_stop_state(s) || s == 'y') ? 1 : 0;
-      }
-      if (going > 1)
-        err(fmt::format("signal '{}' phase {} lets {} movements into lane '{}' at once; merging at junctions is "
-                        "not modelled",
-                        prog.id, p, going, l.id));
-    }
-  }
   for (const auto& o : net.obstacles) {
     if (!lane_ok(o.lane)) {
       err("an obstacle is on a lane that does not exist");

@@ -1,0 +1,171 @@
+// Network scenarios on small hand-built networks (issue 4): a signalized junction with a
+// left-turn pocket, the yellow rule, MOBIL's rules, shortest routes on a grid, and bad
+// scenario files that must name the place of the problem.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fmt/format.h>
+
+#include "core/diag.hpp"
+#include "exp/network_output.hpp"
+#include "exp/network_scenario.hpp"
+#include "io/scenario_file.hpp"
+#include "model/lane_change/mobil.hpp"
+#include "net/build.hpp"
+#include "net/routing.hpp"
+
+namespace psim {
+namespace {
+
+const std::string kJunction = std::string(PSIM_SOURCE_DIR) + "/tests/data/networks/junction.toml";
+
+ClassTable default_classes() { return build_class_table(default_class_specs(), "paper-table"); }
+
+// Every trip of the junction (left turns from the pocket included) arrives, and the
+// vehicles' counts add up; lane changes were needed to reach the pocket.
+TEST(Network, JunctionScenarioConservesAndDelivers) {
+  const ScenarioSpec spec = read_scenario_file(kJunction);
+  const NetworkRunResult r = run_network(spec, default_classes(), {});
+  EXPECT_GT(r.demand, 200u);
+  EXPECT_EQ(r.inserted, r.demand);
+  EXPECT_EQ(r.arrived, r.inserted);
+  EXPECT_EQ(r.in_network + r.waiting + r.not_yet_due, 0u);
+  EXPECT_GT(r.lane_changes, 0);
+  int left = 0;
+  for (const TripRecord& t : r.trips)
+    if (t.destination == "n_out" && t.origin == "w_in") ++left;
+  EXPECT_GT(left, 5);
+  // free-flow bound: 1000 m at 15 m/s and the junction lane take at least 66 s
+  const GroupStats g = group_stats(r, "w_in", "e_out");
+  EXPECT_GT(g.all.mtt, (490.0 + 20.0 + 490.0 - 5.0) / 15.0);
+}
+
+// Two vehicles meet a signal that turns yellow at t = 0 (then red): the one that cannot stop
+// at b before the line goes, the one that can stops with its front at the line.
+TEST(Network, YellowRuleStopsOnlyWhoCanStopAtB) {
+  const ClassTable classes = default_classes();
+  const double b = kinematics(classes[ClassId(0)].model).b;
+  for (const bool fast : {true, false}) {
+    Network net;
+    const LaneId in = net.add_lane(net.add_link("in"), 300.0, 20.0);
+    const LaneId out = net.add_lane(net.add_link("out"), 300.0, 20.0);
+    const SignalId s = net.add_signal({"tl", 0.0, {{3.0, "y"}, {60.0, "r"}}});
+    net.connect(in, out, 's', StopLine{s, 0});
+    net.add_detector("line", out, 0.0);
+    World w(net, classes, SimConfig::with_dt(0.05));
+    const double v = 15.0;
+    const double dist = fast ? 0.5 * v * v / (2.0 * b) : 2.0 * v * v / (2.0 * b);
+    w.add_vehicle(ClassId(0), in, 300.0 - dist, v);
+    w.run(20 * 30);
+    if (fast) {
+      EXPECT_EQ(w.crossings().size(), 1u) << "dist " << dist;
+    } else {
+      EXPECT_TRUE(w.crossings().empty());
+      EXPECT_NEAR(w.vehicles().x[0], 300.0, 0.5);
+      EXPECT_LE(w.vehicles().x[0], 300.0);
+    }
+  }
+}
+
+// MOBIL (Treiber and Kesting, eq. 14.4 and 14.5) on hand-computed accelerations.
+TEST(Mobil, IncentiveAndSafety) {
+  MobilParams p;  // politeness 0.2, threshold 0.1, b_safe 4
+  LaneChangeAccels a;
+  a.self_now = -1.0;
+  a.self_after = 0.5;  // own gain 1.5
+  a.new_follower_now = 0.0;
+  a.new_follower_after = -1.0;  // imposes 1.0 on the new follower
+  a.old_follower_now = -0.5;
+  a.old_follower_after = 0.0;  // frees the old one by 0.5
+  EXPECT_NEAR(mobil_advantage(p, a), 1.5 + 0.2 * (-1.0 + 0.5) - 0.1, 1e-12);
+  EXPECT_TRUE(mobil_safe(p, a));
+  a.new_follower_after = -4.5;  // beyond b_safe
+  EXPECT_FALSE(mobil_safe(p, a));
+  p.politeness = 1.0;
+  a.new_follower_after = -3.0;  // an altruist does not take a gain of 1.5 that costs others 2.5
+  EXPECT_LT(mobil_advantage(p, a), 0.0);
+  EXPECT_TRUE(mobil_safe(p, a));
+}
+
+// A 3 x 3 grid of 200 m blocks, two-way links: the shortest route from one corner to the
+// opposite one has 4 links, and one-way streets change it.
+NetworkSpec grid(bool one_way_middle) {
+  NetworkSpec s;
+  s.file = "grid";
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) s.nodes.push_back({fmt::format("n{}{}", i, j), 200.0 * i, 200.0 * j, false, 0.0, 0});
+  auto link = [&](int i, int j, int k, int l) {
+    s.links.push_back({fmt::format("l{}{}_{}{}", i, j, k, l), fmt::format("n{}{}", i, j), fmt::format("n{}{}", k, l), 1,
+                       10.0, -1.0, 0, 0.0, 0});
+  };
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      if (i + 1 < 3) link(i, j, i + 1, j), link(i + 1, j, i, j);
+      if (j + 1 < 3 && !(one_way_middle && i == 1)) link(i, j, i, j + 1), link(i, j + 1, i, j);
+    }
+  return s;
+}
+
+TEST(Routing, ShortestRouteOnAGrid) {
+  const BuiltNetwork b = build_network(grid(false));
+  const Router r(b.net);
+  const Route rt = r.shortest(b.find("l00_10")->first, b.find("l21_22")->last);
+  ASSERT_EQ(rt.links.size(), 4u);  // 00-10-20-21-22 or an equal-cost alternative
+  double length = 0.0;
+  for (LinkId l : rt.links) length += b.net.link_length(l);
+  EXPECT_DOUBLE_EQ(length, 800.0);
+  EXPECT_EQ(b.net.link(rt.links.front()).id, "l00_10");
+  EXPECT_EQ(b.net.link(rt.links.back()).id, "l21_22");
+  // every consecutive pair is joined by a connection, so the plan exists
+  EXPECT_NO_THROW(plan_route(b.net, rt));
+}
+
+TEST(Routing, UnreachableDestinationIsEmpty) {
+  NetworkSpec s = grid(false);
+  s.nodes.push_back({"island", 1000.0, 1000.0, false, 0.0, 0});
+  s.nodes.push_back({"island2", 1200.0, 1000.0, false, 0.0, 0});
+  s.links.push_back({"iso", "island", "island2", 1, 10.0, -1.0, 0, 0.0, 0});
+  const BuiltNetwork b = build_network(s);
+  EXPECT_TRUE(Router(b.net).shortest(b.find("l00_10")->first, b.find("iso")->last).links.empty());
+}
+
+// Bad scenario files: an error names the file and the line of the problem.
+void expect_error(const std::string& toml, int line, const std::string& part) {
+  try {
+    const ScenarioSpec s = parse_scenario_toml(toml, "bad.toml");
+    run_network(s, default_classes(), {});
+    FAIL() << "no error for: " << part;
+  } catch (const InputError& e) {
+    const Diagnostic& d = e.diagnostics().front();
+    EXPECT_EQ(d.file, "bad.toml");
+    EXPECT_EQ(d.line, line) << d.message;
+    EXPECT_NE(d.message.find(part), std::string::npos) << d.message;
+  }
+}
+
+const char* kTwoNodes = R"(node = [
+  { id = "a", x = 0, y = 0 },
+  { id = "b", x = 500, y = 0, type = "traffic_light" },
+  { id = "c", x = 1000, y = 0 },
+]
+)";
+
+TEST(ScenarioFile, BadInputNamesThePlace) {
+  const std::string base = kTwoNodes;
+  const std::string sig = "\n[[signal]]\nnode = \"b\"\nphase = [ { duration = 30, state = \"G\" } ]\n";
+  // a link to a node that does not exist (line 7)
+  expect_error(base + "link = [\n  { id = \"ab\", from = \"a\", to = \"x\" },\n]\n" + sig, 7, "node 'x'");
+  // a phase string of the wrong length (line 13: the phase)
+  expect_error(base + "link = [\n  { id = \"ab\", from = \"a\", to = \"b\" },\n  { id = \"bc\", from = \"b\", to = \"c\" },\n]\n"
+                      "\n[[signal]]\nnode = \"b\"\nphase = [ { duration = 30, state = \"GG\" } ]\n",
+               13, "has 2 characters");
+  // a negative length (line 7)
+  expect_error(base + "link = [\n  { id = \"ab\", from = \"a\", to = \"b\", length = -5 },\n]\n" + sig, 7, "length -5");
+  // an unreachable destination (line 11): nothing leads from c back to a
+  expect_error(base + "link = [\n  { id = \"ab\", from = \"a\", to = \"b\" },\n  { id = \"bc\", from = \"b\", to = \"c\" },\n]\n"
+                      "demand = [\n  { from = \"bc\", to = \"ab\", flow = 100 },\n]\n" + sig,
+               11, "cannot be reached");
+}
+
+}  // namespace
+}  // namespace psim
