@@ -14,15 +14,15 @@ double SignalProgram::cycle() const {
   return c;
 }
 
-char SignalProgram::state_at(double t, int link_index) const {
+const SignalPhase& SignalProgram::phase_at(double t) const {
   const double c = cycle();
   double tc = std::fmod(t - offset, c);
   if (tc < 0.0) tc += c;
   for (const auto& p : phases) {
-    if (tc < p.duration) return p.state[static_cast<std::size_t>(link_index)];
+    if (tc < p.duration) return p;
     tc -= p.duration;
   }
-  return phases.back().state[static_cast<std::size_t>(link_index)];
+  return phases.back();
 }
 
 NodeId Network::add_node(std::string id, double x, double y) {

@@ -27,8 +27,10 @@ struct SignalProgram {
   std::vector<SignalPhase> phases;
 
   double cycle() const;
+  // The phase in force at time t (s).
+  const SignalPhase& phase_at(double t) const;
   // State character of link_index at time t (s).
-  char state_at(double t, int link_index) const;
+  char state_at(double t, int link_index) const { return phase_at(t).state[static_cast<std::size_t>(link_index)]; }
 };
 
 // A signal state stops vehicles unless it is a green ('G', 'g') or off ('O', 'o').

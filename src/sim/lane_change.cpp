@@ -38,7 +38,9 @@ World::LaneNeed World::lane_need(VehicleId i) const {
   // How far each lane of the link continues on the route from here (infinite: no route).
   const int m = static_cast<int>(link.lanes.size());
   LaneNeed need;
-  need.rem.assign(static_cast<std::size_t>(m), std::numeric_limits<double>::infinity());
+  PSIM_ASSERT(m <= kMaxLanes, "too many lanes on a link");
+  need.lanes = m;
+  need.rem.fill(std::numeric_limits<double>::infinity());
   if (veh_.route[n].valid()) {
     const auto& at = plans_[veh_.route[n].index()].at[static_cast<std::size_t>(veh_.route_pos[n])];
     for (int q = 0; q < m; ++q)
@@ -46,7 +48,7 @@ World::LaneNeed World::lane_need(VehicleId i) const {
           at[static_cast<std::size_t>(q)].run -
           veh_.x[n] * net_.lane(link.lanes[static_cast<std::size_t>(q)]).length / lane.length;
   }
-  const double best = *std::max_element(need.rem.begin(), need.rem.end());
+  const double best = *std::max_element(need.rem.begin(), need.rem.begin() + m);
   need.enough = std::min(best, cfg_.lane_change.mandatory_distance);
   if (need.rem[static_cast<std::size_t>(lane.index)] >= need.enough) return need;
   // mandatory: one lane towards the nearest lane that continues far enough
@@ -74,7 +76,7 @@ void World::consider_lane_change(VehicleId i) {
   }
   const Step last = veh_.last_lane_change[n];
   if (last >= 0 && static_cast<double>(ctx_.step - last) * ctx_.dt < cfg_.lane_change.cooldown) return;
-  const int m = static_cast<int>(need.rem.size());
+  const int m = need.lanes;
   for (int target : {lane.index + 1, lane.index - 1})
     if (target >= 0 && target < m && need.rem[static_cast<std::size_t>(target)] >= need.enough &&
         try_change(i, k, target, false))

@@ -36,7 +36,7 @@ double World::wall_on(VehicleId i, LaneId l) const {
 
 bool World::stop_line_blocks(const Connection& c, VehicleId i, double dist_to_line) const {
   if (!c.stop) return false;
-  const char s = signal_state_[c.stop->signal.index()][static_cast<std::size_t>(c.stop->link_index)];
+  const char s = signal_state_[c.stop->signal.index()][c.stop->link_index];
   if (!is_stop_state(s)) return false;
   if (s != 'y') return true;
   // yellow: stop if the line can be reached at the comfortable deceleration b, else go

@@ -34,12 +34,7 @@ void World::step() {
 
 void World::update_signals() {
   const double t = ctx_.t();
-  for (std::size_t s = 0; s < net_.signals.size(); ++s) {
-    const SignalProgram& p = net_.signals[s];
-    std::string& state = signal_state_[s];
-    state.resize(p.phases.front().state.size());
-    for (std::size_t k = 0; k < state.size(); ++k) state[k] = p.state_at(t, static_cast<int>(k));
-  }
+  for (std::size_t s = 0; s < net_.signals.size(); ++s) signal_state_[s] = net_.signals[s].phase_at(t).state.c_str();
 }
 
 Situation World::situation_for(VehicleId i, const Ahead& ahead, double v_limit, ClassId* owner) const {

@@ -2,6 +2,7 @@
 // (MuJoCo's model/data split): vehicles, per-lane order, signal states, detector records.
 // One step is the phase list in step.cpp.
 #pragma once
+#include <array>
 #include <cstdint>
 #include <limits>
 #include <string>
@@ -182,8 +183,10 @@ class World {
   double accel_behind(VehicleId i, const Ahead& a, double v_limit) const;
   void insert_sorted(LaneId lane, VehicleId i);
   // Lane changing (lane_change.cpp).
+  static constexpr int kMaxLanes = 20;  // per link: 16 lanes and 4 pocket lanes (net/build.cpp)
   struct LaneNeed {
-    std::vector<double> rem;   // per lane of the link: m it continues on the route from here
+    std::array<double, kMaxLanes> rem;  // per lane of the link: m it continues on the route from here
+    int lanes = 0;
     double enough = 0.0;       // m a lane must continue to be kept
     int mandatory_target = -1; // lane index to move to now, -1: no mandatory change
   };
@@ -204,7 +207,7 @@ class World {
   std::vector<std::vector<VehicleId>> lane_order_;      // per lane, front first (x descending)
   std::vector<std::vector<std::size_t>> lane_obstacles_;  // per lane, obstacle indices, pos descending
   std::vector<std::vector<DetectorId>> lane_detectors_;
-  std::vector<std::string> signal_state_;                // per signal, state string at t
+  std::vector<const char*> signal_state_;                // per signal, its phase state string at t
   std::vector<double> last_crossing_t_;                  // per detector
   std::vector<Crossing> crossings_;
   std::vector<Departure> pending_;                       // sorted by step; [next_pending_, end) not yet due
