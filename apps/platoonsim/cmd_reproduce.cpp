@@ -18,6 +18,8 @@ int run(ReproduceOptions o, bool no_plots, bool quiet) {
   o.progress = !quiet;
   try {
     if (o.threads < 0 || o.threads > 4096) throw InputError(fmt::format("--threads {} must be in [0, 4096]", o.threads));
+    if (o.arterial_replicates < 1 || o.arterial_replicates > 100)
+      throw InputError(fmt::format("--arterial-replicates {} must be in [1, 100]", o.arterial_replicates));
     const ReproduceTiming t = reproduce(o, *comm);
     if (comm->rank() == 0)
       std::cout << fmt::format("reproduce: simulation {:.2f} s, figures {:.2f} s, total {:.2f} s; see {}/report.md\n",
@@ -38,6 +40,7 @@ Handler setup_reproduce(CLI::App& sub) {
   o->plot_script = std::string(PSIM_SOURCE_DIR) + "/tools/plot/all.py";
   sub.add_option("--out", o->out, "output directory (results)");
   sub.add_option("--threads", o->threads, "worker threads (default: all cores)");
+  sub.add_option("--arterial-replicates", o->arterial_replicates, "demand seeds per Table 4 case, pooled (default 2)");
   sub.add_option("--scenarios", o->scenarios, "directory of sweep files instead of the embedded scenarios/paper");
   sub.add_option("--plot-script", o->plot_script, "figure script (default: tools/plot/all.py of the source tree)");
   sub.add_option("--python", o->python, "Python with matplotlib (default /usr/bin/python3)");

@@ -210,9 +210,10 @@ void table4_section(Report& r, OutputDir& out, const Table4& t) {
       w.row(row.equipped, row.share, row.cls, row.trips, row.mtt, row.std, row.paper_mtt, row.paper_std);
   }
   for (const Table4Case& c : t.cases) {
-    out.write(fmt::format("arterial_trips_{}_{:g}.csv", c.share > 0 ? c.equipped : "none", c.share), trips_csv(c.result));
-    out.write(fmt::format("arterial_summary_{}_{:g}.json", c.share > 0 ? c.equipped : "none", c.share),
-              network_summary_json(c.result).dump(2) + "\n");
+    const std::string stem =
+        fmt::format("arterial_{{}}_{}_{:g}_r{}", c.share > 0 ? c.equipped : "none", c.share, c.replicate);
+    out.write(fmt::format(fmt::runtime(stem), "trips") + ".csv", trips_csv(c.result));
+    out.write(fmt::format(fmt::runtime(stem), "summary") + ".json", network_summary_json(c.result).dump(2) + "\n");
     if (c.result.trajectories.empty()) continue;
     CsvWriter w(out.open("arterial_timespace.csv"));
     w.header({"t", "trip", "class", "pos", "v"});
@@ -294,7 +295,7 @@ ReproduceTiming reproduce(const ReproduceOptions& opt, Communicator& comm) {
     timing.simulation_s = seconds_since(t0);
     return timing;
   }
-  const Table4 table4 = run_table4("arterial", opt.threads);
+  const Table4 table4 = run_table4("arterial", opt.arterial_replicates, opt.threads);
   timing.simulation_s = seconds_since(t0);
   // CaseSummary points into the plan: fix the pointers after the move
   for (auto& [name, r] : results)

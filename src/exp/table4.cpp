@@ -28,13 +28,16 @@ constexpr PaperCell kPaper[] = {
 
 }  // namespace
 
-Table4 run_table4(const std::string& scenario, int threads) {
+Table4 run_table4(const std::string& scenario, int replicates, int threads) {
   const ScenarioSpec spec = load_network_scenario(scenario);
   const ClassTable classes = build_class_table(default_class_specs(), spec.preset);
   Table4 t;
-  t.cases.push_back({"none", 0.0, {}});
-  for (const char* e : {"acc", "cacc"})
-    for (double s : {25.0, 50.0, 75.0}) t.cases.push_back({e, s, {}});
+  t.replicates = replicates;
+  for (int r = 0; r < replicates; ++r) {
+    t.cases.push_back({"none", 0.0, r, {}});
+    for (const char* e : {"acc", "cacc"})
+      for (double s : {25.0, 50.0, 75.0}) t.cases.push_back({e, s, r, {}});
+  }
   const std::string report_from = spec.reports.empty() ? "" : spec.reports.front().from;
   const std::string report_to = spec.reports.empty() ? "" : spec.reports.front().to;
 
@@ -48,8 +51,10 @@ Table4 run_table4(const std::string& scenario, int threads) {
         NetworkRunOptions opt;
         opt.share = t.cases[k].share;
         opt.equipped_class = t.cases[k].share > 0.0 ? t.cases[k].equipped : "acc";
-        opt.record_trajectories = t.cases[k].equipped == "cacc" && t.cases[k].share == 50.0;
-        t.cases[k].result = run_network(spec, classes, opt);
+        opt.record_trajectories = t.cases[k].equipped == "cacc" && t.cases[k].share == 50.0 && t.cases[k].replicate == 0;
+        ScenarioSpec s = spec;
+        s.seed = spec.seed + static_cast<std::uint64_t>(t.cases[k].replicate);
+        t.cases[k].result = run_network(s, classes, opt);
       } catch (...) {
         std::lock_guard<std::mutex> lock(m);
         if (!error) error = std::current_exception();
@@ -63,20 +68,26 @@ Table4 run_table4(const std::string& scenario, int threads) {
   for (auto& th : pool) th.join();
   if (error) std::rethrow_exception(error);
 
-  // Rows: the 0 % case stands for both columns, as in the paper.
-  for (const Table4Case& c : t.cases) {
-    const GroupStats g = group_stats(c.result, report_from, report_to);
+  // Rows: the trips of all replicates pooled; the 0 % case stands for both columns, as in
+  // the paper.
+  for (const Table4Case& first : t.cases) {
+    if (first.replicate != 0) continue;
+    NetworkRunResult pooled;
+    for (const Table4Case& c : t.cases)
+      if (c.equipped == first.equipped && c.share == first.share)
+        pooled.trips.insert(pooled.trips.end(), c.result.trips.begin(), c.result.trips.end());
+    const GroupStats g = group_stats(pooled, report_from, report_to);
     for (const char* e : {"acc", "cacc"}) {
-      if (c.share > 0.0 && c.equipped != e) continue;
+      if (first.share > 0.0 && first.equipped != e) continue;
       for (const auto& [name, s] : {std::pair{"ordinary", g.ordinary}, {"equipped", g.equipped}, {"all", g.all}}) {
-        if (c.share == 0.0 && std::string(name) != "ordinary") continue;
+        if (first.share == 0.0 && std::string(name) != "ordinary") continue;
         double pm = std::nan(""), ps = std::nan("");
         for (const PaperCell& p : kPaper)
-          if (p.share == c.share && std::string(p.cls) == name) {
+          if (p.share == first.share && std::string(p.cls) == name) {
             pm = std::string(e) == "acc" ? p.acc_mtt : p.cacc_mtt;
             ps = std::string(e) == "acc" ? p.acc_std : p.cacc_std;
           }
-        t.rows.push_back({e, c.share, name, s.trips, s.mtt, s.std, pm, ps});
+        t.rows.push_back({e, first.share, name, s.trips, s.mtt, s.std, pm, ps});
       }
     }
   }

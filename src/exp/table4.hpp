@@ -21,16 +21,20 @@ struct Table4Row {
 struct Table4Case {
   std::string equipped;
   double share;
+  int replicate;  // demand seed = the scenario's seed + replicate
   NetworkRunResult result;
 };
 
 struct Table4 {
-  std::vector<Table4Case> cases;  // 0 % once, then acc and cacc at 25, 50, 75 %
-  std::vector<Table4Row> rows;
+  int replicates = 1;
+  std::vector<Table4Case> cases;  // per replicate: 0 % once, then acc and cacc at 25, 50, 75 %
+  std::vector<Table4Row> rows;    // trips of all replicates pooled
 };
 
-// Runs `scenario` (a file or the embedded "arterial") for every case on `threads` threads
-// (0: all cores); the 50 % CACC case keeps its time-space record for the figure.
-Table4 run_table4(const std::string& scenario, int threads);
+// Runs `scenario` (a file or the embedded "arterial") for every case and each of
+// `replicates` demand seeds on `threads` threads (0: all cores). Within a replicate every
+// share has the same trips; the replicates are independent demand draws, pooled for the
+// statistics. The 50 % CACC case of replicate 0 keeps its time-space record.
+Table4 run_table4(const std::string& scenario, int replicates, int threads);
 
 }  // namespace psim

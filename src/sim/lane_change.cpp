@@ -1,5 +1,6 @@
 // Phase "lane change" (issue 4): each vehicle on a multi-lane link considers a change every
-// lc_every_ steps, staggered by its id so that a share of them does so at each step.
+// lc_every_ steps, staggered by its id (its first check is id mod lc_every_ steps after it
+// enters) so that a share of them does so at each step.
 //   mandatory     its lane leaves the route within min(best, mandatory_distance) of where it
 //                 is, where `best` is the farthest any lane of the link continues on the route
 //                 (net/route.hpp): it moves one lane towards such a lane as soon as that is safe
@@ -20,15 +21,19 @@ namespace psim {
 
 void World::change_lanes() {
   if (!cfg_.lane_change.enabled) return;
-  std::vector<VehicleId> candidates;
+  lc_candidates_.clear();
   for (std::size_t l = 0; l < lane_order_.size(); ++l) {
     if (lane_order_[l].empty()) continue;
     const Link& link = net_.link(net_.lanes[l].link);
     if (link.internal || link.lanes.size() < 2) continue;
-    for (const VehicleId i : lane_order_[l])
-      if ((ctx_.step + i.value) % lc_every_ == 0) candidates.push_back(i);
+    for (const VehicleId i : lane_order_[l]) {
+      Step& next = veh_.next_lane_change_check[i.index()];
+      if (next > ctx_.step) continue;
+      next = ctx_.step + lc_every_;
+      lc_candidates_.push_back(i);
+    }
   }
-  for (const VehicleId i : candidates) consider_lane_change(i);
+  for (const VehicleId i : lc_candidates_) consider_lane_change(i);
 }
 
 World::LaneNeed World::lane_need(VehicleId i) const {
@@ -63,6 +68,7 @@ World::LaneNeed World::lane_need(VehicleId i) const {
 
 void World::consider_lane_change(VehicleId i) {
   const std::size_t n = i.index();
+  if (veh_.x[n] < veh_.length[n]) return;  // its tail is still on the lane behind
   const Lane& lane = net_.lane(veh_.lane[n]);
   const auto& order = lane_order_[veh_.lane[n].index()];
   const auto it = std::partition_point(order.begin(), order.end(),
@@ -83,12 +89,17 @@ void World::consider_lane_change(VehicleId i) {
       return;
 }
 
+void World::request_room(LaneId to, double tail) {
+  yield_pos_[to.index()] = tail;
+  yield_until_[to.index()] = ctx_.step + lc_every_ + 1;  // renewed at the next consideration
+}
+
 // Two standing vehicles side by side that each must move into the other's lane trade
 // places (SUMO's swap), or else neither could ever go.
 bool World::try_swap(VehicleId i, VehicleId j) {
   constexpr double kStanding = 0.5;  // m/s
   const std::size_t n = i.index(), o = j.index();
-  if (veh_.v[n] > kStanding || veh_.v[o] > kStanding) return false;
+  if (veh_.v[n] > kStanding || veh_.v[o] > kStanding || veh_.x[o] < veh_.length[o]) return false;
   const LaneId li = veh_.lane[n], lj = veh_.lane[o];
   if (lane_need(j).mandatory_target != net_.lane(li).index) return false;
   auto& oi = lane_order_[li.index()];
@@ -108,15 +119,25 @@ bool World::try_swap(VehicleId i, VehicleId j) {
     if (k + 1 < order.size() && veh_.x[q] - veh_.length[q] - veh_.x[order[k + 1].index()] < 0.0) return false;
     return true;
   };
-  if (!fits(oi, static_cast<std::size_t>(ki)) || !fits(oj, static_cast<std::size_t>(kj))) {
+  update_wall(i);
+  update_wall(j);
+  // and each can stop at its emergency deceleration before what is now ahead of it (also a
+  // vehicle beyond the lane end, still crossing it)
+  auto room = [&](std::size_t lane, std::size_t k) {
+    const VehicleId v = lane_order_[lane][k];
+    const double speed = veh_.v[v.index()];
+    return nearest_ahead(lane, k).gap > speed * speed / (2.0 * class_b_max_[veh_.cls[v.index()].index()]) + 0.1;
+  };
+  const bool clear = room(lj.index(), static_cast<std::size_t>(kj)) && room(li.index(), static_cast<std::size_t>(ki));
+  if (!clear || !fits(oi, static_cast<std::size_t>(ki)) || !fits(oj, static_cast<std::size_t>(kj))) {
     oi[static_cast<std::size_t>(ki)] = i;
     oj[static_cast<std::size_t>(kj)] = j;
     veh_.lane[n] = li;
     veh_.lane[o] = lj;
+    update_wall(i);
+    update_wall(j);
     return false;
   }
-  update_wall(i);
-  update_wall(j);
   veh_.last_lane_change[n] = veh_.last_lane_change[o] = ctx_.step;
   lane_changes_ += 2;
   return true;
@@ -138,7 +159,11 @@ bool World::try_change(VehicleId i, std::size_t k, int target, bool mandatory) {
 
   // room ahead and behind on the target lane
   const Ahead lead_after = ahead_at(to, x_t, i, ahead, wall_on(i, to));
-  if (!(lead_after.gap > 0.0)) return mandatory && lead_after.leader.valid() && try_swap(i, lead_after.leader);
+  const bool forced = mandatory && static_cast<double>(veh_.standing[n]) * ctx_.dt >= cfg_.lane_change.force_after;
+  if (!(lead_after.gap > 0.0)) {
+    if (forced) request_room(to, x_t - len);
+    return mandatory && lead_after.leader.valid() && try_swap(i, lead_after.leader);
+  }
   VehicleId follower;
   Ahead follower_now;
   double follower_gap = kNoGap;
@@ -162,8 +187,24 @@ bool World::try_change(VehicleId i, std::size_t k, int target, bool mandatory) {
       }
     }
   }
-  if (follower.valid() && !(follower_gap > 0.0))
+  if (follower.valid() && !(follower_gap > 0.0)) {
+    if (forced) request_room(to, x_t - len);
     return mandatory && ahead < order_t.size() && try_swap(i, follower);
+  }
+  // Kinematic safety, whatever the models expect of each other (a CAH follower trusts its
+  // leader to keep going): each of the changer and its new follower can stop behind the
+  // vehicle ahead of it at its emergency deceleration if that one brakes as hard.
+  constexpr double kSafetyMargin = 0.5;  // m
+  auto can_stop_behind = [&](VehicleId back, double v_front, double gap) {
+    const double v = veh_.v[back.index()];
+    return gap >= (v * v - v_front * v_front) / (2.0 * class_b_max_[veh_.cls[back.index()].index()]) + kSafetyMargin;
+  };
+  const double v_lead = lead_after.leader.valid() ? veh_.v[lead_after.leader.index()] : 0.0;
+  if (lead_after.gap != kNoGap && !can_stop_behind(i, v_lead, lead_after.gap)) return false;
+  if (follower.valid() && !can_stop_behind(follower, veh_.v[n], follower_gap)) {
+    if (forced) request_room(to, x_t - len);
+    return false;
+  }
 
   // MOBIL (model/lane_change/mobil.hpp)
   LaneChangeAccels acc;
@@ -186,14 +227,16 @@ bool World::try_change(VehicleId i, std::size_t k, int target, bool mandatory) {
   if (mandatory) p.b_safe = cfg_.lane_change.b_safe_mandatory;
   // A vehicle that has stood at the end of its lane for `force_after` takes any gap the new
   // follower can still stop behind at its comfortable deceleration b (drivers let it in).
-  const bool forced = mandatory && static_cast<double>(veh_.standing[n]) * ctx_.dt >= cfg_.lane_change.force_after;
   bool follower_can_stop = true;
   if (follower.valid()) {
     const double v_f = veh_.v[follower.index()];
     constexpr double kMargin = 0.5;  // m
     follower_can_stop = follower_gap > v_f * v_f / (2.0 * class_b_[veh_.cls[follower.index()].index()]) + kMargin;
   }
-  if (!(forced && follower_can_stop) && !mobil_safe(p, acc)) return false;
+  if (!(forced && follower_can_stop) && !mobil_safe(p, acc)) {
+    if (forced) request_room(to, x_t - len);
+    return false;
+  }
   if (!mandatory && !(mobil_advantage(p, acc) > 0.0)) return false;
 
   // apply: the vehicle moves sideways to the same relative position

@@ -41,7 +41,7 @@ bool World::stop_line_blocks(const Connection& c, VehicleId i, double dist_to_li
   if (s != 'y') return true;
   // yellow: stop if the line can be reached at the comfortable deceleration b, else go
   const double v = veh_.v[i.index()];
-  const double b = kinematics(classes_[veh_.cls[i.index()]].model).b;
+  const double b = class_b_[veh_.cls[i.index()].index()];
   return v * v / (2.0 * b) <= dist_to_line;
 }
 
@@ -88,7 +88,7 @@ void World::tail_beyond(const Connection& c, VehicleId i, double offset, Ahead& 
 }
 
 World::Ahead World::leader_beyond(LaneId lane_id, VehicleId i, double dist_to_end) const {
-  const double g_min = kinematics(classes_[veh_.cls[i.index()]].model).g_min;
+  const double g_min = class_g_min_[veh_.cls[i.index()].index()];
   std::int32_t pos = veh_.route_pos[i.index()];
   double offset = dist_to_end;  // distance from the front of i to the end of `lane_id`
   // on a junction lane: the vehicles merging from the others come first
@@ -108,12 +108,17 @@ World::Ahead World::leader_beyond(LaneId lane_id, VehicleId i, double dist_to_en
       return a;
     }
     const Connection& c = net_.connection(cid);
+    // vehicles that left this lane by another connection may still reach back over its end
+    Ahead diverging{VehicleId(), kNoGap};
+    if (hops == 0)
+      for (ConnectionId other : net_.lane(lane_id).out)
+        if (other != cid) tail_beyond(net_.connection(other), i, offset, diverging);
     if (stop_line_blocks(c, i, offset)) {
-      Ahead a{VehicleId(), offset + g_min};
+      Ahead a{VehicleId(), std::min(offset + g_min, diverging.gap)};
       tail_beyond(c, i, offset, a);
       return a;
     }
-    if (offset > cfg_.lookahead) return {};
+    if (offset > cfg_.lookahead) return diverging;
     const LaneId next_id = c.next();
     const Lane& next = net_.lane(next_id);
     if (!net_.link(next.link).internal) ++pos;
@@ -135,6 +140,7 @@ World::Ahead World::leader_beyond(LaneId lane_id, VehicleId i, double dist_to_en
       }
     }
     if (net_.link(next.link).internal) merge_leader(next_id, i, offset, best, who);
+    if (diverging.gap < best) return diverging;
     if (std::isfinite(best)) return {who, best};
     offset += next.length;
     lane_id = next_id;

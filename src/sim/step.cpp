@@ -60,6 +60,16 @@ Situation World::situation_for(VehicleId i, const Ahead& ahead, double v_limit, 
   return s;
 }
 
+void World::yield_to_merger(std::size_t l, VehicleId i, Ahead& a) const {
+  const std::size_t n = i.index();
+  // it stops g_min behind the merger's tail; who is already nearer goes on
+  const double d = yield_pos_[l] - class_g_min_[veh_.cls[n].index()] - veh_.x[n];
+  if (!(d > 0.0) || !(d < a.gap)) return;
+  // only who can stop there at its comfortable deceleration makes room
+  if (veh_.v[n] * veh_.v[n] > 2.0 * class_b_[veh_.cls[n].index()] * d) return;
+  a = {VehicleId(), d};
+}
+
 double World::accel_behind(VehicleId i, const Ahead& a, double v_limit) const {
   ClassId owner;
   const Situation s = situation_for(i, a, v_limit, &owner);
@@ -73,10 +83,12 @@ void World::leaders_and_accelerations() {
   for (std::size_t l = 0; l < lane_order_.size(); ++l) {
     const auto& order = lane_order_[l];
     const double v_limit = net_.lanes[l].speed_limit;
+    const bool yielding = yield_until_[l] > ctx_.step;
     for (std::size_t k = 0; k < order.size(); ++k) {
       const VehicleId i = order[k];
       const std::size_t n = i.index();
-      const Ahead ahead = nearest_ahead(l, k);
+      Ahead ahead = nearest_ahead(l, k);
+      if (yielding) yield_to_merger(l, i, ahead);
       store_leader(i, ahead);
       ClassId owner;
       const Situation s = situation_for(i, ahead, v_limit, &owner);

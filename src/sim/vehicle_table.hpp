@@ -49,6 +49,7 @@ struct VehicleTable {
   std::vector<std::int32_t> stops;   // times the speed fell below 0.1 m/s
   std::vector<std::int32_t> standing;     // consecutive steps below 0.1 m/s (gridlock watch)
   std::vector<Step> last_lane_change;     // step of the last lane change, -1: none
+  std::vector<Step> next_lane_change_check;  // first step of its next lane-change consideration
 
   std::size_t size() const { return x.size(); }
 
@@ -79,6 +80,7 @@ struct VehicleTable {
     stops.push_back(0);
     standing.push_back(0);
     last_lane_change.push_back(-1);
+    next_lane_change_check.push_back(now);
     return id;
   }
 };

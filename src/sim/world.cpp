@@ -17,6 +17,8 @@ World::World(const Network& net, const ClassTable& classes, SimConfig cfg)
   lane_order_.resize(net_.lanes.size());
   lane_obstacles_.resize(net_.lanes.size());
   lane_detectors_.resize(net_.lanes.size());
+  yield_pos_.assign(net_.lanes.size(), 0.0);
+  yield_until_.assign(net_.lanes.size(), 0);
   for (std::size_t k = 0; k < net_.obstacles.size(); ++k) lane_obstacles_[net_.obstacles[k].lane.index()].push_back(k);
   for (auto& list : lane_obstacles_)
     std::sort(list.begin(), list.end(),
@@ -31,6 +33,8 @@ World::World(const Network& net, const ClassTable& classes, SimConfig cfg)
     class_v_max_.push_back(kinematics(c.model).v_max);
     class_g_min_.push_back(kinematics(c.model).g_min);
     class_b_.push_back(kinematics(c.model).b);
+    // the model's emergency bound where it has one, else the comfortable deceleration
+    class_b_max_.push_back(c.params.count("b_max") ? c.params.at("b_max") : kinematics(c.model).b);
   }
   if (!(cfg_.gridlock_time > 0.0)) throw InputError(fmt::format("gridlock time = {} must be > 0", cfg_.gridlock_time));
   const LaneChangeConfig& lc = cfg_.lane_change;
@@ -69,6 +73,7 @@ VehicleId World::add_vehicle(ClassId cls, LaneId lane, double x, double v, Route
     throw InputError(fmt::format("vehicle on lane '{}' is not on the first link of its route", l.id));
   const VehicleId id = veh_.push(cls, lane, x, v, classes_[cls].length, ctx_.step);
   veh_.route[id.index()] = route;
+  veh_.next_lane_change_check[id.index()] = ctx_.step + id.value % lc_every_;
   update_wall(id);
   insert_sorted(lane, id);
   return id;

@@ -193,6 +193,11 @@ class World {
   LaneNeed lane_need(VehicleId i) const;
   void consider_lane_change(VehicleId i);
   bool try_swap(VehicleId i, VehicleId j);
+  // Courtesy (lane_change.cpp, step.cpp): a vehicle that has waited `force_after` at the end of
+  // its lane asks the target lane to make room; vehicles there behind its tail that can stop
+  // comfortably stop behind it until it has moved in (or the request lapses).
+  void yield_to_merger(std::size_t l, VehicleId i, Ahead& a) const;
+  void request_room(LaneId to, double tail);
   bool try_change(VehicleId i, std::size_t k, int target, bool mandatory);
   // Insertion (insert.cpp).
   bool try_insert(const Departure& d);
@@ -207,6 +212,8 @@ class World {
   std::vector<std::vector<VehicleId>> lane_order_;      // per lane, front first (x descending)
   std::vector<std::vector<std::size_t>> lane_obstacles_;  // per lane, obstacle indices, pos descending
   std::vector<std::vector<DetectorId>> lane_detectors_;
+  std::vector<double> yield_pos_;   // per lane: where vehicles stop to let a merger in
+  std::vector<Step> yield_until_;   // per lane: the request holds while step < this
   std::vector<const char*> signal_state_;                // per signal, its phase state string at t
   std::vector<double> last_crossing_t_;                  // per detector
   std::vector<Crossing> crossings_;
@@ -220,11 +227,13 @@ class World {
   std::vector<std::uint8_t> speed_model_;                // per class: 1 if its model is speed-based
   std::vector<double> class_v_max_;                      // per class: desired speed (time loss)
   std::vector<double> class_g_min_, class_b_;            // per class: g_min and b of its model
+  std::vector<double> class_b_max_;                      // per class: emergency deceleration
   std::int64_t vehicle_updates_ = 0;
   std::int64_t delayed_insertions_ = 0;
   std::int64_t lane_changes_ = 0;
   std::int64_t wall_overshoots_ = 0;
   Step lc_every_ = 1;  // steps between two lane-change considerations of one vehicle
+  std::vector<VehicleId> lc_candidates_;  // this step's (kept to reuse its memory)
 };
 
 // Inline: the common case (a vehicle ahead on the same lane, no obstacle) is a subtraction.

@@ -1,5 +1,7 @@
 """Travel times on the arterial's west-to-east through route by share (issue 4), from
-RESULTS/arterial_trips_<equipped>_<share>.csv: the distributions behind table4.csv."""
+RESULTS/arterial_trips_<equipped>_<share>_r<replicate>.csv (all replicates pooled): the
+distributions behind table4.csv."""
+import glob
 import os
 
 from common import main, num, plt, read_csv, save
@@ -12,8 +14,9 @@ def draw(results):
     for ax, eq in zip(axes, ["acc", "cacc"]):
         data, labels = [], []
         for share in [0, 25, 50, 75]:
-            name = f"arterial_trips_none_0.csv" if share == 0 else f"arterial_trips_{eq}_{share}.csv"
-            rows = [r for r in read_csv(os.path.join(results, name)) if r["origin"] == FROM and r["destination"] == TO]
+            name = "arterial_trips_none_0_r*.csv" if share == 0 else f"arterial_trips_{eq}_{share}_r*.csv"
+            rows = [r for f in sorted(glob.glob(os.path.join(results, name))) for r in read_csv(f)
+                    if r["origin"] == FROM and r["destination"] == TO]
             for cls, flag in [("ordinary", "0"), ("equipped", "1")]:
                 tt = [num(r["travel_time"]) for r in rows if r["equipped"] == flag]
                 if tt:
