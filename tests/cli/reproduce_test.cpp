@@ -40,14 +40,33 @@ TEST(ReproduceCli, WritesTablesFiguresAndReport) {
   EXPECT_EQ(cases, 56);
   EXPECT_GE(hundred, 40);
 
+  // Table 4: 19 rows (0 % ordinary for ACC and CACC, then 3 classes x 3 shares x 2), every
+  // case conserving its trips (inserted = arrived, as each run goes until all are done).
+  std::istringstream t4(slurp(out / "table4.csv"));
+  std::getline(t4, line);
+  EXPECT_EQ(line, "equipped,share,class,trips,mtt,std,paper_mtt,paper_std");
+  int rows4 = 0;
+  while (std::getline(t4, line)) {
+    const std::vector<std::string> f = split_csv_line(line);
+    EXPECT_GT(std::stoi(f[3]), 10) << line;
+    EXPECT_GT(std::stod(f[4]), 6437.0 / 15.65) << line;  // no faster than free flow over 4 miles
+    ++rows4;
+  }
+  EXPECT_EQ(rows4, 20);
+  for (const char* c : {"none_0_r0", "acc_50_r1", "cacc_75_r0"}) {
+    const auto j = nlohmann::json::parse(slurp(out / (std::string("arterial_summary_") + c + ".json")));
+    EXPECT_EQ(j["inserted"], j["demand"]) << c;
+    EXPECT_EQ(j["arrived"], j["inserted"]) << c;
+  }
+
   for (const char* f : {"fig2_trajectories", "fig3_models", "fig4_amax", "fig5_penetration_free",
-                        "fig6_penetration_red", "fig7_throughput"}) {
+                        "fig6_penetration_red", "fig7_throughput", "fig8_arterial_travel_times", "fig9_timespace"}) {
     EXPECT_GT(fs::file_size(out / "figures" / (std::string(f) + ".png")), 10000u) << f;
     EXPECT_TRUE(fs::exists(out / "figures" / (std::string(f) + ".svg"))) << f;
   }
   const std::string report = slurp(out / "report.md");
   for (const char* s : {"## Table 2", "paper-printed", "6 of 6 match", "## The paper's claim", "fig7_throughput.png",
-                        "## Interleaving check", "## Timing"})
+                        "## Interleaving check", "## Table 4", "## Timing"})
     EXPECT_NE(report.find(s), std::string::npos) << s;
   const auto timing = nlohmann::json::parse(slurp(out / "timing.json"));
   EXPECT_GT(timing["simulation_s"].get<double>(), 0.0);
