@@ -169,3 +169,60 @@ TEST(ScenarioFile, BadInputNamesThePlace) {
 
 }  // namespace
 }  // namespace psim
+
+namespace psim {
+namespace {
+
+// A vehicle standing behind a permanent obstacle for longer than gridlock_time stops the
+// run, and the message says where.
+TEST(Network, GridlockIsReportedWithItsPlace) {
+  const ClassTable classes = default_classes();
+  Network net;
+  const LaneId lane = net.add_lane(net.add_link("dead_end"), 200.0, 15.0);
+  net.add_obstacle(lane, 150.0, 5.0);
+  SimConfig cfg = SimConfig::with_dt(0.05);
+  cfg.gridlock_time = 20.0;
+  World w(net, classes, cfg);
+  w.add_vehicle(ClassId(0), lane, 10.0, 10.0);
+  try {
+    w.run(20 * 120);
+    FAIL() << "no gridlock reported";
+  } catch (const Gridlock& g) {
+    const std::string m = g.what();
+    EXPECT_NE(m.find("lane 'dead_end_0'"), std::string::npos) << m;
+    EXPECT_NE(m.find("stood for 20 s"), std::string::npos) << m;
+  }
+}
+
+// One left-turner enters the junction's west approach (2 lanes) on the rightmost lane: only the
+// leftmost lane widens into the pocket, so it must change lanes once (mandatory), and it does,
+// then turns from the pocket.
+TEST(Network, LeftTurnerReachesThePocket) {
+  ScenarioSpec spec = read_scenario_file(kJunction);
+  spec.demand.clear();
+  DemandSpec d;
+  d.route = {"w_in", "n_out"};
+  d.flow = 3600.0;
+  d.begin = 0.0;
+  d.end = 1.5;  // one or two vehicles
+  spec.demand.push_back(d);
+  const BuiltNetwork b = build_network(spec.network);
+  const ClassTable classes = default_classes();  // the world keeps a reference
+  World w(b.net, classes, spec.sim);
+  const std::vector<Trip> trips = make_trips(spec, b, w);
+  ASSERT_FALSE(trips.empty());
+  const LaneId rightmost = b.net.link(b.find("w_in")->first).lanes.front();
+  w.schedule({trips[0].depart, ClassId(0), rightmost, -1.0, -1.0, trips[0].route, 0});
+  bool in_pocket = false;
+  const LaneId pocket = b.net.link(b.find("w_in")->last).lanes.back();
+  for (int s = 0; s < 20 * 200 && w.arrived() == 0; ++s) {
+    w.step();
+    if (w.inserted() > 0 && w.vehicles().lane[0] == pocket) in_pocket = true;
+  }
+  EXPECT_TRUE(in_pocket);
+  EXPECT_EQ(w.arrived(), 1u);
+  EXPECT_EQ(w.lane_changes(), 1);
+}
+
+}  // namespace
+}  // namespace psim
