@@ -106,6 +106,13 @@ void write_network_outputs(OutputDir& out, const NetworkRunResult& r, const Scen
     for (const Crossing& c : r.crossings) w.row(r.detector_ids[c.detector.index()], c.t, c.vehicle.value, c.speed);
   }
   {
+    std::vector<std::int64_t> count(r.detector_ids.size(), 0);
+    for (const Crossing& c : r.crossings) ++count[c.detector.index()];
+    CsvWriter w(out.open("detector_counts.csv"));
+    w.header({"detector", "vehicles"});
+    for (std::size_t k = 0; k < count.size(); ++k) w.row(r.detector_ids[k], count[k]);
+  }
+  {
     CsvWriter w(out.open("link_counts.csv"));
     w.header({"link", "vehicles"});
     for (const auto& [k, v] : r.link_counts) w.row(k, v);

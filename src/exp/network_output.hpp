@@ -25,7 +25,7 @@ GroupStats group_stats(const NetworkRunResult& r, const std::string& from, const
 
 nlohmann::json network_summary_json(const NetworkRunResult& r);
 
-// trips.csv, route_stats.csv, class_stats.csv, reports.csv, detectors.csv, link_counts.csv,
+// trips.csv, route_stats.csv, class_stats.csv, reports.csv, detectors.csv, detector_counts.csv, link_counts.csv,
 // trajectories.csv and signals.csv (when recorded), summary.json.
 void write_network_outputs(OutputDir& out, const NetworkRunResult& r, const ScenarioSpec& spec);
 std::string trips_csv(const NetworkRunResult& r);

@@ -35,6 +35,12 @@ TEST(Network, JunctionScenarioConservesAndDelivers) {
   for (const TripRecord& t : r.trips)
     if (t.destination == "n_out" && t.origin == "w_in") ++left;
   EXPECT_GT(left, 5);
+  // the detector on lane 0 of e_out counts some, not more, of the trips that end there
+  int to_east = 0;
+  for (const TripRecord& t : r.trips) to_east += t.destination == "e_out";
+  ASSERT_EQ(r.detector_ids, std::vector<std::string>{"east_exit"});
+  EXPECT_GT(r.crossings.size(), 0u);
+  EXPECT_LE(r.crossings.size(), static_cast<std::size_t>(to_east));
   // free-flow bound: 1000 m at 15 m/s and the junction lane take at least 66 s
   const GroupStats g = group_stats(r, "w_in", "e_out");
   EXPECT_GT(g.all.mtt, (490.0 + 20.0 + 490.0 - 5.0) / 15.0);
