@@ -20,6 +20,7 @@ struct RunOptions {
   std::string equipped;
   bool json = false;
   bool no_trajectories = false;
+  std::string platoons;
   const CLI::Option* preset = nullptr;
 };
 
@@ -34,6 +35,9 @@ int run(RunOptions& o) {
   opt.share = o.share;
   opt.equipped_class = o.equipped;
   opt.record_trajectories = !o.no_trajectories;
+  if (o.platoons == "on") opt.platoons = 1;
+  else if (o.platoons == "off") opt.platoons = 0;
+  else if (!o.platoons.empty()) throw InputError(unknown_name("--platoons value", o.platoons, {"on", "off"}));
   const NetworkRunResult r = run_network(spec, classes, opt);
   if (out) {
     write_network_outputs(*out, r, spec);
@@ -73,6 +77,7 @@ Handler setup_run(CLI::App& sub) {
   sub.add_option("--share", o->share, "percent of equipped vehicles, 0-100 (default: the scenario's)")
       ->check(CLI::Range(0.0, 100.0));
   sub.add_option("--equipped", o->equipped, "class of the equipped vehicles: acc | cacc (default: the scenario's)");
+  sub.add_option("--platoons", o->platoons, "platoon management: on | off (default: the scenario's [platoons])");
   sub.add_flag("--no-trajectories", o->no_trajectories, "do not record the time-space path");
   sub.add_flag("--json", o->json, "print one JSON summary object");
   return [o] { return run(*o); };

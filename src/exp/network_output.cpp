@@ -67,6 +67,41 @@ std::string trips_csv(const NetworkRunResult& r) {
   return os.str();
 }
 
+void write_platoon_outputs(OutputDir& out, const NetworkRunResult& r) {
+  {
+    CsvWriter w(out.open("platoon_events.csv"));
+    w.header({"t", "event", "cause", "vehicle", "platoon", "size_ahead", "size_behind"});
+    for (const PlatoonEvent& e : r.platoon_events)
+      w.row(e.t, e.event, e.cause, e.vehicle.value, e.platoon, e.size_ahead, e.size_behind);
+  }
+  {
+    std::ostream& os = out.open("platoon_sizes.csv");
+    std::vector<std::string> cols{"t"};
+    const std::size_t n = r.platoon_sizes.empty() ? 0 : r.platoon_sizes.front().second.size();
+    for (std::size_t k = 1; k < n; ++k) cols.push_back(fmt::format("size_{}", k));
+    os << CsvWriter::line(cols);
+    for (const auto& [t, hist] : r.platoon_sizes) {
+      std::vector<std::string> f{CsvWriter::field(t)};
+      for (std::size_t k = 1; k < hist.size(); ++k) f.push_back(CsvWriter::field(hist[k]));
+      os << CsvWriter::line(f);
+    }
+  }
+  {
+    // per junction: vehicles through its stop lines, and how many inside a platoon
+    std::map<std::int32_t, std::pair<std::int64_t, std::int64_t>> by_node;
+    for (const PlatoonCrossing& c : r.platoon_crossings) {
+      auto& [all, inside] = by_node[c.node];
+      ++all;
+      inside += c.in_platoon ? 1 : 0;
+    }
+    CsvWriter w(out.open("platoon_crossings.csv"));
+    w.header({"node", "vehicles", "in_platoon", "share"});
+    for (const auto& [node, c] : by_node)
+      w.row(r.node_ids[static_cast<std::size_t>(node)], c.first, c.second,
+            c.first ? static_cast<double>(c.second) / static_cast<double>(c.first) : 0.0);
+  }
+}
+
 void write_network_outputs(OutputDir& out, const NetworkRunResult& r, const ScenarioSpec& spec) {
   out.write("trips.csv", trips_csv(r));
   // per route and per class
@@ -125,6 +160,7 @@ void write_network_outputs(OutputDir& out, const NetworkRunResult& r, const Scen
     s.header({"t", "node", "pos", "state"});
     for (const SignalSample& g : r.signals) s.row(g.t, g.node, g.pos, std::string(1, g.state));
   }
+  if (r.platoons) write_platoon_outputs(out, r);
   out.write("summary.json", network_summary_json(r).dump(2) + "\n");
 }
 

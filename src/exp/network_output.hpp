@@ -29,5 +29,7 @@ nlohmann::json network_summary_json(const NetworkRunResult& r);
 // trajectories.csv and signals.csv (when recorded), summary.json.
 void write_network_outputs(OutputDir& out, const NetworkRunResult& r, const ScenarioSpec& spec);
 std::string trips_csv(const NetworkRunResult& r);
+// platoon_events.csv, platoon_sizes.csv, platoon_crossings.csv (runs with platoons on).
+void write_platoon_outputs(OutputDir& out, const NetworkRunResult& r);
 
 }  // namespace psim

@@ -145,6 +145,7 @@ NetworkRunResult run_network(const ScenarioSpec& spec, const ClassTable& classes
   SimConfig cfg = spec.sim;
   cfg.dt = spec.dt;
   cfg.seed = mix64(hash_name(spec.name) ^ spec.seed);
+  if (opt.platoons >= 0) cfg.platoons.enabled = opt.platoons == 1;
   World world(built.net, classes, cfg);
   const std::vector<Trip> trips = make_trips(spec, built, world);
   std::vector<char> is_equipped(trips.size(), 0);
@@ -227,10 +228,17 @@ NetworkRunResult run_network(const ScenarioSpec& spec, const ClassTable& classes
   // The run: until every trip is done, or the scenario's end.
   const auto start = std::chrono::steady_clock::now();
   const Step last = static_cast<Step>(std::llround(spec.end / spec.dt));
+  const Step size_every = std::max<Step>(1, static_cast<Step>(std::llround(1.0 / spec.dt)));
   while (world.context().step < last) {
     if (recording) record();
     world.step();
     res.peak_vehicles = std::max(res.peak_vehicles, world.in_network());
+    if (cfg.platoons.enabled && world.context().step % size_every == 0) {
+      std::vector<std::int32_t> hist(static_cast<std::size_t>(cfg.platoons.max_size) + 1, 0);
+      for (const Platoon& p : world.platoons())
+        if (!p.members.empty()) ++hist[p.members.size()];
+      res.platoon_sizes.emplace_back(world.time(), std::move(hist));
+    }
     if (world.not_yet_due() == 0 && world.waiting() == 0 && world.in_network() == 0) break;
   }
   world.find_leaders();  // the no-collision check on the final state
@@ -260,6 +268,10 @@ NetworkRunResult run_network(const ScenarioSpec& spec, const ClassTable& classes
   res.steps = world.context().step;
   res.sim_time = world.time();
   res.crossings = world.crossings();
+  res.platoons = cfg.platoons.enabled;
+  res.platoon_events = world.platoon_events();
+  res.platoon_crossings = world.platoon_crossings();
+  for (const Node& nd : built.net.nodes) res.node_ids.push_back(nd.id);
   for (const Detector& d : built.net.detectors) res.detector_ids.push_back(d.id);
 
   // Trip records and link counts.

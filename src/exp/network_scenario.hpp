@@ -66,12 +66,19 @@ struct NetworkRunResult {
   std::vector<TrajectoryPoint> trajectories;
   std::vector<SignalSample> signals;
   std::size_t peak_vehicles = 0;  // most vehicles in the network at once
+  bool platoons = false;          // platoon management was on
+  std::vector<PlatoonEvent> platoon_events;
+  std::vector<PlatoonCrossing> platoon_crossings;
+  std::vector<std::string> node_ids;  // for platoon_crossings
+  // Platoon sizes over time: every 1 s, how many platoons of each size (index = size).
+  std::vector<std::pair<double, std::vector<std::int32_t>>> platoon_sizes;
 };
 
 struct NetworkRunOptions {
   double share = -1.0;         // %, < 0: the scenario's
   std::string equipped_class;  // "": the scenario's
   bool record_trajectories = true;
+  int platoons = -1;           // 1: platoon management on, 0: off, -1: the scenario's
 };
 
 // Builds, checks and runs; throws InputError for a bad scenario (file:line), Gridlock or

@@ -207,6 +207,22 @@ void read_sim(Reader& r, const toml::table& root, ScenarioSpec& s) {
     r.number(*t, "share", s.share);
     if (!(s.share >= 0.0 && s.share <= 100.0)) r.error(*t, fmt::format("share = {} must be in [0, 100] (%)", s.share));
   }
+  if (const toml::table* t = r.table(root, "platoons")) {
+    PlatoonConfig& pc = s.sim.platoons;
+    r.keys(*t, {"enabled", "join_distance", "join_time_gap", "max_size", "split_distance", "info_delay", "leaving_time"},
+           "[platoons]");
+    r.boolean(*t, "enabled", pc.enabled);
+    r.number(*t, "join_distance", pc.join_distance);
+    r.number(*t, "join_time_gap", pc.join_time_gap);
+    r.integer(*t, "max_size", pc.max_size);
+    r.number(*t, "split_distance", pc.split_distance);
+    r.number(*t, "info_delay", pc.info_delay);
+    r.number(*t, "leaving_time", pc.leaving_time);
+    if (!(pc.join_distance > 0.0) || !(pc.join_time_gap > 0.0) || pc.max_size < 1 || !(pc.split_distance > 0.0) ||
+        !(pc.info_delay >= 0.0) || !(pc.leaving_time >= 0.0))
+      r.error(*t, "platoons: join_distance, join_time_gap and split_distance must be > 0, max_size >= 1, info_delay "
+                  "and leaving_time >= 0");
+  }
   if (const toml::table* t = r.table(root, "lane_change")) {
     LaneChangeConfig& lc = s.sim.lane_change;
     r.keys(*t, {"enabled", "politeness", "threshold", "b_safe", "interval", "cooldown", "mandatory_distance",
@@ -292,7 +308,7 @@ ScenarioSpec parse_scenario_toml(const std::string& text, const std::string& fil
                                 static_cast<int>(e.source().begin.column), std::string(e.description()), ""});
   }
   Reader r(file);
-  r.keys(root, {"scenario", "equipment", "lane_change", "node", "link", "connection", "signal", "demand", "detector",
+  r.keys(root, {"scenario", "equipment", "lane_change", "platoons", "node", "link", "connection", "signal", "demand", "detector",
                 "report", "trajectories"},
          "the scenario file");
   ScenarioSpec s;

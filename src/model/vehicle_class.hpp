@@ -63,6 +63,8 @@ class ClassTable {
     const std::size_t leader_coop = leader.valid() ? cooperative_[leader.index()] : 0;
     return owner_[2 * c.index() + leader_coop];
   }
+  // With platoon management the state machine decides: coop = 1 while joining or following.
+  ClassId model_class_in_mode(ClassId c, bool coop) const { return owner_[2 * c.index() + (coop ? 1 : 0)]; }
 
  private:
   std::vector<VehicleClass> classes_;

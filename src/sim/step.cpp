@@ -13,6 +13,7 @@
 //   7. ++step       t = step * dt is computed, never accumulated
 // Invariants are checked on the way: a NaN or infinite acceleration (phase 4), a negative
 // speed or non-finite position (phase 6), a negative gap (phase 4, and after the last step).
+#include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
 
@@ -27,6 +28,7 @@ void World::step() {
   insert_departures();
   update_signals();
   change_lanes();
+  if (cfg_.platoons.enabled) manage_platoons();
   leaders_and_accelerations();
   integrate_and_move();
   ++ctx_.step;
@@ -40,12 +42,22 @@ void World::update_signals() {
 Situation World::situation_for(VehicleId i, const Ahead& ahead, double v_limit, ClassId* owner) const {
   const std::size_t n = i.index();
   const VehicleId lead = ahead.leader;
-  *owner = classes_.model_class(veh_.cls[n], lead.valid() ? veh_.cls[lead.index()] : ClassId());
+  const bool platoons = cfg_.platoons.enabled && plat_id_[n] >= 0;
+  *owner = platoons ? classes_.model_class_in_mode(veh_.cls[n], coop_mode_[n] != 0)
+                    : classes_.model_class(veh_.cls[n], lead.valid() ? veh_.cls[lead.index()] : ClassId());
   Situation s;
   s.v = veh_.v[n];
   if (lead.valid()) {
     s.v_l = veh_.v[lead.index()];
     s.a_l = (s.v_l - veh_.v_prev[lead.index()]) * (1.0 / ctx_.dt);  // effective, over the last step
+  }
+  // a platoon follower's feed-forward: the CAH sees the platoon leader's acceleration (the
+  // smaller of it and the predecessor's when the leader brakes), docs/platoons.md
+  if (platoons && lead.valid() && plat_state_[n] == PlatoonState::kFollower) {
+    double a_leader;
+    Intent intent;
+    leader_info(n, &a_leader, &intent);
+    s.a_l = intent == Intent::kBrake ? std::min(s.a_l, a_leader) : a_leader;
   }
   s.g = ahead.gap;
   s.v_limit = v_limit;
@@ -79,6 +91,7 @@ double World::accel_behind(VehicleId i, const Ahead& a, double v_limit) const {
 void World::leaders_and_accelerations() {
   const double dt = ctx_.dt;
   for (auto& b : batches_) b.clear();
+  const bool platoons = cfg_.platoons.enabled;
   // Leaders, and each vehicle's situation into the batch of the model it uses now.
   for (std::size_t l = 0; l < lane_order_.size(); ++l) {
     const auto& order = lane_order_[l];
@@ -90,12 +103,14 @@ void World::leaders_and_accelerations() {
       Ahead ahead = nearest_ahead(l, k);
       if (yielding) yield_to_merger(l, i, ahead);
       store_leader(i, ahead);
+      if (platoons && plat_id_[n] >= 0) platoon_step(i, ahead);
       ClassId owner;
       const Situation s = situation_for(i, ahead, v_limit, &owner);
       batches_[owner.index()].push(i, s);
       veh_.speed_model[n] = speed_model_[owner.index()];
     }
   }
+  if (platoons) check_platoons();
   // Every model over its vehicles at once (vectorized), straight into `a`.
   for (std::size_t c = 0; c < batches_.size(); ++c) {
     const SituationBatch& b = batches_[c];
@@ -195,6 +210,7 @@ void World::integrate_and_move() {
           break;
         }
         const LaneId next = net_.connection(cid).next();
+        if (cfg_.platoons.enabled && net_.connection(cid).stop) platoon_crossing(i, net_.connection(cid));
         x -= len;
         from -= len;
         lane = next;

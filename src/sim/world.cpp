@@ -42,6 +42,12 @@ World::World(const Network& net, const ClassTable& classes, SimConfig cfg)
       !(lc.mobil.b_safe > 0.0) || !(lc.mobil.politeness >= 0.0))
     throw InputError("lane change: interval and b_safe must be > 0; cooldown, mandatory distance and politeness >= 0");
   lc_every_ = std::max<Step>(1, static_cast<Step>(std::llround(lc.interval / cfg_.dt)));
+  const PlatoonConfig& pc = cfg_.platoons;
+  if (!(pc.join_distance > 0.0) || !(pc.join_time_gap > 0.0) || pc.max_size < 1 || !(pc.split_distance > 0.0) ||
+      !(pc.info_delay >= 0.0) || !(pc.leaving_time >= 0.0))
+    throw InputError("platoons: join_distance, join_time_gap, split_distance must be > 0, max_size >= 1, info_delay "
+                     "and leaving_time >= 0");
+  info_steps_ = static_cast<Step>(std::llround(pc.info_delay / cfg_.dt));
   update_signals();
 }
 
@@ -73,6 +79,19 @@ VehicleId World::add_vehicle(ClassId cls, LaneId lane, double x, double v, Route
     throw InputError(fmt::format("vehicle on lane '{}' is not on the first link of its route", l.id));
   const VehicleId id = veh_.push(cls, lane, x, v, classes_[cls].length, ctx_.step);
   veh_.route[id.index()] = route;
+  plat_state_.push_back(PlatoonState::kStandalone);
+  plat_since_.push_back(ctx_.step);
+  plat_target_.push_back(VehicleId());
+  coop_mode_.push_back(0);
+  info_a_.resize(info_a_.size() + static_cast<std::size_t>(info_steps_ + 1), 0.0);
+  info_intent_.resize(info_intent_.size() + static_cast<std::size_t>(info_steps_ + 1), Intent::kCruise);
+  if (classes_[cls].cooperative && cfg_.platoons.enabled) {
+    plat_id_.push_back(static_cast<std::int32_t>(platoons_.size()));
+    live_platoons_.push_back(static_cast<std::int32_t>(platoons_.size()));
+    platoons_.push_back({{id}});
+  } else {
+    plat_id_.push_back(-1);
+  }
   veh_.next_lane_change_check[id.index()] = ctx_.step + id.value % lc_every_;
   update_wall(id);
   insert_sorted(lane, id);

@@ -16,6 +16,7 @@
 #include "net/network.hpp"
 #include "net/route.hpp"
 #include "sim/accel_batch.hpp"
+#include "sim/platoons.hpp"
 #include "sim/vehicle_table.hpp"
 
 namespace psim {
@@ -39,6 +40,7 @@ struct SimConfig {
   double lookahead = 1000.0; // m, how far ahead leaders are searched across lanes
   std::uint64_t seed = 0;    // key of the random stream of stochastic models (Krauss dawdling)
   LaneChangeConfig lane_change;
+  PlatoonConfig platoons;
   double gridlock_time = 300.0;  // s, a vehicle standing this long stops the run as gridlock
 
   static SimConfig with_dt(double dt) {
@@ -117,6 +119,15 @@ class World {
   std::size_t arrived() const { return arrivals_.size(); }
   std::size_t in_network() const { return veh_.size() - arrivals_.size(); }
 
+  // Platoon management (platoons.cpp): per vehicle state, the platoons, events, crossings.
+  PlatoonState platoon_state(VehicleId i) const { return plat_state_[i.index()]; }
+  std::int32_t platoon_of(VehicleId i) const { return plat_id_[i.index()]; }
+  const std::vector<Platoon>& platoons() const { return platoons_; }
+  const std::vector<PlatoonEvent>& platoon_events() const { return plat_events_; }
+  const std::vector<PlatoonCrossing>& platoon_crossings() const { return plat_crossings_; }
+  // Whether vehicle i drives with its cooperative (CACC) model now.
+  bool uses_cooperative_model(VehicleId i) const { return coop_mode_[i.index()] != 0; }
+
   // The leader table for the current state; also checks "no collision".
   void find_leaders();
 
@@ -159,6 +170,7 @@ class World {
   void insert_departures();
   void update_signals();
   void change_lanes();
+  void manage_platoons();
   void leaders_and_accelerations();
   void integrate_and_move();
   // Detectors on `lane` crossed while the front moved over [from, to) in lane coordinates.
@@ -199,6 +211,15 @@ class World {
   void yield_to_merger(std::size_t l, VehicleId i, Ahead& a) const;
   void request_room(LaneId to, double tail);
   bool try_change(VehicleId i, std::size_t k, int target, bool mandatory);
+  // Platoons (platoons.cpp).
+  void platoon_step(VehicleId i, const Ahead& ahead);
+  void split_platoon(VehicleId i, const char* cause);
+  bool held_by_signal(VehicleId i) const;
+  void record_leader_info();
+  void check_platoons() const;
+  void platoon_crossing(VehicleId i, const Connection& c);
+  // The platoon leader's acceleration and intent as follower i receives them (info_delay old).
+  void leader_info(std::size_t n, double* a, Intent* intent) const;
   // Insertion (insert.cpp).
   bool try_insert(const Departure& d);
   [[noreturn]] void collision(VehicleId i, VehicleId j, double gap) const;
@@ -233,6 +254,19 @@ class World {
   std::int64_t lane_changes_ = 0;
   std::int64_t wall_overshoots_ = 0;
   Step lc_every_ = 1;  // steps between two lane-change considerations of one vehicle
+  // Platoon state (platoons.cpp); per vehicle unless said otherwise.
+  std::vector<PlatoonState> plat_state_;
+  std::vector<std::int32_t> plat_id_;       // -1: not cooperative
+  std::vector<Step> plat_since_;            // step of the last state change
+  std::vector<VehicleId> plat_target_;      // joining: the vehicle closed in on
+  std::vector<std::uint8_t> coop_mode_;     // 1: uses its cooperative (CACC) model now
+  std::vector<double> info_a_;              // ring of (info_steps_ + 1) accelerations per vehicle
+  std::vector<Intent> info_intent_;         // and intents
+  Step info_steps_ = 0;
+  std::vector<Platoon> platoons_;             // by id; emptied ones stay (ids are never reused)
+  std::vector<std::int32_t> live_platoons_;   // ids of those with members (pruned each step)
+  std::vector<PlatoonEvent> plat_events_;
+  std::vector<PlatoonCrossing> plat_crossings_;
   std::vector<VehicleId> lc_candidates_;  // this step's (kept to reuse its memory)
 };
 
