@@ -1,0 +1,152 @@
+// The platoon state machine (issue 5) on small hand-built situations: every transition.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "io/scenario_file.hpp"
+#include "net/build.hpp"
+#include "net/routing.hpp"
+#include "sim/world.hpp"
+
+namespace psim {
+namespace {
+
+SimConfig platoon_config(int max_size = 8) {
+  SimConfig c = SimConfig::with_dt(0.05);
+  c.platoons.enabled = true;
+  c.platoons.max_size = max_size;
+  return c;
+}
+
+int count_events(const World& w, const std::string& event, const std::string& cause = "") {
+  return static_cast<int>(std::count_if(w.platoon_events().begin(), w.platoon_events().end(), [&](const PlatoonEvent& e) {
+    return e.event == event && (cause.empty() || e.cause == cause);
+  }));
+}
+
+struct Road {
+  ClassTable classes = build_class_table(default_class_specs(), "paper-table");
+  ClassId cacc = classes.find("cacc");
+  Network net;
+  LaneId lane;
+  explicit Road(double speed_limit) { lane = net.add_lane(net.add_link("road"), 3000.0, speed_limit); }
+};
+
+// A CACC vehicle 35 m behind another (within 80 m and 4 s) closes in and joins it; the
+// follower uses the CACC law, the leader its ACC parameters.
+TEST(Platoon, JoinsTheCaccVehicleAhead) {
+  Road r(20.0);
+  World w(r.net, r.classes, platoon_config());
+  const VehicleId a = w.add_vehicle(r.cacc, r.lane, 300.0, 10.0);
+  const VehicleId b = w.add_vehicle(r.cacc, r.lane, 260.0, 12.0);
+  w.run(20 * 20);
+  EXPECT_EQ(w.platoon_state(b), PlatoonState::kFollower);
+  EXPECT_EQ(w.platoon_state(a), PlatoonState::kStandalone);
+  EXPECT_EQ(w.platoon_of(a), w.platoon_of(b));
+  EXPECT_EQ(w.platoons()[static_cast<std::size_t>(w.platoon_of(a))].members, (std::vector<VehicleId>{a, b}));
+  EXPECT_EQ(count_events(w, "join"), 1);
+  EXPECT_TRUE(w.uses_cooperative_model(b));
+  EXPECT_FALSE(w.uses_cooperative_model(a));
+}
+
+// With max_size 2 the third vehicle of a column stays alone.
+TEST(Platoon, JoinRefusedAtMaximumSize) {
+  Road r(20.0);
+  World w(r.net, r.classes, platoon_config(2));
+  const VehicleId a = w.add_vehicle(r.cacc, r.lane, 400.0, 10.0);
+  const VehicleId b = w.add_vehicle(r.cacc, r.lane, 380.0, 10.0);
+  const VehicleId c = w.add_vehicle(r.cacc, r.lane, 360.0, 10.0);
+  w.run(20 * 30);
+  EXPECT_EQ(w.platoon_state(b), PlatoonState::kFollower);
+  EXPECT_EQ(w.platoon_state(c), PlatoonState::kStandalone);
+  EXPECT_NE(w.platoon_of(c), w.platoon_of(a));
+  for (const Platoon& p : w.platoons()) EXPECT_LE(p.members.size(), 2u);
+}
+
+// The light turns red between the two members: the one held splits off ("signal"), gets its
+// ACC parameters back while leaving, and is standalone after leaving_time.
+TEST(Platoon, SplitAtASignalRestoresParameters) {
+  Road r(10.0);  // at the limit the two keep 10 m/s: the red at 14.6 s falls between them
+  const LaneId after = r.net.add_lane(r.net.add_link("after"), 1000.0, 10.0);
+  const SignalId s = r.net.add_signal({"tl", 0.0, {{14.6, "G"}, {100.0, "r"}}});
+  r.net.connect(r.lane, after, 's', StopLine{s, 0});
+  World w(r.net, r.classes, platoon_config());
+  const VehicleId a = w.add_vehicle(r.cacc, r.lane, 2860.0, 10.0);
+  const VehicleId b = w.add_vehicle(r.cacc, r.lane, 2843.0, 10.0);
+  w.run(20 * 10);
+  ASSERT_EQ(w.platoon_state(b), PlatoonState::kFollower);
+  w.run(20 * 11 / 2);  // a crosses at about 14 s, b is held by the red from 14.6 s
+  EXPECT_EQ(count_events(w, "split", "signal"), 1);
+  EXPECT_EQ(w.platoon_state(b), PlatoonState::kLeaving);
+  EXPECT_FALSE(w.uses_cooperative_model(b));
+  EXPECT_NE(w.platoon_of(a), w.platoon_of(b));
+  w.run(20 * 3);  // leaving_time 2 s
+  EXPECT_EQ(w.platoon_state(b), PlatoonState::kStandalone);
+  EXPECT_EQ(w.vehicles().lane[b.index()], r.lane);
+  EXPECT_LE(w.vehicles().x[b.index()], 3000.0);
+}
+
+// Two-link networks for lane changes and turns, from the scenario format.
+BuiltNetwork network(const std::string& toml) { return build_network(parse_scenario_toml(toml, "t.toml").network); }
+
+const char* kLaneDrop = R"(node = [
+  { id = "a", x = 0, y = 0 }, { id = "b", x = 1000, y = 0 }, { id = "c", x = 2000, y = 0 },
+]
+link = [
+  { id = "ab", from = "a", to = "b", lanes = 2, speed = 15 },
+  { id = "bc", from = "b", to = "c", lanes = 1, speed = 15 },
+]
+)";
+
+// A platoon on the lane that ends: its leader changes lane (mandatory, 250 m before the end),
+// the follower splits off. Politeness 0: the leader has no reason to change earlier.
+TEST(Platoon, SplitOnALaneChange) {
+  const BuiltNetwork b = network(kLaneDrop);
+  const ClassTable classes = build_class_table(default_class_specs(), "paper-table");
+  SimConfig cfg = platoon_config();
+  cfg.lane_change.mobil.politeness = 0.0;
+  World w(b.net, classes, cfg);
+  Route rt = Router(b.net).shortest(b.find("ab")->first, b.find("bc")->last);
+  const RouteId route = w.add_route(rt);
+  const LaneId ends = b.net.link(b.find("ab")->first).lanes[1];
+  const ClassId cacc = classes.find("cacc");
+  w.add_vehicle(cacc, ends, 600.0, 12.0, route);
+  w.add_vehicle(cacc, ends, 580.0, 12.0, route);
+  w.run(20 * 5);
+  ASSERT_EQ(count_events(w, "join"), 1);
+  w.run(20 * 40);
+  EXPECT_GE(count_events(w, "split", "lane_change"), 1);
+  EXPECT_GE(w.lane_changes(), 2);
+}
+
+const char* kFork = R"(node = [
+  { id = "a", x = 0, y = 0 }, { id = "b", x = 1000, y = 0, radius = 10 }, { id = "c", x = 2000, y = 0 },
+  { id = "d", x = 1000, y = -800 },
+]
+link = [
+  { id = "ab", from = "a", to = "b", lanes = 1, speed = 15 },
+  { id = "bc", from = "b", to = "c", lanes = 1, speed = 15 },
+  { id = "bd", from = "b", to = "d", lanes = 1, speed = 15 },
+]
+)";
+
+// The leader turns right, the follower goes straight on: the follower splits off ("turn").
+TEST(Platoon, SplitOnATurn) {
+  const BuiltNetwork b = network(kFork);
+  const ClassTable classes = build_class_table(default_class_specs(), "paper-table");
+  World w(b.net, classes, platoon_config());
+  const Router router(b.net);
+  const RouteId right = w.add_route(router.shortest(b.find("ab")->first, b.find("bd")->last));
+  const RouteId straight = w.add_route(router.shortest(b.find("ab")->first, b.find("bc")->last));
+  const LaneId lane = b.net.link(b.find("ab")->first).lanes[0];
+  const ClassId cacc = classes.find("cacc");
+  w.add_vehicle(cacc, lane, 800.0, 12.0, right);
+  w.add_vehicle(cacc, lane, 780.0, 12.0, straight);
+  w.run(20 * 5);
+  ASSERT_EQ(count_events(w, "join"), 1);
+  w.run(20 * 20);
+  EXPECT_EQ(count_events(w, "split", "turn"), 1);
+}
+
+}  // namespace
+}  // namespace psim
