@@ -49,6 +49,7 @@ DischargeConfig config_of(const RunParams& p) {
   c.duration = num(p, "duration");
   c.dt = num(p, "dt");
   c.vehicles = static_cast<int>(num(p, "vehicles"));
+  c.platoons = str(p, "platoons") == "on";
   return c;
 }
 
@@ -143,6 +144,8 @@ ExperimentKind discharge_kind() {
           {"ordinary_model", T::kString, std::string("iidm-paper"), 0, 0, false, model_names(),
            "car-following model of the ordinary class"},
           {"set", T::kString, std::string(""), 0, 0, false, {}, "class overrides \"CLASS.PARAM=V, ...\""},
+          {"platoons", T::kString, std::string("off"), 0, 0, false, {"off", "on"},
+           "platoon management of the CACC vehicles (issue 5)"},
       },
       {"count"},
       check,

@@ -28,6 +28,7 @@ struct DischargeConfig {
   std::string experiment = "discharge";  // random stream key: (experiment, seed)
   std::uint64_t seed = 1;
   bool record = false;               // keep trajectories (detector records are always kept)
+  bool platoons = false;             // platoon management on (sim/platoons.hpp; issue 5)
 };
 
 // Checks ranges and names; `flag` spelling follows the command line (--amax, ...).

@@ -202,12 +202,50 @@ const Figure kFigures[] = {
 
 namespace {
 
+// Issue 5 on the queue: the CACC law alone against platoon management, same queues.
+void platoon_section(Report& r, const SweepResult& pl) {
+  r.line("## Platoon management on the queue (issue 5)");
+  r.line();
+  r.line("Vehicles through the stop bar in the first minute, median over 100 random queues (one at 100 %), with "
+         "the CACC law alone and with platoon management (leaders with ACC parameters, max 8 vehicles, leader "
+         "information without delay; docs/platoons.md). The same queues in both columns.");
+  r.line();
+  r.line("| downstream | CACC share | CACC law | with platoons |");
+  r.line("|---|---|---|---|");
+  for (const char* d : {"free", "red"})
+    for (const char* p : {"25", "50", "75", "100"}) {
+      const CaseSummary* off = find_case(pl, {{"downstream", d}, {"penetration", p}, {"platoons", "off"}});
+      const CaseSummary* on = find_case(pl, {{"downstream", d}, {"penetration", p}, {"platoons", "on"}});
+      if (off && on) r.line(fmt::format("| {} | {} % | {:g} | {:g} |", d, p, off->stats.median, on->stats.median));
+    }
+  r.line();
+}
+
 void table4_section(Report& r, OutputDir& out, const Table4& t) {
   {
     CsvWriter w(out.open("table4.csv"));
     w.header({"equipped", "share", "class", "trips", "mtt", "std", "paper_mtt", "paper_std"});
     for (const Table4Row& row : t.rows)
       w.row(row.equipped, row.share, row.cls, row.trips, row.mtt, row.std, row.paper_mtt, row.paper_std);
+  }
+  {
+    CsvWriter w(out.open("platoon_events.csv"));
+    w.header({"share", "replicate", "t", "event", "cause", "vehicle", "platoon", "size_ahead", "size_behind"});
+    for (const Table4Case& c : t.cases)
+      for (const PlatoonEvent& e : c.result.platoon_events)
+        w.row(c.share, c.replicate, e.t, e.event, e.cause, e.vehicle.value, e.platoon, e.size_ahead, e.size_behind);
+    CsvWriter z(out.open("arterial_platoon_crossings.csv"));
+    z.header({"share", "replicate", "node", "vehicles", "in_platoon"});
+    for (const Table4Case& c : t.cases) {
+      if (!c.result.platoons) continue;
+      std::map<std::int32_t, std::pair<std::int64_t, std::int64_t>> by_node;
+      for (const PlatoonCrossing& x : c.result.platoon_crossings) {
+        ++by_node[x.node].first;
+        by_node[x.node].second += x.in_platoon ? 1 : 0;
+      }
+      for (const auto& [node, n] : by_node)
+        z.row(c.share, c.replicate, c.result.node_ids[static_cast<std::size_t>(node)], n.first, n.second);
+    }
   }
   for (const Table4Case& c : t.cases) {
     const std::string stem =
@@ -228,17 +266,26 @@ void table4_section(Report& r, OutputDir& out, const Table4& t) {
          "inserts the same vehicles at the same times; only the class differs, and equipment is nested across shares. "
          "CACC is the CACC law without platoon management. MTT and STD in seconds; paper values in parentheses.");
   r.line();
-  r.line("| share | class | trips | ACC MTT | ACC STD | CACC MTT | CACC STD |");
-  r.line("|---|---|---|---|---|---|---|");
+  r.line("| share | class | trips | ACC MTT | ACC STD | CACC MTT | CACC STD | CACC + platoons MTT | CACC + platoons STD |");
+  r.line("|---|---|---|---|---|---|---|---|---|");
+  auto row_of = [&](const std::string& e, double share, const std::string& cls) -> const Table4Row* {
+    for (const Table4Row& row : t.rows)
+      if (row.equipped == e && row.share == share && row.cls == cls) return &row;
+    return nullptr;
+  };
   for (const Table4Row& a : t.rows) {
     if (a.equipped != "acc") continue;
-    for (const Table4Row& c : t.rows) {
-      if (c.equipped != "cacc" || c.share != a.share || c.cls != a.cls) continue;
-      r.line(fmt::format("| {:g} % | {} | {} | {:.0f} ({}) | {:.0f} ({}) | {:.0f} ({}) | {:.0f} ({}) |", a.share, a.cls,
-                         a.trips, a.mtt, cell(a.paper_mtt), a.std, cell(a.paper_std), c.mtt, cell(c.paper_mtt), c.std,
-                         cell(c.paper_std)));
-    }
+    const Table4Row* c = row_of("cacc", a.share, a.cls);
+    const Table4Row* p = row_of("cacc-platoon", a.share, a.cls);
+    if (a.share == 0.0) p = row_of("cacc", 0.0, a.cls);  // no CACC vehicles: the same run
+    if (!c || !p) continue;
+    r.line(fmt::format("| {:g} % | {} | {} | {:.0f} ({}) | {:.0f} ({}) | {:.0f} ({}) | {:.0f} ({}) | {:.0f} ({}) | {:.0f} ({}) |",
+                       a.share, a.cls, a.trips, a.mtt, cell(a.paper_mtt), a.std, cell(a.paper_std), c->mtt,
+                       cell(c->paper_mtt), c->std, cell(c->paper_std), p->mtt, cell(p->paper_mtt), p->std,
+                       cell(p->paper_std)));
   }
+  r.line();
+  r.line("The paper's CACC columns stand beside both of ours: its CACC vehicles formed platoons.");
   r.line();
   // The paper's findings, checked on our numbers.
   auto value = [&](const std::string& e, double share, const std::string& cls, bool std_dev) {
@@ -255,14 +302,18 @@ void table4_section(Report& r, OutputDir& out, const Table4& t) {
         falls += v75 < v0 ? 1 : 0;
       }
   for (double s : {25.0, 50.0, 75.0}) cacc_better += value("cacc", s, "all", false) <= value("acc", s, "all", false);
+  int platoon_better = 0;
+  for (double s : {25.0, 50.0, 75.0})
+    platoon_better += value("cacc-platoon", s, "all", false) <= value("acc", s, "all", false);
   r.line(fmt::format("**Findings.** MTT and STD at 75 % below 0 % (ordinary and all, ACC and CACC): {} of {}. CACC "
-                     "at least as good as ACC (all vehicles, MTT): {} of 3 shares. Network runs: {}.",
-                     falls, checks, cacc_better,
+                     "at least as good as ACC (all vehicles, MTT): {} of 3 shares; CACC with platoons: {} of 3. "
+                     "Network runs: {}.",
+                     falls, checks, cacc_better, platoon_better,
                      [&] {
                        std::string s;
                        for (const Table4Case& c : t.cases)
-                         s += fmt::format("{}{} {:g} %: {} trips, {:.1f} M updates/s", s.empty() ? "" : "; ",
-                                          c.share > 0 ? c.equipped : "none", c.share, c.result.arrived,
+                         s += fmt::format("{}{} {:g} % r{}: {} trips, {:.1f} M updates/s", s.empty() ? "" : "; ",
+                                          c.share > 0 ? c.equipped : "none", c.share, c.replicate, c.result.arrived,
                                           1e-6 * static_cast<double>(c.result.vehicle_updates) / c.result.wall_s);
                        return s;
                      }()));
@@ -337,6 +388,12 @@ ReproduceTiming reproduce(const ReproduceOptions& opt, Communicator& comm) {
   }
   interleave_section(r, need("interleave"), out.open("interleave.csv"));
   claim_section(r, need("mixed_queues"), out.open("claim.csv"));
+  platoon_section(r, need("platoons"));
+  {
+    const fs::path src = fs::path(opt.out) / "platoons" / "summary.csv";
+    std::ifstream in(src, std::ios::binary);
+    out.open("platoon_queues.csv") << in.rdbuf();
+  }
   table4_section(r, out, table4);
   out.commit();
 

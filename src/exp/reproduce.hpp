@@ -11,7 +11,7 @@ struct ReproduceOptions {
   std::string out = "results";
   std::string scenarios;    // "" = the embedded scenarios/paper set
   int threads = 0;          // 0 = all cores
-  int arterial_replicates = 2;  // demand seeds of the arterial per Table 4 case (keeps reproduce < 30 s)
+  int arterial_replicates = 1;  // demand seeds of the arterial per Table 4 case (keeps reproduce < 30 s)
   bool progress = true;
   bool plots = true;
   std::string plot_script;  // tools/plot/all.py

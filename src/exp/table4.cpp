@@ -35,7 +35,7 @@ Table4 run_table4(const std::string& scenario, int replicates, int threads) {
   t.replicates = replicates;
   for (int r = 0; r < replicates; ++r) {
     t.cases.push_back({"none", 0.0, r, {}});
-    for (const char* e : {"acc", "cacc"})
+    for (const char* e : {"acc", "cacc", "cacc-platoon"})
       for (double s : {25.0, 50.0, 75.0}) t.cases.push_back({e, s, r, {}});
   }
   const std::string report_from = spec.reports.empty() ? "" : spec.reports.front().from;
@@ -50,7 +50,9 @@ Table4 run_table4(const std::string& scenario, int replicates, int threads) {
       try {
         NetworkRunOptions opt;
         opt.share = t.cases[k].share;
-        opt.equipped_class = t.cases[k].share > 0.0 ? t.cases[k].equipped : "acc";
+        const bool platoons = t.cases[k].equipped == "cacc-platoon";
+        opt.equipped_class = t.cases[k].share == 0.0 ? "acc" : platoons ? "cacc" : t.cases[k].equipped;
+        opt.platoons = platoons ? 1 : 0;
         opt.record_trajectories = t.cases[k].equipped == "cacc" && t.cases[k].share == 50.0 && t.cases[k].replicate == 0;
         ScenarioSpec s = spec;
         s.seed = spec.seed + static_cast<std::uint64_t>(t.cases[k].replicate);
@@ -77,14 +79,14 @@ Table4 run_table4(const std::string& scenario, int replicates, int threads) {
       if (c.equipped == first.equipped && c.share == first.share)
         pooled.trips.insert(pooled.trips.end(), c.result.trips.begin(), c.result.trips.end());
     const GroupStats g = group_stats(pooled, report_from, report_to);
-    for (const char* e : {"acc", "cacc"}) {
+    for (const char* e : {"acc", "cacc", "cacc-platoon"}) {
       if (first.share > 0.0 && first.equipped != e) continue;
       for (const auto& [name, s] : {std::pair{"ordinary", g.ordinary}, {"equipped", g.equipped}, {"all", g.all}}) {
         if (first.share == 0.0 && std::string(name) != "ordinary") continue;
         double pm = std::nan(""), ps = std::nan("");
         for (const PaperCell& p : kPaper)
           if (p.share == first.share && std::string(p.cls) == name) {
-            pm = std::string(e) == "acc" ? p.acc_mtt : p.cacc_mtt;
+            pm = std::string(e) == "acc" ? p.acc_mtt : p.cacc_mtt;  // the paper's CACC had platoons
             ps = std::string(e) == "acc" ? p.acc_std : p.cacc_std;
           }
         t.rows.push_back({e, first.share, name, s.trips, s.mtt, s.std, pm, ps});

@@ -10,7 +10,7 @@
 namespace psim {
 
 struct Table4Row {
-  std::string equipped;  // acc | cacc
+  std::string equipped;  // acc | cacc (the CACC law alone) | cacc-platoon (with platoon management)
   double share;          // %
   std::string cls;       // ordinary | equipped | all
   std::size_t trips;
@@ -27,7 +27,7 @@ struct Table4Case {
 
 struct Table4 {
   int replicates = 1;
-  std::vector<Table4Case> cases;  // per replicate: 0 % once, then acc and cacc at 25, 50, 75 %
+  std::vector<Table4Case> cases;  // per replicate: 0 % once, then acc, cacc, cacc-platoon at 25, 50, 75 %
   std::vector<Table4Row> rows;    // trips of all replicates pooled
 };
 

@@ -40,8 +40,9 @@ TEST(ReproduceCli, WritesTablesFiguresAndReport) {
   EXPECT_EQ(cases, 56);
   EXPECT_GE(hundred, 40);
 
-  // Table 4: 19 rows (0 % ordinary for ACC and CACC, then 3 classes x 3 shares x 2), every
-  // case conserving its trips (inserted = arrived, as each run goes until all are done).
+  // Table 4: 30 rows (0 % ordinary for ACC, CACC and CACC with platoons, then 3 classes x 3
+  // shares x 3), every case conserving its trips (inserted = arrived: each run goes until all
+  // are done).
   std::istringstream t4(slurp(out / "table4.csv"));
   std::getline(t4, line);
   EXPECT_EQ(line, "equipped,share,class,trips,mtt,std,paper_mtt,paper_std");
@@ -52,12 +53,26 @@ TEST(ReproduceCli, WritesTablesFiguresAndReport) {
     EXPECT_GT(std::stod(f[4]), 6437.0 / 15.65) << line;  // no faster than free flow over 4 miles
     ++rows4;
   }
-  EXPECT_EQ(rows4, 20);
-  for (const char* c : {"none_0_r0", "acc_50_r1", "cacc_75_r0"}) {
+  EXPECT_EQ(rows4, 30);
+  for (const char* c : {"none_0_r0", "acc_50_r0", "cacc_75_r0", "cacc-platoon_50_r0"}) {
     const auto j = nlohmann::json::parse(slurp(out / (std::string("arterial_summary_") + c + ".json")));
     EXPECT_EQ(j["inserted"], j["demand"]) << c;
     EXPECT_EQ(j["arrived"], j["inserted"]) << c;
   }
+
+  // Platoon events of the arterial runs with platoons, by kind and cause.
+  std::istringstream pe(slurp(out / "platoon_events.csv"));
+  std::getline(pe, line);
+  EXPECT_EQ(line, "share,replicate,t,event,cause,vehicle,platoon,size_ahead,size_behind");
+  int joins = 0, splits = 0;
+  while (std::getline(pe, line)) {
+    const std::vector<std::string> f = split_csv_line(line);
+    joins += f[3] == "join";
+    splits += f[3] == "split" && !f[4].empty();
+  }
+  EXPECT_GT(joins, 100);
+  EXPECT_GT(splits, 100);
+  EXPECT_TRUE(fs::exists(out / "platoon_queues.csv"));
 
   for (const char* f : {"fig2_trajectories", "fig3_models", "fig4_amax", "fig5_penetration_free",
                         "fig6_penetration_red", "fig7_throughput", "fig8_arterial_travel_times", "fig9_timespace"}) {
@@ -66,7 +81,7 @@ TEST(ReproduceCli, WritesTablesFiguresAndReport) {
   }
   const std::string report = slurp(out / "report.md");
   for (const char* s : {"## Table 2", "paper-printed", "6 of 6 match", "## The paper's claim", "fig7_throughput.png",
-                        "## Interleaving check", "## Table 4", "## Timing"})
+                        "## Interleaving check", "## Platoon management on the queue", "## Table 4", "## Timing"})
     EXPECT_NE(report.find(s), std::string::npos) << s;
   const auto timing = nlohmann::json::parse(slurp(out / "timing.json"));
   EXPECT_GT(timing["simulation_s"].get<double>(), 0.0);
