@@ -195,6 +195,7 @@ const Figure kFigures[] = {
     {"fig6_penetration_red", "Stop-bar measurements at 0, 50 and 100 % ACC and CACC, red light at 300 m; paper Fig. 6."},
     {"fig8_arterial_travel_times", "Travel times on the west-to-east through route of the arterial by share of ACC (left) and CACC (right), ordinary and equipped vehicles; the distributions behind Table 4."},
     {"fig9_timespace", "Time-space diagram of the west-to-east direction of the arterial at 50 % CACC, with the through signal state at each stop line (green, yellow, red)."},
+    {"fig10_platoons", "Platoon management: stop-bar counts with the CACC law alone and with platoons on the queue (left); platoon events by kind and cause on the arterial (middle); platoons of each size over time on the arterial at 50 % CACC (right)."},
     {"fig7_throughput", "Vehicles per minute against the ACC (top) / CACC (bottom) share, free road (left) and red light (right): median and quartiles of 100 random queues, with the equilibrium curve of eqs. 15-16; paper Fig. 7."},
 };
 
@@ -234,6 +235,19 @@ void table4_section(Report& r, OutputDir& out, const Table4& t) {
     for (const Table4Case& c : t.cases)
       for (const PlatoonEvent& e : c.result.platoon_events)
         w.row(c.share, c.replicate, e.t, e.event, e.cause, e.vehicle.value, e.platoon, e.size_ahead, e.size_behind);
+    for (const Table4Case& c : t.cases) {
+      if (c.equipped != "cacc-platoon" || c.share != 50.0 || c.replicate != 0) continue;
+      std::ostream& os = out.open("arterial_platoon_sizes.csv");
+      std::vector<std::string> cols{"t"};
+      const std::size_t n = c.result.platoon_sizes.empty() ? 0 : c.result.platoon_sizes.front().second.size();
+      for (std::size_t k = 1; k < n; ++k) cols.push_back(fmt::format("size_{}", k));
+      os << CsvWriter::line(cols);
+      for (const auto& [time, hist] : c.result.platoon_sizes) {
+        std::vector<std::string> f{CsvWriter::field(time)};
+        for (std::size_t k = 1; k < hist.size(); ++k) f.push_back(CsvWriter::field(hist[k]));
+        os << CsvWriter::line(f);
+      }
+    }
     CsvWriter z(out.open("arterial_platoon_crossings.csv"));
     z.header({"share", "replicate", "node", "vehicles", "in_platoon"});
     for (const Table4Case& c : t.cases) {

@@ -1,4 +1,5 @@
-// platoonsim sweep end to end: the same bytes on 1, 2 and 7 threads and on 2 MPI ranks; a
+// platoonsim sweep end to end: the same bytes on 1, 2 and 7 threads and on 2 MPI ranks (with
+// and without platoon management); a
 // sweep killed with SIGKILL part-way and resumed gives the files of an uninterrupted one;
 // bad sweep files get exit status 2 and no output.
 #include <gtest/gtest.h>
@@ -24,6 +25,7 @@ kind = "discharge"
 downstream = ["free", "red"]
 equipped = ["acc", "cacc"]
 penetration = [25, 50, 75]
+platoons = ["off", "on"]
 [replicates]
 count = 10
 [output]

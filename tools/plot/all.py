@@ -14,11 +14,12 @@ import fig56_penetration  # noqa: E402
 import fig7_throughput  # noqa: E402
 import fig8_arterial_travel_times  # noqa: E402
 import fig9_timespace  # noqa: E402
+import fig10_platoons  # noqa: E402
 from common import main  # noqa: E402
 
 # the slowest first, so that the two workers finish together
 FIGURES = [fig56_penetration, fig9_timespace, fig2_trajectories, fig7_throughput, fig3_models, fig4_amax,
-           fig8_arterial_travel_times]
+           fig8_arterial_travel_times, fig10_platoons]
 
 
 def _draw_one(args):
