@@ -11,13 +11,14 @@
 namespace psim {
 namespace {
 
-void run_arterial(benchmark::State& state, const char* equipped, double share) {
+void run_arterial(benchmark::State& state, const char* equipped, double share, int platoons = 0) {
   const ScenarioSpec spec = load_network_scenario("arterial");
   const ClassTable classes = build_class_table(default_class_specs(), spec.preset);
   NetworkRunOptions opt;
   opt.share = share;
   opt.equipped_class = equipped;
   opt.record_trajectories = false;
+  opt.platoons = platoons;
   std::int64_t updates = 0;
   std::size_t peak = 0, vehicles = 0;
   for (auto _ : state) {
@@ -33,9 +34,12 @@ void run_arterial(benchmark::State& state, const char* equipped, double share) {
 
 void BM_ArterialHour(benchmark::State& state) { run_arterial(state, "acc", 0.0); }
 void BM_ArterialHourCacc50(benchmark::State& state) { run_arterial(state, "cacc", 50.0); }
+// issue 5 target: platoon management adds at most 20 % to the run time
+void BM_ArterialHourCacc50Platoons(benchmark::State& state) { run_arterial(state, "cacc", 50.0, 1); }
 
 }  // namespace
 }  // namespace psim
 
 BENCHMARK(psim::BM_ArterialHour)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
 BENCHMARK(psim::BM_ArterialHourCacc50)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
+BENCHMARK(psim::BM_ArterialHourCacc50Platoons)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
