@@ -38,24 +38,20 @@ file(GLOB_RECURSE PSIM_SOURCES CONFIGURE_DEPENDS src/*.cpp)
 # and `platoonsim run NAME` need no files beside the binary.
 file(GLOB PSIM_PAPER_SCENARIOS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/scenarios/paper/*.toml)
 file(GLOB PSIM_NETWORK_SCENARIOS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/scenarios/arterial/*.toml)
+# psim_embed(OUT FUNCTION FILES...): OUT defines psim::FUNCTION() holding the files.
+function(psim_embed out function)
+  add_custom_command(
+    OUTPUT ${out}
+    COMMAND ${CMAKE_COMMAND} -DOUTPUT=${out} -DFUNCTION=${function} "-DFILES=${ARGN}" -P
+            ${CMAKE_SOURCE_DIR}/cmake/embed_files.cmake
+    DEPENDS ${ARGN} ${CMAKE_SOURCE_DIR}/cmake/embed_files.cmake
+    COMMENT "Embedding ${function}"
+    VERBATIM)
+endfunction()
 set(PSIM_EMBEDDED ${CMAKE_BINARY_DIR}/generated/embedded_scenarios.cpp
                   ${CMAKE_BINARY_DIR}/generated/embedded_networks.cpp)
-add_custom_command(
-  OUTPUT ${CMAKE_BINARY_DIR}/generated/embedded_scenarios.cpp
-  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${CMAKE_BINARY_DIR}/generated/embedded_scenarios.cpp
-          -DFUNCTION=embedded_paper_scenarios "-DFILES=${PSIM_PAPER_SCENARIOS}" -P
-          ${CMAKE_SOURCE_DIR}/cmake/embed_files.cmake
-  DEPENDS ${PSIM_PAPER_SCENARIOS} ${CMAKE_SOURCE_DIR}/cmake/embed_files.cmake
-  COMMENT "Embedding scenarios/paper/*.toml"
-  VERBATIM)
-add_custom_command(
-  OUTPUT ${CMAKE_BINARY_DIR}/generated/embedded_networks.cpp
-  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${CMAKE_BINARY_DIR}/generated/embedded_networks.cpp
-          -DFUNCTION=embedded_network_scenarios "-DFILES=${PSIM_NETWORK_SCENARIOS}" -P
-          ${CMAKE_SOURCE_DIR}/cmake/embed_files.cmake
-  DEPENDS ${PSIM_NETWORK_SCENARIOS} ${CMAKE_SOURCE_DIR}/cmake/embed_files.cmake
-  COMMENT "Embedding scenarios/arterial/*.toml"
-  VERBATIM)
+psim_embed(${CMAKE_BINARY_DIR}/generated/embedded_scenarios.cpp embedded_paper_scenarios ${PSIM_PAPER_SCENARIOS})
+psim_embed(${CMAKE_BINARY_DIR}/generated/embedded_networks.cpp embedded_network_scenarios ${PSIM_NETWORK_SCENARIOS})
 add_library(platoonsim_core STATIC ${PSIM_SOURCES} ${PSIM_EMBEDDED})
 target_include_directories(platoonsim_core PUBLIC src)
 target_link_libraries(platoonsim_core PUBLIC fmt::fmt nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus

@@ -67,6 +67,18 @@ std::string trips_csv(const NetworkRunResult& r) {
   return os.str();
 }
 
+void write_platoon_sizes(std::ostream& os, const NetworkRunResult& r) {
+  std::vector<std::string> cols{"t"};
+  const std::size_t n = r.platoon_sizes.empty() ? 0 : r.platoon_sizes.front().second.size();
+  for (std::size_t k = 1; k < n; ++k) cols.push_back(fmt::format("size_{}", k));
+  os << CsvWriter::line(cols);
+  for (const auto& [t, hist] : r.platoon_sizes) {
+    std::vector<std::string> f{CsvWriter::field(t)};
+    for (std::size_t k = 1; k < hist.size(); ++k) f.push_back(CsvWriter::field(hist[k]));
+    os << CsvWriter::line(f);
+  }
+}
+
 void write_platoon_outputs(OutputDir& out, const NetworkRunResult& r) {
   {
     CsvWriter w(out.open("platoon_events.csv"));
@@ -74,18 +86,7 @@ void write_platoon_outputs(OutputDir& out, const NetworkRunResult& r) {
     for (const PlatoonEvent& e : r.platoon_events)
       w.row(e.t, e.event, e.cause, e.vehicle.value, e.platoon, e.size_ahead, e.size_behind);
   }
-  {
-    std::ostream& os = out.open("platoon_sizes.csv");
-    std::vector<std::string> cols{"t"};
-    const std::size_t n = r.platoon_sizes.empty() ? 0 : r.platoon_sizes.front().second.size();
-    for (std::size_t k = 1; k < n; ++k) cols.push_back(fmt::format("size_{}", k));
-    os << CsvWriter::line(cols);
-    for (const auto& [t, hist] : r.platoon_sizes) {
-      std::vector<std::string> f{CsvWriter::field(t)};
-      for (std::size_t k = 1; k < hist.size(); ++k) f.push_back(CsvWriter::field(hist[k]));
-      os << CsvWriter::line(f);
-    }
-  }
+  write_platoon_sizes(out.open("platoon_sizes.csv"), r);
   {
     // per junction: vehicles through its stop lines, and how many inside a platoon
     std::map<std::int32_t, std::pair<std::int64_t, std::int64_t>> by_node;

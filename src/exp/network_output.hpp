@@ -30,6 +30,7 @@ nlohmann::json network_summary_json(const NetworkRunResult& r);
 void write_network_outputs(OutputDir& out, const NetworkRunResult& r, const ScenarioSpec& spec);
 std::string trips_csv(const NetworkRunResult& r);
 // platoon_events.csv, platoon_sizes.csv, platoon_crossings.csv (runs with platoons on).
+void write_platoon_sizes(std::ostream& os, const NetworkRunResult& r);
 void write_platoon_outputs(OutputDir& out, const NetworkRunResult& r);
 
 }  // namespace psim

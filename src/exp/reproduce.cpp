@@ -237,16 +237,7 @@ void table4_section(Report& r, OutputDir& out, const Table4& t) {
         w.row(c.share, c.replicate, e.t, e.event, e.cause, e.vehicle.value, e.platoon, e.size_ahead, e.size_behind);
     for (const Table4Case& c : t.cases) {
       if (c.equipped != "cacc-platoon" || c.share != 50.0 || c.replicate != 0) continue;
-      std::ostream& os = out.open("arterial_platoon_sizes.csv");
-      std::vector<std::string> cols{"t"};
-      const std::size_t n = c.result.platoon_sizes.empty() ? 0 : c.result.platoon_sizes.front().second.size();
-      for (std::size_t k = 1; k < n; ++k) cols.push_back(fmt::format("size_{}", k));
-      os << CsvWriter::line(cols);
-      for (const auto& [time, hist] : c.result.platoon_sizes) {
-        std::vector<std::string> f{CsvWriter::field(time)};
-        for (std::size_t k = 1; k < hist.size(); ++k) f.push_back(CsvWriter::field(hist[k]));
-        os << CsvWriter::line(f);
-      }
+      write_platoon_sizes(out.open("arterial_platoon_sizes.csv"), c.result);
     }
     CsvWriter z(out.open("arterial_platoon_crossings.csv"));
     z.header({"share", "replicate", "node", "vehicles", "in_platoon"});
