@@ -292,6 +292,21 @@ void table4_section(Report& r, OutputDir& out, const Table4& t) {
   r.line();
   r.line("The paper's CACC columns stand beside both of ours: its CACC vehicles formed platoons.");
   r.line();
+  {
+    std::string line;
+    for (const Table4Case& c : t.cases) {
+      if (!c.result.platoons || c.replicate != 0) continue;
+      std::size_t inside = 0, joins = 0, splits = 0;
+      for (const PlatoonCrossing& x : c.result.platoon_crossings) inside += x.in_platoon ? 1 : 0;
+      for (const PlatoonEvent& e : c.result.platoon_events) (e.event == "join" ? joins : splits) += e.event != "abort";
+      line += fmt::format("{}{:g} % CACC: {:.0f} % of {} stop-line crossings inside a platoon, {} joins, {} splits",
+                          line.empty() ? "" : "; ", c.share,
+                          100.0 * static_cast<double>(inside) / static_cast<double>(std::max<std::size_t>(1, c.result.platoon_crossings.size())),
+                          c.result.platoon_crossings.size(), joins, splits);
+    }
+    if (!line.empty()) r.line("**Platoons on the arterial** (replicate 0): " + line + ".");
+    r.line();
+  }
   // The paper's findings, checked on our numbers.
   auto value = [&](const std::string& e, double share, const std::string& cls, bool std_dev) {
     for (const Table4Row& row : t.rows)

@@ -150,3 +150,38 @@ TEST(Platoon, SplitOnATurn) {
 
 }  // namespace
 }  // namespace psim
+
+namespace psim {
+namespace {
+
+// At green, with the leader's acceleration as feed-forward the whole platoon starts the step
+// after its leader does; with the CACC law alone the start propagates one vehicle per step.
+TEST(Platoon, StartsTogetherAtGreen) {
+  auto first_move = [](bool platoons) {
+    Road r(20.0);
+    const LaneId after = r.net.add_lane(r.net.add_link("after"), 1000.0, 20.0);
+    const SignalId s = r.net.add_signal({"tl", 0.0, {{5.0, "r"}, {100.0, "G"}}});
+    r.net.connect(r.lane, after, 's', StopLine{s, 0});
+    SimConfig cfg = platoon_config();
+    cfg.platoons.enabled = platoons;
+    World w(r.net, r.classes, cfg);
+    // a column standing at the line, 3 m (the CACC g_min) apart
+    for (int k = 0; k < 5; ++k) w.add_vehicle(r.cacc, r.lane, 3000.0 - 8.0 * k, 0.0);
+    std::vector<Step> moved(5, -1);
+    for (int step = 0; step < 20 * 8; ++step) {
+      w.step();
+      for (int k = 0; k < 5; ++k)
+        if (moved[static_cast<std::size_t>(k)] < 0 && w.vehicles().v[static_cast<std::size_t>(k)] > 0.0)
+          moved[static_cast<std::size_t>(k)] = w.context().step;
+    }
+    return moved;
+  };
+  const std::vector<Step> law = first_move(false);
+  const std::vector<Step> platoon = first_move(true);
+  for (int k = 0; k < 5; ++k) ASSERT_GE(law[static_cast<std::size_t>(k)], 0) << k;
+  EXPECT_EQ(law[4] - law[0], 4);        // one step per vehicle
+  EXPECT_LE(platoon[4] - platoon[0], 1);  // all within one step of the leader
+}
+
+}  // namespace
+}  // namespace psim
