@@ -269,7 +269,8 @@ void table4_section(Report& r, OutputDir& out, const Table4& t) {
   r.line();
   r.line("`scenarios/arterial/` (13 signalized intersections over 6.4 km; its README gives every number). Every share "
          "inserts the same vehicles at the same times; only the class differs, and equipment is nested across shares. "
-         "CACC is the CACC law without platoon management. MTT and STD in seconds; paper values in parentheses.");
+         "CACC is the CACC law alone; CACC + platoons adds platoon management (docs/platoons.md). MTT and STD in "
+         "seconds; paper values in parentheses.");
   r.line();
   r.line("| share | class | trips | ACC MTT | ACC STD | CACC MTT | CACC STD | CACC + platoons MTT | CACC + platoons STD |");
   r.line("|---|---|---|---|---|---|---|---|---|");
