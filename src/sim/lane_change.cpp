@@ -7,8 +7,8 @@
 //                 (MOBIL's safety rule with the larger b_safe_mandatory; no incentive needed);
 //   discretionary otherwise, to a neighbour lane that also continues far enough, when MOBIL's
 //                 safety and incentive rules hold (model/lane_change/mobil.hpp), and not within
-//                 `cooldown` of its last change; never by a platoon follower
-//                 (sim/platoons.hpp).
+//                 `cooldown` of its last change. A platoon member that changes lanes splits
+//                 its platoon (sim/platoons.hpp).
 // Changes are instantaneous and applied one at a time in lane order, so each decision sees
 // the ones before it and no two vehicles take the same gap. A change needs room: the gaps to
 // the new leader and to the new follower must be positive, and the follower may also be the
@@ -83,8 +83,6 @@ void World::consider_lane_change(VehicleId i) {
   }
   const Step last = veh_.last_lane_change[n];
   if (last >= 0 && static_cast<double>(ctx_.step - last) * ctx_.dt < cfg_.lane_change.cooldown) return;
-  // platoon members behind the leader keep their lane
-  if (plat_state_[n] == PlatoonState::kFollower) return;
   const int m = need.lanes;
   for (int target : {lane.index + 1, lane.index - 1})
     if (target >= 0 && target < m && need.rem[static_cast<std::size_t>(target)] >= need.enough &&
