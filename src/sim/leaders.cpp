@@ -56,7 +56,7 @@ double World::obstacle_gap(std::size_t lane, double x) const {
 
 // Merging inside a junction, first come first served: where several junction lanes lead into
 // one lane, the vehicle nearer to the merge point goes first, and the one behind follows it
-// as if it were ahead on the same lane (its gap never below zero: side by side it waits).
+// as if it were ahead on the same lane; side by side, it waits before the merge point.
 void World::merge_leader(LaneId via, VehicleId i, double offset, double& best, VehicleId& who) const {
   const Lane& v = net_.lane(via);
   if (v.out.empty()) return;
@@ -71,11 +71,15 @@ void World::merge_leader(LaneId via, VehicleId i, double offset, double& best, V
     const VehicleId j = order.front();
     const double theirs = net_.lane(f).length - veh_.x[j.index()];
     if (theirs >= mine) continue;
-    const double g = std::max(0.0, mine - theirs - veh_.length[j.index()]);
-    if (g < best) {
-      best = g;
-      who = j;
+    const double g = mine - theirs - veh_.length[j.index()];
+    if (g >= 0.0) {
+      if (g < best) best = g, who = j;
+      continue;
     }
+    // side by side: its tail has not cleared the merge point, so i stops before that point,
+    // as at a stop line (a standing obstacle: the CAH must not count on the other's speed)
+    const double stop = std::max(0.0, mine - class_g_min_[veh_.cls[i.index()].index()]);
+    if (stop < best) best = stop, who = VehicleId();
   }
 }
 
@@ -95,7 +99,7 @@ World::Ahead World::leader_beyond(LaneId lane_id, VehicleId i, double dist_to_en
   Ahead merging;
   if (net_.link(net_.lane(lane_id).link).internal) {
     merge_leader(lane_id, i, dist_to_end - net_.lane(lane_id).length, merging.gap, merging.leader);
-    if (merging.leader.valid()) return merging;
+    if (merging.gap != kNoGap) return merging;  // the merge point comes before the lane after it
   }
   for (int hops = 0; hops < 64; ++hops) {
     bool leaves = false;

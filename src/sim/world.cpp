@@ -18,6 +18,12 @@ World::World(const Network& net, const ClassTable& classes, SimConfig cfg)
   lane_obstacles_.resize(net_.lanes.size());
   lane_detectors_.resize(net_.lanes.size());
   yield_pos_.assign(net_.lanes.size(), 0.0);
+  merging_lane_.assign(net_.lanes.size(), 0);
+  for (std::size_t l = 0; l < net_.lanes.size(); ++l) {
+    const Lane& lane = net_.lanes[l];
+    if (net_.link(lane.link).internal && !lane.out.empty())
+      merging_lane_[l] = net_.lane(net_.connection(lane.out.front()).to).in.size() > 1 ? 1 : 0;
+  }
   yield_until_.assign(net_.lanes.size(), 0);
   for (std::size_t k = 0; k < net_.obstacles.size(); ++k) lane_obstacles_[net_.obstacles[k].lane.index()].push_back(k);
   for (auto& list : lane_obstacles_)

@@ -233,6 +233,7 @@ class World {
   std::vector<std::vector<VehicleId>> lane_order_;      // per lane, front first (x descending)
   std::vector<std::vector<std::size_t>> lane_obstacles_;  // per lane, obstacle indices, pos descending
   std::vector<std::vector<DetectorId>> lane_detectors_;
+  std::vector<std::uint8_t> merging_lane_;  // per lane: a junction lane into a lane with other feeders
   std::vector<double> yield_pos_;   // per lane: where vehicles stop to let a merger in
   std::vector<Step> yield_until_;   // per lane: the request holds while step < this
   std::vector<const char*> signal_state_;                // per signal, its phase state string at t
@@ -282,6 +283,8 @@ inline World::Ahead World::nearest_ahead(std::size_t l, std::size_t k) const {
     const double g = veh_.x[j.index()] - veh_.length[j.index()] - x;
     if (g <= a.gap) a = {j, g};
     if (veh_.wall[i.index()] != kNoGap) apply_wall(a, i, veh_.wall[i.index()] - x);
+    // on a junction lane that merges into another: the vehicles merging from the others too
+    if (merging_lane_[l]) merge_leader(LaneId(static_cast<int>(l)), i, -x, a.gap, a.leader);
   } else if (a.gap == kNoGap) {
     a = leader_beyond(LaneId(static_cast<int>(l)), i, net_.lanes[l].length - x);
   } else if (veh_.wall[i.index()] != kNoGap) {
