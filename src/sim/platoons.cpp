@@ -170,7 +170,7 @@ void World::record_leader_info() {
   const double inv_dt = 1.0 / ctx_.dt;
   for (const std::int32_t id : live_platoons_) {
     const Platoon& p = platoons_[static_cast<std::size_t>(id)];
-    if (p.members.size() < 2) continue;
+    if (p.members.empty()) continue;  // every leader, also of one: a vehicle may join it this step
     const std::size_t n = p.members.front().index();
     const double a = (veh_.v[n] - veh_.v_prev[n]) * inv_dt;
     constexpr double kGo = 0.2;  // m/s^2
