@@ -29,6 +29,7 @@ find_package(fmt REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(pugixml REQUIRED)
 find_package(Threads REQUIRED)
 
 # The library: src/{core,model,net,sim,io,exp}; dependencies run one way
@@ -55,7 +56,7 @@ psim_embed(${CMAKE_BINARY_DIR}/generated/embedded_networks.cpp embedded_network_
 add_library(platoonsim_core STATIC ${PSIM_SOURCES} ${PSIM_EMBEDDED})
 target_include_directories(platoonsim_core PUBLIC src)
 target_link_libraries(platoonsim_core PUBLIC fmt::fmt nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus
-                                             Threads::Threads)
+                                             pugixml::pugixml Threads::Threads)
 # The vectorized kernel loops (src/sim/accel_batch.cpp): the kernels have no branches, and
 # without FP-trap semantics the compiler may evaluate both sides of a selection; the vector
 # exp/log/tanh come from glibc's libmvec.

@@ -62,7 +62,7 @@ int run(RunOptions& o) {
       std::cout << fmt::format("{} {} trips, MTT {:.1f} s, STD {:.1f} s; ", name, s.trips, s.mtt, s.std);
     std::cout << "\n";
   }
-  if (out) std::cout << "wrote " << o.out << "/{trips,route_stats,class_stats,reports,detectors,detector_counts,link_counts}.csv, summary.json\n";
+  if (out) std::cout << "wrote " << o.out << "/{trips,route_stats,class_stats,reports,detectors,detector_counts,link_counts}.csv, tripinfo.xml, summary.json\n";
   return 0;
 }
 

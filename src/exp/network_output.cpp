@@ -5,6 +5,8 @@
 #include <map>
 #include <sstream>
 
+#include <pugixml.hpp>
+
 #include "io/csv.hpp"
 
 namespace psim {
@@ -67,6 +69,43 @@ std::string trips_csv(const NetworkRunResult& r) {
   return os.str();
 }
 
+std::string tripinfo_xml(const NetworkRunResult& r) {
+  pugi::xml_document doc;
+  auto decl = doc.append_child(pugi::node_declaration);
+  decl.append_attribute("version") = "1.0";
+  decl.append_attribute("encoding") = "UTF-8";
+  pugi::xml_node root = doc.append_child("tripinfos");
+  auto num = [](double v) { return fmt::format("{:.2f}", v); };
+  for (const TripRecord& t : r.trips) {
+    pugi::xml_node e = root.append_child("tripinfo");
+    auto set = [&](const char* k, const std::string& v) { e.append_attribute(k) = v.c_str(); };
+    set("id", std::to_string(t.trip));
+    set("depart", num(t.depart));
+    set("departLane", t.depart_lane);
+    set("departPos", num(t.depart_pos));
+    set("departSpeed", num(t.depart_speed));
+    set("departDelay", num(t.depart - t.depart_planned));
+    set("arrival", num(t.arrival));
+    set("arrivalLane", t.arrival_lane);
+    set("arrivalPos", num(t.arrival_pos));
+    set("arrivalSpeed", num(t.arrival_speed));
+    set("duration", num(t.travel_time));
+    set("routeLength", num(t.route_length));
+    set("waitingTime", num(t.waiting));
+    set("waitingCount", std::to_string(t.stops));
+    set("stopTime", "0.00");
+    set("timeLoss", num(t.time_loss));
+    set("rerouteNo", "0");
+    set("devices", "tripinfo_" + std::to_string(t.trip));
+    set("vType", t.cls);
+    set("speedFactor", "1.00");
+    set("vaporized", "");
+  }
+  std::ostringstream os;
+  doc.save(os, "    ", pugi::format_default, pugi::encoding_utf8);
+  return os.str();
+}
+
 void write_platoon_sizes(std::ostream& os, const NetworkRunResult& r) {
   std::vector<std::string> cols{"t"};
   const std::size_t n = r.platoon_sizes.empty() ? 0 : r.platoon_sizes.front().second.size();
@@ -105,6 +144,7 @@ void write_platoon_outputs(OutputDir& out, const NetworkRunResult& r) {
 
 void write_network_outputs(OutputDir& out, const NetworkRunResult& r, const ScenarioSpec& spec) {
   out.write("trips.csv", trips_csv(r));
+  out.write("tripinfo.xml", tripinfo_xml(r));
   // per route and per class
   std::map<std::string, std::vector<double>> by_route, by_class;
   for (const TripRecord& t : r.trips) {

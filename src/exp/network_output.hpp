@@ -25,10 +25,13 @@ GroupStats group_stats(const NetworkRunResult& r, const std::string& from, const
 
 nlohmann::json network_summary_json(const NetworkRunResult& r);
 
-// trips.csv, route_stats.csv, class_stats.csv, reports.csv, detectors.csv, detector_counts.csv, link_counts.csv,
+// trips.csv, tripinfo.xml, route_stats.csv, class_stats.csv, reports.csv, detectors.csv, detector_counts.csv, link_counts.csv,
 // trajectories.csv and signals.csv (when recorded), summary.json.
 void write_network_outputs(OutputDir& out, const NetworkRunResult& r, const ScenarioSpec& spec);
 std::string trips_csv(const NetworkRunResult& r);
+// SUMO's tripinfo output (element <tripinfo>, SUMO's attribute names and units), so that
+// SUMO's own analysis tools read it unchanged (issue 6). Arrived trips, by trip id.
+std::string tripinfo_xml(const NetworkRunResult& r);
 // platoon_events.csv, platoon_sizes.csv, platoon_crossings.csv (runs with platoons on).
 void write_platoon_sizes(std::ostream& os, const NetworkRunResult& r);
 void write_platoon_outputs(OutputDir& out, const NetworkRunResult& r);

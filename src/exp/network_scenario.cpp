@@ -301,6 +301,12 @@ NetworkRunResult run_network(const ScenarioSpec& spec, const ClassTable& classes
     r.time_loss = vt.time_loss[n];
     r.waiting = vt.waiting[n];
     r.stops = vt.stops[n];
+    r.depart_lane = built.net.lane(vt.depart_lane[n]).id;
+    r.arrival_lane = built.net.lane(vt.arrive_lane[n]).id;
+    r.depart_pos = vt.depart_pos[n];
+    r.depart_speed = vt.depart_speed[n];
+    r.arrival_pos = vt.arrive_pos[n];
+    r.arrival_speed = vt.arrive_speed[n];
     r.equipped = is_equipped[static_cast<std::size_t>(t.id)] != 0;
     res.trips.push_back(r);
   }

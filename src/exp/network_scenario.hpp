@@ -33,6 +33,8 @@ struct TripRecord {
   double route_length;                     // m driven
   double time_loss, waiting;               // s
   int stops;
+  std::string depart_lane, arrival_lane;   // lane ids
+  double depart_pos, depart_speed, arrival_pos, arrival_speed;  // m, m/s
   bool equipped;
 };
 

@@ -219,6 +219,9 @@ void World::integrate_and_move() {
         if (!lane_detectors_[lane.index()].empty()) detect(i, lane, from, x, veh_.v_prev[n], veh_.a[n]);
       }
       if (left) {
+        veh_.arrive_lane[n] = lane;
+        veh_.arrive_pos[n] = net_.lane(lane).length;
+        veh_.arrive_speed[n] = veh_.v[n];
         veh_.active[n] = 0;
         veh_.arrive_step[n] = ctx_.step + 1;
         arrivals_.push_back(i);

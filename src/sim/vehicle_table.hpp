@@ -44,6 +44,9 @@ struct VehicleTable {
   std::vector<Step> depart_step;     // the step it entered (later when the entry was occupied)
   std::vector<Step> arrive_step;     // -1 while in the network
   std::vector<double> distance;      // m driven since insertion
+  std::vector<LaneId> depart_lane, arrive_lane;    // where it entered and left (SUMO's tripinfo)
+  std::vector<double> depart_pos, depart_speed;    // m, m/s at insertion
+  std::vector<double> arrive_pos, arrive_speed;    // m, m/s when it left
   std::vector<double> time_loss;     // s, integral of 1 - v / v_allowed (SUMO's timeLoss)
   std::vector<double> waiting;       // s with v < 0.1 m/s (SUMO's waitingTime)
   std::vector<std::int32_t> stops;   // times the speed fell below 0.1 m/s
@@ -75,6 +78,12 @@ struct VehicleTable {
     depart_step.push_back(now);
     arrive_step.push_back(-1);
     distance.push_back(0.0);
+    depart_lane.push_back(l);
+    arrive_lane.push_back(LaneId());
+    depart_pos.push_back(pos);
+    depart_speed.push_back(speed);
+    arrive_pos.push_back(0.0);
+    arrive_speed.push_back(0.0);
     time_loss.push_back(0.0);
     waiting.push_back(0.0);
     stops.push_back(0);

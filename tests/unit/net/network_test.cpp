@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <fmt/format.h>
+#include <pugixml.hpp>
 
 #include "core/diag.hpp"
 #include "exp/network_output.hpp"
@@ -41,6 +42,22 @@ TEST(Network, JunctionScenarioConservesAndDelivers) {
   ASSERT_EQ(r.detector_ids, std::vector<std::string>{"east_exit"});
   EXPECT_GT(r.crossings.size(), 0u);
   EXPECT_LE(r.crossings.size(), static_cast<std::size_t>(to_east));
+
+  // tripinfo.xml: one <tripinfo> per arrived trip with SUMO's attributes, durations to 0.01 s
+  pugi::xml_document doc;
+  ASSERT_TRUE(doc.load_string(tripinfo_xml(r).c_str()));
+  std::size_t n = 0;
+  double sum_xml = 0.0, sum_csv = 0.0;
+  for (pugi::xml_node e : doc.child("tripinfos").children("tripinfo")) {
+    for (const char* a : {"id", "depart", "departLane", "departDelay", "arrival", "arrivalLane", "duration",
+                          "routeLength", "waitingTime", "timeLoss", "vType"})
+      EXPECT_TRUE(e.attribute(a)) << a;
+    sum_xml += e.attribute("duration").as_double();
+    ++n;
+  }
+  for (const TripRecord& t : r.trips) sum_csv += t.travel_time;
+  EXPECT_EQ(n, r.arrived);
+  EXPECT_NEAR(sum_xml, sum_csv, 0.005 * static_cast<double>(n));
   // free-flow bound: 1000 m at 15 m/s and the junction lane take at least 66 s
   const GroupStats g = group_stats(r, "w_in", "e_out");
   EXPECT_GT(g.all.mtt, (490.0 + 20.0 + 490.0 - 5.0) / 15.0);
