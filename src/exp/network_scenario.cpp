@@ -181,23 +181,22 @@ NetworkRunResult run_network(const ScenarioSpec& spec, const ClassTable& classes
       const double len = built.net.link_length(path[k]);
       if (k + 1 < path.size()) {
         bool joined = false;
+        double via = 0.0;  // length of the junction lane between the two links
         for (LaneId l : link.lanes)
           for (ConnectionId cid : built.net.lane(l).out) {
             const Connection& c = built.net.connection(cid);
             if (built.net.lane(c.to).link != path[k + 1]) continue;
             joined = true;
-            if (c.via.valid()) lane_offset[c.via.index()] = offset + len;
+            if (c.via.valid()) {
+              lane_offset[c.via.index()] = offset + len;
+              via = built.net.lane(c.via).length;
+            }
             if (c.stop && (path_signals.empty() || path_signals.back().pos != offset + len) && c.dir == 's')
               path_signals.push_back({built.net.nodes[link.to.index()].id, offset + len, cid});
           }
         if (!joined)
           throw InputError(at(spec, tr.line, fmt::format("trajectory path: link '{}' does not lead to '{}'", link.id,
                                                          built.net.link(path[k + 1]).id)));
-        double via = 0.0;
-        for (LaneId l : link.lanes)
-          for (ConnectionId cid : built.net.lane(l).out)
-            if (built.net.connection(cid).via.valid() && built.net.lane(built.net.connection(cid).to).link == path[k + 1])
-              via = built.net.lane(built.net.connection(cid).via).length;
         offset += len + via;
       } else {
         offset += len;

@@ -310,9 +310,8 @@ void table4_section(Report& r, OutputDir& out, const Table4& t) {
   }
   // The paper's findings, checked on our numbers.
   auto value = [&](const std::string& e, double share, const std::string& cls, bool std_dev) {
-    for (const Table4Row& row : t.rows)
-      if (row.equipped == e && row.share == share && row.cls == cls) return std_dev ? row.std : row.mtt;
-    return std::nan("");
+    const Table4Row* row = row_of(e, share, cls);
+    return !row ? std::nan("") : std_dev ? row->std : row->mtt;
   };
   int falls = 0, checks = 0, cacc_better = 0;
   for (const char* e : {"acc", "cacc"})

@@ -78,12 +78,6 @@ double Network::link_length(LinkId id) const {
   return len;
 }
 
-LinkId Network::find_link(const std::string& id) const {
-  for (std::size_t k = 0; k < links.size(); ++k)
-    if (links[k].id == id) return LinkId(static_cast<int>(k));
-  return LinkId();
-}
-
 SignalId Network::add_signal(SignalProgram program) {
   signals.push_back(std::move(program));
   return SignalId(static_cast<int>(signals.size() - 1));

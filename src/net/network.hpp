@@ -119,8 +119,6 @@ struct Network {
   const Connection& connection(ConnectionId id) const { return connections[id.index()]; }
   // The link's length (its lanes' longest), m.
   double link_length(LinkId id) const;
-  // Index of the link with this id, or an invalid id.
-  LinkId find_link(const std::string& id) const;
 };
 
 // Checks every reference and value; throws InputError with all problems found.

@@ -61,7 +61,6 @@ void World::platoon_step(VehicleId i, const Ahead& ahead) {
   auto set_state = [&](PlatoonState s) {
     plat_state_[n] = s;
     plat_since_[n] = ctx_.step;
-    coop_mode_[n] = s == PlatoonState::kJoining || s == PlatoonState::kFollower;
   };
   auto event = [&](const char* what, const char* cause, std::int32_t platoon, std::int32_t ahead_n,
                    std::int32_t behind_n) {
@@ -155,7 +154,6 @@ void World::split_platoon(VehicleId i, const char* cause) {
   const std::size_t n = i.index();
   plat_state_[n] = veh_.active[n] ? PlatoonState::kLeaving : PlatoonState::kStandalone;
   plat_since_[n] = ctx_.step;
-  coop_mode_[n] = 0;
   plat_events_.push_back({ctx_.step, ctx_.t(), "split", cause, i, p, static_cast<std::int32_t>(m.size()),
                           static_cast<std::int32_t>(rest.members.size())});
   platoons_.push_back(std::move(rest));  // after the last use of m (the vector may move)

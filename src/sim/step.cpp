@@ -43,7 +43,7 @@ Situation World::situation_for(VehicleId i, const Ahead& ahead, double v_limit, 
   const std::size_t n = i.index();
   const VehicleId lead = ahead.leader;
   const bool platoons = cfg_.platoons.enabled && plat_id_[n] >= 0;
-  *owner = platoons ? classes_.model_class_in_mode(veh_.cls[n], coop_mode_[n] != 0)
+  *owner = platoons ? classes_.model_class_in_mode(veh_.cls[n], cooperative_mode(n))
                     : classes_.model_class(veh_.cls[n], lead.valid() ? veh_.cls[lead.index()] : ClassId());
   Situation s;
   s.v = veh_.v[n];

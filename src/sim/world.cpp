@@ -88,7 +88,6 @@ VehicleId World::add_vehicle(ClassId cls, LaneId lane, double x, double v, Route
   plat_state_.push_back(PlatoonState::kStandalone);
   plat_since_.push_back(ctx_.step);
   plat_target_.push_back(VehicleId());
-  coop_mode_.push_back(0);
   info_a_.resize(info_a_.size() + static_cast<std::size_t>(info_steps_ + 1), 0.0);
   info_intent_.resize(info_intent_.size() + static_cast<std::size_t>(info_steps_ + 1), Intent::kCruise);
   if (classes_[cls].cooperative && cfg_.platoons.enabled) {

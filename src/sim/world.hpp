@@ -126,7 +126,7 @@ class World {
   const std::vector<PlatoonEvent>& platoon_events() const { return plat_events_; }
   const std::vector<PlatoonCrossing>& platoon_crossings() const { return plat_crossings_; }
   // Whether vehicle i drives with its cooperative (CACC) model now.
-  bool uses_cooperative_model(VehicleId i) const { return coop_mode_[i.index()] != 0; }
+  bool uses_cooperative_model(VehicleId i) const { return cooperative_mode(i.index()); }
 
   // The leader table for the current state; also checks "no collision".
   void find_leaders();
@@ -215,6 +215,10 @@ class World {
   void platoon_step(VehicleId i, const Ahead& ahead);
   void split_platoon(VehicleId i, const char* cause);
   bool held_by_signal(VehicleId i) const;
+  // A CACC vehicle uses its cooperative (CACC) model while joining or following.
+  bool cooperative_mode(std::size_t n) const {
+    return plat_state_[n] == PlatoonState::kJoining || plat_state_[n] == PlatoonState::kFollower;
+  }
   void record_leader_info();
   void check_platoons() const;
   void platoon_crossing(VehicleId i, const Connection& c);
@@ -260,7 +264,6 @@ class World {
   std::vector<std::int32_t> plat_id_;       // -1: not cooperative
   std::vector<Step> plat_since_;            // step of the last state change
   std::vector<VehicleId> plat_target_;      // joining: the vehicle closed in on
-  std::vector<std::uint8_t> coop_mode_;     // 1: uses its cooperative (CACC) model now
   std::vector<double> info_a_;              // ring of (info_steps_ + 1) accelerations per vehicle
   std::vector<Intent> info_intent_;         // and intents
   Step info_steps_ = 0;
