@@ -3,9 +3,9 @@
 #include <fmt/format.h>
 #include <fstream>
 #include <sstream>
-#include <toml++/toml.h>
 
 #include "core/diag.hpp"
+#include "io/toml_reader.hpp"
 
 namespace psim {
 
@@ -22,36 +22,27 @@ VehicleClassSpec& find_or_add(std::vector<VehicleClassSpec>& specs, const std::s
   return specs.back();
 }
 
-Diagnostic at(const std::string& file, const toml::source_region& r, std::string msg, std::string hint = "") {
-  return {file, static_cast<int>(r.begin.line), static_cast<int>(r.begin.column), std::move(msg), std::move(hint)};
-}
-
 }  // namespace
 
 std::vector<VehicleClassSpec> parse_class_toml(const std::string& text, const std::string& file,
                                                std::vector<VehicleClassSpec> specs) {
-  toml::table root;
-  try {
-    root = toml::parse(text, file);
-  } catch (const toml::parse_error& e) {
-    throw InputError(at(file, e.source(), std::string(e.description())));
-  }
+  const toml::table root = parse_toml(text, file);
   DiagnosticSink sink;
   for (const auto& [key, node] : root) {
     if (key.str() != "class") {
-      sink.error(at(file, node.source(), fmt::format("unknown top-level key '{}'; expected [class.NAME] tables",
+      sink.error(diagnostic_at(file, node.source(), fmt::format("unknown top-level key '{}'; expected [class.NAME] tables",
                                                      key.str())));
       continue;
     }
     const toml::table* classes = node.as_table();
     if (!classes) {
-      sink.error(at(file, node.source(), "'class' must be a table of [class.NAME] tables"));
+      sink.error(diagnostic_at(file, node.source(), "'class' must be a table of [class.NAME] tables"));
       continue;
     }
     for (const auto& [cname, cnode] : *classes) {
       const toml::table* t = cnode.as_table();
       if (!t) {
-        sink.error(at(file, cnode.source(), fmt::format("class '{}' must be a table", cname.str())));
+        sink.error(diagnostic_at(file, cnode.source(), fmt::format("class '{}' must be a table", cname.str())));
         continue;
       }
       VehicleClassSpec& spec = find_or_add(specs, std::string(cname.str()));
@@ -63,14 +54,14 @@ std::vector<VehicleClassSpec> parse_class_toml(const std::string& text, const st
             spec.model = *s;
           } catch (const InputError& e) {
             Diagnostic d = e.diagnostics().front();
-            sink.error(at(file, m.node()->source(), d.message, d.hint));
+            sink.error(diagnostic_at(file, m.node()->source(), d.message, d.hint));
           }
         } else {
-          sink.error(at(file, m.node()->source(), "'model' must be a string"));
+          sink.error(diagnostic_at(file, m.node()->source(), "'model' must be a string"));
         }
       }
       if (spec.model.empty()) {
-        sink.error(at(file, t->source(), fmt::format("class '{}' needs a 'model'", spec.name)));
+        sink.error(diagnostic_at(file, t->source(), fmt::format("class '{}' needs a 'model'", spec.name)));
         continue;
       }
       const ModelSpec* ms = nullptr;
@@ -85,21 +76,21 @@ std::vector<VehicleClassSpec> parse_class_toml(const std::string& text, const st
         if (key == "model") continue;
         if (key == "letter" || key == "standalone") {
           if (auto s = v.value<std::string>()) (key == "letter" ? spec.letter : spec.standalone) = *s;
-          else sink.error(at(file, where, fmt::format("'{}' must be a string", key)));
+          else sink.error(diagnostic_at(file, where, fmt::format("'{}' must be a string", key)));
         } else if (key == "cooperative") {
           if (auto b = v.value<bool>()) spec.cooperative = *b;
-          else sink.error(at(file, where, "'cooperative' must be true or false"));
+          else sink.error(diagnostic_at(file, where, "'cooperative' must be true or false"));
         } else if (key == "length") {
           auto x = v.value<double>();
-          if (!x) sink.error(at(file, where, "'length' must be a number (m)"));
-          else if (!(*x > 0.0 && *x <= 100.0)) sink.error(at(file, where, fmt::format("length = {} must be in (0, 100] m", *x)));
+          if (!x) sink.error(diagnostic_at(file, where, "'length' must be a number (m)"));
+          else if (!(*x > 0.0 && *x <= 100.0)) sink.error(diagnostic_at(file, where, fmt::format("length = {} must be in (0, 100] m", *x)));
           else spec.length = *x;
         } else if (const ParamSpec* p = ms->find_param(key)) {
           auto x = v.value<double>();
           if (!x) {
-            sink.error(at(file, where, fmt::format("'{}' must be a number ({})", key, p->unit)));
+            sink.error(diagnostic_at(file, where, fmt::format("'{}' must be a number ({})", key, p->unit)));
           } else if (auto err = check_value(*p, *x)) {
-            sink.error(at(file, where, *err));
+            sink.error(diagnostic_at(file, where, *err));
           } else {
             spec.params[key] = *x;
           }
@@ -107,7 +98,7 @@ std::vector<VehicleClassSpec> parse_class_toml(const std::string& text, const st
           std::vector<std::string> valid = kClassKeys;
           for (const auto& n : ms->param_names()) valid.push_back(n);
           Diagnostic d = unknown_name(fmt::format("key in class '{}' (model {})", spec.name, ms->name), key, valid);
-          sink.error(at(file, where, d.message, d.hint));
+          sink.error(diagnostic_at(file, where, d.message, d.hint));
         }
       }
     }

@@ -5,111 +5,16 @@
 #include <fmt/format.h>
 #include <fstream>
 #include <sstream>
-#include <toml++/toml.h>
 
 #include "core/diag.hpp"
+#include "io/toml_reader.hpp"
 
 namespace psim {
 
 namespace {
 
-// Typed access to TOML values that reports every problem as file:line.
-class Reader {
- public:
-  explicit Reader(std::string file) : file_(std::move(file)) {}
 
-  int line(const toml::node& n) const { return static_cast<int>(n.source().begin.line); }
-  void error(const toml::node& n, std::string msg, std::string hint = "") {
-    sink_.error({file_, line(n), static_cast<int>(n.source().begin.column), std::move(msg), std::move(hint)});
-  }
-  void throw_if_any() const { sink_.throw_if_any(); }
-
-  void keys(const toml::table& t, const std::vector<std::string>& valid, const std::string& where) {
-    for (const auto& [k, v] : t) {
-      if (std::find(valid.begin(), valid.end(), std::string(k.str())) != valid.end()) continue;
-      Diagnostic d = unknown_name("key in " + where, std::string(k.str()), valid);
-      error(v, d.message, d.hint);
-    }
-  }
-
-  void number(const toml::table& t, const std::string& key, double& out) {
-    const toml::node* n = t.get(key);
-    if (!n) return;
-    if (auto d = n->value<double>()) {
-      if (!std::isfinite(*d)) error(*n, fmt::format("'{}' must be a finite number", key));
-      out = *d;
-    } else {
-      error(*n, fmt::format("'{}' must be a number", key));
-    }
-  }
-  void integer(const toml::table& t, const std::string& key, int& out) {
-    const toml::node* n = t.get(key);
-    if (!n) return;
-    if (auto d = n->value<std::int64_t>(); d && n->is_integer()) {
-      out = static_cast<int>(*d);
-    } else {
-      error(*n, fmt::format("'{}' must be an integer", key));
-    }
-  }
-  void boolean(const toml::table& t, const std::string& key, bool& out) {
-    const toml::node* n = t.get(key);
-    if (!n) return;
-    if (auto b = n->value<bool>()) out = *b;
-    else error(*n, fmt::format("'{}' must be true or false", key));
-  }
-  void text(const toml::table& t, const std::string& key, std::string& out, bool required = false,
-            const toml::node* parent = nullptr) {
-    const toml::node* n = t.get(key);
-    if (!n) {
-      if (required) error(parent ? *parent : t, fmt::format("missing '{}'", key));
-      return;
-    }
-    if (auto s = n->value<std::string>()) out = *s;
-    else error(*n, fmt::format("'{}' must be a string", key));
-  }
-  void texts(const toml::table& t, const std::string& key, std::vector<std::string>& out) {
-    const toml::node* n = t.get(key);
-    if (!n) return;
-    const toml::array* a = n->as_array();
-    if (!a) {
-      error(*n, fmt::format("'{}' must be an array of strings", key));
-      return;
-    }
-    for (const auto& e : *a) {
-      if (auto s = e.value<std::string>()) out.push_back(*s);
-      else error(e, fmt::format("'{}' must hold strings", key));
-    }
-  }
-  // The tables of [[key]]; a lone [key] table is an error (it must be an array of tables).
-  std::vector<const toml::table*> tables(const toml::table& root, const std::string& key) {
-    std::vector<const toml::table*> out;
-    const toml::node* n = root.get(key);
-    if (!n) return out;
-    const toml::array* a = n->as_array();
-    if (!a) {
-      error(*n, fmt::format("'{}' must be written as [[{}]] tables", key, key));
-      return out;
-    }
-    for (const auto& e : *a) {
-      if (const toml::table* t = e.as_table()) out.push_back(t);
-      else error(e, fmt::format("'{}' entries must be tables", key));
-    }
-    return out;
-  }
-  const toml::table* table(const toml::table& root, const std::string& key) {
-    const toml::node* n = root.get(key);
-    if (!n) return nullptr;
-    if (const toml::table* t = n->as_table()) return t;
-    error(*n, fmt::format("'{}' must be a table [{}]", key, key));
-    return nullptr;
-  }
-
- private:
-  std::string file_;
-  DiagnosticSink sink_;
-};
-
-void read_network(Reader& r, const toml::table& root, NetworkSpec& net) {
+void read_network(TomlReader& r, const toml::table& root, NetworkSpec& net) {
   for (const toml::table* t : r.tables(root, "node")) {
     NodeSpec n;
     n.line = r.line(*t);
@@ -183,7 +88,7 @@ void read_network(Reader& r, const toml::table& root, NetworkSpec& net) {
   }
 }
 
-void read_sim(Reader& r, const toml::table& root, ScenarioSpec& s) {
+void read_sim(TomlReader& r, const toml::table& root, ScenarioSpec& s) {
   if (const toml::table* t = r.table(root, "scenario")) {
     r.keys(*t, {"name", "dt", "end", "seed", "preset", "gridlock_time", "lookahead"}, "[scenario]");
     r.text(*t, "name", s.name);
@@ -243,7 +148,7 @@ void read_sim(Reader& r, const toml::table& root, ScenarioSpec& s) {
   }
 }
 
-void read_traffic(Reader& r, const toml::table& root, ScenarioSpec& s) {
+void read_traffic(TomlReader& r, const toml::table& root, ScenarioSpec& s) {
   for (const toml::table* t : r.tables(root, "demand")) {
     DemandSpec d;
     d.line = r.line(*t);
@@ -300,14 +205,8 @@ void read_traffic(Reader& r, const toml::table& root, ScenarioSpec& s) {
 }  // namespace
 
 ScenarioSpec parse_scenario_toml(const std::string& text, const std::string& file) {
-  toml::table root;
-  try {
-    root = toml::parse(text, file);
-  } catch (const toml::parse_error& e) {
-    throw InputError(Diagnostic{file, static_cast<int>(e.source().begin.line),
-                                static_cast<int>(e.source().begin.column), std::string(e.description()), ""});
-  }
-  Reader r(file);
+  const toml::table root = parse_toml(text, file);
+  TomlReader r(file);
   r.keys(root, {"scenario", "equipment", "lane_change", "platoons", "node", "link", "connection", "signal", "demand", "detector",
                 "report", "trajectories"},
          "the scenario file");

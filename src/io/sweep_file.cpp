@@ -4,9 +4,9 @@
 #include <fmt/format.h>
 #include <fstream>
 #include <sstream>
-#include <toml++/toml.h>
 
 #include "core/diag.hpp"
+#include "io/toml_reader.hpp"
 
 namespace psim {
 
@@ -17,15 +17,9 @@ std::string to_text(const ParamValue& v) {
 
 namespace {
 
-struct Reader {
-  std::string file;
-  DiagnosticSink sink;
-
-  Diagnostic at(const toml::node& n, std::string msg, std::string hint = "") const {
-    const auto& r = n.source();
-    return {file, static_cast<int>(r.begin.line), static_cast<int>(r.begin.column), std::move(msg), std::move(hint)};
-  }
-  void error(const toml::node& n, std::string msg, std::string hint = "") { sink.error(at(n, std::move(msg), std::move(hint))); }
+// The shared reader (io/toml_reader.hpp) and what only sweep files have.
+struct Reader : TomlReader {
+  using TomlReader::TomlReader;
 
   // A scalar parameter value: number or string.
   bool scalar(const toml::node& n, const std::string& key, Located& out) {
@@ -44,11 +38,7 @@ struct Reader {
   }
 
   void unknown_keys(const toml::table& t, const std::vector<std::string>& valid, const std::string& where) {
-    for (const auto& [k, v] : t) {
-      if (std::find(valid.begin(), valid.end(), std::string(k.str())) != valid.end()) continue;
-      Diagnostic d = unknown_name("key in [" + where + "]", std::string(k.str()), valid);
-      error(v, d.message, d.hint);
-    }
+    keys(t, valid, "[" + where + "]");
   }
 
   std::string string_key(const toml::table& t, const std::string& key, int* line, bool required, const toml::node& parent) {
@@ -67,15 +57,8 @@ struct Reader {
 }  // namespace
 
 SweepSpec parse_sweep_toml(const std::string& text, const std::string& file) {
-  toml::table root;
-  try {
-    root = toml::parse(text, file);
-  } catch (const toml::parse_error& e) {
-    const auto& r = e.source();
-    throw InputError(Diagnostic{file, static_cast<int>(r.begin.line), static_cast<int>(r.begin.column),
-                                std::string(e.description()), ""});
-  }
-  Reader rd{file, {}};
+  const toml::table root = parse_toml(text, file);
+  Reader rd(file);
   SweepSpec spec;
   spec.file = file;
   rd.unknown_keys(root, {"experiment", "base", "sweep", "replicates", "output", "paper"}, "top level");
@@ -88,7 +71,7 @@ SweepSpec parse_sweep_toml(const std::string& text, const std::string& file) {
     spec.description = rd.string_key(*e, "description", nullptr, false, *e);
     if (spec.name.empty() && e->get("name")) rd.error(*e->get("name"), "'name' must not be empty");
   } else {
-    rd.sink.error({file, 1, 0, "missing [experiment] table with 'name' and 'kind'", ""});
+    rd.error({file, 1, 0, "missing [experiment] table with 'name' and 'kind'", ""});
   }
 
   // [base]
@@ -207,7 +190,7 @@ SweepSpec parse_sweep_toml(const std::string& text, const std::string& file) {
       rd.error(*p, "'paper' must be an array of tables ([[paper]])");
     }
   }
-  rd.sink.throw_if_any();
+  rd.throw_if_any();
   return spec;
 }
 
