@@ -123,10 +123,7 @@ void read_sim(TomlReader& r, const toml::table& root, ScenarioSpec& s) {
     r.number(*t, "split_distance", pc.split_distance);
     r.number(*t, "info_delay", pc.info_delay);
     r.number(*t, "leaving_time", pc.leaving_time);
-    if (!(pc.join_distance > 0.0) || !(pc.join_time_gap > 0.0) || pc.max_size < 1 || !(pc.split_distance > 0.0) ||
-        !(pc.info_delay >= 0.0) || !(pc.leaving_time >= 0.0))
-      r.error(*t, "platoons: join_distance, join_time_gap and split_distance must be > 0, max_size >= 1, info_delay "
-                  "and leaving_time >= 0");
+    if (const std::string e = check_config(pc); !e.empty()) r.error(*t, e);
   }
   if (const toml::table* t = r.table(root, "lane_change")) {
     LaneChangeConfig& lc = s.sim.lane_change;
@@ -142,9 +139,7 @@ void read_sim(TomlReader& r, const toml::table& root, ScenarioSpec& s) {
     r.number(*t, "mandatory_distance", lc.mandatory_distance);
     r.number(*t, "b_safe_mandatory", lc.b_safe_mandatory);
     r.number(*t, "force_after", lc.force_after);
-    if (!(lc.interval > 0.0) || !(lc.mobil.b_safe > 0.0) || !(lc.b_safe_mandatory > 0.0) || !(lc.cooldown >= 0.0) || !(lc.mobil.politeness >= 0.0) ||
-        !(lc.mandatory_distance >= 0.0))
-      r.error(*t, "lane_change: interval, b_safe and b_safe_mandatory must be > 0; politeness, cooldown and mandatory_distance >= 0");
+    if (const std::string e = check_config(lc); !e.empty()) r.error(*t, e);
   }
 }
 

@@ -9,6 +9,22 @@
 
 namespace psim {
 
+std::string check_config(const LaneChangeConfig& lc) {
+  if (!(lc.interval > 0.0) || !(lc.mobil.b_safe > 0.0) || !(lc.b_safe_mandatory > 0.0) || !(lc.cooldown >= 0.0) ||
+      !(lc.mobil.politeness >= 0.0) || !(lc.mandatory_distance >= 0.0))
+    return "lane_change: interval, b_safe and b_safe_mandatory must be > 0; politeness, cooldown and "
+           "mandatory_distance >= 0";
+  return "";
+}
+
+std::string check_config(const PlatoonConfig& pc) {
+  if (!(pc.join_distance > 0.0) || !(pc.join_time_gap > 0.0) || pc.max_size < 1 || !(pc.split_distance > 0.0) ||
+      !(pc.info_delay >= 0.0) || !(pc.leaving_time >= 0.0))
+    return "platoons: join_distance, join_time_gap and split_distance must be > 0, max_size >= 1, info_delay and "
+           "leaving_time >= 0";
+  return "";
+}
+
 World::World(const Network& net, const ClassTable& classes, SimConfig cfg)
     : net_(net), classes_(classes), cfg_(cfg) {
   validate(net_);
@@ -44,15 +60,10 @@ World::World(const Network& net, const ClassTable& classes, SimConfig cfg)
   }
   if (!(cfg_.gridlock_time > 0.0)) throw InputError(fmt::format("gridlock time = {} must be > 0", cfg_.gridlock_time));
   const LaneChangeConfig& lc = cfg_.lane_change;
-  if (!(lc.interval > 0.0) || !(lc.cooldown >= 0.0) || !(lc.mandatory_distance >= 0.0) ||
-      !(lc.mobil.b_safe > 0.0) || !(lc.mobil.politeness >= 0.0))
-    throw InputError("lane change: interval and b_safe must be > 0; cooldown, mandatory distance and politeness >= 0");
+  if (const std::string e = check_config(lc); !e.empty()) throw InputError(e);
   lc_every_ = std::max<Step>(1, static_cast<Step>(std::llround(lc.interval / cfg_.dt)));
   const PlatoonConfig& pc = cfg_.platoons;
-  if (!(pc.join_distance > 0.0) || !(pc.join_time_gap > 0.0) || pc.max_size < 1 || !(pc.split_distance > 0.0) ||
-      !(pc.info_delay >= 0.0) || !(pc.leaving_time >= 0.0))
-    throw InputError("platoons: join_distance, join_time_gap, split_distance must be > 0, max_size >= 1, info_delay "
-                     "and leaving_time >= 0");
+  if (const std::string e = check_config(pc); !e.empty()) throw InputError(e);
   info_steps_ = static_cast<Step>(std::llround(pc.info_delay / cfg_.dt));
   update_signals();
 }

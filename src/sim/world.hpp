@@ -50,6 +50,10 @@ struct SimConfig {
   }
 };
 
+// "" if the configuration is valid, else what is wrong (the scenario reader adds the place).
+std::string check_config(const LaneChangeConfig& lc);
+std::string check_config(const PlatoonConfig& pc);
+
 // The run stopped because a vehicle stood still for gridlock_time; says where.
 class Gridlock : public InvariantViolation {
  public:
