@@ -106,6 +106,21 @@ std::string tripinfo_xml(const NetworkRunResult& r) {
   return os.str();
 }
 
+std::vector<NodeCrossings> crossings_by_node(const NetworkRunResult& r) {
+  std::map<std::int32_t, NodeCrossings> by_node;  // by node index: the nodes in network order
+  for (const PlatoonCrossing& c : r.platoon_crossings) {
+    NodeCrossings& n = by_node[c.node];
+    ++n.vehicles;
+    n.in_platoon += c.in_platoon ? 1 : 0;
+  }
+  std::vector<NodeCrossings> out;
+  for (auto& [node, n] : by_node) {
+    n.node = r.node_ids[static_cast<std::size_t>(node)];
+    out.push_back(n);
+  }
+  return out;
+}
+
 void write_platoon_sizes(std::ostream& os, const NetworkRunResult& r) {
   std::vector<std::string> cols{"t"};
   const std::size_t n = r.platoon_sizes.empty() ? 0 : r.platoon_sizes.front().second.size();
@@ -126,20 +141,11 @@ void write_platoon_outputs(OutputDir& out, const NetworkRunResult& r) {
       w.row(e.t, e.event, e.cause, e.vehicle.value, e.platoon, e.size_ahead, e.size_behind);
   }
   write_platoon_sizes(out.open("platoon_sizes.csv"), r);
-  {
-    // per junction: vehicles through its stop lines, and how many inside a platoon
-    std::map<std::int32_t, std::pair<std::int64_t, std::int64_t>> by_node;
-    for (const PlatoonCrossing& c : r.platoon_crossings) {
-      auto& [all, inside] = by_node[c.node];
-      ++all;
-      inside += c.in_platoon ? 1 : 0;
-    }
-    CsvWriter w(out.open("platoon_crossings.csv"));
-    w.header({"node", "vehicles", "in_platoon", "share"});
-    for (const auto& [node, c] : by_node)
-      w.row(r.node_ids[static_cast<std::size_t>(node)], c.first, c.second,
-            c.first ? static_cast<double>(c.second) / static_cast<double>(c.first) : 0.0);
-  }
+  CsvWriter w(out.open("platoon_crossings.csv"));
+  w.header({"node", "vehicles", "in_platoon", "share"});
+  for (const NodeCrossings& c : crossings_by_node(r))
+    w.row(c.node, c.vehicles, c.in_platoon,
+          c.vehicles ? static_cast<double>(c.in_platoon) / static_cast<double>(c.vehicles) : 0.0);
 }
 
 void write_network_outputs(OutputDir& out, const NetworkRunResult& r, const ScenarioSpec& spec) {

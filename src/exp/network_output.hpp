@@ -34,6 +34,12 @@ std::string trips_csv(const NetworkRunResult& r);
 std::string tripinfo_xml(const NetworkRunResult& r);
 // platoon_events.csv, platoon_sizes.csv, platoon_crossings.csv (runs with platoons on).
 void write_platoon_sizes(std::ostream& os, const NetworkRunResult& r);
+// Per junction (node id): vehicles through its stop lines and how many inside a platoon.
+struct NodeCrossings {
+  std::string node;
+  std::int64_t vehicles = 0, in_platoon = 0;
+};
+std::vector<NodeCrossings> crossings_by_node(const NetworkRunResult& r);
 void write_platoon_outputs(OutputDir& out, const NetworkRunResult& r);
 
 }  // namespace psim

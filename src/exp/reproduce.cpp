@@ -243,13 +243,8 @@ void table4_section(Report& r, OutputDir& out, const Table4& t) {
     z.header({"share", "replicate", "node", "vehicles", "in_platoon"});
     for (const Table4Case& c : t.cases) {
       if (!c.result.platoons) continue;
-      std::map<std::int32_t, std::pair<std::int64_t, std::int64_t>> by_node;
-      for (const PlatoonCrossing& x : c.result.platoon_crossings) {
-        ++by_node[x.node].first;
-        by_node[x.node].second += x.in_platoon ? 1 : 0;
-      }
-      for (const auto& [node, n] : by_node)
-        z.row(c.share, c.replicate, c.result.node_ids[static_cast<std::size_t>(node)], n.first, n.second);
+      for (const NodeCrossings& n : crossings_by_node(c.result))
+        z.row(c.share, c.replicate, n.node, n.vehicles, n.in_platoon);
     }
   }
   for (const Table4Case& c : t.cases) {
