@@ -5,7 +5,7 @@
 
 namespace psim {
 
-std::string format_diagnostic(const Diagnostic& d) {
+std::string format_diagnostic(const Diagnostic& d, const char* severity) {
   std::ostringstream out;
   if (!d.file.empty()) {
     out << d.file;
@@ -13,7 +13,7 @@ std::string format_diagnostic(const Diagnostic& d) {
     if (d.col > 0) out << ':' << d.col;
     out << ": ";
   }
-  out << "error: " << d.message;
+  out << severity << ": " << d.message;
   if (!d.hint.empty()) out << " (" << d.hint << ")";
   return out.str();
 }
@@ -71,6 +71,25 @@ Diagnostic unknown_name(const std::string& what, const std::string& name,
   const std::string near = closest_name(name, valid);
   if (!near.empty()) d.hint = "did you mean '" + near + "'?";
   return d;
+}
+
+void WarningLog::warn(const std::string& kind, Diagnostic d) {
+  for (Entry& e : entries_)
+    if (e.kind == kind) {
+      ++e.count;
+      return;
+    }
+  entries_.push_back({kind, std::move(d), 1});
+}
+
+std::string WarningLog::format() const {
+  std::string out;
+  for (const Entry& e : entries_) {
+    out += format_diagnostic(e.first, "warning");
+    if (e.count > 1) out += " (" + std::to_string(e.count) + " times)";
+    out += "\n";
+  }
+  return out;
 }
 
 }  // namespace psim

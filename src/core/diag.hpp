@@ -16,7 +16,7 @@ struct Diagnostic {
   std::string hint;  // e.g. "did you mean 'tau'?"
 };
 
-std::string format_diagnostic(const Diagnostic& d);
+std::string format_diagnostic(const Diagnostic& d, const char* severity = "error");
 
 // Bad input: a file, a flag or a parameter. Carries every problem found.
 class InputError : public std::runtime_error {
@@ -41,6 +41,25 @@ class DiagnosticSink {
 
  private:
   std::vector<Diagnostic> diags_;
+};
+
+// Warnings about input that is read but not simulated as written (issue 6, "What is not
+// supported"). Each kind is reported once, with the place of its first occurrence and the
+// number of occurrences, so that a file with a thousand bus stops gives one line.
+class WarningLog {
+ public:
+  struct Entry {
+    std::string kind;
+    Diagnostic first;
+    std::size_t count = 0;
+  };
+  void warn(const std::string& kind, Diagnostic d);
+  const std::vector<Entry>& entries() const { return entries_; }
+  // "file:line: warning: message" per kind, with "(N times)" when it occurred more than once.
+  std::string format() const;
+
+ private:
+  std::vector<Entry> entries_;
 };
 
 // A simulation invariant broke (collision, negative speed, NaN): the run stops.

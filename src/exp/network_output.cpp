@@ -37,8 +37,33 @@ GroupStats group_stats(const NetworkRunResult& r, const std::string& from, const
   return {travel_stats(ord), travel_stats(eq), travel_stats(all)};
 }
 
+TripMeans trip_means(const NetworkRunResult& r) {
+  TripMeans m;
+  m.trips = r.trips.size();
+  if (m.trips == 0) return m;
+  for (const TripRecord& t : r.trips) {
+    m.route_length += t.route_length;
+    m.speed += t.travel_time > 0.0 ? t.route_length / t.travel_time : 0.0;
+    m.duration += t.travel_time;
+    m.waiting_time += t.waiting;
+    m.time_loss += t.time_loss;
+    m.depart_delay += t.depart - t.depart_planned;
+  }
+  const double n = static_cast<double>(m.trips);
+  for (double* v : {&m.route_length, &m.speed, &m.duration, &m.waiting_time, &m.time_loss, &m.depart_delay}) *v /= n;
+  return m;
+}
+
 nlohmann::json network_summary_json(const NetworkRunResult& r) {
+  const TripMeans m = trip_means(r);
   return {{"scenario", r.scenario},
+          {"trip_means", {{"trips", m.trips},
+                          {"route_length", m.route_length},
+                          {"speed", m.speed},
+                          {"duration", m.duration},
+                          {"waiting_time", m.waiting_time},
+                          {"time_loss", m.time_loss},
+                          {"depart_delay", m.depart_delay}}},
           {"equipped", r.equipped_class},
           {"share", r.share},
           {"demand", r.demand},
@@ -50,6 +75,8 @@ nlohmann::json network_summary_json(const NetworkRunResult& r) {
           {"delayed_insertions", r.delayed_insertions},
           {"lane_changes", r.lane_changes},
           {"wall_overshoots", r.wall_overshoots},
+          {"collisions", r.collisions},
+          {"teleports", r.teleports},
           {"peak_vehicles", r.peak_vehicles},
           {"steps", r.steps},
           {"sim_time", r.sim_time},
@@ -64,7 +91,7 @@ std::string trips_csv(const NetworkRunResult& r) {
   w.header({"id", "class", "equipped", "origin", "destination", "route", "depart_planned", "depart", "arrival",
             "travel_time", "route_length", "time_loss", "waiting_time", "stops"});
   for (const TripRecord& t : r.trips)
-    w.row(t.trip, t.cls, t.equipped ? 1 : 0, t.origin, t.destination, t.route, t.depart_planned, t.depart, t.arrival,
+    w.row(t.name.empty() ? std::to_string(t.trip) : t.name, t.cls, t.equipped ? 1 : 0, t.origin, t.destination, t.route, t.depart_planned, t.depart, t.arrival,
           t.travel_time, t.route_length, t.time_loss, t.waiting, t.stops);
   return os.str();
 }
@@ -79,7 +106,8 @@ std::string tripinfo_xml(const NetworkRunResult& r) {
   for (const TripRecord& t : r.trips) {
     pugi::xml_node e = root.append_child("tripinfo");
     auto set = [&](const char* k, const std::string& v) { e.append_attribute(k) = v.c_str(); };
-    set("id", std::to_string(t.trip));
+    const std::string id = t.name.empty() ? std::to_string(t.trip) : t.name;
+    set("id", id);
     set("depart", num(t.depart));
     set("departLane", t.depart_lane);
     set("departPos", num(t.depart_pos));
@@ -96,7 +124,7 @@ std::string tripinfo_xml(const NetworkRunResult& r) {
     set("stopTime", "0.00");
     set("timeLoss", num(t.time_loss));
     set("rerouteNo", "0");
-    set("devices", "tripinfo_" + std::to_string(t.trip));
+    set("devices", "tripinfo_" + id);
     set("vType", t.cls);
     set("speedFactor", "1.00");
     set("vaporized", "");
@@ -148,7 +176,7 @@ void write_platoon_outputs(OutputDir& out, const NetworkRunResult& r) {
           c.vehicles ? static_cast<double>(c.in_platoon) / static_cast<double>(c.vehicles) : 0.0);
 }
 
-void write_network_outputs(OutputDir& out, const NetworkRunResult& r, const ScenarioSpec& spec) {
+void write_network_outputs(OutputDir& out, const NetworkRunResult& r, const std::vector<ReportSpec>& reports) {
   out.write("trips.csv", trips_csv(r));
   out.write("tripinfo.xml", tripinfo_xml(r));
   // per route and per class
@@ -176,7 +204,7 @@ void write_network_outputs(OutputDir& out, const NetworkRunResult& r, const Scen
   {
     CsvWriter w(out.open("reports.csv"));
     w.header({"report", "from", "to", "class", "trips", "mtt", "std"});
-    for (const ReportSpec& rep : spec.reports) {
+    for (const ReportSpec& rep : reports) {
       const GroupStats g = group_stats(r, rep.from, rep.to);
       for (const auto& [name, s] : {std::pair{"ordinary", g.ordinary}, {"equipped", g.equipped}, {"all", g.all}})
         w.row(rep.name, rep.from, rep.to, name, s.trips, s.mtt, s.std);

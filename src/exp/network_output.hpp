@@ -23,11 +23,18 @@ struct GroupStats {
 };
 GroupStats group_stats(const NetworkRunResult& r, const std::string& from, const std::string& to);
 
+// Means over the arrived trips, as SUMO's --duration-log.statistics prints them (m, m/s, s).
+struct TripMeans {
+  std::size_t trips = 0;
+  double route_length = 0.0, speed = 0.0, duration = 0.0, waiting_time = 0.0, time_loss = 0.0, depart_delay = 0.0;
+};
+TripMeans trip_means(const NetworkRunResult& r);
+
 nlohmann::json network_summary_json(const NetworkRunResult& r);
 
 // trips.csv, tripinfo.xml, route_stats.csv, class_stats.csv, reports.csv, detectors.csv, detector_counts.csv, link_counts.csv,
 // trajectories.csv and signals.csv (when recorded), summary.json.
-void write_network_outputs(OutputDir& out, const NetworkRunResult& r, const ScenarioSpec& spec);
+void write_network_outputs(OutputDir& out, const NetworkRunResult& r, const std::vector<ReportSpec>& reports);
 std::string trips_csv(const NetworkRunResult& r);
 // SUMO's tripinfo output (element <tripinfo>, SUMO's attribute names and units), so that
 // SUMO's own analysis tools read it unchanged (issue 6). Arrived trips, by trip id.

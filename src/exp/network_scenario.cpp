@@ -1,13 +1,13 @@
 #include "exp/network_scenario.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <fmt/format.h>
 #include <map>
 
 #include "core/diag.hpp"
 #include "core/rng.hpp"
+#include "exp/run_loop.hpp"
 #include "net/routing.hpp"
 
 namespace psim {
@@ -225,87 +225,31 @@ NetworkRunResult run_network(const ScenarioSpec& spec, const ClassTable& classes
   const bool recording = opt.record_trajectories && !tr.path.empty();
 
   // The run: until every trip is done, or the scenario's end.
-  const auto start = std::chrono::steady_clock::now();
   const Step last = static_cast<Step>(std::llround(spec.end / spec.dt));
   const Step size_every = std::max<Step>(1, static_cast<Step>(std::llround(1.0 / spec.dt)));
-  while (world.context().step < last) {
-    if (recording) record();
-    world.step();
-    res.peak_vehicles = std::max(res.peak_vehicles, world.in_network());
-    if (cfg.platoons.enabled && world.context().step % size_every == 0) {
-      std::vector<std::int32_t> hist(static_cast<std::size_t>(cfg.platoons.max_size) + 1, 0);
-      for (const Platoon& p : world.platoons())
-        if (!p.members.empty()) ++hist[p.members.size()];
-      res.platoon_sizes.emplace_back(world.time(), std::move(hist));
-    }
-    if (world.not_yet_due() == 0 && world.waiting() == 0 && world.in_network() == 0) break;
-  }
-  world.find_leaders();  // the no-collision check on the final state
-  res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-
-  // Conservation: every inserted vehicle has arrived or is still in the network, and every
-  // due trip has been inserted or is waiting to enter.
-  const std::size_t due = trips.size() - world.not_yet_due();
-  if (world.inserted() != world.arrived() + world.in_network() || due != world.inserted() + world.waiting())
-    throw InvariantViolation(fmt::format("conservation broken: {} due, {} inserted, {} arrived, {} in the network, "
-                                         "{} waiting",
-                                         due, world.inserted(), world.arrived(), world.in_network(), world.waiting()));
+  res.wall_s = run_world(
+      world, last, recording ? std::function<void()>(record) : std::function<void()>(), [&] {
+        res.peak_vehicles = std::max(res.peak_vehicles, world.in_network());
+        if (cfg.platoons.enabled && world.context().step % size_every == 0) {
+          std::vector<std::int32_t> hist(static_cast<std::size_t>(cfg.platoons.max_size) + 1, 0);
+          for (const Platoon& p : world.platoons())
+            if (!p.members.empty()) ++hist[p.members.size()];
+          res.platoon_sizes.emplace_back(world.time(), std::move(hist));
+        }
+      });
+  check_conservation(world, trips.size());
 
   res.scenario = spec.name;
   res.equipped_class = equipped_name;
   res.share = share;
-  res.demand = trips.size();
-  res.inserted = world.inserted();
-  res.arrived = world.arrived();
-  res.in_network = world.in_network();
-  res.waiting = world.waiting();
-  res.not_yet_due = world.not_yet_due();
-  res.delayed_insertions = world.delayed_insertions();
-  res.lane_changes = world.lane_changes();
-  res.wall_overshoots = world.wall_overshoots();
-  res.vehicle_updates = world.vehicle_updates();
-  res.steps = world.context().step;
-  res.sim_time = world.time();
-  res.crossings = world.crossings();
   res.platoons = cfg.platoons.enabled;
-  res.platoon_events = world.platoon_events();
-  res.platoon_crossings = world.platoon_crossings();
-  for (const Node& nd : built.net.nodes) res.node_ids.push_back(nd.id);
-  for (const Detector& d : built.net.detectors) res.detector_ids.push_back(d.id);
-
-  // Trip records and link counts.
+  collect_counts(world, trips.size(), res);
   const VehicleTable& vt = world.vehicles();
-  std::vector<std::int64_t> entered(built.net.links.size(), 0);
-  for (std::size_t n = 0; n < vt.size(); ++n) {
-    const Route& rt = world.routes()[vt.route[n].index()];
-    for (std::int32_t p = 0; p <= vt.route_pos[n]; ++p) ++entered[rt.links[static_cast<std::size_t>(p)].index()];
-  }
-  for (std::size_t k = 0; k < built.net.links.size(); ++k)
-    if (!built.net.links[k].internal) res.link_counts.emplace_back(built.net.links[k].id, entered[k]);
   for (const VehicleId i : world.arrivals()) {
-    const std::size_t n = i.index();
-    const Trip& t = trips[static_cast<std::size_t>(vt.trip[n])];
-    TripRecord r;
-    r.trip = t.id;
-    r.cls = classes[vt.cls[n]].name;
+    const Trip& t = trips[static_cast<std::size_t>(vt.trip[i.index()])];
+    TripRecord r = trip_record(world, i);
     r.origin = t.origin;
     r.destination = t.destination;
-    r.route = world.routes()[t.route.index()].id;
-    auto seconds = [&](Step s) { return std::round(static_cast<double>(s) * spec.dt * 1e6) / 1e6; };
-    r.depart_planned = seconds(vt.planned_depart[n]);
-    r.depart = seconds(vt.depart_step[n]);
-    r.arrival = seconds(vt.arrive_step[n]);
-    r.travel_time = r.arrival - r.depart;
-    r.route_length = vt.distance[n];
-    r.time_loss = vt.time_loss[n];
-    r.waiting = vt.waiting[n];
-    r.stops = vt.stops[n];
-    r.depart_lane = built.net.lane(vt.depart_lane[n]).id;
-    r.arrival_lane = built.net.lane(vt.arrive_lane[n]).id;
-    r.depart_pos = vt.depart_pos[n];
-    r.depart_speed = vt.depart_speed[n];
-    r.arrival_pos = vt.arrive_pos[n];
-    r.arrival_speed = vt.arrive_speed[n];
     r.equipped = is_equipped[static_cast<std::size_t>(t.id)] != 0;
     res.trips.push_back(r);
   }

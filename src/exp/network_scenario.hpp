@@ -27,6 +27,7 @@ struct Trip {
 
 struct TripRecord {
   std::int32_t trip;
+  std::string name;  // the vehicle's id in the input (SUMO files); "" for generated trips
   std::string cls, origin, destination, route;
   double depart_planned, depart, arrival;  // s
   double travel_time;                      // s, arrival - depart
@@ -60,7 +61,7 @@ struct NetworkRunResult {
   std::vector<TripRecord> trips;  // arrived trips, by trip id
   std::size_t demand = 0;         // trips in the demand
   std::size_t inserted = 0, arrived = 0, in_network = 0, waiting = 0, not_yet_due = 0;
-  std::int64_t delayed_insertions = 0, lane_changes = 0, wall_overshoots = 0, vehicle_updates = 0, steps = 0;
+  std::int64_t delayed_insertions = 0, lane_changes = 0, wall_overshoots = 0, collisions = 0, teleports = 0, vehicle_updates = 0, steps = 0;
   double sim_time = 0.0, wall_s = 0.0;
   std::vector<std::string> detector_ids;
   std::vector<Crossing> crossings;

@@ -8,6 +8,7 @@
 // <connection from fromLane to toLane via dir tl linkIndex>, and a signal program is a list
 // of phases with one state character per link index ('G', 'g', 'y', 'r', 'O').
 #pragma once
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -43,6 +44,14 @@ struct StopLine {
 
 enum class NodeKind { kPriority, kTrafficLight };
 
+// Which vehicle classes may use a lane: one bit per SUMO vClass (io/sumo/vclass.hpp).
+using VClassMask = std::uint64_t;
+inline constexpr VClassMask kAllVClasses = ~VClassMask{0};
+
+struct Point {
+  double x = 0.0, y = 0.0;  // m
+};
+
 struct Node {
   std::string id;
   double x = 0.0, y = 0.0;  // m
@@ -59,6 +68,8 @@ struct Lane {
   double speed_limit = 0.0;  // m/s
   std::vector<ConnectionId> out;  // connections leaving this lane's end (the first: default successor)
   std::vector<ConnectionId> in;   // connections whose next lane is this one
+  VClassMask allow = kAllVClasses;  // classes allowed (SUMO's allow/disallow)
+  std::vector<Point> shape;         // centre line (SUMO's shape), empty if not known (FCD output)
 };
 
 struct Link {
@@ -75,6 +86,11 @@ struct Connection {
   LaneId via;      // invalid: `to` follows `from` directly
   char dir = 's';  // SUMO's dir: s(traight), l(eft), r(ight), t(urn), L, R (partial)
   std::optional<StopLine> stop;
+  // Right of way (SUMO's junction logic): the static state ('M' major, 'm' minor, '=' all-way
+  // stop, 's' stop sign, 'O'/'o' uncontrolled) and the connections this one yields to when it
+  // is minor (the 'm' state, or a signal showing 'g' or 'o').
+  char state = 'M';
+  std::vector<ConnectionId> foes;
   LaneId next() const { return via.valid() ? via : to; }
 };
 

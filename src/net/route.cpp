@@ -13,17 +13,20 @@ RoutePlan plan_route(const Network& net, const Route& route) {
   plan.at.resize(n);
   // Backwards from the destination: a lane's run is its own length plus the best run it
   // can reach through one of its connections onto the next link of the route.
+  // a lane the route's class may not use never continues (its run is hugely negative)
+  constexpr double kClosed = -1e18;
+  auto allowed = [&](LaneId l) { return (net.lane(l).allow & route.vclass) != 0; };
   const Link& last = net.link(route.links[n - 1]);
-  for (LaneId l : last.lanes) plan.at[n - 1].push_back({ConnectionId(), net.lane(l).length});
+  for (LaneId l : last.lanes) plan.at[n - 1].push_back({ConnectionId(), allowed(l) ? net.lane(l).length : kClosed});
   for (std::size_t p = n - 1; p-- > 0;) {
     const Link& link = net.link(route.links[p]);
     bool any = false;
     for (LaneId l : link.lanes) {
       const Lane& lane = net.lane(l);
-      LanePlan best{ConnectionId(), lane.length};
+      LanePlan best{ConnectionId(), allowed(l) ? lane.length : kClosed};
       for (ConnectionId cid : lane.out) {
         const Connection& c = net.connection(cid);
-        if (net.lane(c.to).link != route.links[p + 1]) continue;
+        if (!allowed(l) || !allowed(c.to) || net.lane(c.to).link != route.links[p + 1]) continue;
         const double via = c.via.valid() ? net.lane(c.via).length : 0.0;
         const double run = lane.length + via + plan.at[p + 1][static_cast<std::size_t>(net.lane(c.to).index)].run;
         if (!best.conn.valid() || run > best.run) best = {cid, run};

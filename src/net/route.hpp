@@ -14,6 +14,7 @@ namespace psim {
 struct Route {
   std::string id;
   std::vector<LinkId> links;  // non-internal links, origin first
+  VClassMask vclass = kAllVClasses;  // the class of the vehicles on it: only lanes allowing it are planned
 };
 
 struct LanePlan {

@@ -35,14 +35,57 @@ double World::wall_on(VehicleId i, LaneId l) const {
 }
 
 bool World::stop_line_blocks(const Connection& c, VehicleId i, double dist_to_line) const {
-  if (!c.stop) return false;
-  const char s = signal_state_[c.stop->signal.index()][c.stop->link_index];
-  if (!is_stop_state(s)) return false;
-  if (s != 'y') return true;
-  // yellow: stop if the line can be reached at the comfortable deceleration b, else go
   const double v = veh_.v[i.index()];
   const double b = class_b_[veh_.cls[i.index()].index()];
-  return v * v / (2.0 * b) <= dist_to_line;
+  const bool can_stop = v * v / (2.0 * b) <= dist_to_line;
+  if (c.stop) {
+    const char s = signal_state_[c.stop->signal.index()][c.stop->link_index];
+    // yellow: stop if the line can be reached at the comfortable deceleration b, else go
+    if (is_stop_state(s)) return s != 'y' || can_stop;
+    if (s != 'g' && s != 'o') return false;  // a major green
+  } else if (c.state == 'M' || c.state == 'O') {
+    return false;
+  }
+  // a minor movement: wait for the foes, unless the line can no longer be stopped at
+  return !c.foes.empty() && can_stop && must_yield(c, i, dist_to_line);
+}
+
+// Gap acceptance (a simplification of SUMO's approach windows): i waits while a foe vehicle
+// is inside the junction on a foe movement, or approaches a foe's line (not held by a red
+// signal) and would get there before i has cleared the junction, plus a safety margin.
+// A foe standing close behind its own leader is held there and does not count.
+bool World::must_yield(const Connection& c, VehicleId i, double dist_to_line) const {
+  constexpr double kMargin = 1.0;      // s, accepted gap beyond the time to clear
+  constexpr double kHorizon = 150.0;   // m, foe vehicles farther from their line are ignored
+  constexpr int kPerLane = 3;          // the first vehicles of each foe lane are looked at
+  const std::size_t n = i.index();
+  const std::size_t cls = veh_.cls[n].index();
+  const double cross = dist_to_line + (c.via.valid() ? net_.lane(c.via).length : 0.0) + veh_.length[n];
+  const double a = class_a_max_[cls], v = veh_.v[n];
+  const double t_clear = (std::sqrt(v * v + 2.0 * a * cross) - v) / a;
+  for (const ConnectionId f : c.foes) {
+    const Connection& fc = net_.connection(f);
+    if (fc.stop && is_stop_state(signal_state_[fc.stop->signal.index()][fc.stop->link_index])) continue;
+    if (fc.via.valid() && !lane_order_[fc.via.index()].empty()) return true;
+    const Lane& from = net_.lane(fc.from);
+    const auto& order = lane_order_[fc.from.index()];
+    const int look = std::min<int>(kPerLane, static_cast<int>(order.size()));
+    for (int k = 0; k < look; ++k) {
+      const VehicleId j = order[static_cast<std::size_t>(k)];
+      const std::size_t m = j.index();
+      const double d = from.length - veh_.x[m];
+      if (d > kHorizon) break;
+      bool leaves = false;
+      if (next_connection(j, fc.from, veh_.route_pos[m], &leaves) != f) continue;
+      const double vj = veh_.v[m];
+      if (vj < 0.5 && veh_.gap[m] < 5.0) break;  // held behind its leader
+      const double aj = class_a_max_[veh_.cls[m].index()];
+      const double t_arrive = (std::sqrt(vj * vj + 2.0 * aj * d) - vj) / aj;
+      if (t_arrive < t_clear + kMargin) return true;
+      break;
+    }
+  }
+  return false;
 }
 
 double World::obstacle_gap(std::size_t lane, double x) const {
@@ -67,10 +110,29 @@ void World::merge_leader(LaneId via, VehicleId i, double offset, double& best, V
     const LaneId f = net_.connection(cid).from;
     if (f == via) continue;
     const auto& order = lane_order_[f.index()];
-    if (order.empty() || order.front() == i) continue;
-    const VehicleId j = order.front();
-    const double theirs = net_.lane(f).length - veh_.x[j.index()];
-    if (theirs >= mine) continue;
+    VehicleId j;
+    double theirs = 0.0;  // from the front of j to the merge point
+    if (!order.empty()) {
+      j = order.front();
+      theirs = net_.lane(f).length - veh_.x[j.index()];
+    } else {
+      // nobody on that junction lane: the first vehicle on its way to it, unless a stop line
+      // holds it (with long steps a vehicle crosses a short junction lane in one step)
+      const Lane& fl = net_.lane(f);
+      if (fl.in.empty()) continue;
+      const ConnectionId outer = fl.in.front();
+      const Connection& oc = net_.connection(outer);
+      const auto& approach = lane_order_[oc.from.index()];
+      if (approach.empty()) continue;
+      j = approach.front();
+      const double d = net_.lane(oc.from).length - veh_.x[j.index()];
+      bool leaves = false;
+      if (j == i || next_connection(j, oc.from, veh_.route_pos[j.index()], &leaves) != outer ||
+          stop_line_blocks(oc, j, d))
+        continue;
+      theirs = d + fl.length;
+    }
+    if (j == i || theirs > mine || (theirs == mine && j.value > i.value)) continue;
     const double g = mine - theirs - veh_.length[j.index()];
     if (g >= 0.0) {
       if (g < best) best = g, who = j;
@@ -101,7 +163,16 @@ World::Ahead World::leader_beyond(LaneId lane_id, VehicleId i, double dist_to_en
     merge_leader(lane_id, i, dist_to_end - net_.lane(lane_id).length, merging.gap, merging.leader);
     if (merging.gap != kNoGap) return merging;  // the merge point comes before the lane after it
   }
+  // A vehicle that merged from another junction lane may still have its tail behind the
+  // merge point (or, over a lane shorter than itself, behind lanes further back): its gap
+  // along i's path is then negative, and i waits before the nearest merge point instead.
+  double merge_at = -1.0;  // distance to the end of the first merging junction lane, < 0: none yet
+  auto before_merge = [&](Ahead a) {
+    if (a.gap < 0.0 && merge_at >= 0.0) a = {VehicleId(), merge_at};
+    return a;
+  };
   for (int hops = 0; hops < 64; ++hops) {
+    if (merge_at < 0.0 && merging_lane_[lane_id.index()]) merge_at = offset;
     bool leaves = false;
     const ConnectionId cid = next_connection(i, lane_id, pos, &leaves);
     if (!cid.valid()) {
@@ -109,18 +180,19 @@ World::Ahead World::leader_beyond(LaneId lane_id, VehicleId i, double dist_to_en
       // the lane ends for this route: stop at its end, behind whoever is still crossing it
       Ahead a{VehicleId(), offset + g_min};
       for (ConnectionId other : net_.lane(lane_id).out) tail_beyond(net_.connection(other), i, offset, a);
-      return a;
+      return before_merge(a);
     }
     const Connection& c = net_.connection(cid);
     // vehicles that left this lane by another connection may still reach back over its end
+    // (on the lanes ahead too: a lane may be shorter than a vehicle)
     Ahead diverging{VehicleId(), kNoGap};
-    if (hops == 0)
-      for (ConnectionId other : net_.lane(lane_id).out)
-        if (other != cid) tail_beyond(net_.connection(other), i, offset, diverging);
+    for (ConnectionId other : net_.lane(lane_id).out)
+      if (other != cid) tail_beyond(net_.connection(other), i, offset, diverging);
+    diverging = before_merge(diverging);
     if (stop_line_blocks(c, i, offset)) {
       Ahead a{VehicleId(), std::min(offset + g_min, diverging.gap)};
       tail_beyond(c, i, offset, a);
-      return a;
+      return before_merge(a);
     }
     if (offset > cfg_.lookahead) return diverging;
     const LaneId next_id = c.next();
@@ -133,6 +205,7 @@ World::Ahead World::leader_beyond(LaneId lane_id, VehicleId i, double dist_to_en
     if (!order.empty() && order.back() != i) {
       who = order.back();
       best = offset + veh_.x[who.index()] - veh_.length[who.index()];
+      if (best < 0.0 && merge_at >= 0.0) best = merge_at, who = VehicleId();
     }
     const auto& obs = lane_obstacles_[next_id.index()];
     if (!obs.empty()) {
@@ -154,8 +227,8 @@ World::Ahead World::leader_beyond(LaneId lane_id, VehicleId i, double dist_to_en
 
 void World::collision(VehicleId i, VehicleId j, double gap) const {
   const auto& c = classes_[veh_.cls[i.index()]];
-  std::string other = j.valid() ? fmt::format("vehicle {} (x = {:.6f} m, v = {:.6f} m/s)", j.value,
-                                              veh_.x[j.index()], veh_.v[j.index()])
+  std::string other = j.valid() ? fmt::format("vehicle {} (lane '{}', x = {:.6f} m, v = {:.6f} m/s)", j.value,
+                                              net_.lane(veh_.lane[j.index()]).id, veh_.x[j.index()], veh_.v[j.index()])
                                 : std::string("an obstacle or stop line");
   throw InvariantViolation(fmt::format(
       "collision at step {} (t = {:.2f} s): vehicle {} (class {}, lane '{}', x = {:.6f} m, v = {:.6f} m/s, "
@@ -166,7 +239,10 @@ void World::collision(VehicleId i, VehicleId j, double gap) const {
 
 void World::find_leaders() {
   for (std::size_t l = 0; l < lane_order_.size(); ++l)
-    for (std::size_t k = 0; k < lane_order_[l].size(); ++k) store_leader(lane_order_[l][k], nearest_ahead(l, k));
+    for (std::size_t k = 0; k < lane_order_[l].size(); ++k) {
+      Ahead a = nearest_ahead(l, k);
+      store_leader(lane_order_[l][k], a);
+    }
 }
 
 }  // namespace psim

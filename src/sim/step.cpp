@@ -1,5 +1,6 @@
 // One simulation step: the only place the update order lives (CONVENTIONS "step").
-//   1. insert       vehicles whose departure step has come, if their entry point is free
+//   1. insert       vehicles whose departure step has come, if their entry point is free;
+//                   teleporting vehicles (SUMO runs) that find room ahead on their route
 //   2. signals      every signal program's state at t
 //   3. lane change  each vehicle every lc_every_ steps (staggered): mandatory or MOBIL, applied
 //                   one at a time in lane order so that no two vehicles take the same gap
@@ -9,7 +10,7 @@
 //                   model, and each model's kernel then runs over its vehicles in one vectorized
 //                   loop (accel_batch.cpp)
 //   6. integrate    all vehicles move at once; moves across connections at lane ends; exits;
-//                   detectors; trip statistics and the gridlock watch
+//                   detectors; trip statistics and the gridlock watch (or teleports)
 //   7. ++step       t = step * dt is computed, never accumulated
 // Invariants are checked on the way: a NaN or infinite acceleration (phase 4), a negative
 // speed or non-finite position (phase 6), a negative gap (phase 4, and after the last step).
@@ -26,11 +27,13 @@ namespace psim {
 
 void World::step() {
   insert_departures();
+  if (!teleporting_.empty()) continue_teleports();
   update_signals();
   change_lanes();
   if (cfg_.platoons.enabled) manage_platoons();
   leaders_and_accelerations();
   integrate_and_move();
+  if (!teleport_due_.empty()) start_teleports();
   ++ctx_.step;
 }
 
@@ -161,7 +164,11 @@ void World::integrate_and_move() {
       if (m.v1 < kStopped) {
         veh_.waiting[n] += dt;
         if (v0 >= kStopped) ++veh_.stops[n];
-        if (++veh_.standing[n] > gridlock_steps) gridlock(i);
+        if (++veh_.standing[n] > gridlock_steps) {
+          if (!cfg_.teleport) gridlock(i);
+          veh_.standing[n] = 0;
+          teleport_due_.push_back(i);
+        }
       } else {
         veh_.standing[n] = 0;
       }

@@ -55,6 +55,7 @@ World::World(const Network& net, const ClassTable& classes, SimConfig cfg)
     class_v_max_.push_back(kinematics(c.model).v_max);
     class_g_min_.push_back(kinematics(c.model).g_min);
     class_b_.push_back(kinematics(c.model).b);
+    class_a_max_.push_back(kinematics(c.model).a_max);
     // the model's emergency bound where it has one, else the comfortable deceleration
     class_b_max_.push_back(c.params.count("b_max") ? c.params.at("b_max") : kinematics(c.model).b);
   }

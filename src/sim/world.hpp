@@ -42,6 +42,14 @@ struct SimConfig {
   LaneChangeConfig lane_change;
   PlatoonConfig platoons;
   double gridlock_time = 300.0;  // s, a vehicle standing this long stops the run as gridlock
+  // What a collision (a negative gap to the leader) does: stop the run as an invariant
+  // violation (the paper's experiments), or, as SUMO's --collision.action warn, count it
+  // and go on with the follower held behind the leader (SUMO files, issue 6).
+  enum class OnCollision { kStop, kCount };
+  OnCollision on_collision = OnCollision::kStop;
+  // After gridlock_time standing: false stops the run (Gridlock); true teleports the vehicle
+  // along its route as SUMO's --time-to-teleport does (sim/teleport.cpp).
+  bool teleport = false;
 
   static SimConfig with_dt(double dt) {
     SimConfig c;
@@ -116,6 +124,9 @@ class World {
   std::int64_t lane_changes() const { return lane_changes_; }
   // Vehicles held at the end of a lane they overran by up to 0.5 m (reported, not hidden).
   std::int64_t wall_overshoots() const { return wall_overshoots_; }
+  // Collisions counted under OnCollision::kCount (a vehicle that comes to overlap its leader).
+  std::int64_t collisions() const { return collisions_; }
+  std::int64_t teleports() const { return teleports_; }
   // Departures that are due but wait for room at their entry, and those not yet due.
   std::size_t waiting() const { return waiting_.size(); }
   std::size_t not_yet_due() const { return pending_.size() - next_pending_; }
@@ -162,12 +173,20 @@ class World {
   }
   double wall_on(VehicleId i, LaneId l) const;  // lane-local x of l's end if i must leave l, else inf
   void update_wall(VehicleId i) { veh_.wall[i.index()] = wall_on(i, veh_.lane[i.index()]); }
-  // Records the leader columns; a negative gap is a collision (InvariantViolation).
-  void store_leader(VehicleId i, Ahead a) {
+  // Records the leader columns; a negative gap is a collision (InvariantViolation, or
+  // counted and clamped to 0 under OnCollision::kCount).
+  void store_leader(VehicleId i, Ahead& a) {
     constexpr double kTolerance = 1e-9;  // m, rounding allowance of the no-collision check
     veh_.leader[i.index()] = a.leader;
     veh_.gap[i.index()] = a.gap;
-    if (a.gap < -kTolerance) collision(i, a.leader, a.gap);
+    if (a.gap < -kTolerance) {
+      if (cfg_.on_collision == SimConfig::OnCollision::kStop) collision(i, a.leader, a.gap);
+      if (!veh_.overlapping[i.index()]) ++collisions_;
+      veh_.overlapping[i.index()] = 1;
+      a.gap = veh_.gap[i.index()] = 0.0;  // the kernel sees a touching leader: it stops
+    } else {
+      veh_.overlapping[i.index()] = 0;
+    }
   }
 
   // Phases (step.cpp).
@@ -185,6 +204,9 @@ class World {
   // invalid: none (`leaves` tells whether it leaves the network there or must change lanes).
   ConnectionId next_connection(VehicleId i, LaneId lane, std::int32_t pos, bool* leaves) const;
   bool stop_line_blocks(const Connection& c, VehicleId i, double dist_to_line) const;
+  // Right of way on a minor connection (leaders.cpp): whether i, dist_to_line before its
+  // line, must wait for a vehicle in or approaching one of c's foes.
+  bool must_yield(const Connection& c, VehicleId i, double dist_to_line) const;
   double obstacle_gap(std::size_t lane, double x) const;
   Ahead leader_beyond(LaneId lane, VehicleId i, double dist_to_end) const;
   // The gap of the stop ahead `a` shrinks to the tail of the rearmost vehicle past connection
@@ -228,6 +250,9 @@ class World {
   void platoon_crossing(VehicleId i, const Connection& c);
   // The platoon leader's acceleration and intent as follower i receives them (info_delay old).
   void leader_info(std::size_t n, double* a, Intent* intent) const;
+  // Teleports (teleport.cpp).
+  void start_teleports();
+  void continue_teleports();
   // Insertion (insert.cpp).
   bool try_insert(const Departure& d);
   [[noreturn]] void collision(VehicleId i, VehicleId j, double gap) const;
@@ -257,11 +282,23 @@ class World {
   std::vector<std::uint8_t> speed_model_;                // per class: 1 if its model is speed-based
   std::vector<double> class_v_max_;                      // per class: desired speed (time loss)
   std::vector<double> class_g_min_, class_b_;            // per class: g_min and b of its model
+  std::vector<double> class_a_max_;                      // per class: a_max of its model
   std::vector<double> class_b_max_;                      // per class: emergency deceleration
   std::int64_t vehicle_updates_ = 0;
   std::int64_t delayed_insertions_ = 0;
   std::int64_t lane_changes_ = 0;
   std::int64_t wall_overshoots_ = 0;
+  std::int64_t collisions_ = 0;
+  std::int64_t teleports_ = 0;
+  // Teleports under way (teleport.cpp): the vehicle, the route position it tries to enter,
+  // and the step at which it gives up that link for the next one.
+  struct Teleport {
+    VehicleId vehicle;
+    std::int32_t pos;
+    Step next_link;
+  };
+  std::vector<Teleport> teleporting_;
+  std::vector<VehicleId> teleport_due_;  // this step's, from integrate_and_move
   Step lc_every_ = 1;  // steps between two lane-change considerations of one vehicle
   // Platoon state (platoons.cpp); per vehicle unless said otherwise.
   std::vector<PlatoonState> plat_state_;

@@ -77,20 +77,53 @@ TEST(Kernels, BookIidmHandValues) {
   EXPECT_NEAR(m.accel(follow(25, 25, 40)), -2.337777343749999, 1e-12);    // v > v0, z >= 1
 }
 
-TEST(Kernels, KraussDeterministicHandValues) {
+// SUMO's Krauss (krauss.hpp): v_safe is defined by "reacting for tau at v_safe, then braking
+// by b dt every step, the vehicle stops within the gap plus the leader's own braking
+// distance"; the test sums that braking sequence step by step instead of using the closed form.
+double sumo_stop_distance(double v, double b, double dt, double tau) {
+  double d = v * tau;
+  for (double u = v - b * dt; u > 0.0; u -= b * dt) d += u * dt;
+  return d;
+}
+
+TEST(Kernels, KraussSafeSpeedStopsWithinTheGapAsSumo) {
+  Krauss k;
+  k.sigma = 0.0;
+  k.a_max = 1e3;  // never limited by acceleration or the emergency bound: the result is v_safe itself
+  k.v_max = 1e3;
+  k.b_max = 1e3;
+  for (double dt : {1.0, 0.5, 0.1})
+    for (double v_l : {0.0, 3.0, 10.0})
+      for (double g : {4.0, 12.0, 40.0}) {
+        Situation f = follow(8.0, v_l, g);
+        f.dt = dt;
+        const double v_safe = 8.0 + k.accel(f) * dt;
+        const double leader_brake = sumo_stop_distance(v_l, k.b, dt, 0.0);
+        EXPECT_NEAR(sumo_stop_distance(v_safe, k.b, dt, k.tau), g - k.g_min + leader_brake, 1e-5)
+            << "dt " << dt << " v_l " << v_l << " g " << g;
+      }
+}
+
+TEST(Kernels, KraussFreeRoadAndDawdlingAsSumo) {
   Krauss k;
   k.sigma = 0.0;
   Situation s = free_road(10.0);
   s.dt = 0.1;
   EXPECT_NEAR(k.accel(s), 2.6, 1e-12);  // min(v + a dt, v0) = 10.26
-  // v_safe = v_l + (g' - v_l tau) / ((v + v_l) / (2b) + tau), g' = 20 - 2.5
-  Situation f = follow(10, 10, 20);
-  f.dt = 0.1;
-  const double v_safe = 10 + (17.5 - 10) / (20 / 9.0 + 1);
-  EXPECT_NEAR(k.accel(f), (std::min(10.26, v_safe) - 10) / 0.1, 1e-12);
+  k.sigma = 0.5;
+  s.xi = 0.5;  // above a_max (m/s): dawdle by sigma a_max dt xi
+  EXPECT_NEAR(k.accel(s), (10.26 - 0.5 * 2.6 * 0.1 * 0.5 - 10.0) / 0.1, 1e-12);
+  Situation start = free_road(0.0);
+  start.dt = 0.5;
+  start.xi = 0.5;  // v_des = 1.3 below a_max: dawdle by sigma v_des dt xi, so a start is never prevented
+  EXPECT_NEAR(k.accel(start), (1.3 - 0.5 * 1.3 * 0.5 * 0.5) / 0.5, 1e-12);
+  // dawdling does not brake harder than b: v' >= v - b dt
+  Situation fast = free_road(10.0);
+  fast.dt = 1.0;
+  fast.v_limit = 5.6;
+  fast.xi = 0.999;
   k.sigma = 1.0;
-  f.xi = 0.5;  // dawdle by sigma a_max dt xi
-  EXPECT_NEAR(k.accel(f), (std::min(10.26, v_safe) - 1.0 * 2.6 * 0.1 * 0.5 - 10) / 0.1, 1e-12);
+  EXPECT_NEAR(k.accel(fast), 5.5 - 10.0, 1e-12);  // 5.6 - 2.6 0.999 would be below 10 - 4.5
 }
 
 // Finite results in every limit (SPEC section 2).

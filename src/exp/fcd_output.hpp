@@ -1,0 +1,34 @@
+// SUMO's floating car data (FCD) output (issue 6): every vehicle's position on the map, speed,
+// lane and lane position at every recorded step, in the element and attribute names of
+// sumo --fcd-output (<fcd-export><timestep time><vehicle id x y angle type speed pos lane/>),
+// so that the scripts that read SUMO's FCD read it unchanged.
+#pragma once
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "sim/world.hpp"
+
+namespace psim {
+
+class FcdWriter {
+ public:
+  // Records every `every` s (a multiple of the step); `names` are the vehicles' ids by trip.
+  FcdWriter(std::ostream& os, std::vector<std::string> names, double every);
+  void record(const World& world);
+  void finish();
+
+ private:
+  std::ostream& os_;
+  std::vector<std::string> names_;
+  double every_;
+  bool finished_ = false;
+};
+
+// x, y (m) and SUMO's angle (degrees clockwise from north) at lane-local position `pos`.
+struct MapPose {
+  double x = 0.0, y = 0.0, angle = 0.0;
+};
+MapPose pose_on(const Lane& lane, double pos);
+
+}  // namespace psim

@@ -1,0 +1,244 @@
+#include "exp/sumo_scenario.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+#include <limits>
+#include <map>
+#include <memory>
+
+#include "core/rng.hpp"
+#include "exp/fcd_output.hpp"
+#include "exp/run_loop.hpp"
+#include "net/routing.hpp"
+
+namespace psim {
+
+namespace {
+
+// The elements of an additional file that are not demand: signal programs, detectors, and
+// what is warned about.
+void read_additional(const XmlFile& f, SumoNetwork& sn, DiagnosticSink& sink, WarningLog& warnings) {
+  for (pugi::xml_node n : f.root().children()) {
+    const std::string name = n.name();
+    if (name == "tlLogic") {
+      read_sumo_tl_logic(f, n, sn, sink, warnings);
+    } else if (name == "e1Detector" || name == "inductionLoop") {
+      XmlAttrs a(f, n, sink);
+      const std::string id = a.str("id"), lane = a.str("lane");
+      double pos = a.num("pos");
+      const auto it = sn.lanes.find(lane);
+      if (it == sn.lanes.end()) {
+        sink.error(f.at(n, fmt::format("detector '{}' is on lane '{}', which does not exist", id, lane)));
+        continue;
+      }
+      const double len = sn.net.lane(it->second).length;
+      if (pos < 0.0) pos += len;  // SUMO: negative positions count from the lane end
+      if (!(pos >= 0.0 && pos <= len)) {
+        sink.error(f.at(n, fmt::format("detector '{}': pos {} is not on lane '{}' ({} m)", id, a.num("pos"), lane, len)));
+        continue;
+      }
+      sn.net.add_detector(id, it->second, std::min(pos, len - 1e-6));
+      warnings.warn("detector output", f.at(n, "induction loops are simulated, but their SUMO output file is not "
+                                               "written: crossings go to detectors.csv and detector_counts.csv"));
+    } else if (is_sumo_demand_element(name)) {
+      continue;  // read by the demand reader
+    } else if (name == "busStop" || name == "trainStop" || name == "containerStop" || name == "parkingArea" ||
+               name == "chargingStation") {
+      warnings.warn("element " + name, f.at(n, fmt::format("<{}> is not simulated: vehicles do not stop there", name)));
+    } else if (!name.empty()) {
+      warnings.warn("element " + name, f.at(n, fmt::format("<{}> is not simulated", name)));
+    }
+  }
+}
+
+ClassTable make_classes(const SumoDemand& d) {
+  std::vector<VehicleClassSpec> specs;
+  DiagnosticSink sink;
+  for (const SumoVType& t : d.types) {
+    VehicleClassSpec s;
+    s.name = t.id;
+    s.letter = t.id;
+    s.model = t.model;
+    s.params = t.params;
+    s.length = t.length;
+    try {
+      build_class_table({s}, "");
+    } catch (const InputError& e) {
+      for (const Diagnostic& x : e.diagnostics()) sink.error({t.file, t.line, 0, "vType " + x.message, x.hint});
+      continue;
+    }
+    specs.push_back(std::move(s));
+  }
+  sink.throw_if_any();
+  return build_class_table(specs, "");
+}
+
+}  // namespace
+
+SumoScenario load_sumo_scenario(const std::string& sumocfg) {
+  SumoScenario s;
+  s.config = read_sumo_config(sumocfg, s.warnings);
+  s.net = read_sumo_net(XmlFile(s.config.net), s.warnings);
+  DiagnosticSink sink;
+  s.demand.begin = s.config.begin;
+  s.demand.end = s.config.end;
+  s.demand.seed = s.config.seed;
+  // SUMO's order: additional files (vTypes may be there), then route files
+  for (const std::string& p : s.config.additionals) {
+    const XmlFile f(p);
+    read_additional(f, s.net, sink, s.warnings);
+    read_sumo_demand(f, s.demand, sink, s.warnings);
+  }
+  for (const std::string& p : s.config.routes) {
+    const XmlFile f(p);
+    read_sumo_demand(f, s.demand, sink, s.warnings);
+    for (pugi::xml_node n : f.root().children())
+      if (!is_sumo_demand_element(n.name()) && *n.name())
+        s.warnings.warn(std::string("element ") + n.name(),
+                        f.at(n, fmt::format("<{}> in a route file is not simulated", n.name())));
+  }
+  sink.throw_if_any();
+  validate(s.net.net);
+  s.classes = make_classes(s.demand);
+  return s;
+}
+
+NetworkRunResult run_sumo_scenario(const SumoScenario& s, const SumoRunOptions& opt) {
+  const Network& net = s.net.net;
+  SimConfig cfg;
+  cfg.dt = s.config.step_length;
+  cfg.seed = mix64(s.config.seed);
+  cfg.teleport = s.config.time_to_teleport > 0.0;
+  cfg.gridlock_time = cfg.teleport ? s.config.time_to_teleport : 1e9;
+  cfg.on_collision = SimConfig::OnCollision::kCount;  // as SUMO, which warns and goes on
+  World world(net, s.classes, cfg);
+
+  // Routes (one per edge list and vClass), vehicle types drawn from their distributions.
+  DiagnosticSink sink;
+  const Router router(net);
+  std::map<std::pair<std::vector<std::string>, VClassMask>, RouteId> routes;
+  std::map<std::pair<std::string, std::string>, std::vector<std::string>> trip_routes;
+  std::vector<const SumoVehicle*> order;
+  for (const SumoVehicle& v : s.demand.vehicles) order.push_back(&v);
+  std::stable_sort(order.begin(), order.end(),
+                   [](const SumoVehicle* a, const SumoVehicle* b) { return a->depart < b->depart; });
+  std::vector<std::string> names;
+  for (const SumoVehicle* v : order) {
+    std::size_t type = 0;
+    if (const auto it = s.demand.type_index.find(v->type); it != s.demand.type_index.end()) {
+      type = it->second;
+    } else {
+      const auto& members = s.demand.distributions.at(v->type);
+      double total = 0.0;
+      for (const auto& [_, p] : members) total += p;
+      double u = RandomStream("sumo vType " + v->type, s.config.seed * 1000003ULL + v->order).uniform() * total;
+      type = members.back().first;
+      for (const auto& [k, p] : members) {
+        if (u < p) {
+          type = k;
+          break;
+        }
+        u -= p;
+      }
+    }
+    const SumoVType& vt = s.demand.types[type];
+    auto error = [&](std::string msg) { sink.error({v->file, v->line, 0, std::move(msg), ""}); };
+    std::vector<std::string> edges = v->edges;
+    if (edges.empty()) {
+      const LinkId* from = s.net.edge(v->from);
+      const LinkId* to = s.net.edge(v->to);
+      if (!from || !to) {
+        error(fmt::format("trip '{}': edge '{}' does not exist", v->id, !from ? v->from : v->to));
+        continue;
+      }
+      auto& cached = trip_routes[{v->from, v->to}];
+      if (cached.empty()) {
+        const Route r = router.shortest(*from, *to);
+        for (LinkId l : r.links) cached.push_back(net.link(l).id);
+      }
+      if (cached.empty()) {
+        error(fmt::format("trip '{}': edge '{}' cannot be reached from '{}'", v->id, v->to, v->from));
+        continue;
+      }
+      edges = cached;
+    }
+    RouteId route;
+    const auto key = std::make_pair(edges, vt.vclass);
+    if (const auto it = routes.find(key); it != routes.end()) {
+      route = it->second;
+    } else {
+      Route r;
+      r.id = fmt::format("route{}", routes.size());
+      r.vclass = vt.vclass;
+      bool ok = true;
+      for (const std::string& e : edges) {
+        const LinkId* l = s.net.edge(e);
+        if (!l) {
+          error(fmt::format("vehicle '{}': route edge '{}' does not exist", v->id, e));
+          ok = false;
+          break;
+        }
+        r.links.push_back(*l);
+      }
+      if (!ok) continue;
+      try {
+        route = world.add_route(std::move(r));
+      } catch (const InputError& e) {
+        error(fmt::format("vehicle '{}' (vClass {}): {}", v->id, vt.vclass_name, e.diagnostics().front().message));
+        continue;
+      }
+      routes[key] = route;
+    }
+    Departure d;
+    d.step = static_cast<Step>(std::llround(v->depart / cfg.dt));
+    d.cls = ClassId(static_cast<int>(type));
+    d.route = route;
+    d.trip = static_cast<std::int32_t>(names.size());
+    const Link& first = net.link(world.routes()[route.index()].links.front());
+    if (v->depart_lane >= 0) {
+      if (v->depart_lane >= static_cast<int>(first.lanes.size())) {
+        error(fmt::format("vehicle '{}': departLane {} does not exist on edge '{}' ({} lanes)", v->id, v->depart_lane,
+                          first.id, first.lanes.size()));
+        continue;
+      }
+      d.lane = first.lanes[static_cast<std::size_t>(v->depart_lane)];
+    } else if (v->depart_lane == -2) {
+      for (LaneId l : first.lanes)
+        if (net.lane(l).allow & vt.vclass) {
+          d.lane = l;
+          break;
+        }
+    }
+    d.v = v->depart_speed >= 0.0 ? v->depart_speed : -1.0;
+    world.schedule(d);
+    names.push_back(v->id);
+  }
+  sink.throw_if_any();
+
+  NetworkRunResult res;
+  res.scenario = s.config.file;
+  const double end = opt.end >= 0.0 ? opt.end : s.config.end;
+  const Step last = end >= 0.0 ? static_cast<Step>(std::llround(end / cfg.dt)) : std::numeric_limits<Step>::max();
+  std::unique_ptr<FcdWriter> fcd;
+  if (opt.fcd) fcd = std::make_unique<FcdWriter>(*opt.fcd, names, opt.fcd_every);
+  res.wall_s = run_world(world, last, {}, [&] {
+    res.peak_vehicles = std::max(res.peak_vehicles, world.in_network());
+    if (fcd) fcd->record(world);
+  });
+  if (fcd) fcd->finish();
+  check_conservation(world, names.size());
+  collect_counts(world, names.size(), res);
+  for (const VehicleId i : world.arrivals()) {
+    TripRecord r = trip_record(world, i);
+    r.name = names[static_cast<std::size_t>(r.trip)];
+    const Route& rt = world.routes()[world.vehicles().route[i.index()].index()];
+    r.origin = net.link(rt.links.front()).id;
+    r.destination = net.link(rt.links.back()).id;
+    res.trips.push_back(std::move(r));
+  }
+  std::sort(res.trips.begin(), res.trips.end(), [](const TripRecord& a, const TripRecord& b) { return a.trip < b.trip; });
+  return res;
+}
+
+}  // namespace psim

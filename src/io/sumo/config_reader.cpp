@@ -1,0 +1,73 @@
+#include "io/sumo/config_reader.hpp"
+
+#include <algorithm>
+#include <filesystem>
+#include <fmt/format.h>
+#include <sstream>
+
+#include "io/xml_file.hpp"
+
+namespace psim {
+
+namespace {
+
+std::vector<std::string> file_list(const std::string& s) {
+  std::vector<std::string> out;
+  std::string item;
+  std::istringstream in(s);
+  while (std::getline(in, item, ',')) {
+    const auto b = item.find_first_not_of(" \t"), e = item.find_last_not_of(" \t");
+    if (b != std::string::npos) out.push_back(item.substr(b, e - b + 1));
+  }
+  return out;
+}
+
+}  // namespace
+
+SumoConfig read_sumo_config(const std::string& path, WarningLog& warnings) {
+  const XmlFile f(path);
+  DiagnosticSink sink;
+  SumoConfig c;
+  c.file = path;
+  const std::filesystem::path dir = std::filesystem::path(path).parent_path();
+  auto resolve = [&](const std::string& p) { return (dir / p).lexically_normal().string(); };
+  // options that change results and are not simulated as SUMO would
+  const std::vector<std::string> not_simulated = {"lateral-resolution", "ignore-junction-blocker", "collision.action",
+                                                  "time-to-impatience", "max-depart-delay", "scale",
+                                                  "default.speeddev", "default.action-step-length"};
+  for (pugi::xml_node section : f.root().children()) {
+    for (pugi::xml_node o : section.children()) {
+      const std::string key = o.name();
+      const pugi::xml_attribute v = o.attribute("value");
+      if (v.empty()) continue;
+      const std::string value = v.value();
+      XmlAttrs a(f, o, sink);
+      auto existing = [&](const std::string& p) {
+        const std::string r = resolve(p);
+        if (!std::filesystem::exists(r)) sink.error(f.at(o, fmt::format("{}: file '{}' does not exist", key, r)));
+        return r;
+      };
+      auto files = [&](std::vector<std::string>& into) {
+        for (const std::string& p : file_list(value)) into.push_back(existing(p));
+      };
+      if (key == "net-file") c.net = existing(value);
+      else if (key == "route-files") files(c.routes);
+      else if (key == "additional-files") files(c.additionals);
+      else if (key == "begin") c.begin = a.num("value");
+      else if (key == "end") c.end = a.num("value");
+      else if (key == "step-length") c.step_length = a.num("value");
+      else if (key == "seed") c.seed = static_cast<std::uint64_t>(a.integer_or("value", 0));
+      else if (key == "time-to-teleport") c.time_to_teleport = a.num("value");
+      else if (std::find(not_simulated.begin(), not_simulated.end(), key) != not_simulated.end())
+        warnings.warn("option " + key, f.at(o, fmt::format("option '{}' is not simulated", key)));
+    }
+  }
+  if (c.net.empty()) sink.error(f.at(f.root(), "the configuration names no net-file"));
+  if (!(c.step_length > 0.0)) sink.error(f.at(f.root(), fmt::format("step-length {} must be > 0", c.step_length)));
+  if (c.end >= 0.0 && !(c.end > c.begin))
+    sink.error(f.at(f.root(), fmt::format("end {} must be after begin {}", c.end, c.begin)));
+  sink.throw_if_any();
+  return c;
+}
+
+}  // namespace psim

@@ -1,0 +1,278 @@
+#include "io/sumo/demand_reader.hpp"
+
+#include <cmath>
+#include <fmt/format.h>
+#include <sstream>
+
+#include "core/rng.hpp"
+#include "io/sumo/vclass.hpp"
+
+namespace psim {
+
+namespace {
+
+std::vector<std::string> words(const std::string& s) {
+  std::vector<std::string> out;
+  std::istringstream in(s);
+  for (std::string w; in >> w;) out.push_back(w);
+  return out;
+}
+
+// SUMO's defaults for a passenger car (vType defaults of SUMO 1.15).
+constexpr double kDefaultAccel = 2.6, kDefaultDecel = 4.5, kDefaultEmergency = 9.0, kDefaultSigma = 0.5;
+constexpr double kDefaultTau = 1.0, kDefaultMinGap = 2.5, kDefaultMaxSpeed = 55.55, kDefaultLength = 5.0;
+
+SumoVType read_vtype(const XmlFile& f, pugi::xml_node n, DiagnosticSink& sink, WarningLog& warnings) {
+  XmlAttrs a(f, n, sink);
+  SumoVType t;
+  t.id = a.str("id");
+  t.file = f.path();
+  t.line = f.line_of(n);
+  // the model: attribute carFollowModel, or a child <carFollowing-NAME .../>
+  std::string model = a.str_or("carFollowModel", "Krauss");
+  pugi::xml_node params = n;
+  for (pugi::xml_node c : n.children()) {
+    const std::string name = c.name();
+    if (name.rfind("carFollowing-", 0) == 0) {
+      model = name.substr(13);
+      params = c;
+    }
+  }
+  XmlAttrs p(f, params, sink);
+  auto value = [&](const char* k, double def) { return p.has(k) ? p.num(k) : a.num_or(k, def); };
+  const double accel = value("accel", kDefaultAccel), decel = value("decel", kDefaultDecel);
+  const double emergency = std::max(value("emergencyDecel", kDefaultEmergency), decel);
+  const double tau = value("tau", kDefaultTau), min_gap = value("minGap", kDefaultMinGap);
+  const double max_speed = value("maxSpeed", kDefaultMaxSpeed);
+  t.length = a.num_or("length", kDefaultLength);
+  if (model == "Krauss" || model == "KraussOrig1") {
+    t.model = "krauss";
+    t.params = {{"v_max", max_speed}, {"a_max", accel}, {"b", decel},   {"g_min", min_gap},
+                {"tau", tau},         {"sigma", value("sigma", kDefaultSigma)}, {"b_max", emergency}};
+  } else if (model == "IDM") {
+    t.model = "idm";
+    t.params = {{"v_max", max_speed}, {"a_max", accel}, {"b", decel}, {"g_min", min_gap},
+                {"tau", tau},         {"delta", value("delta", 4.0)}, {"b_max", emergency}};
+    if (p.has("stepping"))
+      warnings.warn("IDM stepping", f.at(params, "IDM 'stepping' is not simulated: IDM is integrated once per step"));
+  } else {
+    sink.error(f.at(params, fmt::format("vType '{}': car-following model '{}' is not supported (supported: Krauss, "
+                                        "IDM); its results would be wrong",
+                                        t.id, model)));
+  }
+  t.vclass_name = a.str_or("vClass", "passenger");
+  if (const auto bit = sumo_vclass(t.vclass_name)) {
+    t.vclass = *bit;
+  } else {
+    sink.error(f.at(n, fmt::format("vType '{}': unknown vClass '{}'", t.id, t.vclass_name)));
+  }
+  for (const char* k : {"speedFactor", "speedDev"})
+    if (a.has(k))
+      warnings.warn(std::string("vType ") + k,
+                    f.at(n, fmt::format("vType '{}': {} is not simulated: every vehicle drives at most at the speed "
+                                        "limit and maxSpeed",
+                                        t.id, k)));
+  for (const char* k : {"laneChangeModel", "latAlignment", "minGapLat", "maxSpeedLat"})
+    if (a.has(k))
+      warnings.warn(std::string("vType ") + k,
+                    f.at(n, fmt::format("vType '{}': {} is not simulated (lane changes use MOBIL, no sublane model)",
+                                        t.id, k)));
+  return t;
+}
+
+void add_vtype(SumoDemand& d, SumoVType t, const XmlFile& f, pugi::xml_node n, DiagnosticSink& sink) {
+  if (d.type_index.count(t.id) || d.distributions.count(t.id)) {
+    sink.error(f.at(n, fmt::format("vType '{}' is defined twice", t.id)));
+    return;
+  }
+  d.type_index[t.id] = d.types.size();
+  d.types.push_back(std::move(t));
+}
+
+// departLane / departSpeed as SUMO writes them.
+void read_depart(const XmlFile& f, pugi::xml_node n, SumoVehicle& v, DiagnosticSink& sink, WarningLog& warnings) {
+  XmlAttrs a(f, n, sink);
+  const std::string lane = a.str_or("departLane", "best");
+  if (lane == "best" || lane == "free" || lane == "allowed" || lane == "random") {
+    v.depart_lane = -1;
+    if (lane != "best")
+      warnings.warn("departLane " + lane, f.at(n, fmt::format("departLane=\"{}\" is taken as \"best\"", lane)));
+  } else if (lane == "first") {
+    v.depart_lane = -2;
+  } else {
+    v.depart_lane = a.integer_or("departLane", -1);
+  }
+  const std::string speed = a.str_or("departSpeed", "0");
+  if (speed == "max") v.depart_speed = -1.0;
+  else if (speed == "desired" || speed == "speedLimit") v.depart_speed = -2.0;
+  else if (speed == "random") {
+    v.depart_speed = -1.0;
+    warnings.warn("departSpeed random", f.at(n, "departSpeed=\"random\" is taken as \"max\""));
+  } else v.depart_speed = a.num_or("departSpeed", 0.0);
+  const std::string pos = a.str_or("departPos", "base");
+  if (pos != "base" && pos != "0")
+    warnings.warn("departPos", f.at(n, fmt::format("departPos=\"{}\" is not simulated: vehicles enter with their "
+                                                   "tail at the lane start (\"base\")",
+                                                   pos)));
+  const std::string arrival = a.str_or("arrivalPos", "max");
+  if (arrival != "max" && arrival != "-1")
+    warnings.warn("arrivalPos", f.at(n, fmt::format("arrivalPos=\"{}\" is not simulated: vehicles leave at the end "
+                                                    "of their last edge",
+                                                    arrival)));
+}
+
+// The not-simulated children of a vehicle or flow: stops above all.
+void warn_children(const XmlFile& f, pugi::xml_node n, WarningLog& warnings) {
+  for (pugi::xml_node c : n.children()) {
+    const std::string name = c.name();
+    if (name == "route" || name == "param" || name.empty()) continue;
+    if (name == "stop")
+      warnings.warn("stop", f.at(c, "<stop> is not simulated: the vehicle drives on without stopping (bus stops, "
+                                    "parking)"));
+    else
+      warnings.warn("child " + name, f.at(c, fmt::format("<{}> inside <{}> is not simulated", name, n.name())));
+  }
+}
+
+}  // namespace
+
+bool is_sumo_demand_element(const std::string& name) {
+  return name == "vType" || name == "vTypeDistribution" || name == "route" || name == "vehicle" || name == "flow" ||
+         name == "trip" || name == "routeDistribution" || name == "person" || name == "personFlow" ||
+         name == "container" || name == "interval";
+}
+
+void read_sumo_demand(const XmlFile& f, SumoDemand& d, DiagnosticSink& sink, WarningLog& warnings) {
+  auto route_of = [&](pugi::xml_node n, SumoVehicle& v) {
+    XmlAttrs a(f, n, sink);
+    if (pugi::xml_node r = n.child("route")) {
+      v.edges = words(r.attribute("edges").value());
+      if (v.edges.empty()) sink.error(f.at(r, "<route> has no edges"));
+    } else if (a.has("route")) {
+      const std::string id = a.str("route");
+      const auto it = d.routes.find(id);
+      if (it == d.routes.end()) sink.error(f.at(n, fmt::format("route '{}' is not defined (before its use)", id)));
+      else v.edges = it->second;
+    } else if (a.has("from") && a.has("to")) {
+      v.from = a.str("from");
+      v.to = a.str("to");
+      if (a.has("via"))
+        warnings.warn("via", f.at(n, "trip 'via' edges are not followed: the trip takes the shortest route"));
+    } else {
+      sink.error(f.at(n, fmt::format("<{}> has no route, route attribute, or from and to", n.name())));
+    }
+  };
+  auto type_of = [&](pugi::xml_node n) {
+    const std::string t = n.attribute("type").empty() ? "DEFAULT_VEHTYPE" : n.attribute("type").value();
+    if (t == "DEFAULT_VEHTYPE" && !d.type_index.count(t)) {
+      SumoVType def;
+      def.id = t;
+      def.model = "krauss";
+      def.vclass = *sumo_vclass("passenger");
+      def.params = {{"v_max", kDefaultMaxSpeed}, {"a_max", kDefaultAccel}, {"b", kDefaultDecel}, {"g_min", kDefaultMinGap},
+                    {"tau", kDefaultTau}, {"sigma", kDefaultSigma}, {"b_max", kDefaultEmergency}};
+      d.type_index[t] = d.types.size();
+      d.types.push_back(def);
+    }
+    if (!d.type_index.count(t) && !d.distributions.count(t))
+      sink.error(f.at(n, fmt::format("vType '{}' is not defined (before its use)", t)));
+    return t;
+  };
+  auto in_window = [&](double t) { return t >= d.begin && (d.end < 0.0 || t < d.end); };
+
+  for (pugi::xml_node n : f.root().children()) {
+    const std::string name = n.name();
+    XmlAttrs a(f, n, sink);
+    if (name == "vType") {
+      add_vtype(d, read_vtype(f, n, sink, warnings), f, n, sink);
+    } else if (name == "vTypeDistribution") {
+      const std::string id = a.str("id");
+      std::vector<std::pair<std::size_t, double>> members;
+      for (pugi::xml_node t : n.children("vType")) {
+        SumoVType vt = read_vtype(f, t, sink, warnings);
+        const double p = XmlAttrs(f, t, sink).num_or("probability", 1.0);
+        if (!(p >= 0.0)) sink.error(f.at(t, fmt::format("probability {} must be >= 0", p)));
+        members.emplace_back(d.types.size(), p);
+        add_vtype(d, std::move(vt), f, t, sink);
+      }
+      if (a.has("vTypes"))
+        for (const std::string& m : words(a.str("vTypes"))) {
+          const auto it = d.type_index.find(m);
+          if (it == d.type_index.end()) sink.error(f.at(n, fmt::format("vTypeDistribution '{}': vType '{}' is not defined", id, m)));
+          else members.emplace_back(it->second, 1.0);
+        }
+      double total = 0.0;
+      for (const auto& [_, p] : members) total += p;
+      if (!(total > 0.0)) sink.error(f.at(n, fmt::format("vTypeDistribution '{}' has no member with probability > 0", id)));
+      d.distributions[id] = std::move(members);
+    } else if (name == "route") {
+      const std::string id = a.str("id");
+      d.routes[id] = words(a.str("edges"));
+      if (d.routes[id].empty()) sink.error(f.at(n, fmt::format("route '{}' has no edges", id)));
+    } else if (name == "vehicle" || name == "trip") {
+      SumoVehicle v;
+      v.id = a.str("id");
+      v.type = type_of(n);
+      v.depart = a.num("depart");
+      v.file = f.path();
+      v.line = f.line_of(n);
+      v.order = d.vehicles.size();
+      route_of(n, v);
+      read_depart(f, n, v, sink, warnings);
+      warn_children(f, n, warnings);
+      if (in_window(v.depart)) d.vehicles.push_back(std::move(v));
+    } else if (name == "flow") {
+      SumoVehicle proto;
+      const std::string id = a.str("id");
+      proto.type = type_of(n);
+      proto.file = f.path();
+      proto.line = f.line_of(n);
+      route_of(n, proto);
+      read_depart(f, n, proto, sink, warnings);
+      warn_children(f, n, warnings);
+      const double begin = a.num_or("begin", 0.0);
+      const double end = a.num_or("end", d.end >= 0.0 ? d.end : 86400.0);
+      // departures: a fixed period (vehsPerHour, period, number over begin-end) or one draw per second (probability)
+      std::vector<double> departs;
+      const int modes = a.has("vehsPerHour") + a.has("period") + a.has("probability");
+      if (modes > 1 || (modes == 0 && !(a.has("number") && a.has("end")))) {
+        sink.error(f.at(n, fmt::format("flow '{}' needs exactly one of vehsPerHour, period, probability, or number "
+                                       "with end",
+                                       id)));
+        continue;
+      }
+      const int number = a.integer_or("number", -1);
+      if (a.has("probability")) {
+        const double p = a.num("probability");
+        if (!(p > 0.0 && p <= 1.0)) sink.error(f.at(n, fmt::format("flow '{}': probability {} must be in (0, 1]", id, p)));
+        RandomStream rng("sumo flow " + id, d.seed);
+        for (double t = begin; t < end; t += 1.0)
+          if (rng.uniform() < p) departs.push_back(t);
+      } else {
+        double period = 1.0;
+        if (a.has("vehsPerHour")) period = 3600.0 / a.num("vehsPerHour");
+        else if (a.has("period")) period = a.num("period");
+        else if (number > 0) period = (end - begin) / number;
+        if (!(period > 0.0) || !std::isfinite(period)) {
+          sink.error(f.at(n, fmt::format("flow '{}': its period {} s must be > 0", id, period)));
+          continue;
+        }
+        for (double t = begin; t < end; t += period) departs.push_back(t);
+      }
+      if (number >= 0 && static_cast<int>(departs.size()) > number) departs.resize(static_cast<std::size_t>(number));
+      for (std::size_t k = 0; k < departs.size(); ++k) {
+        if (!in_window(departs[k])) continue;
+        SumoVehicle v = proto;
+        v.id = fmt::format("{}.{}", id, k);
+        v.depart = departs[k];
+        v.order = d.vehicles.size();
+        d.vehicles.push_back(std::move(v));
+      }
+    } else if (name == "person" || name == "personFlow" || name == "container" || name == "routeDistribution" ||
+               name == "interval") {
+      warnings.warn("element " + name, f.at(n, fmt::format("<{}> is not simulated", name)));
+    }
+  }
+}
+
+}  // namespace psim

@@ -1,0 +1,59 @@
+// SUMO demand (.rou.xml, and the same elements in additional files): vType and
+// vTypeDistribution, route, vehicle, flow (vehsPerHour, period, probability, number,
+// begin/end) and trip (from/to, routed later by shortest path). Elements that are not
+// simulated (stops, persons, containers, ...) are warned about with their place.
+#pragma once
+#include <map>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "core/diag.hpp"
+#include "io/xml_file.hpp"
+#include "model/cf/registry.hpp"
+#include "net/network.hpp"
+
+namespace psim {
+
+struct SumoVType {
+  std::string id;
+  std::string model;      // our registry name: "krauss" or "idm"
+  ParamValues params;     // of that model, from SUMO's attributes
+  double length = 5.0;    // m
+  VClassMask vclass = 0;  // one bit (or all, for "ignoring")
+  std::string vclass_name = "passenger";
+  std::string file;
+  int line = 0;
+};
+
+struct SumoVehicle {
+  std::string id;
+  std::string type;                 // a vType or a vTypeDistribution id
+  double depart = 0.0;              // s
+  std::vector<std::string> edges;   // the route; empty for a trip (from, to)
+  std::string from, to;
+  int depart_lane = -1;             // lane index; -1: "best" (SUMO's default here), -2 "first"
+  double depart_speed = 0.0;        // m/s; -1: "max", -2: "desired"/"speedLimit"
+  std::uint64_t order = 0;          // position in the input (ties of depart keep it)
+  std::string file;
+  int line = 0;
+};
+
+struct SumoDemand {
+  std::vector<SumoVType> types;
+  std::unordered_map<std::string, std::size_t> type_index;
+  // vTypeDistribution id -> (vType index, probability)
+  std::unordered_map<std::string, std::vector<std::pair<std::size_t, double>>> distributions;
+  std::unordered_map<std::string, std::vector<std::string>> routes;  // named routes
+  std::vector<SumoVehicle> vehicles;
+  double begin = 0.0, end = -1.0;  // s, the simulation window flows are cut to (end < 0: none)
+  std::uint64_t seed = 0;          // stream key of flows with a probability
+};
+
+// Reads every demand element of `file` (a route or an additional file) into `demand`;
+// other elements of additional files are left to their readers (`handled` says which).
+void read_sumo_demand(const XmlFile& file, SumoDemand& demand, DiagnosticSink& sink, WarningLog& warnings);
+// Whether read_sumo_demand reads elements of this name.
+bool is_sumo_demand_element(const std::string& name);
+
+}  // namespace psim

@@ -1,0 +1,276 @@
+#include "io/sumo/net_reader.hpp"
+
+#include <algorithm>
+#include <fmt/format.h>
+#include <sstream>
+#include <unordered_set>
+
+#include "io/sumo/vclass.hpp"
+
+namespace psim {
+
+namespace {
+
+std::vector<std::string> words(const std::string& s) {
+  std::vector<std::string> out;
+  std::istringstream in(s);
+  for (std::string w; in >> w;) out.push_back(w);
+  return out;
+}
+
+std::vector<Point> parse_shape(const std::string& s) {
+  std::vector<Point> pts;
+  for (const std::string& w : words(s)) {
+    Point p;
+    if (std::sscanf(w.c_str(), "%lf,%lf", &p.x, &p.y) == 2) pts.push_back(p);
+  }
+  return pts;
+}
+
+// SUMO's junction of an internal edge ":J_k" is "J".
+std::string junction_of(const std::string& internal_edge) {
+  const auto p = internal_edge.rfind('_');
+  return internal_edge.substr(1, p == std::string::npos ? std::string::npos : p - 1);
+}
+
+SignalProgram parse_program(const XmlFile& f, pugi::xml_node tl, DiagnosticSink& sink, WarningLog& warnings) {
+  XmlAttrs a(f, tl, sink);
+  SignalProgram p;
+  p.id = a.str("id");
+  p.offset = a.num_or("offset", 0.0);
+  const std::string type = a.str_or("type", "static");
+  if (type != "static")
+    warnings.warn("tlLogic type " + type,
+                  f.at(tl, fmt::format("tlLogic '{}' is of type '{}', which is not simulated: it runs as a fixed-time "
+                                       "program with the phases' durations",
+                                       p.id, type)));
+  for (pugi::xml_node ph : tl.children("phase")) {
+    XmlAttrs pa(f, ph, sink);
+    SignalPhase phase{pa.num("duration"), pa.str("state")};
+    if (!(phase.duration > 0.0)) sink.error(f.at(ph, fmt::format("phase duration {} must be > 0", phase.duration)));
+    if (!p.phases.empty() && phase.state.size() != p.phases.front().state.size())
+      sink.error(f.at(ph, fmt::format("phase state '{}' has {} characters, the program's first phase {}", phase.state,
+                                      phase.state.size(), p.phases.front().state.size())));
+    if (phase.state.find_first_not_of("rRyYgGuoOs") != std::string::npos)
+      sink.error(f.at(ph, fmt::format("phase state '{}' has a character that is not a SUMO signal state", phase.state)));
+    p.phases.push_back(std::move(phase));
+  }
+  if (p.phases.empty()) sink.error(f.at(tl, fmt::format("tlLogic '{}' has no phase", p.id)));
+  return p;
+}
+
+// Every connection of a signal must find its link index in the state strings.
+void check_link_indices(const XmlFile& f, pugi::xml_node where, const SumoNetwork& sn, SignalId s,
+                        DiagnosticSink& sink) {
+  const SignalProgram& p = sn.net.signals[s.index()];
+  if (p.phases.empty()) return;
+  const std::size_t width = p.phases.front().state.size();
+  int top = -1;
+  for (ConnectionId c : sn.signal_links[s.index()]) top = std::max(top, sn.net.connection(c).stop->link_index);
+  if (top >= 0 && static_cast<std::size_t>(top) >= width)
+    sink.error(f.at(where, fmt::format("tlLogic '{}': phase states have {} characters, but a connection uses link "
+                                       "index {}",
+                                       p.id, width, top)));
+}
+
+}  // namespace
+
+void read_sumo_tl_logic(const XmlFile& file, pugi::xml_node tl, SumoNetwork& sn, DiagnosticSink& sink,
+                        WarningLog& warnings) {
+  SignalProgram p = parse_program(file, tl, sink, warnings);
+  const auto it = sn.signals.find(p.id);
+  if (it == sn.signals.end()) {
+    warnings.warn("tlLogic unused", file.at(tl, fmt::format("tlLogic '{}' controls no junction of the network", p.id)));
+    return;
+  }
+  sn.net.signals[it->second.index()] = std::move(p);
+  check_link_indices(file, tl, sn, it->second, sink);
+}
+
+SumoNetwork read_sumo_net(const XmlFile& f, WarningLog& warnings) {
+  DiagnosticSink sink;
+  SumoNetwork sn;
+  sn.file = f.path();
+  Network& net = sn.net;
+  const pugi::xml_node root = f.root();
+  if (std::string(root.name()) != "net")
+    throw InputError(f.at(root, fmt::format("the root element is <{}>, not a SUMO network's <net>", root.name())));
+
+  // Junctions become nodes.
+  std::unordered_map<std::string, NodeId> nodes;
+  for (pugi::xml_node j : root.children("junction")) {
+    XmlAttrs a(f, j, sink);
+    const std::string type = a.str_or("type", "priority");
+    if (type == "internal") continue;
+    const std::string id = a.str("id");
+    const NodeId n = net.add_node(id, a.num_or("x", 0.0), a.num_or("y", 0.0));
+    nodes[id] = n;
+    if (type.rfind("traffic_light", 0) == 0) net.nodes[n.index()].kind = NodeKind::kTrafficLight;
+    if (type == "rail_crossing" || type == "rail_signal" || type == "zipper" || type == "traffic_light_unregulated")
+      warnings.warn("junction type " + type,
+                    f.at(j, fmt::format("junction '{}' of type '{}': its special rules are not simulated (priority "
+                                        "rules are used)",
+                                        id, type)));
+  }
+
+  // Edges and lanes. Second-stage internal lanes (the via of a connection that starts on an
+  // internal lane) are folded into the first stage below, so they are not made lanes here.
+  std::unordered_set<std::string> second_stage;
+  for (pugi::xml_node c : root.children("connection")) {
+    const std::string from = c.attribute("from").value();
+    if (!from.empty() && from[0] == ':' && !c.attribute("via").empty()) second_stage.insert(c.attribute("via").value());
+  }
+  std::unordered_map<std::string, double> internal_length;  // every internal lane's own length
+  for (pugi::xml_node e : root.children("edge")) {
+    XmlAttrs a(f, e, sink);
+    const std::string id = a.str("id");
+    const std::string function = a.str_or("function", "normal");
+    if (function == "crossing" || function == "walkingarea") {
+      warnings.warn("pedestrians", f.at(e, fmt::format("edge '{}' is a pedestrian {}: pedestrians are not simulated",
+                                                       id, function)));
+      continue;
+    }
+    const bool internal = function == "internal";
+    for (pugi::xml_node l : e.children("lane")) internal_length[l.attribute("id").value()] = l.attribute("length").as_double();
+    if (internal && e.child("lane") && second_stage.count(e.child("lane").attribute("id").value())) continue;
+    NodeId from, to;
+    if (internal) {
+      const auto it = nodes.find(junction_of(id));
+      if (it != nodes.end()) from = to = it->second;
+    } else {
+      for (const char* end : {"from", "to"}) {
+        const std::string jid = a.str(end);
+        const auto it = nodes.find(jid);
+        if (it == nodes.end() && !jid.empty())
+          sink.error(f.at(e, fmt::format("edge '{}': {} junction '{}' does not exist", id, end, jid)));
+        (end[0] == 'f' ? from : to) = it == nodes.end() ? NodeId() : it->second;
+      }
+    }
+    const LinkId link = net.add_link(id, from, to, internal);
+    if (!internal) sn.edges[id] = link;
+    int index = 0;
+    for (pugi::xml_node l : e.children("lane")) {
+      XmlAttrs la(f, l, sink);
+      const std::string lid = la.str("id");
+      if (la.integer_or("index", index) != index)
+        sink.error(f.at(l, fmt::format("lane '{}' has index {}, expected {} (lanes are listed from the right)", lid,
+                                       l.attribute("index").value(), index)));
+      const double length = la.num("length"), speed = la.num("speed");
+      if (!(length > 0.0)) sink.error(f.at(l, fmt::format("lane '{}' has length {}; it must be > 0", lid, length)));
+      if (!(speed > 0.0)) sink.error(f.at(l, fmt::format("lane '{}' has speed {}; it must be > 0", lid, speed)));
+      const LaneId lane = net.add_lane(link, std::max(length, 0.01), std::max(speed, 0.01));
+      Lane& ln = net.lane(lane);
+      ln.id = lid;
+      std::string unknown;
+      ln.allow = sumo_permissions(la.str_or("allow", ""), la.str_or("disallow", ""), &unknown);
+      if (!unknown.empty()) sink.error(f.at(l, fmt::format("lane '{}': unknown vClass '{}'", lid, unknown)));
+      ln.shape = parse_shape(la.str_or("shape", ""));
+      sn.lanes[lid] = lane;
+      ++index;
+    }
+    if (index == 0) sink.error(f.at(e, fmt::format("edge '{}' has no lane", id)));
+  }
+
+  // Signal programs of the network.
+  for (pugi::xml_node tl : root.children("tlLogic")) {
+    SignalProgram p = parse_program(f, tl, sink, warnings);
+    const std::string id = p.id;
+    if (sn.signals.count(id)) continue;  // another program of the same signal: the first is started
+    sn.signals[id] = net.add_signal(std::move(p));
+    sn.signal_links.emplace_back();
+  }
+
+  // Connections between normal edges; their junction lanes, through both stages.
+  std::unordered_map<std::string, std::string> internal_next;  // internal lane -> second-stage lane
+  for (pugi::xml_node c : root.children("connection")) {
+    const std::string from = c.attribute("from").value();
+    if (!from.empty() && from[0] == ':' && !c.attribute("via").empty())
+      internal_next[from + "_" + c.attribute("fromLane").value()] = c.attribute("via").value();
+  }
+  std::unordered_map<std::string, ConnectionId> by_via;  // first-stage junction lane -> connection
+  for (pugi::xml_node c : root.children("connection")) {
+    XmlAttrs a(f, c, sink);
+    const std::string from = a.str("from"), to = a.str("to");
+    if (from.empty() || to.empty() || from[0] == ':') continue;
+    const auto fe = sn.edges.find(from), te = sn.edges.find(to);
+    if (fe == sn.edges.end() || te == sn.edges.end()) {
+      if (fe == sn.edges.end())
+        sink.error(f.at(c, fmt::format("connection from edge '{}', which does not exist", from)));
+      else
+        sink.error(f.at(c, fmt::format("connection to edge '{}', which does not exist", to)));
+      continue;
+    }
+    const int fl = a.integer_or("fromLane", 0), tl = a.integer_or("toLane", 0);
+    const Link& fl_link = net.link(fe->second);
+    const Link& tl_link = net.link(te->second);
+    if (fl < 0 || fl >= static_cast<int>(fl_link.lanes.size()) || tl < 0 || tl >= static_cast<int>(tl_link.lanes.size())) {
+      sink.error(f.at(c, fmt::format("connection {}_{} -> {}_{}: that lane does not exist ('{}' has {} lanes, '{}' {})",
+                                     from, fl, to, tl, from, fl_link.lanes.size(), to, tl_link.lanes.size())));
+      continue;
+    }
+    LaneId via;
+    const std::string via_id = a.str_or("via", "");
+    if (!via_id.empty()) {
+      const auto it = sn.lanes.find(via_id);
+      if (it == sn.lanes.end()) {
+        sink.error(f.at(c, fmt::format("connection {}_{} -> {}_{}: via lane '{}' does not exist", from, fl, to, tl, via_id)));
+        continue;
+      }
+      via = it->second;
+      // the second stage, if any, adds its length
+      if (const auto nx = internal_next.find(via_id); nx != internal_next.end() && internal_length.count(nx->second))
+        net.lane(via).length += internal_length[nx->second];
+    }
+    std::optional<StopLine> stop;
+    const std::string tl_id = a.str_or("tl", "");
+    if (!tl_id.empty()) {
+      const auto it = sn.signals.find(tl_id);
+      if (it == sn.signals.end()) {
+        sink.error(f.at(c, fmt::format("connection {}_{} -> {}_{}: tlLogic '{}' does not exist", from, fl, to, tl, tl_id)));
+        continue;
+      }
+      const int index = a.integer_or("linkIndex", -1);
+      if (index < 0) sink.error(f.at(c, fmt::format("connection with tl '{}' has no linkIndex >= 0", tl_id)));
+      stop = StopLine{it->second, std::max(index, 0)};
+      const NodeId j = fl_link.to;
+      if (j.valid()) net.nodes[j.index()].signal = it->second;
+    }
+    const std::string dir = a.str_or("dir", "s");
+    const ConnectionId cid = net.connect(fl_link.lanes[static_cast<std::size_t>(fl)],
+                                         tl_link.lanes[static_cast<std::size_t>(tl)], dir.empty() ? 's' : dir[0], stop, via);
+    const std::string state = a.str_or("state", "M");
+    net.connections[cid.index()].state = state.empty() ? 'M' : state[0];
+    if (stop) sn.signal_links[stop->signal.index()].push_back(cid);
+    if (via.valid()) by_via[via_id] = cid;
+  }
+  for (const auto& [id, s] : sn.signals) check_link_indices(f, root, sn, s, sink);
+
+  // Right of way: request k of a junction is the connection through its k-th internal lane;
+  // response bit j (written from the last link to the first) says it yields to link j.
+  for (pugi::xml_node j : root.children("junction")) {
+    if (std::string(j.attribute("type").value()) == "internal") continue;
+    const std::vector<std::string> internal = words(j.attribute("intLanes").value());
+    for (pugi::xml_node r : j.children("request")) {
+      XmlAttrs a(f, r, sink);
+      const int k = a.integer_or("index", -1);
+      const std::string response = a.str("response");
+      if (k < 0 || k >= static_cast<int>(internal.size()) || response.size() != internal.size()) {
+        sink.error(f.at(r, fmt::format("junction '{}': request {} does not match its {} internal lanes",
+                                       j.attribute("id").value(), k, internal.size())));
+        continue;
+      }
+      const auto me = by_via.find(internal[static_cast<std::size_t>(k)]);
+      if (me == by_via.end()) continue;
+      const std::size_t n = response.size();
+      for (std::size_t q = 0; q < n; ++q) {
+        if (response[n - 1 - q] != '1') continue;
+        const auto foe = by_via.find(internal[q]);
+        if (foe != by_via.end()) net.connections[me->second.index()].foes.push_back(foe->second);
+      }
+    }
+  }
+  sink.throw_if_any();
+  return sn;
+}
+
+}  // namespace psim

@@ -1,0 +1,79 @@
+#include "io/xml_file.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <fmt/format.h>
+#include <fstream>
+#include <sstream>
+
+namespace psim {
+
+XmlFile::XmlFile(std::string path) : path_(std::move(path)) {
+  std::ifstream in(path_, std::ios::binary);
+  if (!in) throw InputError(Diagnostic{path_, 0, 0, "cannot open the file", ""});
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  const std::string text = ss.str();
+  line_starts_.push_back(0);
+  for (std::size_t k = 0; k < text.size(); ++k)
+    if (text[k] == '\n') line_starts_.push_back(k + 1);
+  const pugi::xml_parse_result r = doc_.load_buffer(text.data(), text.size(), pugi::parse_default, pugi::encoding_utf8);
+  if (!r)
+    throw InputError(Diagnostic{path_, line_at(static_cast<std::size_t>(r.offset)), 0,
+                                fmt::format("malformed XML: {}", r.description()), ""});
+  if (!doc_.document_element()) throw InputError(Diagnostic{path_, 1, 0, "the file has no XML element", ""});
+}
+
+int XmlFile::line_at(std::size_t offset) const {
+  const auto it = std::upper_bound(line_starts_.begin(), line_starts_.end(), offset);
+  return static_cast<int>(it - line_starts_.begin());
+}
+
+std::string XmlAttrs::str(const char* name) const {
+  const pugi::xml_attribute a = node_.attribute(name);
+  if (a.empty()) {
+    sink_.error(file_.at(node_, fmt::format("<{}> has no attribute '{}'", node_.name(), name)));
+    return "";
+  }
+  return a.value();
+}
+
+std::string XmlAttrs::str_or(const char* name, const std::string& fallback) const {
+  const pugi::xml_attribute a = node_.attribute(name);
+  return a.empty() ? fallback : std::string(a.value());
+}
+
+double XmlAttrs::num(const char* name) const {
+  const pugi::xml_attribute a = node_.attribute(name);
+  if (a.empty()) {
+    sink_.error(file_.at(node_, fmt::format("<{}> has no attribute '{}'", node_.name(), name)));
+    return 0.0;
+  }
+  return num_or(name, 0.0);
+}
+
+double XmlAttrs::num_or(const char* name, double fallback) const {
+  const pugi::xml_attribute a = node_.attribute(name);
+  if (a.empty()) return fallback;
+  const std::string_view s = a.value();
+  double v = 0.0;
+  const auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+  if (ec != std::errc() || p != s.data() + s.size() || !std::isfinite(v)) {
+    sink_.error(file_.at(node_, fmt::format("<{}> attribute {}=\"{}\" is not a number", node_.name(), name, s)));
+    return fallback;
+  }
+  return v;
+}
+
+int XmlAttrs::integer_or(const char* name, int fallback) const {
+  const double v = num_or(name, fallback);
+  if (v != std::floor(v)) {
+    sink_.error(file_.at(node_, fmt::format("<{}> attribute {}=\"{}\" is not an integer", node_.name(), name,
+                                            node_.attribute(name).value())));
+    return fallback;
+  }
+  return static_cast<int>(v);
+}
+
+}  // namespace psim

@@ -1,0 +1,52 @@
+// An XML input file held in memory with pugixml, and the file:line of every element, so that
+// readers of SUMO files can name the place of each problem (issue 6, "What must hold").
+#pragma once
+#include <pugixml.hpp>
+#include <string>
+#include <vector>
+
+#include "core/diag.hpp"
+
+namespace psim {
+
+class XmlFile {
+ public:
+  // Throws InputError (file:line) if the file cannot be read or is not well-formed XML.
+  explicit XmlFile(std::string path);
+  XmlFile(const XmlFile&) = delete;
+  XmlFile& operator=(const XmlFile&) = delete;
+
+  const std::string& path() const { return path_; }
+  pugi::xml_node root() const { return doc_.document_element(); }
+  int line_of(const pugi::xml_node& n) const { return line_at(static_cast<std::size_t>(n.offset_debug())); }
+  Diagnostic at(const pugi::xml_node& n, std::string message, std::string hint = "") const {
+    return {path_, line_of(n), 0, std::move(message), std::move(hint)};
+  }
+
+ private:
+  int line_at(std::size_t offset) const;
+  std::string path_;
+  pugi::xml_document doc_;
+  std::vector<std::size_t> line_starts_;  // byte offset of each line's first character
+};
+
+// Typed attribute reading with the place of the element in every error.
+class XmlAttrs {
+ public:
+  XmlAttrs(const XmlFile& file, pugi::xml_node node, DiagnosticSink& sink) : file_(file), node_(node), sink_(sink) {}
+  bool has(const char* name) const { return !node_.attribute(name).empty(); }
+  // A required string attribute; records an error and returns "" when it is missing.
+  std::string str(const char* name) const;
+  std::string str_or(const char* name, const std::string& fallback) const;
+  // A number; records an error naming the attribute and its text when it is not one.
+  double num(const char* name) const;
+  double num_or(const char* name, double fallback) const;
+  int integer_or(const char* name, int fallback) const;
+
+ private:
+  const XmlFile& file_;
+  pugi::xml_node node_;
+  DiagnosticSink& sink_;
+};
+
+}  // namespace psim
