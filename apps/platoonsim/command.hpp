@@ -27,6 +27,7 @@ Handler setup_equilibrium(CLI::App& sub);
 Handler setup_reproduce(CLI::App& sub);
 Handler setup_run(CLI::App& sub);
 Handler setup_sweep(CLI::App& sub);
+Handler setup_export_sumo(CLI::App& sub);
 
 // Flags shared by the commands that simulate: the class file, overrides and the preset.
 struct ClassOptions {

@@ -14,7 +14,9 @@ const std::vector<Command>& commands() {
       {"models", "list car-following models, presets, parameters and vehicle classes", setup_models},
       {"discharge", "queue discharge at a signal: free road or red light downstream (SPEC 3)", setup_discharge},
       {"equilibrium", "equilibrium headways, flows and f(lambda) curves (eqs. 6, 14-16)", setup_equilibrium},
-      {"run", "run one network scenario (TOML): signals, lane changes, OD demand, trip statistics", setup_run},
+      {"run", "run one network scenario (TOML) or SUMO configuration (.sumocfg): trip statistics", setup_run},
+      {"export-sumo", "write a network scenario as SUMO plain XML and routes, for netconvert and sumo",
+       setup_export_sumo},
       {"sweep", "run a sweep file (TOML) on threads, or on MPI ranks under mpirun", setup_sweep},
       {"reproduce", "the paper's experiments: Table 2 under both presets, equilibrium table", setup_reproduce},
   };

@@ -1,5 +1,6 @@
 // Small string helpers.
 #pragma once
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,14 @@ inline std::vector<std::string> split_list(const std::string& s, char sep) {
     else if (c != ' ') parts.back() += c;
   }
   return parts;
+}
+
+// "a  b\tc" -> {"a", "b", "c"}: the whitespace-separated words (SUMO's lists of ids).
+inline std::vector<std::string> split_words(const std::string& s) {
+  std::vector<std::string> out;
+  std::istringstream in(s);
+  for (std::string w; in >> w;) out.push_back(w);
+  return out;
 }
 
 }  // namespace psim

@@ -144,8 +144,8 @@ NetworkRunResult run_sumo_scenario(const SumoScenario& s, const SumoRunOptions& 
     }
     const SumoVType& vt = s.demand.types[type];
     auto error = [&](std::string msg) { sink.error({v->file, v->line, 0, std::move(msg), ""}); };
-    std::vector<std::string> edges = v->edges;
-    if (edges.empty()) {
+    const std::vector<std::string>* edges = &v->edges;
+    if (edges->empty()) {
       const LinkId* from = s.net.edge(v->from);
       const LinkId* to = s.net.edge(v->to);
       if (!from || !to) {
@@ -161,10 +161,10 @@ NetworkRunResult run_sumo_scenario(const SumoScenario& s, const SumoRunOptions& 
         error(fmt::format("trip '{}': edge '{}' cannot be reached from '{}'", v->id, v->to, v->from));
         continue;
       }
-      edges = cached;
+      edges = &cached;
     }
     RouteId route;
-    const auto key = std::make_pair(edges, vt.vclass);
+    const auto key = std::make_pair(*edges, vt.vclass);
     if (const auto it = routes.find(key); it != routes.end()) {
       route = it->second;
     } else {
@@ -172,7 +172,7 @@ NetworkRunResult run_sumo_scenario(const SumoScenario& s, const SumoRunOptions& 
       r.id = fmt::format("route{}", routes.size());
       r.vclass = vt.vclass;
       bool ok = true;
-      for (const std::string& e : edges) {
+      for (const std::string& e : *edges) {
         const LinkId* l = s.net.edge(e);
         if (!l) {
           error(fmt::format("vehicle '{}': route edge '{}' does not exist", v->id, e));

@@ -341,6 +341,8 @@ class Builder {
       if (s.all_red > 0.0) prog.phases.push_back({s.all_red, red});
     }
     signal_of_[s.node] = out_.net.add_signal(std::move(prog));
+    for (Node& nd : out_.net.nodes)
+      if (nd.id == s.node) nd.signal = signal_of_[s.node];
   }
 
   void connections() {

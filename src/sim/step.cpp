@@ -184,9 +184,9 @@ void World::integrate_and_move() {
     std::size_t passed = 0;
     while (passed < order.size() && veh_.x[order[passed].index()] > net_.lanes[l].length) ++passed;
     if (passed == 0) continue;
-    std::vector<VehicleId> moving(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(passed));
+    moving_.assign(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(passed));
     order.erase(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(passed));
-    for (const VehicleId i : moving) {
+    for (const VehicleId i : moving_) {
       const std::size_t n = i.index();
       LaneId lane(static_cast<int>(l));
       double x = veh_.x[n];

@@ -313,6 +313,7 @@ class World {
   std::vector<PlatoonEvent> plat_events_;
   std::vector<PlatoonCrossing> plat_crossings_;
   std::vector<VehicleId> lc_candidates_;  // this step's (kept to reuse its memory)
+  std::vector<VehicleId> moving_;         // this step's vehicles past a lane end (reused)
 };
 
 // Inline: the common case (a vehicle ahead on the same lane, no obstacle) is a subtraction.

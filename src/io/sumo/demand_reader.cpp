@@ -2,21 +2,13 @@
 
 #include <cmath>
 #include <fmt/format.h>
-#include <sstream>
-
 #include "core/rng.hpp"
+#include "core/strings.hpp"
 #include "io/sumo/vclass.hpp"
 
 namespace psim {
 
 namespace {
-
-std::vector<std::string> words(const std::string& s) {
-  std::vector<std::string> out;
-  std::istringstream in(s);
-  for (std::string w; in >> w;) out.push_back(w);
-  return out;
-}
 
 // SUMO's defaults for a passenger car (vType defaults of SUMO 1.15).
 constexpr double kDefaultAccel = 2.6, kDefaultDecel = 4.5, kDefaultEmergency = 9.0, kDefaultSigma = 0.5;
@@ -66,12 +58,14 @@ SumoVType read_vtype(const XmlFile& f, pugi::xml_node n, DiagnosticSink& sink, W
   } else {
     sink.error(f.at(n, fmt::format("vType '{}': unknown vClass '{}'", t.id, t.vclass_name)));
   }
-  for (const char* k : {"speedFactor", "speedDev"})
-    if (a.has(k))
-      warnings.warn(std::string("vType ") + k,
-                    f.at(n, fmt::format("vType '{}': {} is not simulated: every vehicle drives at most at the speed "
-                                        "limit and maxSpeed",
-                                        t.id, k)));
+  // SUMO draws a speed factor per vehicle (passenger default: mean 1, deviation 0.1)
+  const bool fixed_speed = a.num_or("speedDev", 0.1) == 0.0 && a.str_or("speedFactor", "1") == "1";
+  if (!fixed_speed)
+    warnings.warn("speed factor",
+                  f.at(n, fmt::format("vType '{}': the speed factor distribution (speedFactor, speedDev; SUMO's "
+                                      "default deviation 0.1) is not simulated: every vehicle drives at most at the "
+                                      "speed limit and maxSpeed",
+                                      t.id)));
   for (const char* k : {"laneChangeModel", "latAlignment", "minGapLat", "maxSpeedLat"})
     if (a.has(k))
       warnings.warn(std::string("vType ") + k,
@@ -146,7 +140,7 @@ void read_sumo_demand(const XmlFile& f, SumoDemand& d, DiagnosticSink& sink, War
   auto route_of = [&](pugi::xml_node n, SumoVehicle& v) {
     XmlAttrs a(f, n, sink);
     if (pugi::xml_node r = n.child("route")) {
-      v.edges = words(r.attribute("edges").value());
+      v.edges = split_words(r.attribute("edges").value());
       if (v.edges.empty()) sink.error(f.at(r, "<route> has no edges"));
     } else if (a.has("route")) {
       const std::string id = a.str("route");
@@ -196,7 +190,7 @@ void read_sumo_demand(const XmlFile& f, SumoDemand& d, DiagnosticSink& sink, War
         add_vtype(d, std::move(vt), f, t, sink);
       }
       if (a.has("vTypes"))
-        for (const std::string& m : words(a.str("vTypes"))) {
+        for (const std::string& m : split_words(a.str("vTypes"))) {
           const auto it = d.type_index.find(m);
           if (it == d.type_index.end()) sink.error(f.at(n, fmt::format("vTypeDistribution '{}': vType '{}' is not defined", id, m)));
           else members.emplace_back(it->second, 1.0);
@@ -207,7 +201,7 @@ void read_sumo_demand(const XmlFile& f, SumoDemand& d, DiagnosticSink& sink, War
       d.distributions[id] = std::move(members);
     } else if (name == "route") {
       const std::string id = a.str("id");
-      d.routes[id] = words(a.str("edges"));
+      d.routes[id] = split_words(a.str("edges"));
       if (d.routes[id].empty()) sink.error(f.at(n, fmt::format("route '{}' has no edges", id)));
     } else if (name == "vehicle" || name == "trip") {
       SumoVehicle v;

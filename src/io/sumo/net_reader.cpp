@@ -2,25 +2,19 @@
 
 #include <algorithm>
 #include <fmt/format.h>
-#include <sstream>
+#include <cstdio>
 #include <unordered_set>
 
+#include "core/strings.hpp"
 #include "io/sumo/vclass.hpp"
 
 namespace psim {
 
 namespace {
 
-std::vector<std::string> words(const std::string& s) {
-  std::vector<std::string> out;
-  std::istringstream in(s);
-  for (std::string w; in >> w;) out.push_back(w);
-  return out;
-}
-
 std::vector<Point> parse_shape(const std::string& s) {
   std::vector<Point> pts;
-  for (const std::string& w : words(s)) {
+  for (const std::string& w : split_words(s)) {
     Point p;
     if (std::sscanf(w.c_str(), "%lf,%lf", &p.x, &p.y) == 2) pts.push_back(p);
   }
@@ -249,7 +243,7 @@ SumoNetwork read_sumo_net(const XmlFile& f, WarningLog& warnings) {
   // response bit j (written from the last link to the first) says it yields to link j.
   for (pugi::xml_node j : root.children("junction")) {
     if (std::string(j.attribute("type").value()) == "internal") continue;
-    const std::vector<std::string> internal = words(j.attribute("intLanes").value());
+    const std::vector<std::string> internal = split_words(j.attribute("intLanes").value());
     for (pugi::xml_node r : j.children("request")) {
       XmlAttrs a(f, r, sink);
       const int k = a.integer_or("index", -1);

@@ -1,0 +1,184 @@
+#include "exp/sumo_export.hpp"
+
+#include <cmath>
+#include <fmt/format.h>
+#include <pugixml.hpp>
+#include <sstream>
+
+#include "exp/network_scenario.hpp"
+#include "net/build.hpp"
+
+namespace psim {
+
+namespace {
+
+std::string num(double v) { return fmt::format("{:.6g}", v); }
+
+std::string save(const pugi::xml_document& doc) {
+  std::ostringstream os;
+  doc.save(os, "    ", pugi::format_default, pugi::encoding_utf8);
+  return os.str();
+}
+
+pugi::xml_node root_of(pugi::xml_document& doc, const char* name) {
+  auto decl = doc.append_child(pugi::node_declaration);
+  decl.append_attribute("version") = "1.0";
+  decl.append_attribute("encoding") = "UTF-8";
+  return doc.append_child(name);
+}
+
+void set(pugi::xml_node n, const char* k, const std::string& v) { n.append_attribute(k) = v.c_str(); }
+
+// A class as a SUMO vType: Krauss or IDM with our parameter values, no speed deviation.
+void add_vtype(pugi::xml_node routes, const VehicleClass& c) {
+  pugi::xml_node t = routes.append_child("vType");
+  set(t, "id", c.name);
+  const auto& p = c.params;
+  if (c.model_name == "krauss") {
+    set(t, "carFollowModel", "Krauss");
+    set(t, "sigma", num(p.at("sigma")));
+  } else if (c.model_name == "idm") {
+    set(t, "carFollowModel", "IDM");
+    set(t, "delta", num(p.at("delta")));
+  } else {
+    throw InputError(fmt::format("class '{}' uses model '{}', which SUMO does not have; export classes of model "
+                                 "krauss or idm (--classes FILE)",
+                                 c.name, c.model_name));
+  }
+  set(t, "accel", num(p.at("a_max")));
+  set(t, "decel", num(p.at("b")));
+  set(t, "emergencyDecel", num(p.at("b_max")));
+  set(t, "tau", num(p.at("tau")));
+  set(t, "minGap", num(p.at("g_min")));
+  set(t, "maxSpeed", num(p.at("v_max")));
+  set(t, "length", num(c.length));
+  set(t, "speedFactor", "1");
+  set(t, "speedDev", "0");
+}
+
+}  // namespace
+
+void export_sumo(const ScenarioSpec& spec, const ClassTable& classes, const SumoExportOptions& opt, OutputDir& out) {
+  const BuiltNetwork built = build_network(spec.network);
+  const Network& net = built.net;
+  const std::string name = spec.name;
+
+  // Nodes and edges, with our lengths (netconvert keeps a given length).
+  pugi::xml_document nodes, edges, cons, tll;
+  pugi::xml_node nr = root_of(nodes, "nodes"), er = root_of(edges, "edges"), cr = root_of(cons, "connections"),
+                 tr = root_of(tll, "tlLogics");
+  for (const Node& nd : net.nodes) {
+    pugi::xml_node n = nr.append_child("node");
+    set(n, "id", nd.id);
+    set(n, "x", num(nd.x));
+    set(n, "y", num(nd.y));
+    set(n, "type", nd.kind == NodeKind::kTrafficLight ? "traffic_light" : "priority");
+    if (nd.kind == NodeKind::kTrafficLight) set(n, "tl", net.signals[nd.signal.index()].id);
+  }
+  for (const Link& l : net.links) {
+    if (l.internal) continue;
+    pugi::xml_node e = er.append_child("edge");
+    set(e, "id", l.id);
+    set(e, "from", net.nodes[l.from.index()].id);
+    set(e, "to", net.nodes[l.to.index()].id);
+    set(e, "numLanes", std::to_string(l.lanes.size()));
+    set(e, "speed", num(net.lane(l.lanes.front()).speed_limit));
+    set(e, "length", num(net.link_length(LinkId(static_cast<int>(&l - net.links.data())))));
+  }
+  // Signal programs first (netconvert reads a .tll.xml in order), then the lane connections;
+  // the signalled ones carry our link index in the .tll.xml.
+  for (const SignalProgram& p : net.signals) {
+    pugi::xml_node t = tr.append_child("tlLogic");
+    set(t, "id", p.id);
+    set(t, "type", "static");
+    set(t, "programID", "0");
+    set(t, "offset", num(p.offset));
+    for (const SignalPhase& ph : p.phases) {
+      pugi::xml_node x = t.append_child("phase");
+      set(x, "duration", num(ph.duration));
+      set(x, "state", ph.state);
+    }
+  }
+
+  for (const Connection& c : net.connections) {
+    const Lane& from = net.lane(c.from);
+    if (net.link(from.link).internal) continue;
+    const Lane& to = net.lane(c.to);
+    for (pugi::xml_node root : {cr, tr}) {
+      if (root == tr && !c.stop) continue;
+      pugi::xml_node x = root.append_child("connection");
+      set(x, "from", net.link(from.link).id);
+      set(x, "to", net.link(to.link).id);
+      set(x, "fromLane", std::to_string(from.index));
+      set(x, "toLane", std::to_string(to.index));
+      if (root == tr) {
+        set(x, "tl", net.signals[c.stop->signal.index()].id);
+        set(x, "linkIndex", std::to_string(c.stop->link_index));
+      }
+    }
+  }
+  // The demand: the scenario's trips with the class each one has at this share.
+  World world(net, classes, SimConfig::with_dt(spec.dt));
+  const std::vector<Trip> trips = make_trips(spec, built, world);
+  const double share = opt.share >= 0.0 ? opt.share : spec.share;
+  const ClassId base = classes.find(spec.base_class);
+  const ClassId equipped = classes.find(opt.equipped_class.empty() ? spec.equipped_class : opt.equipped_class);
+  pugi::xml_document rou;
+  pugi::xml_node rr = root_of(rou, "routes");
+  std::vector<ClassId> cls;  // per trip
+  bool any_equipped = false;
+  for (const Trip& t : trips) {
+    const double s = t.share >= 0.0 ? t.share : share;
+    cls.push_back(t.u * 100.0 < s ? equipped : base);
+    any_equipped = any_equipped || cls.back() != base;
+  }
+  add_vtype(rr, classes[base]);
+  if (any_equipped) add_vtype(rr, classes[equipped]);
+  for (const Trip& t : trips) {
+    const ClassId c = cls[static_cast<std::size_t>(t.id)];
+    pugi::xml_node v = rr.append_child("vehicle");
+    set(v, "id", std::to_string(t.id));
+    set(v, "type", classes[c].name);
+    set(v, "depart", fmt::format("{:.2f}", static_cast<double>(t.depart) * spec.dt));
+    set(v, "departLane", "best");
+    set(v, "departSpeed", "max");
+    std::string route;
+    for (LinkId l : world.routes()[t.route.index()].links) route += (route.empty() ? "" : " ") + net.link(l).id;
+    set(v.append_child("route"), "edges", route);
+  }
+
+  // netconvert: keep our lengths, link indices and programs; no turn-speed limit, no
+  // turnarounds, no junction joining (as our builder).
+  pugi::xml_document ncfg;
+  pugi::xml_node nc = ncfg.append_child("configuration");
+  auto opt_of = [&](pugi::xml_node sec, const char* k, const std::string& v) { set(sec.append_child(k), "value", v); };
+  pugi::xml_node in = nc.append_child("input");
+  opt_of(in, "node-files", name + ".nod.xml");
+  opt_of(in, "edge-files", name + ".edg.xml");
+  opt_of(in, "connection-files", name + ".con.xml");
+  opt_of(in, "tllogic-files", name + ".tll.xml");
+  opt_of(nc.append_child("output"), "output-file", name + ".net.xml");
+  pugi::xml_node proc = nc.append_child("processing");
+  opt_of(proc, "no-turnarounds", "true");
+  opt_of(proc, "offset.disable-normalization", "true");
+  pugi::xml_node junc = nc.append_child("junctions");
+  opt_of(junc, "junctions.limit-turn-speed", "-1");
+  pugi::xml_document scfg;
+  pugi::xml_node sc = scfg.append_child("configuration");
+  pugi::xml_node sin = sc.append_child("input");
+  opt_of(sin, "net-file", name + ".net.xml");
+  opt_of(sin, "route-files", name + ".rou.xml");
+  pugi::xml_node time = sc.append_child("time");
+  opt_of(time, "end", num(spec.end));
+  opt_of(time, "step-length", num(spec.dt));
+
+  out.write(name + ".nod.xml", save(nodes));
+  out.write(name + ".edg.xml", save(edges));
+  out.write(name + ".con.xml", save(cons));
+  out.write(name + ".tll.xml", save(tll));
+  out.write(name + ".rou.xml", save(rou));
+  out.write(name + ".netccfg", save(ncfg));
+  out.write("run.sumocfg", save(scfg));
+}
+
+}  // namespace psim

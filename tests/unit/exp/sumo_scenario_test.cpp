@@ -1,0 +1,159 @@
+// SUMO input (issue 6): the reader on a hand-written network, the demand of a flow, lane
+// permissions, and the errors that name the file and line.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "exp/sumo_scenario.hpp"
+
+namespace psim {
+namespace {
+
+namespace fs = std::filesystem;
+const fs::path kData = fs::path(PSIM_SOURCE_DIR) / "tests/data/sumo";
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// A copy of the tiny scenario in a scratch folder, with `edit` applied to one of its files.
+fs::path edited_copy(const std::string& name, const std::string& file, const std::string& from, const std::string& to) {
+  const fs::path dir = fs::temp_directory_path() / ("psim_sumo_" + std::to_string(::getpid())) / name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  for (const char* f : {"tiny.net.xml", "tiny.rou.xml", "tiny.sumocfg"}) {
+    std::string text = slurp(kData / f);
+    if (f == file) {
+      const auto p = text.find(from);
+      EXPECT_NE(p, std::string::npos) << from;
+      text.replace(p, from.size(), to);
+    }
+    std::ofstream(dir / f) << text;
+  }
+  return dir / "tiny.sumocfg";
+}
+
+// The message of the InputError that loading (or, for routes, starting the run) throws.
+std::string load_error(const fs::path& cfg) {
+  try {
+    SumoRunOptions opt;
+    opt.end = 1.0;
+    run_sumo_scenario(load_sumo_scenario(cfg.string()), opt);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(SumoScenario, ReadsTheNetworkAsWritten) {
+  const SumoScenario s = load_sumo_scenario((kData / "tiny.sumocfg").string());
+  const Network& net = s.net.net;
+  ASSERT_EQ(s.net.edges.size(), 2u);
+  const Link& a = net.link(*s.net.edge("a"));
+  ASSERT_EQ(a.lanes.size(), 2u);
+  EXPECT_EQ(net.lane(a.lanes[0]).id, "a_0");
+  EXPECT_DOUBLE_EQ(net.lane(a.lanes[0]).length, 200.0);
+  EXPECT_DOUBLE_EQ(net.lane(a.lanes[1]).speed_limit, 13.89);
+  // a_0 is a bus lane
+  EXPECT_EQ(net.lane(a.lanes[1]).allow, kAllVClasses);
+  EXPECT_NE(net.lane(a.lanes[0]).allow, kAllVClasses);
+  // both lanes of a cross the junction on 5 m junction lanes, under signal J1, link 0 and 1
+  for (int q = 0; q < 2; ++q) {
+    const Connection& c = net.connection(net.lane(a.lanes[static_cast<std::size_t>(q)]).out.front());
+    ASSERT_TRUE(c.stop.has_value());
+    EXPECT_EQ(c.stop->link_index, q);
+    EXPECT_DOUBLE_EQ(net.lane(c.via).length, 5.0);
+  }
+  ASSERT_EQ(net.signals.size(), 1u);
+  EXPECT_DOUBLE_EQ(net.signals[0].cycle(), 60.0);
+  // response "01" of request 1: link 1 yields to link 0
+  const Connection& c1 = net.connection(net.lane(a.lanes[1]).out.front());
+  ASSERT_EQ(c1.foes.size(), 1u);
+  EXPECT_EQ(c1.foes.front(), net.lane(a.lanes[0]).out.front());
+  // the flow: 360 veh/h from 0 to 100 s is one every 10 s, 10 vehicles; and the bus
+  EXPECT_EQ(s.demand.vehicles.size(), 11u);
+  // the bus stop is warned about with its line
+  const std::string w = s.warnings.format();
+  EXPECT_NE(w.find("tiny.rou.xml:8: warning: <stop> is not simulated"), std::string::npos) << w;
+}
+
+TEST(SumoScenario, RunsEveryVehicleAndKeepsCarsOffTheBusLane) {
+  const SumoScenario s = load_sumo_scenario((kData / "tiny.sumocfg").string());
+  const NetworkRunResult r = run_sumo_scenario(s, {});
+  EXPECT_EQ(r.inserted, 11u);
+  EXPECT_EQ(r.arrived, 11u);
+  EXPECT_EQ(r.collisions, 0);
+  for (const TripRecord& t : r.trips)
+    if (t.name != "bus1") EXPECT_EQ(t.depart_lane, "a_1") << t.name;
+  // The first car drives alone through the green: Krauss with sigma 0 and the Euler update
+  // accelerates by 2.6 m/s per 1 s step up to 13.89 m/s and moves v(t+1) each step; it
+  // enters with its tail at the start (front at 5 m) and leaves when its front passes
+  // 505 m, so it arrives after the first k steps whose speeds add up to more than 500 m.
+  double v = 0.0, d = 0.0;
+  int k = 0;
+  while (d <= 500.0) {
+    v = std::min(v + 2.6, 13.89);
+    d += v;
+    ++k;
+  }
+  const auto first = std::find_if(r.trips.begin(), r.trips.end(), [](const TripRecord& t) { return t.name == "f.0"; });
+  ASSERT_NE(first, r.trips.end());
+  EXPECT_DOUBLE_EQ(first->travel_time, k);
+  EXPECT_NEAR(first->route_length, 500.0 + (d - 500.0), 1e-6);
+  // vehicles that reach the line in the red wait: someone has waiting time
+  double waiting = 0.0;
+  for (const TripRecord& t : r.trips) waiting += t.waiting;
+  EXPECT_GT(waiting, 0.0);
+}
+
+TEST(SumoScenario, BadInputNamesTheFileAndLine) {
+  struct Case {
+    const char* file;
+    const char* from;
+    const char* to;
+    const char* expect;
+  };
+  const std::vector<Case> cases = {
+      {"tiny.net.xml", "<edge id=\"b\" from=\"J1\"", "<edge id=\"b\" from=\"J1\" <", "tiny.net.xml:15: error: malformed XML"},
+      {"tiny.rou.xml", "<route edges=\"a b\"/>", "<route edges=\"a x\"/>",
+       "tiny.rou.xml:6: error: vehicle 'bus1': route edge 'x' does not exist"},
+      {"tiny.net.xml", "fromLane=\"1\" toLane=\"0\" via", "fromLane=\"1\" toLane=\"3\" via",
+       "tiny.net.xml:29: error: connection a_1 -> b_3: that lane does not exist"},
+      {"tiny.net.xml", "<phase duration=\"30\" state=\"rr\"/>", "<phase duration=\"30\" state=\"r\"/>",
+       "tiny.net.xml:20: error: phase state 'r' has 1 characters, the program's first phase 2"},
+      {"tiny.rou.xml", "sigma=\"0\" length=\"5\"", "sigma=\"0\" carFollowModel=\"W99\" length=\"5\"",
+       "tiny.rou.xml:3: error: vType 'car': car-following model 'W99' is not supported"},
+      {"tiny.sumocfg", "tiny.rou.xml", "missing.rou.xml", "tiny.sumocfg:5: error: route-files: file"},
+  };
+  int k = 0;
+  for (const Case& c : cases) {
+    const std::string msg = load_error(edited_copy("case" + std::to_string(k++), c.file, c.from, c.to));
+    EXPECT_NE(msg.find(c.expect), std::string::npos) << "expected '" << c.expect << "' in: " << msg;
+  }
+}
+
+TEST(SumoScenario, FcdRecordsPositionsOnTheLaneShapes) {
+  const SumoScenario s = load_sumo_scenario((kData / "tiny.sumocfg").string());
+  std::ostringstream fcd;
+  SumoRunOptions opt;
+  opt.fcd = &fcd;
+  opt.end = 3.0;
+  run_sumo_scenario(s, opt);
+  const std::string x = fcd.str();
+  // f.0 enters at t = 0 with its front at 5 m of a_1 (shape y = -1.6, heading east: 90 degrees)
+  EXPECT_NE(x.find("<timestep time=\"1.00\">"), std::string::npos) << x;
+  EXPECT_NE(x.find("id=\"f.0\" x=\"7.60\" y=\"-1.60\" angle=\"90.00\" type=\"car\" speed=\"2.60\" pos=\"7.60\" "
+                   "lane=\"a_1\""),
+            std::string::npos)
+      << x;
+  EXPECT_NE(x.rfind("</fcd-export>"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace psim
