@@ -91,6 +91,9 @@ struct Connection {
   // is minor (the 'm' state, or a signal showing 'g' or 'o').
   char state = 'M';
   std::vector<ConnectionId> foes;
+  // m along the junction lane where a minor vehicle waits for its foes (SUMO's internal
+  // junction, where left turners wait inside the junction); < 0: it waits at the stop line.
+  double wait = -1.0;
   LaneId next() const { return via.valid() ? via : to; }
 };
 

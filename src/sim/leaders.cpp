@@ -34,6 +34,15 @@ double World::wall_on(VehicleId i, LaneId l) const {
   return c.valid() || leaves ? kNoGap : net_.lane(l).length;
 }
 
+bool World::minor_now(const Connection& c) const {
+  if (c.foes.empty()) return false;
+  if (c.stop) {
+    const char s = signal_state_[c.stop->signal.index()][c.stop->link_index];
+    return s == 'g' || s == 'o';
+  }
+  return c.state != 'M' && c.state != 'O';
+}
+
 bool World::stop_line_blocks(const Connection& c, VehicleId i, double dist_to_line) const {
   const double v = veh_.v[i.index()];
   const double b = class_b_[veh_.cls[i.index()].index()];
@@ -42,47 +51,86 @@ bool World::stop_line_blocks(const Connection& c, VehicleId i, double dist_to_li
     const char s = signal_state_[c.stop->signal.index()][c.stop->link_index];
     // yellow: stop if the line can be reached at the comfortable deceleration b, else go
     if (is_stop_state(s)) return s != 'y' || can_stop;
-    if (s != 'g' && s != 'o') return false;  // a major green
-  } else if (c.state == 'M' || c.state == 'O') {
-    return false;
   }
-  // a minor movement: wait for the foes, unless the line can no longer be stopped at
-  return !c.foes.empty() && can_stop && must_yield(c, i, dist_to_line);
+  // a minor movement that waits at the line: for the foes, unless it can no longer stop
+  return c.wait < 0.0 && can_stop && minor_now(c) &&
+         must_yield(c, i, dist_to_line, c.via.valid() ? net_.lane(c.via).length : 0.0);
+}
+
+bool World::wait_point_blocks(const Connection& c, VehicleId i, double dist) const {
+  if (c.wait < 0.0 || dist < 0.0 || !minor_now(c)) return false;
+  const double v = veh_.v[i.index()];
+  const double b = class_b_[veh_.cls[i.index()].index()];
+  return v * v / (2.0 * b) <= dist && must_yield(c, i, dist, net_.lane(c.via).length - c.wait);
 }
 
 // Gap acceptance (a simplification of SUMO's approach windows): i waits while a foe vehicle
 // is inside the junction on a foe movement, or approaches a foe's line (not held by a red
-// signal) and would get there before i has cleared the junction, plus a safety margin.
-// A foe standing close behind its own leader is held there and does not count.
-bool World::must_yield(const Connection& c, VehicleId i, double dist_to_line) const {
+// signal) and would get there before i has cleared the junction, plus a safety margin. The
+// first vehicles of the foe's lane are looked at, and of the lanes feeding it when it is
+// short; a foe standing close behind its own leader is held there and does not count.
+bool World::must_yield(const Connection& c, VehicleId i, double dist, double rest) const {
   constexpr double kMargin = 1.0;      // s, accepted gap beyond the time to clear
   constexpr double kHorizon = 150.0;   // m, foe vehicles farther from their line are ignored
-  constexpr int kPerLane = 3;          // the first vehicles of each foe lane are looked at
+  constexpr int kPerLane = 3;          // the first vehicles of each lane are looked at
   const std::size_t n = i.index();
-  const std::size_t cls = veh_.cls[n].index();
-  const double cross = dist_to_line + (c.via.valid() ? net_.lane(c.via).length : 0.0) + veh_.length[n];
-  const double a = class_a_max_[cls], v = veh_.v[n];
-  const double t_clear = (std::sqrt(v * v + 2.0 * a * cross) - v) / a;
+  // time to cover d from speed v at acceleration a, up to the speed v_top
+  auto time_to = [](double d, double v, double a, double v_top) {
+    v_top = std::max(v_top, v);
+    const double t_top = (v_top - v) / a, d_top = 0.5 * (v + v_top) * t_top;
+    if (d <= d_top) return (std::sqrt(v * v + 2.0 * a * d) - v) / a;
+    return t_top + (d - d_top) / std::max(v_top, 0.1);
+  };
+  const double v_in = c.via.valid() ? net_.lane(c.via).speed_limit : net_.lane(c.from).speed_limit;
+  const double t_clear = time_to(dist + rest + veh_.length[n], veh_.v[n], class_a_max_[veh_.cls[n].index()],
+                                 std::min(v_in, class_v_max_[veh_.cls[n].index()]));
+  // whether vehicle j, d m before the foe's line, takes foe movement f at `pos` of its route
+  // on lane `lane`, and would be there too soon (1), does not count (0), or holds the lane (-1)
+  auto threat = [&](VehicleId j, LaneId lane, std::int32_t pos, double d, ConnectionId f) {
+    const std::size_t m = j.index();
+    const RouteId r = veh_.route[m];
+    ConnectionId takes;
+    if (r.valid() && !net_.link(net_.lane(lane).link).internal) {
+      const auto& at = plans_[r.index()].at;
+      if (static_cast<std::size_t>(pos) >= at.size()) return 0;
+      takes = at[static_cast<std::size_t>(pos)][static_cast<std::size_t>(net_.lane(lane).index)].conn;
+    } else {
+      bool leaves = false;
+      takes = next_connection(j, lane, pos, &leaves);
+    }
+    if (takes != f) return 0;
+    const double vj = veh_.v[m];
+    if (vj < 0.5 && veh_.gap[m] < 5.0) return -1;  // held behind its leader
+    const double t = time_to(d, vj, class_a_max_[veh_.cls[m].index()], net_.lane(lane).speed_limit);
+    return t < t_clear + kMargin ? 1 : -1;
+  };
   for (const ConnectionId f : c.foes) {
     const Connection& fc = net_.connection(f);
     if (fc.stop && is_stop_state(signal_state_[fc.stop->signal.index()][fc.stop->link_index])) continue;
     if (fc.via.valid() && !lane_order_[fc.via.index()].empty()) return true;
     const Lane& from = net_.lane(fc.from);
     const auto& order = lane_order_[fc.from.index()];
-    const int look = std::min<int>(kPerLane, static_cast<int>(order.size()));
-    for (int k = 0; k < look; ++k) {
-      const VehicleId j = order[static_cast<std::size_t>(k)];
-      const std::size_t m = j.index();
-      const double d = from.length - veh_.x[m];
+    int verdict = 0;
+    for (std::size_t k = 0; k < order.size() && k < kPerLane && verdict == 0; ++k) {
+      const VehicleId j = order[k];
+      const double d = from.length - veh_.x[j.index()];
       if (d > kHorizon) break;
-      bool leaves = false;
-      if (next_connection(j, fc.from, veh_.route_pos[m], &leaves) != f) continue;
-      const double vj = veh_.v[m];
-      if (vj < 0.5 && veh_.gap[m] < 5.0) break;  // held behind its leader
-      const double aj = class_a_max_[veh_.cls[m].index()];
-      const double t_arrive = (std::sqrt(vj * vj + 2.0 * aj * d) - vj) / aj;
-      if (t_arrive < t_clear + kMargin) return true;
-      break;
+      verdict = threat(j, fc.from, veh_.route_pos[j.index()], d, f);
+    }
+    if (verdict > 0) return true;
+    if (verdict < 0 || from.length >= kHorizon) continue;
+    // a short foe lane: the first vehicle of each lane that feeds it
+    for (const ConnectionId in : from.in) {
+      const LaneId u = net_.connection(in).from;
+      const auto& up = lane_order_[u.index()];
+      if (up.empty()) continue;
+      const VehicleId j = up.front();
+      const double d = net_.lane(u).length - veh_.x[j.index()] + from.length;
+      if (d > kHorizon) continue;
+      // its route position on the foe's lane: one more unless it is on a junction lane already
+      const bool internal = net_.link(net_.lane(u).link).internal;
+      const std::int32_t pos = veh_.route_pos[j.index()] + (internal ? 0 : 1);
+      if (threat(j, fc.from, pos, d, f) > 0) return true;
     }
   }
   return false;
@@ -126,11 +174,11 @@ void World::merge_leader(LaneId via, VehicleId i, double offset, double& best, V
       if (approach.empty()) continue;
       j = approach.front();
       const double d = net_.lane(oc.from).length - veh_.x[j.index()];
-      bool leaves = false;
-      if (j == i || next_connection(j, oc.from, veh_.route_pos[j.index()], &leaves) != outer ||
-          stop_line_blocks(oc, j, d))
-        continue;
       theirs = d + fl.length;
+      if (j == i || theirs > mine) continue;  // (the cheap test first)
+      bool leaves = false;
+      if (next_connection(j, oc.from, veh_.route_pos[j.index()], &leaves) != outer || stop_line_blocks(oc, j, d))
+        continue;
     }
     if (j == i || theirs > mine || (theirs == mine && j.value > i.value)) continue;
     const double g = mine - theirs - veh_.length[j.index()];
@@ -159,7 +207,14 @@ World::Ahead World::leader_beyond(LaneId lane_id, VehicleId i, double dist_to_en
   double offset = dist_to_end;  // distance from the front of i to the end of `lane_id`
   // on a junction lane: the vehicles merging from the others come first
   Ahead merging;
-  if (net_.link(net_.lane(lane_id).link).internal) {
+  const Lane& here = net_.lane(lane_id);
+  if (net_.link(here.link).internal && !here.in.empty()) {
+    // before the wait point of its movement inside the junction
+    const Connection& outer = net_.connection(here.in.front());
+    const double to_wait = outer.wait - (here.length - dist_to_end);
+    if (wait_point_blocks(outer, i, to_wait)) return {VehicleId(), to_wait + g_min};
+  }
+  if (net_.link(here.link).internal) {
     merge_leader(lane_id, i, dist_to_end - net_.lane(lane_id).length, merging.gap, merging.leader);
     if (merging.gap != kNoGap) return merging;  // the merge point comes before the lane after it
   }
@@ -191,6 +246,11 @@ World::Ahead World::leader_beyond(LaneId lane_id, VehicleId i, double dist_to_en
     diverging = before_merge(diverging);
     if (stop_line_blocks(c, i, offset)) {
       Ahead a{VehicleId(), std::min(offset + g_min, diverging.gap)};
+      tail_beyond(c, i, offset, a);
+      return before_merge(a);
+    }
+    if (c.wait >= 0.0 && wait_point_blocks(c, i, offset + c.wait)) {
+      Ahead a{VehicleId(), std::min(offset + c.wait + g_min, diverging.gap)};
       tail_beyond(c, i, offset, a);
       return before_merge(a);
     }

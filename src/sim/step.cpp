@@ -203,8 +203,11 @@ void World::integrate_and_move() {
         if (!cid.valid()) {
           // The lane ends for this route: the vehicle stops at its end. A short overshoot (a
           // lane change close to the end) is held at the end and counted; a long one is a bug.
-          constexpr double kRounding = 1e-6, kOvershoot = 0.5;  // m
-          if (x - len > kOvershoot)
+          // Short: 0.5 m, plus what emergency braking moves within one step (b_max dt^2,
+          // which matters at SUMO's 1 s steps).
+          constexpr double kRounding = 1e-6;  // m
+          const double overshoot = 0.5 + class_b_max_[veh_.cls[n].index()] * dt * dt;
+          if (x - len > overshoot)
             throw InvariantViolation(fmt::format(
                 "vehicle {} drove {:.6f} m past the end of lane '{}', which does not continue on its route",
                 i.value, x - len, net_.lane(lane).id));

@@ -204,9 +204,13 @@ class World {
   // invalid: none (`leaves` tells whether it leaves the network there or must change lanes).
   ConnectionId next_connection(VehicleId i, LaneId lane, std::int32_t pos, bool* leaves) const;
   bool stop_line_blocks(const Connection& c, VehicleId i, double dist_to_line) const;
-  // Right of way on a minor connection (leaders.cpp): whether i, dist_to_line before its
-  // line, must wait for a vehicle in or approaching one of c's foes.
-  bool must_yield(const Connection& c, VehicleId i, double dist_to_line) const;
+  // Right of way (leaders.cpp): whether c is a minor movement now; whether i, `dist` before
+  // the point where it waits (the stop line, or c.wait inside the junction), must wait there
+  // for a vehicle in or approaching one of c's foes, `rest` m of junction lane after that point.
+  bool minor_now(const Connection& c) const;
+  bool must_yield(const Connection& c, VehicleId i, double dist, double rest) const;
+  // Whether i, `dist` before c's wait point inside the junction, stops there.
+  bool wait_point_blocks(const Connection& c, VehicleId i, double dist) const;
   double obstacle_gap(std::size_t lane, double x) const;
   Ahead leader_beyond(LaneId lane, VehicleId i, double dist_to_end) const;
   // The gap of the stop ahead `a` shrinks to the tail of the rearmost vehicle past connection

@@ -203,6 +203,7 @@ SumoNetwork read_sumo_net(const XmlFile& f, WarningLog& warnings) {
       continue;
     }
     LaneId via;
+    double wait = -1.0;
     const std::string via_id = a.str_or("via", "");
     if (!via_id.empty()) {
       const auto it = sn.lanes.find(via_id);
@@ -211,9 +212,11 @@ SumoNetwork read_sumo_net(const XmlFile& f, WarningLog& warnings) {
         continue;
       }
       via = it->second;
-      // the second stage, if any, adds its length
-      if (const auto nx = internal_next.find(via_id); nx != internal_next.end() && internal_length.count(nx->second))
+      // the second stage, if any, adds its length; minor vehicles wait where it begins
+      if (const auto nx = internal_next.find(via_id); nx != internal_next.end() && internal_length.count(nx->second)) {
+        wait = internal_length[via_id];
         net.lane(via).length += internal_length[nx->second];
+      }
     }
     std::optional<StopLine> stop;
     const std::string tl_id = a.str_or("tl", "");
@@ -234,12 +237,18 @@ SumoNetwork read_sumo_net(const XmlFile& f, WarningLog& warnings) {
                                          tl_link.lanes[static_cast<std::size_t>(tl)], dir.empty() ? 's' : dir[0], stop, via);
     const std::string state = a.str_or("state", "M");
     net.connections[cid.index()].state = state.empty() ? 'M' : state[0];
+    net.connections[cid.index()].wait = wait;
     if (stop) sn.signal_links[stop->signal.index()].push_back(cid);
-    if (via.valid()) by_via[via_id] = cid;
+    if (via.valid()) {
+      // the junction's request table names the lane after an internal junction, if any
+      by_via[via_id] = cid;
+      if (const auto nx = internal_next.find(via_id); nx != internal_next.end()) by_via[nx->second] = cid;
+    }
   }
   for (const auto& [id, s] : sn.signals) check_link_indices(f, root, sn, s, sink);
 
-  // Right of way: request k of a junction is the connection through its k-th internal lane;
+  // Right of way: request k of a junction is the connection through its k-th internal lane
+  // (for a connection over an internal junction, its second internal lane);
   // response bit j (written from the last link to the first) says it yields to link j.
   for (pugi::xml_node j : root.children("junction")) {
     if (std::string(j.attribute("type").value()) == "internal") continue;
