@@ -52,9 +52,25 @@ bool World::stop_line_blocks(const Connection& c, VehicleId i, double dist_to_li
     // yellow: stop if the line can be reached at the comfortable deceleration b, else go
     if (is_stop_state(s)) return s != 'y' || can_stop;
   }
-  // a minor movement that waits at the line: for the foes, unless it can no longer stop
-  return c.wait < 0.0 && can_stop && minor_now(c) &&
-         must_yield(c, i, dist_to_line, c.via.valid() ? net_.lane(c.via).length : 0.0);
+  if (!can_stop || c.foes.empty()) return false;
+  // keep the junction clear (SUMO's junction blocking rule): do not enter it while the lane
+  // after it has no room for this vehicle behind a slow rearmost vehicle
+  if (c.via.valid() && exit_blocked(c, i)) return true;
+  // a minor movement that waits at the line: for the foes
+  return c.wait < 0.0 && minor_now(c) && must_yield(c, i, dist_to_line, c.via.valid() ? net_.lane(c.via).length : 0.0);
+}
+
+bool World::exit_blocked(const Connection& c, VehicleId i) const {
+  constexpr double kMoving = 1.0;  // m/s, a rearmost vehicle this fast is taken to make room
+  const auto& order = lane_order_[c.to.index()];
+  if (order.empty()) return false;  // (on a lane shorter than a vehicle, the one after it counts)
+  const VehicleId rear = order.back();
+  if (veh_.v[rear.index()] > kMoving) return false;
+  double room = veh_.x[rear.index()] - veh_.length[rear.index()];
+  // the vehicles inside the junction on the way there need their room first
+  for (const VehicleId j : lane_order_[c.via.index()]) room -= veh_.length[j.index()] + class_g_min_[veh_.cls[j.index()].index()];
+  const std::size_t n = i.index();
+  return room < veh_.length[n] + class_g_min_[veh_.cls[n].index()];
 }
 
 bool World::wait_point_blocks(const Connection& c, VehicleId i, double dist) const {
@@ -67,8 +83,8 @@ bool World::wait_point_blocks(const Connection& c, VehicleId i, double dist) con
 // Gap acceptance (a simplification of SUMO's approach windows): i waits while a foe vehicle
 // is inside the junction on a foe movement, or approaches a foe's line (not held by a red
 // signal) and would get there before i has cleared the junction, plus a safety margin. The
-// first vehicles of the foe's lane are looked at, and of the lanes feeding it when it is
-// short; a foe standing close behind its own leader is held there and does not count.
+// first vehicles of the foe's lane are looked at; a foe standing close behind its own leader
+// is held there and does not count.
 bool World::must_yield(const Connection& c, VehicleId i, double dist, double rest) const {
   constexpr double kMargin = 1.0;      // s, accepted gap beyond the time to clear
   constexpr double kHorizon = 150.0;   // m, foe vehicles farther from their line are ignored
@@ -118,20 +134,6 @@ bool World::must_yield(const Connection& c, VehicleId i, double dist, double res
       verdict = threat(j, fc.from, veh_.route_pos[j.index()], d, f);
     }
     if (verdict > 0) return true;
-    if (verdict < 0 || from.length >= kHorizon) continue;
-    // a short foe lane: the first vehicle of each lane that feeds it
-    for (const ConnectionId in : from.in) {
-      const LaneId u = net_.connection(in).from;
-      const auto& up = lane_order_[u.index()];
-      if (up.empty()) continue;
-      const VehicleId j = up.front();
-      const double d = net_.lane(u).length - veh_.x[j.index()] + from.length;
-      if (d > kHorizon) continue;
-      // its route position on the foe's lane: one more unless it is on a junction lane already
-      const bool internal = net_.link(net_.lane(u).link).internal;
-      const std::int32_t pos = veh_.route_pos[j.index()] + (internal ? 0 : 1);
-      if (threat(j, fc.from, pos, d, f) > 0) return true;
-    }
   }
   return false;
 }

@@ -209,6 +209,8 @@ class World {
   // for a vehicle in or approaching one of c's foes, `rest` m of junction lane after that point.
   bool minor_now(const Connection& c) const;
   bool must_yield(const Connection& c, VehicleId i, double dist, double rest) const;
+  // Whether the lane after c's junction lane lacks room for i (behind a slow rearmost vehicle).
+  bool exit_blocked(const Connection& c, VehicleId i) const;
   // Whether i, `dist` before c's wait point inside the junction, stops there.
   bool wait_point_blocks(const Connection& c, VehicleId i, double dist) const;
   double obstacle_gap(std::size_t lane, double x) const;
