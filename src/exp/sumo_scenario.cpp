@@ -52,6 +52,20 @@ void read_additional(const XmlFile& f, SumoNetwork& sn, DiagnosticSink& sink, Wa
   }
 }
 
+// A vehicle's speed factor: a normal draw with the vType's mean and deviation, drawn again
+// until it lies in [min, max] (SUMO's normc).
+double speed_factor(const SumoVType& t, RandomStream rng) {
+  if (t.speed_dev <= 0.0) return t.speed_mean;
+  constexpr int kTries = 100;
+  for (int k = 0; k < kTries; ++k) {
+    // Box-Muller
+    const double u1 = 1.0 - rng.uniform(), u2 = rng.uniform();
+    const double x = t.speed_mean + t.speed_dev * std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * M_PI * u2);
+    if (x >= t.speed_min && x <= t.speed_max) return x;
+  }
+  return t.speed_mean;
+}
+
 ClassTable make_classes(const SumoDemand& d) {
   std::vector<VehicleClassSpec> specs;
   DiagnosticSink sink;
@@ -211,6 +225,7 @@ NetworkRunResult run_sumo_scenario(const SumoScenario& s, const SumoRunOptions& 
         }
     }
     d.v = v->depart_speed >= 0.0 ? v->depart_speed : -1.0;
+    d.speed_factor = speed_factor(vt, RandomStream("sumo speedFactor", s.config.seed * 1000003ULL + v->order));
     world.schedule(d);
     names.push_back(v->id);
   }

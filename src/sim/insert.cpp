@@ -55,15 +55,16 @@ bool World::try_insert(const Departure& d) {
       v = std::sqrt(v_l * v_l + 2.0 * k.b * (gap - k.g_min));
     }
   } else if (d.v < 0.0) {
-    v = l.speed_limit;
+    v = l.speed_limit * d.speed_factor;
   }
-  if (d.v < 0.0) v = std::min({v, l.speed_limit, k.v_max});
+  if (d.v < 0.0) v = std::min({v, l.speed_limit * d.speed_factor, k.v_max});
   if (ahead < order.size()) {
     const VehicleId j = order[ahead];
     if (x - cls.length - veh_.x[j.index()] < k.g_min) return false;
   }
   const VehicleId id = add_vehicle(d.cls, lane, x, v, d.route);
   veh_.trip[id.index()] = d.trip;
+  veh_.speed_factor[id.index()] = d.speed_factor;
   veh_.planned_depart[id.index()] = d.step;
   return true;
 }

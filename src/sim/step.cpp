@@ -63,7 +63,7 @@ Situation World::situation_for(VehicleId i, const Ahead& ahead, double v_limit, 
     s.a_l = intent == Intent::kBrake ? std::min(s.a_l, a_leader) : a_leader;
   }
   s.g = ahead.gap;
-  s.v_limit = v_limit;
+  s.v_limit = v_limit * veh_.speed_factor[n];
   s.dt = ctx_.dt;
   s.has_leader = ahead.gap != kNoGap;
   if (speed_model_[owner->index()]) {
@@ -159,7 +159,7 @@ void World::integrate_and_move() {
       if (has_detectors) detect(i, LaneId(static_cast<int>(l)), x0, x0 + m.dx, v0, a);
       // trip statistics (SUMO's tripinfo definitions) and the gridlock watch
       veh_.distance[n] += m.dx;
-      const double v_allowed = std::min(v_limit, class_v_max_[veh_.cls[n].index()]);
+      const double v_allowed = std::min(v_limit * veh_.speed_factor[n], class_v_max_[veh_.cls[n].index()]);
       veh_.time_loss[n] += dt * std::max(0.0, 1.0 - m.v1 / v_allowed);
       if (m.v1 < kStopped) {
         veh_.waiting[n] += dt;

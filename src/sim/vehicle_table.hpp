@@ -52,6 +52,7 @@ struct VehicleTable {
   std::vector<std::int32_t> stops;   // times the speed fell below 0.1 m/s
   std::vector<std::int32_t> standing;     // consecutive steps below 0.1 m/s (gridlock watch)
   std::vector<std::uint8_t> overlapping;  // 1 while it overlaps its leader (collisions counted, SUMO runs)
+  std::vector<double> speed_factor;       // its desired speed is this times the speed limit (SUMO's speedFactor)
   std::vector<Step> last_lane_change;     // step of the last lane change, -1: none
   std::vector<Step> next_lane_change_check;  // first step of its next lane-change consideration
 
@@ -90,6 +91,7 @@ struct VehicleTable {
     stops.push_back(0);
     standing.push_back(0);
     overlapping.push_back(0);
+    speed_factor.push_back(1.0);
     last_lane_change.push_back(-1);
     next_lane_change_check.push_back(now);
     return id;

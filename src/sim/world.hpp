@@ -90,6 +90,7 @@ struct Departure {
   double v = -1.0;            // m/s; < 0: the fastest safe speed up to the speed limit
   RouteId route = RouteId();  // invalid: no route (follow first connections)
   std::int32_t trip = -1;     // demand index, kept in the trip record
+  double speed_factor = 1.0;  // desired speed = this times the speed limit (SUMO's speedFactor)
 };
 
 class World {

@@ -58,14 +58,27 @@ SumoVType read_vtype(const XmlFile& f, pugi::xml_node n, DiagnosticSink& sink, W
   } else {
     sink.error(f.at(n, fmt::format("vType '{}': unknown vClass '{}'", t.id, t.vclass_name)));
   }
-  // SUMO draws a speed factor per vehicle (passenger default: mean 1, deviation 0.1)
-  const bool fixed_speed = a.num_or("speedDev", 0.1) == 0.0 && a.str_or("speedFactor", "1") == "1";
-  if (!fixed_speed)
-    warnings.warn("speed factor",
-                  f.at(n, fmt::format("vType '{}': the speed factor distribution (speedFactor, speedDev; SUMO's "
-                                      "default deviation 0.1) is not simulated: every vehicle drives at most at the "
-                                      "speed limit and maxSpeed",
-                                      t.id)));
+  // the speed factor: speedFactor="1.1", or a distribution "normc(mean,dev,min,max)" /
+  // "norm(mean,dev)"; speedDev gives the deviation (SUMO's default 0.1)
+  const std::string sf = a.str_or("speedFactor", "");
+  if (sf.rfind("norm", 0) == 0) {
+    double v[4] = {1.0, 0.1, 0.2, 2.0};
+    const auto open = sf.find('(');
+    const int got = open == std::string::npos ? 0
+                                               : std::sscanf(sf.c_str() + open + 1, "%lf,%lf,%lf,%lf", &v[0], &v[1],
+                                                             &v[2], &v[3]);
+    if (got < 2) sink.error(f.at(n, fmt::format("vType '{}': speedFactor \"{}\" is not norm(mean,dev) or normc(mean,dev,min,max)", t.id, sf)));
+    t.speed_mean = v[0];
+    t.speed_dev = v[1];
+    t.speed_min = v[2];
+    t.speed_max = v[3];
+  } else if (!sf.empty()) {
+    t.speed_mean = a.num_or("speedFactor", 1.0);
+  }
+  t.speed_dev = a.num_or("speedDev", t.speed_dev);
+  if (!(t.speed_mean > 0.0) || !(t.speed_dev >= 0.0) || !(t.speed_min <= t.speed_mean && t.speed_mean <= t.speed_max))
+    sink.error(f.at(n, fmt::format("vType '{}': speed factor mean {}, deviation {}, range [{}, {}] is not valid", t.id,
+                                   t.speed_mean, t.speed_dev, t.speed_min, t.speed_max)));
   for (const char* k : {"laneChangeModel", "latAlignment", "minGapLat", "maxSpeedLat"})
     if (a.has(k))
       warnings.warn(std::string("vType ") + k,

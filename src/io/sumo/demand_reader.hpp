@@ -22,6 +22,9 @@ struct SumoVType {
   double length = 5.0;    // m
   VClassMask vclass = 0;  // one bit (or all, for "ignoring")
   std::string vclass_name = "passenger";
+  // The speed factor distribution (SUMO's speedFactor, speedDev): a normal distribution
+  // with this mean and deviation cut to [min, max]; each vehicle draws its factor once.
+  double speed_mean = 1.0, speed_dev = 0.1, speed_min = 0.2, speed_max = 2.0;
   std::string file;
   int line = 0;
 };
