@@ -126,6 +126,7 @@ NetworkRunResult run_sumo_scenario(const SumoScenario& s, const SumoRunOptions& 
   cfg.teleport = s.config.time_to_teleport > 0.0;
   cfg.gridlock_time = cfg.teleport ? s.config.time_to_teleport : 1e9;
   cfg.on_collision = SimConfig::OnCollision::kCount;  // as SUMO, which warns and goes on
+  cfg.lane_change.mandatory_distance = 400;
   World world(net, s.classes, cfg);
 
   // Routes (one per edge list and vClass), vehicle types drawn from their distributions.

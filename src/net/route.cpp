@@ -1,5 +1,7 @@
 #include "net/route.hpp"
 
+#include <algorithm>
+#include <cstdlib>
 #include <fmt/format.h>
 
 #include "core/diag.hpp"
@@ -20,23 +22,44 @@ RoutePlan plan_route(const Network& net, const Route& route) {
   for (LaneId l : last.lanes) plan.at[n - 1].push_back({ConnectionId(), allowed(l) ? net.lane(l).length : kClosed});
   for (std::size_t p = n - 1; p-- > 0;) {
     const Link& link = net.link(route.links[p]);
-    bool any = false;
+    const Link& next_link = net.link(route.links[p + 1]);
+    // A lane of the next link that does not continue on the route is entered only if it is
+    // long enough for the lane changes it then needs (kPerChange m each); else the vehicle
+    // changes lanes on this link, and waits at its end if it must (as SUMO).
+    constexpr double kPerChange = 20.0;  // m
+    auto changes_needed = [&](const Lane& t) {
+      int best_d = 1 << 20;
+      for (LaneId q : next_link.lanes) {
+        const Lane& ql = net.lane(q);
+        if (plan.at[p + 1][static_cast<std::size_t>(ql.index)].run > ql.length + 1e-9)
+          best_d = std::min(best_d, std::abs(ql.index - t.index));
+      }
+      return best_d == (1 << 20) ? 0 : best_d;  // 0: no lane goes on (the route ends there)
+    };
+    bool any = false, any_fit = false;
+    std::vector<LanePlan> fit, all;
     for (LaneId l : link.lanes) {
       const Lane& lane = net.lane(l);
-      LanePlan best{ConnectionId(), allowed(l) ? lane.length : kClosed};
+      LanePlan best{ConnectionId(), allowed(l) ? lane.length : kClosed}, best_fit = best;
       for (ConnectionId cid : lane.out) {
         const Connection& c = net.connection(cid);
         if (!allowed(l) || !allowed(c.to) || net.lane(c.to).link != route.links[p + 1]) continue;
+        const Lane& t = net.lane(c.to);
         const double via = c.via.valid() ? net.lane(c.via).length : 0.0;
-        const double run = lane.length + via + plan.at[p + 1][static_cast<std::size_t>(net.lane(c.to).index)].run;
+        const double run = lane.length + via + plan.at[p + 1][static_cast<std::size_t>(t.index)].run;
         if (!best.conn.valid() || run > best.run) best = {cid, run};
+        if (t.length >= kPerChange * changes_needed(t) && (!best_fit.conn.valid() || run > best_fit.run))
+          best_fit = {cid, run};
       }
       any = any || best.conn.valid();
-      plan.at[p].push_back(best);
+      any_fit = any_fit || best_fit.conn.valid();
+      all.push_back(best);
+      fit.push_back(best_fit);
     }
     if (!any)
       throw InputError(fmt::format("route '{}': link '{}' has no connection to the next link '{}'", route.id,
-                                   link.id, net.link(route.links[p + 1]).id));
+                                   link.id, next_link.id));
+    plan.at[p] = any_fit ? fit : all;
   }
   for (const LanePlan& lp : plan.at[0]) plan.length = std::max(plan.length, lp.run);
   return plan;

@@ -84,12 +84,17 @@ bool World::wait_point_blocks(const Connection& c, VehicleId i, double dist) con
 // is inside the junction on a foe movement, or approaches a foe's line (not held by a red
 // signal) and would get there before i has cleared the junction, plus a safety margin. The
 // first vehicles of the foe's lane are looked at; a foe standing close behind its own leader
-// is held there and does not count.
+// is held there and does not count. As SUMO's impatience, a vehicle that has stood waiting
+// for w s counts on foes to brake at min(1, w / 180 s) of their b: a foe that could stop
+// before its line that way does not count either, and after 90 s a foe standing inside the
+// junction no longer blocks.
 bool World::must_yield(const Connection& c, VehicleId i, double dist, double rest) const {
   constexpr double kMargin = 1.0;      // s, accepted gap beyond the time to clear
   constexpr double kHorizon = 150.0;   // m, foe vehicles farther from their line are ignored
   constexpr int kPerLane = 3;          // the first vehicles of each lane are looked at
+  constexpr double kTimeToImpatience = 180.0;  // s, SUMO's --time-to-impatience
   const std::size_t n = i.index();
+  const double impatience = std::min(1.0, static_cast<double>(veh_.standing[n]) * ctx_.dt / kTimeToImpatience);
   // time to cover d from speed v at acceleration a, up to the speed v_top
   auto time_to = [](double d, double v, double a, double v_top) {
     v_top = std::max(v_top, v);
@@ -117,13 +122,20 @@ bool World::must_yield(const Connection& c, VehicleId i, double dist, double res
     if (takes != f) return 0;
     const double vj = veh_.v[m];
     if (vj < 0.5 && veh_.gap[m] < 5.0) return -1;  // held behind its leader
+    if (impatience > 0.0 && vj * vj < 2.0 * impatience * class_b_[veh_.cls[m].index()] * d) return -1;
     const double t = time_to(d, vj, class_a_max_[veh_.cls[m].index()], net_.lane(lane).speed_limit);
     return t < t_clear + kMargin ? 1 : -1;
   };
   for (const ConnectionId f : c.foes) {
     const Connection& fc = net_.connection(f);
     if (fc.stop && is_stop_state(signal_state_[fc.stop->signal.index()][fc.stop->link_index])) continue;
-    if (fc.via.valid() && !lane_order_[fc.via.index()].empty()) return true;
+    if (fc.via.valid() && !lane_order_[fc.via.index()].empty()) {
+      // a foe inside the junction blocks, unless i has waited long and the foes there stand
+      // (jammed: impatient drivers squeeze past them, and nobody could move otherwise)
+      bool all_stand = impatience >= 0.5;
+      for (const VehicleId j : lane_order_[fc.via.index()]) all_stand = all_stand && veh_.v[j.index()] < 0.1;
+      if (!all_stand) return true;
+    }
     const Lane& from = net_.lane(fc.from);
     const auto& order = lane_order_[fc.from.index()];
     int verdict = 0;
