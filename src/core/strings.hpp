@@ -1,7 +1,7 @@
 // Small string helpers.
 #pragma once
-#include <sstream>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace psim {
@@ -20,10 +20,15 @@ inline std::vector<std::string> split_list(const std::string& s, char sep) {
 }
 
 // "a  b\tc" -> {"a", "b", "c"}: the whitespace-separated words (SUMO's lists of ids).
-inline std::vector<std::string> split_words(const std::string& s) {
+inline std::vector<std::string> split_words(std::string_view s) {
   std::vector<std::string> out;
-  std::istringstream in(s);
-  for (std::string w; in >> w;) out.push_back(w);
+  auto space = [](char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; };
+  for (std::size_t k = 0; k < s.size();) {
+    while (k < s.size() && space(s[k])) ++k;
+    const std::size_t b = k;
+    while (k < s.size() && !space(s[k])) ++k;
+    if (k > b) out.emplace_back(s.substr(b, k - b));
+  }
   return out;
 }
 

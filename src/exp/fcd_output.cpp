@@ -5,25 +5,10 @@
 #include <fmt/format.h>
 #include <numbers>
 
+#include "io/xml_file.hpp"
+
 namespace psim {
 
-namespace {
-
-std::string xml_escaped(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
-
-}  // namespace
 
 MapPose pose_on(const Lane& lane, double pos) {
   const auto& s = lane.shape;
@@ -67,8 +52,8 @@ void FcdWriter::record(const World& w) {
     os_ << fmt::format(
         "        <vehicle id=\"{}\" x=\"{:.2f}\" y=\"{:.2f}\" angle=\"{:.2f}\" type=\"{}\" speed=\"{:.2f}\" "
         "pos=\"{:.2f}\" lane=\"{}\" slope=\"0.00\"/>\n",
-        xml_escaped(id), p.x, p.y, p.angle, xml_escaped(w.classes()[vt.cls[n]].name), vt.v[n], vt.x[n],
-        xml_escaped(lane.id));
+        xml_escape(id), p.x, p.y, p.angle, xml_escape(w.classes()[vt.cls[n]].name), vt.v[n], vt.x[n],
+        xml_escape(lane.id));
   }
   os_ << "    </timestep>\n";
 }

@@ -1,13 +1,14 @@
 #include "exp/network_output.hpp"
 
 #include <cmath>
+#include <fmt/format.h>
+#include <iterator>
 #include <limits>
 #include <map>
 #include <sstream>
 
-#include <pugixml.hpp>
-
 #include "io/csv.hpp"
+#include "io/xml_file.hpp"
 
 namespace psim {
 
@@ -97,41 +98,23 @@ std::string trips_csv(const NetworkRunResult& r) {
 }
 
 std::string tripinfo_xml(const NetworkRunResult& r) {
-  pugi::xml_document doc;
-  auto decl = doc.append_child(pugi::node_declaration);
-  decl.append_attribute("version") = "1.0";
-  decl.append_attribute("encoding") = "UTF-8";
-  pugi::xml_node root = doc.append_child("tripinfos");
-  auto num = [](double v) { return fmt::format("{:.2f}", v); };
+  // written directly (no document in memory): tens of thousands of trips stay cheap
+  fmt::memory_buffer b;
+  fmt::format_to(std::back_inserter(b), "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<tripinfos>\n");
   for (const TripRecord& t : r.trips) {
-    pugi::xml_node e = root.append_child("tripinfo");
-    auto set = [&](const char* k, const std::string& v) { e.append_attribute(k) = v.c_str(); };
-    const std::string id = t.name.empty() ? std::to_string(t.trip) : t.name;
-    set("id", id);
-    set("depart", num(t.depart));
-    set("departLane", t.depart_lane);
-    set("departPos", num(t.depart_pos));
-    set("departSpeed", num(t.depart_speed));
-    set("departDelay", num(t.depart - t.depart_planned));
-    set("arrival", num(t.arrival));
-    set("arrivalLane", t.arrival_lane);
-    set("arrivalPos", num(t.arrival_pos));
-    set("arrivalSpeed", num(t.arrival_speed));
-    set("duration", num(t.travel_time));
-    set("routeLength", num(t.route_length));
-    set("waitingTime", num(t.waiting));
-    set("waitingCount", std::to_string(t.stops));
-    set("stopTime", "0.00");
-    set("timeLoss", num(t.time_loss));
-    set("rerouteNo", "0");
-    set("devices", "tripinfo_" + id);
-    set("vType", t.cls);
-    set("speedFactor", "1.00");
-    set("vaporized", "");
+    const std::string id = xml_escape(t.name.empty() ? std::to_string(t.trip) : t.name);
+    fmt::format_to(std::back_inserter(b),
+                   "    <tripinfo id=\"{0}\" depart=\"{1:.2f}\" departLane=\"{2}\" departPos=\"{3:.2f}\" "
+                   "departSpeed=\"{4:.2f}\" departDelay=\"{5:.2f}\" arrival=\"{6:.2f}\" arrivalLane=\"{7}\" "
+                   "arrivalPos=\"{8:.2f}\" arrivalSpeed=\"{9:.2f}\" duration=\"{10:.2f}\" routeLength=\"{11:.2f}\" "
+                   "waitingTime=\"{12:.2f}\" waitingCount=\"{13}\" stopTime=\"0.00\" timeLoss=\"{14:.2f}\" "
+                   "rerouteNo=\"0\" devices=\"tripinfo_{0}\" vType=\"{15}\" speedFactor=\"{16:.2f}\" vaporized=\"\"/>\n",
+                   id, t.depart, xml_escape(t.depart_lane), t.depart_pos, t.depart_speed, t.depart - t.depart_planned,
+                   t.arrival, xml_escape(t.arrival_lane), t.arrival_pos, t.arrival_speed, t.travel_time,
+                   t.route_length, t.waiting, t.stops, t.time_loss, xml_escape(t.cls), t.speed_factor);
   }
-  std::ostringstream os;
-  doc.save(os, "    ", pugi::format_default, pugi::encoding_utf8);
-  return os.str();
+  fmt::format_to(std::back_inserter(b), "</tripinfos>\n");
+  return fmt::to_string(b);
 }
 
 std::vector<NodeCrossings> crossings_by_node(const NetworkRunResult& r) {

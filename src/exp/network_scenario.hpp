@@ -37,6 +37,7 @@ struct TripRecord {
   std::string depart_lane, arrival_lane;   // lane ids
   double depart_pos, depart_speed, arrival_pos, arrival_speed;  // m, m/s
   bool equipped;
+  double speed_factor = 1.0;  // its desired speed / the speed limit (SUMO's speedFactor)
 };
 
 struct TrajectoryPoint {

@@ -82,6 +82,7 @@ TripRecord trip_record(const World& world, VehicleId i) {
   r.depart_speed = vt.depart_speed[n];
   r.arrival_pos = vt.arrive_pos[n];
   r.arrival_speed = vt.arrive_speed[n];
+  r.speed_factor = vt.speed_factor[n];
   return r;
 }
 

@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "core/rng.hpp"
+#include "core/strings.hpp"
 #include "exp/fcd_output.hpp"
 #include "exp/run_loop.hpp"
 #include "net/routing.hpp"
@@ -126,14 +127,18 @@ NetworkRunResult run_sumo_scenario(const SumoScenario& s, const SumoRunOptions& 
   cfg.teleport = s.config.time_to_teleport > 0.0;
   cfg.gridlock_time = cfg.teleport ? s.config.time_to_teleport : 1e9;
   cfg.on_collision = SimConfig::OnCollision::kCount;  // as SUMO, which warns and goes on
+  // lane changes: strategic ones from 400 m before the lane leaves the route, considered
+  // every step; discretionary ones (MOBIL) every 2 s, as LC2013 wants a lasting speed gain
   cfg.lane_change.mandatory_distance = 400;
+  cfg.lane_change.interval = 1.0;
+  cfg.lane_change.discretionary_interval = 2.0;
   World world(net, s.classes, cfg);
 
   // Routes (one per edge list and vClass), vehicle types drawn from their distributions.
   DiagnosticSink sink;
   const Router router(net);
-  std::map<std::pair<std::vector<std::string>, VClassMask>, RouteId> routes;
-  std::map<std::pair<std::string, std::string>, std::vector<std::string>> trip_routes;
+  std::map<std::pair<std::string, VClassMask>, RouteId> routes;
+  std::map<std::pair<std::string, std::string>, std::string> trip_routes;
   std::vector<const SumoVehicle*> order;
   for (const SumoVehicle& v : s.demand.vehicles) order.push_back(&v);
   std::stable_sort(order.begin(), order.end(),
@@ -159,7 +164,7 @@ NetworkRunResult run_sumo_scenario(const SumoScenario& s, const SumoRunOptions& 
     }
     const SumoVType& vt = s.demand.types[type];
     auto error = [&](std::string msg) { sink.error({v->file, v->line, 0, std::move(msg), ""}); };
-    const std::vector<std::string>* edges = &v->edges;
+    const std::string* edges = &v->edges;
     if (edges->empty()) {
       const LinkId* from = s.net.edge(v->from);
       const LinkId* to = s.net.edge(v->to);
@@ -170,7 +175,7 @@ NetworkRunResult run_sumo_scenario(const SumoScenario& s, const SumoRunOptions& 
       auto& cached = trip_routes[{v->from, v->to}];
       if (cached.empty()) {
         const Route r = router.shortest(*from, *to);
-        for (LinkId l : r.links) cached.push_back(net.link(l).id);
+        for (LinkId l : r.links) cached += (cached.empty() ? "" : " ") + net.link(l).id;
       }
       if (cached.empty()) {
         error(fmt::format("trip '{}': edge '{}' cannot be reached from '{}'", v->id, v->to, v->from));
@@ -179,7 +184,7 @@ NetworkRunResult run_sumo_scenario(const SumoScenario& s, const SumoRunOptions& 
       edges = &cached;
     }
     RouteId route;
-    const auto key = std::make_pair(*edges, vt.vclass);
+    const auto key = std::make_pair(*edges, vt.vclass);  // (as written: identical texts share a route)
     if (const auto it = routes.find(key); it != routes.end()) {
       route = it->second;
     } else {
@@ -187,7 +192,7 @@ NetworkRunResult run_sumo_scenario(const SumoScenario& s, const SumoRunOptions& 
       r.id = fmt::format("route{}", routes.size());
       r.vclass = vt.vclass;
       bool ok = true;
-      for (const std::string& e : *edges) {
+      for (const std::string& e : split_words(*edges)) {
         const LinkId* l = s.net.edge(e);
         if (!l) {
           error(fmt::format("vehicle '{}': route edge '{}' does not exist", v->id, e));

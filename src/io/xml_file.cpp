@@ -5,24 +5,41 @@
 #include <cmath>
 #include <fmt/format.h>
 #include <fstream>
-#include <sstream>
 
 namespace psim {
 
 XmlFile::XmlFile(std::string path) : path_(std::move(path)) {
-  std::ifstream in(path_, std::ios::binary);
+  std::ifstream in(path_, std::ios::binary | std::ios::ate);
   if (!in) throw InputError(Diagnostic{path_, 0, 0, "cannot open the file", ""});
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  const std::string text = ss.str();
+  text_.resize(static_cast<std::size_t>(in.tellg()));
+  in.seekg(0);
+  in.read(text_.data(), static_cast<std::streamsize>(text_.size()));
   line_starts_.push_back(0);
-  for (std::size_t k = 0; k < text.size(); ++k)
-    if (text[k] == '\n') line_starts_.push_back(k + 1);
-  const pugi::xml_parse_result r = doc_.load_buffer(text.data(), text.size(), pugi::parse_default, pugi::encoding_utf8);
+  for (std::size_t k = 0; k < text_.size(); ++k)
+    if (text_[k] == '\n') line_starts_.push_back(k + 1);
+  // parsed in place: the document's strings point into text_
+  const pugi::xml_parse_result r =
+      doc_.load_buffer_inplace(text_.data(), text_.size(), pugi::parse_default, pugi::encoding_utf8);
   if (!r)
     throw InputError(Diagnostic{path_, line_at(static_cast<std::size_t>(r.offset)), 0,
                                 fmt::format("malformed XML: {}", r.description()), ""});
   if (!doc_.document_element()) throw InputError(Diagnostic{path_, 1, 0, "the file has no XML element", ""});
+}
+
+std::string xml_escape(std::string_view s) {
+  std::string out;
+  out.reserve(s.size());
+  for (char c : s) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      case '\'': out += "&apos;"; break;
+      default: out += c;
+    }
+  }
+  return out;
 }
 
 int XmlFile::line_at(std::size_t offset) const {

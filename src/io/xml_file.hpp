@@ -3,6 +3,7 @@
 #pragma once
 #include <pugixml.hpp>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/diag.hpp"
@@ -26,9 +27,13 @@ class XmlFile {
  private:
   int line_at(std::size_t offset) const;
   std::string path_;
+  std::string text_;  // the file, which the document is parsed into
   pugi::xml_document doc_;
   std::vector<std::size_t> line_starts_;  // byte offset of each line's first character
 };
+
+// Text with XML's five special characters escaped, for attribute values.
+std::string xml_escape(std::string_view s);
 
 // Typed attribute reading with the place of the element in every error.
 class XmlAttrs {

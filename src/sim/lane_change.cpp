@@ -83,6 +83,10 @@ void World::consider_lane_change(VehicleId i) {
   }
   const Step last = veh_.last_lane_change[n];
   if (last >= 0 && static_cast<double>(ctx_.step - last) * ctx_.dt < cfg_.lane_change.cooldown) return;
+  // discretionary changes at every lc_discretionary_every_-th consideration (staggered by id)
+  if (lc_discretionary_every_ > 1 &&
+      (ctx_.step / lc_every_ + static_cast<Step>(i.value)) % lc_discretionary_every_ != 0)
+    return;
   const int m = need.lanes;
   for (int target : {lane.index + 1, lane.index - 1})
     if (target >= 0 && target < m && need.rem[static_cast<std::size_t>(target)] >= need.enough &&
@@ -207,24 +211,30 @@ bool World::try_change(VehicleId i, std::size_t k, int target, bool mandatory) {
     return false;
   }
 
-  // MOBIL (model/lane_change/mobil.hpp)
+  // MOBIL (model/lane_change/mobil.hpp): first the accelerations as they are now
   LaneChangeAccels acc;
   const Ahead lead_now = nearest_ahead(cur.index(), k);
   acc.self_now = accel_behind(i, lead_now, lane.speed_limit);
   acc.self_after = accel_behind(i, lead_after, tl.speed_limit);
-  if (follower.valid()) {
-    acc.new_follower_now = accel_behind(follower, follower_now, follower_limit);
-    acc.new_follower_after = accel_behind(follower, {i, follower_gap}, follower_limit);
-  }
+  if (follower.valid()) acc.new_follower_now = accel_behind(follower, follower_now, follower_limit);
   const auto& order = lane_order_[cur.index()];
-  if (k + 1 < order.size()) {
-    const VehicleId o = order[k + 1];
+  const VehicleId o = k + 1 < order.size() ? order[k + 1] : VehicleId();
+  if (o.valid()) acc.old_follower_now = accel_behind(o, {i, x - len - veh_.x[o.index()]}, lane.speed_limit);
+  const MobilParams& mp = cfg_.lane_change.mobil;
+  if (!mandatory) {
+    // A discretionary change whose incentive stays <= 0 even if both followers were to reach
+    // the highest acceleration any model gives is rejected before the rest is evaluated.
+    const double best_gain = (follower.valid() ? std::max(0.0, max_a_max_ - acc.new_follower_now) : 0.0) +
+                             (o.valid() ? std::max(0.0, max_a_max_ - acc.old_follower_now) : 0.0);
+    if (!(acc.self_after - acc.self_now + mp.politeness * best_gain - mp.threshold > 0.0)) return false;
+  }
+  if (follower.valid()) acc.new_follower_after = accel_behind(follower, {i, follower_gap}, follower_limit);
+  if (o.valid()) {
     const double x_o = veh_.x[o.index()];
-    acc.old_follower_now = accel_behind(o, {i, x - len - x_o}, lane.speed_limit);
     const Ahead o_after = lead_now.gap == kNoGap ? Ahead{} : Ahead{lead_now.leader, lead_now.gap + x - x_o};
     acc.old_follower_after = accel_behind(o, o_after, lane.speed_limit);
   }
-  MobilParams p = cfg_.lane_change.mobil;
+  MobilParams p = mp;
   if (mandatory) p.b_safe = cfg_.lane_change.b_safe_mandatory;
   // A vehicle that has stood at the end of its lane for `force_after` takes any gap the new
   // follower can still stop behind at its comfortable deceleration b (drivers let it in).

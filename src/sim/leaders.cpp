@@ -104,7 +104,7 @@ bool World::must_yield(const Connection& c, VehicleId i, double dist, double res
   };
   const double v_in = c.via.valid() ? net_.lane(c.via).speed_limit : net_.lane(c.from).speed_limit;
   const double t_clear = time_to(dist + rest + veh_.length[n], veh_.v[n], class_a_max_[veh_.cls[n].index()],
-                                 std::min(v_in, class_v_max_[veh_.cls[n].index()]));
+                                 std::min(v_in * veh_.speed_factor[n], class_v_max_[veh_.cls[n].index()]));
   // whether vehicle j, d m before the foe's line, takes foe movement f at `pos` of its route
   // on lane `lane`, and would be there too soon (1), does not count (0), or holds the lane (-1)
   auto threat = [&](VehicleId j, LaneId lane, std::int32_t pos, double d, ConnectionId f) {

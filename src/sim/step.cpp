@@ -42,7 +42,7 @@ void World::update_signals() {
   for (std::size_t s = 0; s < net_.signals.size(); ++s) signal_state_[s] = net_.signals[s].phase_at(t).state.c_str();
 }
 
-Situation World::situation_for(VehicleId i, const Ahead& ahead, double v_limit, ClassId* owner) const {
+Situation World::situation_for(VehicleId i, const Ahead& ahead, double v_limit, ClassId* owner, bool draw) const {
   const std::size_t n = i.index();
   const VehicleId lead = ahead.leader;
   const bool platoons = cfg_.platoons.enabled && plat_id_[n] >= 0;
@@ -66,7 +66,7 @@ Situation World::situation_for(VehicleId i, const Ahead& ahead, double v_limit, 
   s.v_limit = v_limit * veh_.speed_factor[n];
   s.dt = ctx_.dt;
   s.has_leader = ahead.gap != kNoGap;
-  if (speed_model_[owner->index()]) {
+  if (draw && speed_model_[owner->index()]) {
     // one independent draw per (seed, vehicle, step): same on any thread count
     s.xi = RandomStream(cfg_.seed ^ mix64(static_cast<std::uint64_t>(n) * 0x100000001b3ULL +
                                           static_cast<std::uint64_t>(ctx_.step)))
@@ -87,7 +87,7 @@ void World::yield_to_merger(std::size_t l, VehicleId i, Ahead& a) const {
 
 double World::accel_behind(VehicleId i, const Ahead& a, double v_limit) const {
   ClassId owner;
-  const Situation s = situation_for(i, a, v_limit, &owner);
+  const Situation s = situation_for(i, a, v_limit, &owner, false);
   return accel(classes_[owner].model, s);
 }
 

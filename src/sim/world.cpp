@@ -10,10 +10,10 @@
 namespace psim {
 
 std::string check_config(const LaneChangeConfig& lc) {
-  if (!(lc.interval > 0.0) || !(lc.mobil.b_safe > 0.0) || !(lc.b_safe_mandatory > 0.0) || !(lc.cooldown >= 0.0) ||
+  if (!(lc.interval > 0.0) || !(lc.discretionary_interval >= 0.0) || !(lc.mobil.b_safe > 0.0) || !(lc.b_safe_mandatory > 0.0) || !(lc.cooldown >= 0.0) ||
       !(lc.mobil.politeness >= 0.0) || !(lc.mandatory_distance >= 0.0))
-    return "lane_change: interval, b_safe and b_safe_mandatory must be > 0; politeness, cooldown and "
-           "mandatory_distance >= 0";
+    return "lane_change: interval, b_safe and b_safe_mandatory must be > 0; politeness, cooldown, "
+           "mandatory_distance and discretionary_interval >= 0";
   return "";
 }
 
@@ -56,6 +56,7 @@ World::World(const Network& net, const ClassTable& classes, SimConfig cfg)
     class_g_min_.push_back(kinematics(c.model).g_min);
     class_b_.push_back(kinematics(c.model).b);
     class_a_max_.push_back(kinematics(c.model).a_max);
+    max_a_max_ = std::max(max_a_max_, class_a_max_.back());
     // the model's emergency bound where it has one, else the comfortable deceleration
     class_b_max_.push_back(c.params.count("b_max") ? c.params.at("b_max") : kinematics(c.model).b);
   }
@@ -63,6 +64,9 @@ World::World(const Network& net, const ClassTable& classes, SimConfig cfg)
   const LaneChangeConfig& lc = cfg_.lane_change;
   if (const std::string e = check_config(lc); !e.empty()) throw InputError(e);
   lc_every_ = std::max<Step>(1, static_cast<Step>(std::llround(lc.interval / cfg_.dt)));
+  if (lc.discretionary_interval > 0.0)
+    lc_discretionary_every_ = std::max<Step>(
+        1, static_cast<Step>(std::llround(lc.discretionary_interval / (static_cast<double>(lc_every_) * cfg_.dt))));
   const PlatoonConfig& pc = cfg_.platoons;
   if (const std::string e = check_config(pc); !e.empty()) throw InputError(e);
   info_steps_ = static_cast<Step>(std::llround(pc.info_delay / cfg_.dt));

@@ -27,6 +27,7 @@ struct LaneChangeConfig {
   bool enabled = true;
   MobilParams mobil;
   double interval = 0.5;             // s, each vehicle considers a change this often (staggered)
+  double discretionary_interval = 0.0;  // s, and a discretionary one this often (0: at every consideration)
   double cooldown = 3.0;             // s, no discretionary change this soon after the last one
   double mandatory_distance = 250.0; // m, a lane that leaves the route within this is left
   double b_safe_mandatory = 8.0;     // m/s^2, MOBIL's b_safe for mandatory changes (drivers accept
@@ -223,8 +224,10 @@ class World {
   // (which is `offset` from the start of junction lane `via`), becomes i's leader if nearer.
   void merge_leader(LaneId via, VehicleId i, double offset, double& best, VehicleId& who) const;
   // What the kernel of vehicle i sees behind `a` on a lane with speed limit v_limit, and
-  // the class whose model it uses there; accel_behind evaluates it (lane changes).
-  Situation situation_for(VehicleId i, const Ahead& a, double v_limit, ClassId* owner) const;
+  // the class whose model it uses there (with the step's random draw of a stochastic model
+  // when `draw`); accel_behind evaluates it without the draw (the lane-change decisions
+  // compare the accelerations drivers intend, without dawdling).
+  Situation situation_for(VehicleId i, const Ahead& a, double v_limit, ClassId* owner, bool draw = true) const;
   double accel_behind(VehicleId i, const Ahead& a, double v_limit) const;
   void insert_sorted(LaneId lane, VehicleId i);
   // Lane changing (lane_change.cpp).
@@ -290,6 +293,7 @@ class World {
   std::vector<double> class_v_max_;                      // per class: desired speed (time loss)
   std::vector<double> class_g_min_, class_b_;            // per class: g_min and b of its model
   std::vector<double> class_a_max_;                      // per class: a_max of its model
+  double max_a_max_ = 0.0;                               // the largest of them
   std::vector<double> class_b_max_;                      // per class: emergency deceleration
   std::int64_t vehicle_updates_ = 0;
   std::int64_t delayed_insertions_ = 0;
@@ -307,6 +311,7 @@ class World {
   std::vector<Teleport> teleporting_;
   std::vector<VehicleId> teleport_due_;  // this step's, from integrate_and_move
   Step lc_every_ = 1;  // steps between two lane-change considerations of one vehicle
+  Step lc_discretionary_every_ = 1;  // considerations between two discretionary ones
   // Platoon state (platoons.cpp); per vehicle unless said otherwise.
   std::vector<PlatoonState> plat_state_;
   std::vector<std::int32_t> plat_id_;       // -1: not cooperative

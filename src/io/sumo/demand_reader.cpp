@@ -153,8 +153,8 @@ void read_sumo_demand(const XmlFile& f, SumoDemand& d, DiagnosticSink& sink, War
   auto route_of = [&](pugi::xml_node n, SumoVehicle& v) {
     XmlAttrs a(f, n, sink);
     if (pugi::xml_node r = n.child("route")) {
-      v.edges = split_words(r.attribute("edges").value());
-      if (v.edges.empty()) sink.error(f.at(r, "<route> has no edges"));
+      v.edges = r.attribute("edges").value();
+      if (split_words(v.edges).empty()) sink.error(f.at(r, "<route> has no edges"));
     } else if (a.has("route")) {
       const std::string id = a.str("route");
       const auto it = d.routes.find(id);
@@ -214,8 +214,8 @@ void read_sumo_demand(const XmlFile& f, SumoDemand& d, DiagnosticSink& sink, War
       d.distributions[id] = std::move(members);
     } else if (name == "route") {
       const std::string id = a.str("id");
-      d.routes[id] = split_words(a.str("edges"));
-      if (d.routes[id].empty()) sink.error(f.at(n, fmt::format("route '{}' has no edges", id)));
+      d.routes[id] = a.str("edges");
+      if (split_words(d.routes[id]).empty()) sink.error(f.at(n, fmt::format("route '{}' has no edges", id)));
     } else if (name == "vehicle" || name == "trip") {
       SumoVehicle v;
       v.id = a.str("id");

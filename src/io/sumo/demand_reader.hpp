@@ -33,7 +33,7 @@ struct SumoVehicle {
   std::string id;
   std::string type;                 // a vType or a vTypeDistribution id
   double depart = 0.0;              // s
-  std::vector<std::string> edges;   // the route; empty for a trip (from, to)
+  std::string edges;                // the route's edge ids as written (space-separated); "" for a trip
   std::string from, to;
   int depart_lane = -1;             // lane index; -1: "best" (SUMO's default here), -2 "first"
   double depart_speed = 0.0;        // m/s; -1: "max", -2: "desired"/"speedLimit"
@@ -47,7 +47,7 @@ struct SumoDemand {
   std::unordered_map<std::string, std::size_t> type_index;
   // vTypeDistribution id -> (vType index, probability)
   std::unordered_map<std::string, std::vector<std::pair<std::size_t, double>>> distributions;
-  std::unordered_map<std::string, std::vector<std::string>> routes;  // named routes
+  std::unordered_map<std::string, std::string> routes;  // named routes: their edge lists as written
   std::vector<SumoVehicle> vehicles;
   double begin = 0.0, end = -1.0;  // s, the simulation window flows are cut to (end < 0: none)
   std::uint64_t seed = 0;          // stream key of flows with a probability
