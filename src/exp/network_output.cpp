@@ -107,11 +107,11 @@ std::string tripinfo_xml(const NetworkRunResult& r) {
                    "    <tripinfo id=\"{0}\" depart=\"{1:.2f}\" departLane=\"{2}\" departPos=\"{3:.2f}\" "
                    "departSpeed=\"{4:.2f}\" departDelay=\"{5:.2f}\" arrival=\"{6:.2f}\" arrivalLane=\"{7}\" "
                    "arrivalPos=\"{8:.2f}\" arrivalSpeed=\"{9:.2f}\" duration=\"{10:.2f}\" routeLength=\"{11:.2f}\" "
-                   "waitingTime=\"{12:.2f}\" waitingCount=\"{13}\" stopTime=\"0.00\" timeLoss=\"{14:.2f}\" "
+                   "waitingTime=\"{12:.2f}\" waitingCount=\"{13}\" stopTime=\"{17:.2f}\" timeLoss=\"{14:.2f}\" "
                    "rerouteNo=\"0\" devices=\"tripinfo_{0}\" vType=\"{15}\" speedFactor=\"{16:.2f}\" vaporized=\"\"/>\n",
                    id, t.depart, xml_escape(t.depart_lane), t.depart_pos, t.depart_speed, t.depart - t.depart_planned,
                    t.arrival, xml_escape(t.arrival_lane), t.arrival_pos, t.arrival_speed, t.travel_time,
-                   t.route_length, t.waiting, t.stops, t.time_loss, xml_escape(t.cls), t.speed_factor);
+                   t.route_length, t.waiting, t.stops, t.time_loss, xml_escape(t.cls), t.speed_factor, t.stop_time);
   }
   fmt::format_to(std::back_inserter(b), "</tripinfos>\n");
   return fmt::to_string(b);

@@ -38,6 +38,7 @@ struct TripRecord {
   double depart_pos, depart_speed, arrival_pos, arrival_speed;  // m, m/s
   bool equipped;
   double speed_factor = 1.0;  // its desired speed / the speed limit (SUMO's speedFactor)
+  double stop_time = 0.0;     // s stood at scheduled stops (SUMO's stopTime)
 };
 
 struct TrajectoryPoint {

@@ -83,6 +83,7 @@ TripRecord trip_record(const World& world, VehicleId i) {
   r.arrival_pos = vt.arrive_pos[n];
   r.arrival_speed = vt.arrive_speed[n];
   r.speed_factor = vt.speed_factor[n];
+  r.stop_time = vt.stop_time[n];
   return r;
 }
 

@@ -19,7 +19,8 @@ namespace {
 
 // The elements of an additional file that are not demand: signal programs, detectors, and
 // what is warned about.
-void read_additional(const XmlFile& f, SumoNetwork& sn, DiagnosticSink& sink, WarningLog& warnings) {
+void read_additional(const XmlFile& f, SumoScenario& s, DiagnosticSink& sink, WarningLog& warnings) {
+  SumoNetwork& sn = s.net;
   for (pugi::xml_node n : f.root().children()) {
     const std::string name = n.name();
     if (name == "tlLogic") {
@@ -46,7 +47,21 @@ void read_additional(const XmlFile& f, SumoNetwork& sn, DiagnosticSink& sink, Wa
       continue;  // read by the demand reader
     } else if (name == "busStop" || name == "trainStop" || name == "containerStop" || name == "parkingArea" ||
                name == "chargingStation") {
-      warnings.warn("element " + name, f.at(n, fmt::format("<{}> is not simulated: vehicles do not stop there", name)));
+      XmlAttrs a(f, n, sink);
+      const std::string id = a.str("id"), lane = a.str("lane");
+      const auto it = sn.lanes.find(lane);
+      if (it == sn.lanes.end()) {
+        sink.error(f.at(n, fmt::format("<{}> '{}' is on lane '{}', which does not exist", name, id, lane)));
+        continue;
+      }
+      const double len = sn.net.lane(it->second).length;
+      double end = a.num_or("endPos", len);
+      if (end < 0.0) end += len;
+      s.stopping_places[id] = {lane, std::clamp(end, 0.0, len)};
+      if (name == "parkingArea")
+        warnings.warn("parkingArea", f.at(n, "a parkingArea is taken as a stop on the lane (vehicles do not leave it)"));
+      if (n.child("access") || n.attribute("lines").empty() == false)
+        warnings.warn("stop persons", f.at(n, "persons, lines and access of stopping places are not simulated"));
     } else if (!name.empty()) {
       warnings.warn("element " + name, f.at(n, fmt::format("<{}> is not simulated", name)));
     }
@@ -102,7 +117,7 @@ SumoScenario load_sumo_scenario(const std::string& sumocfg) {
   // SUMO's order: additional files (vTypes may be there), then route files
   for (const std::string& p : s.config.additionals) {
     const XmlFile f(p);
-    read_additional(f, s.net, sink, s.warnings);
+    read_additional(f, s, sink, s.warnings);
     read_sumo_demand(f, s.demand, sink, s.warnings);
   }
   for (const std::string& p : s.config.routes) {
@@ -230,6 +245,39 @@ NetworkRunResult run_sumo_scenario(const SumoScenario& s, const SumoRunOptions& 
           break;
         }
     }
+    // its stops, in route order
+    bool stops_ok = true;
+    std::size_t from_pos = 0;
+    const Route& rt = world.routes()[route.index()];
+    for (const SumoStop& st : v->stops) {
+      std::string lane_id = st.lane;
+      double end = st.end_pos;
+      if (!st.stop_id.empty()) {
+        const auto it = s.stopping_places.find(st.stop_id);
+        if (it == s.stopping_places.end()) {
+          sink.error({st.file, st.line, 0, fmt::format("vehicle '{}': stopping place '{}' is not defined", v->id, st.stop_id), ""});
+          stops_ok = false;
+          continue;
+        }
+        lane_id = it->second.lane;
+        end = it->second.end_pos;
+      }
+      const auto lit = s.net.lanes.find(lane_id);
+      std::size_t p = from_pos;
+      if (lit != s.net.lanes.end())
+        while (p < rt.links.size() && rt.links[p] != net.lane(lit->second).link) ++p;
+      if (lit == s.net.lanes.end() || p == rt.links.size()) {
+        sink.error({st.file, st.line, 0, fmt::format("vehicle '{}': stop on lane '{}', which is not on its route (after "
+                                                     "its previous stop)", v->id, lane_id), ""});
+        stops_ok = false;
+        continue;
+      }
+      const double len = net.lane(lit->second).length;
+      d.stops.push_back({static_cast<std::int32_t>(p), end < 0.0 ? len : std::min(end, len),
+                         static_cast<Step>(std::llround(st.duration / cfg.dt))});
+      from_pos = p;
+    }
+    if (!stops_ok) continue;
     d.v = v->depart_speed >= 0.0 ? v->depart_speed : -1.0;
     d.speed_factor = speed_factor(vt, RandomStream("sumo speedFactor", s.config.seed * 1000003ULL + v->order));
     world.schedule(d);

@@ -4,6 +4,7 @@
 #pragma once
 #include <ostream>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "core/diag.hpp"
@@ -15,9 +16,16 @@
 
 namespace psim {
 
+// A stopping place of an additional file (busStop, ...): where the vehicles that stop there stand.
+struct SumoStoppingPlace {
+  std::string lane;
+  double end_pos = 0.0;  // m: vehicles stop with their front here
+};
+
 struct SumoScenario {
   SumoConfig config;
   SumoNetwork net;
+  std::unordered_map<std::string, SumoStoppingPlace> stopping_places;
   SumoDemand demand;
   ClassTable classes;         // one class per vType, in the order of demand.types
   WarningLog warnings;        // what the files hold that is not simulated

@@ -64,6 +64,11 @@ bool World::try_insert(const Departure& d) {
   }
   const VehicleId id = add_vehicle(d.cls, lane, x, v, d.route);
   veh_.trip[id.index()] = d.trip;
+  if (!d.stops.empty()) {
+    stops_[id.index()] = d.stops;
+    veh_.next_stop[id.index()] = 0;
+    stopping_.push_back(id);
+  }
   veh_.speed_factor[id.index()] = d.speed_factor;
   veh_.planned_depart[id.index()] = d.step;
   return true;

@@ -291,6 +291,11 @@ World::Ahead World::leader_beyond(LaneId lane_id, VehicleId i, double dist_to_en
       }
     }
     if (net_.link(next.link).internal) merge_leader(next_id, i, offset, best, who);
+    if (veh_.next_stop[i.index()] >= 0 && !net_.link(next.link).internal) {
+      Ahead s{who, best};
+      stop_ahead(i, next_id, pos, offset, s);
+      best = s.gap, who = s.leader;
+    }
     if (diverging.gap < best) return diverging;
     if (std::isfinite(best)) return {who, best};
     offset += next.length;

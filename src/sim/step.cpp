@@ -10,7 +10,8 @@
 //                   model, and each model's kernel then runs over its vehicles in one vectorized
 //                   loop (accel_batch.cpp)
 //   6. integrate    all vehicles move at once; moves across connections at lane ends; exits;
-//                   detectors; trip statistics and the gridlock watch (or teleports)
+//                   detectors; trip statistics and the gridlock watch (or teleports); the
+//                   dwell of vehicles at their stops (stops.cpp)
 //   7. ++step       t = step * dt is computed, never accumulated
 // Invariants are checked on the way: a NaN or infinite acceleration (phase 4), a negative
 // speed or non-finite position (phase 6), a negative gap (phase 4, and after the last step).
@@ -33,6 +34,7 @@ void World::step() {
   if (cfg_.platoons.enabled) manage_platoons();
   leaders_and_accelerations();
   integrate_and_move();
+  if (!stopping_.empty()) update_stops();
   if (!teleport_due_.empty()) start_teleports();
   ++ctx_.step;
 }
@@ -157,8 +159,13 @@ void World::integrate_and_move() {
       veh_.v[n] = m.v1;
       veh_.x[n] = x0 + m.dx;
       if (has_detectors) detect(i, LaneId(static_cast<int>(l)), x0, x0 + m.dx, v0, a);
-      // trip statistics (SUMO's tripinfo definitions) and the gridlock watch
+      // trip statistics (SUMO's tripinfo definitions; time at a scheduled stop is stopTime,
+      // not waiting or lost) and the gridlock watch
       veh_.distance[n] += m.dx;
+      if (veh_.stop_until[n] >= 0) {
+        veh_.stop_time[n] += dt;
+        continue;
+      }
       const double v_allowed = std::min(v_limit * veh_.speed_factor[n], class_v_max_[veh_.cls[n].index()]);
       veh_.time_loss[n] += dt * std::max(0.0, 1.0 - m.v1 / v_allowed);
       if (m.v1 < kStopped) {

@@ -53,6 +53,9 @@ struct VehicleTable {
   std::vector<std::int32_t> standing;     // consecutive steps below 0.1 m/s (gridlock watch)
   std::vector<std::uint8_t> overlapping;  // 1 while it overlaps its leader (collisions counted, SUMO runs)
   std::vector<double> speed_factor;       // its desired speed is this times the speed limit (SUMO's speedFactor)
+  std::vector<std::int32_t> next_stop;    // index of its next stop (World::stops_), -1: none left
+  std::vector<Step> stop_until;           // while standing at a stop: the step it leaves; -1: not standing
+  std::vector<double> stop_time;          // s stood at stops (SUMO's stopTime)
   std::vector<Step> last_lane_change;     // step of the last lane change, -1: none
   std::vector<Step> next_lane_change_check;  // first step of its next lane-change consideration
 
@@ -92,6 +95,9 @@ struct VehicleTable {
     standing.push_back(0);
     overlapping.push_back(0);
     speed_factor.push_back(1.0);
+    next_stop.push_back(-1);
+    stop_until.push_back(-1);
+    stop_time.push_back(0.0);
     last_lane_change.push_back(-1);
     next_lane_change_check.push_back(now);
     return id;

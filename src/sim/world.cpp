@@ -100,6 +100,7 @@ VehicleId World::add_vehicle(ClassId cls, LaneId lane, double x, double v, Route
   if (route.valid() && (route.index() >= routes_.size() || routes_[route.index()].links.front() != l.link))
     throw InputError(fmt::format("vehicle on lane '{}' is not on the first link of its route", l.id));
   const VehicleId id = veh_.push(cls, lane, x, v, classes_[cls].length, ctx_.step);
+  stops_.emplace_back();
   veh_.route[id.index()] = route;
   plat_state_.push_back(PlatoonState::kStandalone);
   plat_since_.push_back(ctx_.step);

@@ -82,6 +82,15 @@ struct Crossing {
   double accel;    // m/s^2, applied during the crossing step
 };
 
+// A stop on a vehicle's route (SUMO's <stop>, a bus at its bus stop): on the link at route
+// position `route_pos`, in whatever lane the vehicle is, its front stands at `pos` for
+// `duration` steps, then it drives on.
+struct VehicleStop {
+  std::int32_t route_pos = 0;
+  double pos = 0.0;   // m, lane-local
+  Step duration = 0;
+};
+
 // A vehicle that waits to enter the network at its departure step.
 struct Departure {
   Step step;
@@ -92,6 +101,7 @@ struct Departure {
   RouteId route = RouteId();  // invalid: no route (follow first connections)
   std::int32_t trip = -1;     // demand index, kept in the trip record
   double speed_factor = 1.0;  // desired speed = this times the speed limit (SUMO's speedFactor)
+  std::vector<VehicleStop> stops;  // in route order
 };
 
 class World {
@@ -260,6 +270,11 @@ class World {
   void platoon_crossing(VehicleId i, const Connection& c);
   // The platoon leader's acceleration and intent as follower i receives them (info_delay old).
   void leader_info(std::size_t n, double* a, Intent* intent) const;
+  // Stops (stops.cpp): the stop ahead of vehicle i as an obstacle when it is nearer than `a`
+  // (`offset`: the distance from i's front to the start of `lane`, which is at route
+  // position `pos`), and the dwell at a stop reached this step.
+  void stop_ahead(VehicleId i, LaneId lane, std::int32_t pos, double offset, Ahead& a) const;
+  void update_stops();
   // Teleports (teleport.cpp).
   void start_teleports();
   void continue_teleports();
@@ -310,6 +325,8 @@ class World {
   };
   std::vector<Teleport> teleporting_;
   std::vector<VehicleId> teleport_due_;  // this step's, from integrate_and_move
+  std::vector<std::vector<VehicleStop>> stops_;  // per vehicle with stops (VehicleTable::next_stop indexes it)
+  std::vector<VehicleId> stopping_;               // vehicles with a stop left
   Step lc_every_ = 1;  // steps between two lane-change considerations of one vehicle
   Step lc_discretionary_every_ = 1;  // considerations between two discretionary ones
   // Platoon state (platoons.cpp); per vehicle unless said otherwise.
@@ -347,6 +364,7 @@ inline World::Ahead World::nearest_ahead(std::size_t l, std::size_t k) const {
   } else if (veh_.wall[i.index()] != kNoGap) {
     apply_wall(a, i, veh_.wall[i.index()] - x);
   }
+  if (veh_.next_stop[i.index()] >= 0) stop_ahead(i, LaneId(static_cast<int>(l)), veh_.route_pos[i.index()], -x, a);
   return a;
 }
 
@@ -363,6 +381,7 @@ inline World::Ahead World::ahead_at(LaneId l, double x, VehicleId i, std::size_t
   } else if (wall != kNoGap) {
     apply_wall(a, i, wall - x);
   }
+  if (veh_.next_stop[i.index()] >= 0) stop_ahead(i, l, veh_.route_pos[i.index()], -x, a);
   return a;
 }
 

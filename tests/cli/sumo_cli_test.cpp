@@ -16,14 +16,14 @@ TEST(SumoCli, WritesTripinfoWithTheVehicleIds) {
   const fs::path out = scratch("sumo_tiny");
   const CmdResult r = run_cli("run " + kTiny.string() + " --out " + out.string());
   ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_NE(r.err.find("warning: <stop> is not simulated"), std::string::npos) << r.err;
+  EXPECT_TRUE(fs::exists(out / "warnings.txt"));
   const std::string trip = slurp(out / "tripinfo.xml");
   int n = 0;
   for (std::size_t p = trip.find("<tripinfo "); p != std::string::npos; p = trip.find("<tripinfo ", p + 1)) ++n;
   EXPECT_EQ(n, 11);
   EXPECT_NE(trip.find("id=\"f.9\""), std::string::npos);
   EXPECT_NE(trip.find("id=\"bus1\""), std::string::npos);
-  EXPECT_NE(slurp(out / "warnings.txt").find("<stop>"), std::string::npos);
+  EXPECT_NE(trip.find("stopTime=\"20.00\""), std::string::npos);
   // the input folder is left alone
   EXPECT_FALSE(fs::exists(kTiny.parent_path() / "tripinfos.xml"));
 }

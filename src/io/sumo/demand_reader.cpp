@@ -128,17 +128,38 @@ void read_depart(const XmlFile& f, pugi::xml_node n, SumoVehicle& v, DiagnosticS
                                                     arrival)));
 }
 
-// The not-simulated children of a vehicle or flow: stops above all.
-void warn_children(const XmlFile& f, pugi::xml_node n, WarningLog& warnings) {
+// The stops of a vehicle or flow (<stop busStop|lane endPos duration>), and the children
+// that are not simulated.
+std::vector<SumoStop> read_children(const XmlFile& f, pugi::xml_node n, DiagnosticSink& sink, WarningLog& warnings) {
+  std::vector<SumoStop> stops;
   for (pugi::xml_node c : n.children()) {
     const std::string name = c.name();
     if (name == "route" || name == "param" || name.empty()) continue;
-    if (name == "stop")
-      warnings.warn("stop", f.at(c, "<stop> is not simulated: the vehicle drives on without stopping (bus stops, "
-                                    "parking)"));
-    else
+    if (name != "stop") {
       warnings.warn("child " + name, f.at(c, fmt::format("<{}> inside <{}> is not simulated", name, n.name())));
+      continue;
+    }
+    XmlAttrs a(f, c, sink);
+    SumoStop s;
+    s.file = f.path();
+    s.line = f.line_of(c);
+    for (const char* place : {"busStop", "trainStop", "containerStop", "parkingArea", "chargingStation"})
+      if (a.has(place)) s.stop_id = a.str(place);
+    if (s.stop_id.empty()) {
+      s.lane = a.str("lane");
+      s.end_pos = a.num_or("endPos", -1.0);
+    }
+    s.duration = a.num_or("duration", 0.0);
+    if (!(s.duration >= 0.0)) sink.error(f.at(c, fmt::format("stop duration {} must be >= 0", s.duration)));
+    for (const char* k : {"until", "triggered", "parking", "expected"})
+      if (a.has(k))
+        warnings.warn(std::string("stop ") + k,
+                      f.at(c, fmt::format("<stop> attribute '{}' is not simulated: the vehicle stands for its "
+                                          "duration on its lane",
+                                          k)));
+    stops.push_back(std::move(s));
   }
+  return stops;
 }
 
 }  // namespace
@@ -226,7 +247,7 @@ void read_sumo_demand(const XmlFile& f, SumoDemand& d, DiagnosticSink& sink, War
       v.order = d.vehicles.size();
       route_of(n, v);
       read_depart(f, n, v, sink, warnings);
-      warn_children(f, n, warnings);
+      v.stops = read_children(f, n, sink, warnings);
       if (in_window(v.depart)) d.vehicles.push_back(std::move(v));
     } else if (name == "flow") {
       SumoVehicle proto;
@@ -236,7 +257,7 @@ void read_sumo_demand(const XmlFile& f, SumoDemand& d, DiagnosticSink& sink, War
       proto.line = f.line_of(n);
       route_of(n, proto);
       read_depart(f, n, proto, sink, warnings);
-      warn_children(f, n, warnings);
+      proto.stops = read_children(f, n, sink, warnings);
       const double begin = a.num_or("begin", 0.0);
       const double end = a.num_or("end", d.end >= 0.0 ? d.end : 86400.0);
       // departures: a fixed period (vehsPerHour, period, number over begin-end) or one draw per second (probability)

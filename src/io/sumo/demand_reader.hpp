@@ -29,6 +29,16 @@ struct SumoVType {
   int line = 0;
 };
 
+// A <stop> of a vehicle: at a busStop (or another stopping place) or at a lane position.
+struct SumoStop {
+  std::string stop_id;   // busStop, containerStop, parkingArea, ... id; "" if lane/endPos are given
+  std::string lane;      // lane id (with stop_id: resolved from the stopping place)
+  double end_pos = -1.0; // m on the lane; < 0: the lane's end
+  double duration = 0.0; // s standing there
+  std::string file;
+  int line = 0;
+};
+
 struct SumoVehicle {
   std::string id;
   std::string type;                 // a vType or a vTypeDistribution id
@@ -38,6 +48,7 @@ struct SumoVehicle {
   int depart_lane = -1;             // lane index; -1: "best" (SUMO's default here), -2 "first"
   double depart_speed = 0.0;        // m/s; -1: "max", -2: "desired"/"speedLimit"
   std::uint64_t order = 0;          // position in the input (ties of depart keep it)
+  std::vector<SumoStop> stops;      // in route order
   std::string file;
   int line = 0;
 };

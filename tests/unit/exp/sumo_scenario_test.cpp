@@ -78,9 +78,14 @@ TEST(SumoScenario, ReadsTheNetworkAsWritten) {
   EXPECT_EQ(c1.foes.front(), net.lane(a.lanes[0]).out.front());
   // the flow: 360 veh/h from 0 to 100 s is one every 10 s, 10 vehicles; and the bus
   EXPECT_EQ(s.demand.vehicles.size(), 11u);
-  // the bus stop is warned about with its line
-  const std::string w = s.warnings.format();
-  EXPECT_NE(w.find("tiny.rou.xml:8: warning: <stop> is not simulated"), std::string::npos) << w;
+  // the bus's stop: 20 s with its front at 100 m of b_0
+  const auto bus = std::find_if(s.demand.vehicles.begin(), s.demand.vehicles.end(),
+                                [](const SumoVehicle& v) { return v.id == "bus1"; });
+  ASSERT_NE(bus, s.demand.vehicles.end());
+  ASSERT_EQ(bus->stops.size(), 1u);
+  EXPECT_EQ(bus->stops[0].lane, "b_0");
+  EXPECT_DOUBLE_EQ(bus->stops[0].end_pos, 100.0);
+  EXPECT_DOUBLE_EQ(bus->stops[0].duration, 20.0);
 }
 
 TEST(SumoScenario, RunsEveryVehicleAndKeepsCarsOffTheBusLane) {
@@ -106,6 +111,10 @@ TEST(SumoScenario, RunsEveryVehicleAndKeepsCarsOffTheBusLane) {
   ASSERT_NE(first, r.trips.end());
   EXPECT_DOUBLE_EQ(first->travel_time, k);
   EXPECT_NEAR(first->route_length, 500.0 + (d - 500.0), 1e-6);
+  // the bus stands 20 s at its stop (stopTime), which is neither waiting nor time loss
+  const auto bus = std::find_if(r.trips.begin(), r.trips.end(), [](const TripRecord& t) { return t.name == "bus1"; });
+  ASSERT_NE(bus, r.trips.end());
+  EXPECT_DOUBLE_EQ(bus->stop_time, 20.0);
   // vehicles that reach the line in the red wait: someone has waiting time
   double waiting = 0.0;
   for (const TripRecord& t : r.trips) waiting += t.waiting;
