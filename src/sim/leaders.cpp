@@ -43,19 +43,27 @@ bool World::minor_now(const Connection& c) const {
   return c.state != 'M' && c.state != 'O';
 }
 
+double World::brake_distance(VehicleId i) const {
+  const std::size_t n = i.index();
+  const double v = veh_.v[n], b = class_b_[veh_.cls[n].index()];
+  if (!veh_.speed_model[n]) return v * v / (2.0 * b);
+  // a speed model (Krauss) moves v(t + dt) dt per step: braking by b dt a step covers less
+  const double dt = ctx_.dt, bb = b * dt, k = std::floor(v / bb);
+  return dt * (k * v - bb * k * (k + 1.0) / 2.0);
+}
+
 bool World::stop_line_blocks(const Connection& c, VehicleId i, double dist_to_line) const {
-  const double v = veh_.v[i.index()];
-  const double b = class_b_[veh_.cls[i.index()].index()];
-  const bool can_stop = v * v / (2.0 * b) <= dist_to_line;
+  const bool can_stop = brake_distance(i) <= dist_to_line;
   if (c.stop) {
     const char s = signal_state_[c.stop->signal.index()][c.stop->link_index];
     // yellow: stop if the line can be reached at the comfortable deceleration b, else go
     if (is_stop_state(s)) return s != 'y' || can_stop;
   }
-  if (!can_stop || c.foes.empty()) return false;
+  if (!can_stop) return false;
   // keep the junction clear (SUMO's junction blocking rule): do not enter it while the lane
   // after it has no room for this vehicle behind a slow rearmost vehicle
-  if (c.via.valid() && exit_blocked(c, i)) return true;
+  if (cfg_.keep_clear && c.via.valid() && exit_blocked(c, i)) return true;
+  if (c.foes.empty()) return false;
   // a minor movement that waits at the line: for the foes
   return c.wait < 0.0 && minor_now(c) && must_yield(c, i, dist_to_line, c.via.valid() ? net_.lane(c.via).length : 0.0);
 }
@@ -75,9 +83,7 @@ bool World::exit_blocked(const Connection& c, VehicleId i) const {
 
 bool World::wait_point_blocks(const Connection& c, VehicleId i, double dist) const {
   if (c.wait < 0.0 || dist < 0.0 || !minor_now(c)) return false;
-  const double v = veh_.v[i.index()];
-  const double b = class_b_[veh_.cls[i.index()].index()];
-  return v * v / (2.0 * b) <= dist && must_yield(c, i, dist, net_.lane(c.via).length - c.wait);
+  return brake_distance(i) <= dist && must_yield(c, i, dist, net_.lane(c.via).length - c.wait);
 }
 
 // Gap acceptance (a simplification of SUMO's approach windows): i waits while a foe vehicle

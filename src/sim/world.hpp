@@ -51,6 +51,9 @@ struct SimConfig {
   // After gridlock_time standing: false stops the run (Gridlock); true teleports the vehicle
   // along its route as SUMO's --time-to-teleport does (sim/teleport.cpp).
   bool teleport = false;
+  // A vehicle that can stop does not enter a junction lane while the lane after it has no
+  // room for it (SUMO's junction blocking rule; SUMO files).
+  bool keep_clear = false;
 
   static SimConfig with_dt(double dt) {
     SimConfig c;
@@ -216,6 +219,8 @@ class World {
   // invalid: none (`leaves` tells whether it leaves the network there or must change lanes).
   ConnectionId next_connection(VehicleId i, LaneId lane, std::int32_t pos, bool* leaves) const;
   bool stop_line_blocks(const Connection& c, VehicleId i, double dist_to_line) const;
+  // How far i travels braking at its comfortable b from now (the Euler sum for speed models).
+  double brake_distance(VehicleId i) const;
   // Right of way (leaders.cpp): whether c is a minor movement now; whether i, `dist` before
   // the point where it waits (the stop line, or c.wait inside the junction), must wait there
   // for a vehicle in or approaching one of c's foes, `rest` m of junction lane after that point.
