@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <limits>
 #include <fmt/format.h>
 
 #include "core/diag.hpp"
@@ -61,7 +62,12 @@ RoutePlan plan_route(const Network& net, const Route& route) {
                                    link.id, next_link.id));
     plan.at[p] = any_fit ? fit : all;
   }
-  for (const LanePlan& lp : plan.at[0]) plan.length = std::max(plan.length, lp.run);
+  for (const auto& lanes : plan.at) {
+    double best = -std::numeric_limits<double>::infinity();
+    for (const LanePlan& lp : lanes) best = std::max(best, lp.run);
+    plan.best_run.push_back(best);
+  }
+  plan.length = std::max(0.0, plan.best_run.front());
   return plan;
 }
 

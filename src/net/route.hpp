@@ -24,6 +24,7 @@ struct LanePlan {
 
 struct RoutePlan {
   std::vector<std::vector<LanePlan>> at;  // at[route position][lane index within the link]
+  std::vector<double> best_run;           // per route position: the largest run of its lanes
   double length = 0.0;                    // m along the route's best lanes, junction lanes included
 };
 

@@ -46,13 +46,17 @@ World::LaneNeed World::lane_need(VehicleId i) const {
   LaneNeed need;
   PSIM_ASSERT(m <= kMaxLanes, "too many lanes on a link");
   need.lanes = m;
-  need.rem.fill(std::numeric_limits<double>::infinity());
   if (veh_.route[n].valid()) {
     const auto& at = plans_[veh_.route[n].index()].at[static_cast<std::size_t>(veh_.route_pos[n])];
-    for (int q = 0; q < m; ++q)
-      need.rem[static_cast<std::size_t>(q)] =
-          at[static_cast<std::size_t>(q)].run -
-          veh_.x[n] * net_.lane(link.lanes[static_cast<std::size_t>(q)]).length / lane.length;
+    const double x = veh_.x[n];
+    for (int q = 0; q < m; ++q) {
+      // the same relative position on lane q (lanes of a link mostly have one length)
+      const double len_q = net_.lane(link.lanes[static_cast<std::size_t>(q)]).length;
+      const double x_q = len_q == lane.length ? x : x * len_q / lane.length;
+      need.rem[static_cast<std::size_t>(q)] = at[static_cast<std::size_t>(q)].run - x_q;
+    }
+  } else {
+    std::fill(need.rem.begin(), need.rem.begin() + m, std::numeric_limits<double>::infinity());
   }
   const double best = *std::max_element(need.rem.begin(), need.rem.begin() + m);
   need.enough = std::min(best, cfg_.lane_change.mandatory_distance);
@@ -71,6 +75,17 @@ void World::consider_lane_change(VehicleId i) {
   const std::size_t n = i.index();
   if (veh_.x[n] < veh_.length[n]) return;  // its tail is still on the lane behind
   const Lane& lane = net_.lane(veh_.lane[n]);
+  // discretionary changes at every lc_discretionary_every_-th consideration (staggered by id)
+  const bool discretionary = lc_discretionary_every_ <= 1 ||
+                             (ctx_.step / lc_every_ + static_cast<Step>(i.value)) % lc_discretionary_every_ == 0;
+  // without a discretionary turn, only a lane that leaves the route soon, while another lane
+  // goes on farther, needs a look (lane_need's mandatory rule, on the plan's best run)
+  if (!discretionary && veh_.route[n].valid()) {
+    const RoutePlan& plan = plans_[veh_.route[n].index()];
+    const std::size_t p = static_cast<std::size_t>(veh_.route_pos[n]);
+    const double own = plan.at[p][static_cast<std::size_t>(lane.index)].run;
+    if (own - veh_.x[n] >= cfg_.lane_change.mandatory_distance || own >= plan.best_run[p]) return;
+  }
   const auto& order = lane_order_[veh_.lane[n].index()];
   const auto it = std::partition_point(order.begin(), order.end(),
                                        [&](VehicleId j) { return veh_.x[j.index()] > veh_.x[n]; });
@@ -83,10 +98,7 @@ void World::consider_lane_change(VehicleId i) {
   }
   const Step last = veh_.last_lane_change[n];
   if (last >= 0 && static_cast<double>(ctx_.step - last) * ctx_.dt < cfg_.lane_change.cooldown) return;
-  // discretionary changes at every lc_discretionary_every_-th consideration (staggered by id)
-  if (lc_discretionary_every_ > 1 &&
-      (ctx_.step / lc_every_ + static_cast<Step>(i.value)) % lc_discretionary_every_ != 0)
-    return;
+  if (!discretionary) return;
   const int m = need.lanes;
   for (int target : {lane.index + 1, lane.index - 1})
     if (target >= 0 && target < m && need.rem[static_cast<std::size_t>(target)] >= need.enough &&

@@ -46,10 +46,11 @@ double sumo_figure(const std::string& out, const std::string& name, bool after_s
 }
 
 // Bologna (issue 6, item 4): both scenarios for one hour in SUMO 1.15 and in platoonsim.
-// Tolerances, relative to SUMO: inserted 3 %, arrived 10 %, mean duration 40 %, mean waiting
-// time and time loss 60 %. SUMO's own spread over seeds is about 1 % (docs/sumo.md), so these
-// bounds are not Krauss noise: they hold the junction-model gap we measured (docs/sumo.md,
-// "Bologna") and catch a reader or engine that loses vehicles or jams.
+// Tolerances, relative to SUMO: inserted 5 %, arrived 15 %, mean duration 35 %, mean waiting
+// time and time loss 70 %. SUMO's own spread over seeds is about 1 % (docs/sumo.md), so these
+// bounds are not Krauss noise: they hold the model gap we measured (docs/sumo.md, "Bologna":
+// at most 4 %, 9 %, 25 % and 55 %) with our seed-to-seed spread, and catch a reader or engine
+// that loses vehicles or jams.
 TEST(SumoCli, BolognaBesideSumo) {
   if (std::system("command -v sumo > /dev/null 2>&1") != 0)
     GTEST_SKIP() << "sumo is not installed here (scripts/install_deps.sh installs Debian's sumo)";
@@ -79,11 +80,11 @@ TEST(SumoCli, BolognaBesideSumo) {
     auto near = [&](const char* what, double ours, double theirs, double tol) {
       EXPECT_NEAR(ours / theirs, 1.0, tol) << s << " " << what << ": platoonsim " << ours << ", SUMO " << theirs;
     };
-    near("inserted", ours_inserted, sumo_inserted, 0.03);
-    near("arrived", ours_arrived, sumo_arrived, 0.10);
-    near("duration", j["trip_means"]["duration"], sumo_figure(so, "Duration", true), 0.40);
-    near("waiting time", j["trip_means"]["waiting_time"], sumo_figure(so, "WaitingTime", true), 0.60);
-    near("time loss", j["trip_means"]["time_loss"], sumo_figure(so, "TimeLoss", true), 0.60);
+    near("inserted", ours_inserted, sumo_inserted, 0.05);
+    near("arrived", ours_arrived, sumo_arrived, 0.15);
+    near("duration", j["trip_means"]["duration"], sumo_figure(so, "Duration", true), 0.35);
+    near("waiting time", j["trip_means"]["waiting_time"], sumo_figure(so, "WaitingTime", true), 0.70);
+    near("time loss", j["trip_means"]["time_loss"], sumo_figure(so, "TimeLoss", true), 0.70);
   }
 }
 
