@@ -27,14 +27,15 @@ void World::change_lanes() {
     if (lane_order_[l].empty()) continue;
     const Link& link = net_.link(net_.lanes[l].link);
     if (link.internal || link.lanes.size() < 2) continue;
-    for (const VehicleId i : lane_order_[l]) {
-      Step& next = veh_.next_lane_change_check[i.index()];
+    const auto& order = lane_order_[l];
+    for (std::size_t k = 0; k < order.size(); ++k) {
+      Step& next = veh_.next_lane_change_check[order[k].index()];
       if (next > ctx_.step) continue;
       next = ctx_.step + lc_every_;
-      lc_candidates_.push_back(i);
+      lc_candidates_.emplace_back(order[k], k);
     }
   }
-  for (const VehicleId i : lc_candidates_) consider_lane_change(i);
+  for (const auto& [i, k] : lc_candidates_) consider_lane_change(i, k);
 }
 
 World::LaneNeed World::lane_need(VehicleId i) const {
@@ -71,7 +72,7 @@ World::LaneNeed World::lane_need(VehicleId i) const {
   return need;
 }
 
-void World::consider_lane_change(VehicleId i) {
+void World::consider_lane_change(VehicleId i, std::size_t k_hint) {
   const std::size_t n = i.index();
   if (veh_.x[n] < veh_.length[n]) return;  // its tail is still on the lane behind
   const Lane& lane = net_.lane(veh_.lane[n]);
@@ -87,9 +88,12 @@ void World::consider_lane_change(VehicleId i) {
     if (own - veh_.x[n] >= cfg_.lane_change.mandatory_distance || own >= plan.best_run[p]) return;
   }
   const auto& order = lane_order_[veh_.lane[n].index()];
-  const auto it = std::partition_point(order.begin(), order.end(),
-                                       [&](VehicleId j) { return veh_.x[j.index()] > veh_.x[n]; });
-  const std::size_t k = static_cast<std::size_t>(it - order.begin());
+  std::size_t k = k_hint;
+  if (!(k < order.size() && order[k] == i)) {  // moved since: earlier changes of this step
+    const auto it = std::partition_point(order.begin(), order.end(),
+                                         [&](VehicleId j) { return veh_.x[j.index()] > veh_.x[n]; });
+    k = static_cast<std::size_t>(it - order.begin());
+  }
   PSIM_ASSERT(k < order.size() && order[k] == i, "lane order out of sync");
   const LaneNeed need = lane_need(i);
   if (need.rem[static_cast<std::size_t>(lane.index)] < need.enough) {

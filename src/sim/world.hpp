@@ -254,7 +254,8 @@ class World {
     int mandatory_target = -1; // lane index to move to now, -1: no mandatory change
   };
   LaneNeed lane_need(VehicleId i) const;
-  void consider_lane_change(VehicleId i);
+  // `k_hint`: i's place in its lane's order, if it has not moved since (checked)
+  void consider_lane_change(VehicleId i, std::size_t k_hint);
   bool try_swap(VehicleId i, VehicleId j);
   // Courtesy (lane_change.cpp, step.cpp): a vehicle that has waited `force_after` at the end of
   // its lane asks the target lane to make room; vehicles there behind its tail that can stop
@@ -346,7 +347,8 @@ class World {
   std::vector<std::int32_t> live_platoons_;   // ids of those with members (pruned each step)
   std::vector<PlatoonEvent> plat_events_;
   std::vector<PlatoonCrossing> plat_crossings_;
-  std::vector<VehicleId> lc_candidates_;  // this step's (kept to reuse its memory)
+  // this step's, with each one's place in its lane's order when collected (kept to reuse its memory)
+  std::vector<std::pair<VehicleId, std::size_t>> lc_candidates_;
   std::vector<VehicleId> moving_;         // this step's vehicles past a lane end (reused)
 };
 
