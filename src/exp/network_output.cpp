@@ -1,8 +1,8 @@
 #include "exp/network_output.hpp"
 
+#include <charconv>
 #include <cmath>
 #include <fmt/format.h>
-#include <iterator>
 #include <limits>
 #include <map>
 #include <sstream>
@@ -98,23 +98,50 @@ std::string trips_csv(const NetworkRunResult& r) {
 }
 
 std::string tripinfo_xml(const NetworkRunResult& r) {
-  // written directly (no document in memory): tens of thousands of trips stay cheap
-  fmt::memory_buffer b;
-  fmt::format_to(std::back_inserter(b), "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<tripinfos>\n");
+  // written directly (no document in memory), numbers with std::to_chars to 2 decimals (as
+  // printf's %.2f, which SUMO uses): tens of thousands of trips stay cheap
+  std::string out = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<tripinfos>\n";
+  out.reserve(r.trips.size() * 420 + 64);
+  auto attr = [&](const char* name, std::string_view v) {
+    out += ' ';
+    out += name;
+    out += "=\"";
+    out += v;
+    out += '"';
+  };
+  auto num = [&](const char* name, double v) {
+    char buf[64];
+    const auto res = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed, 2);
+    attr(name, std::string_view(buf, static_cast<std::size_t>(res.ptr - buf)));
+  };
   for (const TripRecord& t : r.trips) {
     const std::string id = xml_escape(t.name.empty() ? std::to_string(t.trip) : t.name);
-    fmt::format_to(std::back_inserter(b),
-                   "    <tripinfo id=\"{0}\" depart=\"{1:.2f}\" departLane=\"{2}\" departPos=\"{3:.2f}\" "
-                   "departSpeed=\"{4:.2f}\" departDelay=\"{5:.2f}\" arrival=\"{6:.2f}\" arrivalLane=\"{7}\" "
-                   "arrivalPos=\"{8:.2f}\" arrivalSpeed=\"{9:.2f}\" duration=\"{10:.2f}\" routeLength=\"{11:.2f}\" "
-                   "waitingTime=\"{12:.2f}\" waitingCount=\"{13}\" stopTime=\"{17:.2f}\" timeLoss=\"{14:.2f}\" "
-                   "rerouteNo=\"0\" devices=\"tripinfo_{0}\" vType=\"{15}\" speedFactor=\"{16:.2f}\" vaporized=\"\"/>\n",
-                   id, t.depart, xml_escape(t.depart_lane), t.depart_pos, t.depart_speed, t.depart - t.depart_planned,
-                   t.arrival, xml_escape(t.arrival_lane), t.arrival_pos, t.arrival_speed, t.travel_time,
-                   t.route_length, t.waiting, t.stops, t.time_loss, xml_escape(t.cls), t.speed_factor, t.stop_time);
+    out += "    <tripinfo";
+    attr("id", id);
+    num("depart", t.depart);
+    attr("departLane", xml_escape(t.depart_lane));
+    num("departPos", t.depart_pos);
+    num("departSpeed", t.depart_speed);
+    num("departDelay", t.depart - t.depart_planned);
+    num("arrival", t.arrival);
+    attr("arrivalLane", xml_escape(t.arrival_lane));
+    num("arrivalPos", t.arrival_pos);
+    num("arrivalSpeed", t.arrival_speed);
+    num("duration", t.travel_time);
+    num("routeLength", t.route_length);
+    num("waitingTime", t.waiting);
+    attr("waitingCount", std::to_string(t.stops));
+    num("stopTime", t.stop_time);
+    num("timeLoss", t.time_loss);
+    attr("rerouteNo", "0");
+    attr("devices", "tripinfo_" + id);
+    attr("vType", xml_escape(t.cls));
+    num("speedFactor", t.speed_factor);
+    attr("vaporized", "");
+    out += "/>\n";
   }
-  fmt::format_to(std::back_inserter(b), "</tripinfos>\n");
-  return fmt::to_string(b);
+  out += "</tripinfos>\n";
+  return out;
 }
 
 std::vector<NodeCrossings> crossings_by_node(const NetworkRunResult& r) {
