@@ -71,7 +71,7 @@ bool World::stop_line_blocks(const Connection& c, VehicleId i, double dist_to_li
 bool World::exit_blocked(const Connection& c, VehicleId i) const {
   constexpr double kMoving = 1.0;  // m/s, a rearmost vehicle this fast is taken to make room
   const auto& order = lane_order_[c.to.index()];
-  if (order.empty()) return false;  // (on a lane shorter than a vehicle, the one after it counts)
+  if (order.empty()) return false;  // an empty lane has room
   const VehicleId rear = order.back();
   if (veh_.v[rear.index()] > kMoving) return false;
   double room = veh_.x[rear.index()] - veh_.length[rear.index()];
@@ -111,8 +111,9 @@ bool World::must_yield(const Connection& c, VehicleId i, double dist, double res
   const double v_in = c.via.valid() ? net_.lane(c.via).speed_limit : net_.lane(c.from).speed_limit;
   const double t_clear = time_to(dist + rest + veh_.length[n], veh_.v[n], class_a_max_[veh_.cls[n].index()],
                                  std::min(v_in * veh_.speed_factor[n], class_v_max_[veh_.cls[n].index()]));
-  // whether vehicle j, d m before the foe's line, takes foe movement f at `pos` of its route
-  // on lane `lane`, and would be there too soon (1), does not count (0), or holds the lane (-1)
+  // vehicle j, d m before the foe's line on `lane` at route position `pos`: 0 if it does not
+  // take foe movement f; else 1 if it would be there too soon, -1 if not (nor would the
+  // vehicles behind it)
   auto threat = [&](VehicleId j, LaneId lane, std::int32_t pos, double d, ConnectionId f) {
     const std::size_t m = j.index();
     const RouteId r = veh_.route[m];
