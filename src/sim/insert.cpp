@@ -77,24 +77,32 @@ bool World::try_insert(const Departure& d) {
 void World::insert_departures() {
   // the ones already waiting first, then those due now, each in order
   while (next_pending_ < pending_.size() && pending_[next_pending_].step <= ctx_.step)
-    waiting_.push_back(pending_[next_pending_++]);
+    waiting_.push_back(std::move(pending_[next_pending_++]));
   if (next_pending_ == pending_.size() && next_pending_ > 0) {
     pending_.clear();
     next_pending_ = 0;
   }
   if (waiting_.empty()) return;
-  std::vector<char> lane_blocked(net_.lanes.size(), 0), link_blocked(net_.links.size(), 0);
+  // entry points that refused a vehicle this step (per lane, or per first link); the flags
+  // are kept between steps and cleared behind use
+  lane_blocked_.resize(net_.lanes.size(), 0);
+  link_blocked_.resize(net_.links.size(), 0);
   std::size_t kept = 0;
   for (std::size_t k = 0; k < waiting_.size(); ++k) {
-    const Departure& d = waiting_[k];
-    char* blocked = d.lane.valid() ? &lane_blocked[d.lane.index()]
-                                   : &link_blocked[routes_[d.route.index()].links.front().index()];
+    Departure& d = waiting_[k];
+    char* blocked = d.lane.valid() ? &lane_blocked_[d.lane.index()]
+                                   : &link_blocked_[routes_[d.route.index()].links.front().index()];
     if (!*blocked && try_insert(d)) continue;
     if (d.step == ctx_.step) ++delayed_insertions_;
     *blocked = 1;
-    waiting_[kept++] = d;
+    if (kept != k) waiting_[kept] = std::move(d);
+    ++kept;
   }
   waiting_.resize(kept);
+  for (const Departure& d : waiting_) {
+    if (d.lane.valid()) lane_blocked_[d.lane.index()] = 0;
+    else link_blocked_[routes_[d.route.index()].links.front().index()] = 0;
+  }
 }
 
 }  // namespace psim

@@ -306,6 +306,7 @@ class World {
   std::vector<Departure> pending_;                       // sorted by step; [next_pending_, end) not yet due
   std::size_t next_pending_ = 0;
   std::vector<Departure> waiting_;                       // due, waiting for room, in order
+  std::vector<char> lane_blocked_, link_blocked_;        // insert.cpp's per-step flags (all 0 between steps)
   std::vector<Route> routes_;
   std::vector<RoutePlan> plans_;
   std::vector<VehicleId> arrivals_;
