@@ -82,6 +82,58 @@ double speed_factor(const SumoVType& t, RandomStream rng) {
   return t.speed_mean;
 }
 
+// The vType of vehicle v: its own, or one drawn from its distribution with the probabilities.
+std::size_t vtype_of(const SumoScenario& s, const SumoVehicle& v) {
+  if (const auto it = s.demand.type_index.find(v.type); it != s.demand.type_index.end()) return it->second;
+  const auto& members = s.demand.distributions.at(v.type);
+  double total = 0.0;
+  for (const auto& [_, p] : members) total += p;
+  double u = RandomStream("sumo vType " + v.type, s.config.seed * 1000003ULL + v.order).uniform() * total;
+  for (const auto& [k, p] : members) {
+    if (u < p) return k;
+    u -= p;
+  }
+  return members.back().first;
+}
+
+// The stops of vehicle v on its route, in route order (each after the one before); false,
+// with the errors in `sink`, if a stopping place is not defined or a stop is off the route.
+bool stops_on_route(const SumoScenario& s, const SumoVehicle& v, const Route& rt, double dt, DiagnosticSink& sink,
+                    std::vector<VehicleStop>& stops) {
+  const Network& net = s.net.net;
+  bool ok = true;
+  std::size_t from_pos = 0;
+  for (const SumoStop& st : v.stops) {
+    std::string lane_id = st.lane;
+    double end = st.end_pos;
+    if (!st.stop_id.empty()) {
+      const auto it = s.stopping_places.find(st.stop_id);
+      if (it == s.stopping_places.end()) {
+        sink.error({st.file, st.line, 0, fmt::format("vehicle '{}': stopping place '{}' is not defined", v.id, st.stop_id), ""});
+        ok = false;
+        continue;
+      }
+      lane_id = it->second.lane;
+      end = it->second.end_pos;
+    }
+    const auto lit = s.net.lanes.find(lane_id);
+    std::size_t p = from_pos;
+    if (lit != s.net.lanes.end())
+      while (p < rt.links.size() && rt.links[p] != net.lane(lit->second).link) ++p;
+    if (lit == s.net.lanes.end() || p == rt.links.size()) {
+      sink.error({st.file, st.line, 0, fmt::format("vehicle '{}': stop on lane '{}', which is not on its route (after "
+                                                   "its previous stop)", v.id, lane_id), ""});
+      ok = false;
+      continue;
+    }
+    const double len = net.lane(lit->second).length;
+    stops.push_back({static_cast<std::int32_t>(p), end < 0.0 ? len : std::min(end, len),
+                     static_cast<Step>(std::llround(st.duration / dt))});
+    from_pos = p;
+  }
+  return ok;
+}
+
 ClassTable make_classes(const SumoDemand& d) {
   std::vector<VehicleClassSpec> specs;
   DiagnosticSink sink;
@@ -161,23 +213,7 @@ NetworkRunResult run_sumo_scenario(const SumoScenario& s, const SumoRunOptions& 
                    [](const SumoVehicle* a, const SumoVehicle* b) { return a->depart < b->depart; });
   std::vector<std::string> names;
   for (const SumoVehicle* v : order) {
-    std::size_t type = 0;
-    if (const auto it = s.demand.type_index.find(v->type); it != s.demand.type_index.end()) {
-      type = it->second;
-    } else {
-      const auto& members = s.demand.distributions.at(v->type);
-      double total = 0.0;
-      for (const auto& [_, p] : members) total += p;
-      double u = RandomStream("sumo vType " + v->type, s.config.seed * 1000003ULL + v->order).uniform() * total;
-      type = members.back().first;
-      for (const auto& [k, p] : members) {
-        if (u < p) {
-          type = k;
-          break;
-        }
-        u -= p;
-      }
-    }
+    const std::size_t type = vtype_of(s, *v);
     const SumoVType& vt = s.demand.types[type];
     auto error = [&](std::string msg) { sink.error({v->file, v->line, 0, std::move(msg), ""}); };
     const std::string* edges = &v->edges;
@@ -246,39 +282,7 @@ NetworkRunResult run_sumo_scenario(const SumoScenario& s, const SumoRunOptions& 
           break;
         }
     }
-    // its stops, in route order
-    bool stops_ok = true;
-    std::size_t from_pos = 0;
-    const Route& rt = world.routes()[route.index()];
-    for (const SumoStop& st : v->stops) {
-      std::string lane_id = st.lane;
-      double end = st.end_pos;
-      if (!st.stop_id.empty()) {
-        const auto it = s.stopping_places.find(st.stop_id);
-        if (it == s.stopping_places.end()) {
-          sink.error({st.file, st.line, 0, fmt::format("vehicle '{}': stopping place '{}' is not defined", v->id, st.stop_id), ""});
-          stops_ok = false;
-          continue;
-        }
-        lane_id = it->second.lane;
-        end = it->second.end_pos;
-      }
-      const auto lit = s.net.lanes.find(lane_id);
-      std::size_t p = from_pos;
-      if (lit != s.net.lanes.end())
-        while (p < rt.links.size() && rt.links[p] != net.lane(lit->second).link) ++p;
-      if (lit == s.net.lanes.end() || p == rt.links.size()) {
-        sink.error({st.file, st.line, 0, fmt::format("vehicle '{}': stop on lane '{}', which is not on its route (after "
-                                                     "its previous stop)", v->id, lane_id), ""});
-        stops_ok = false;
-        continue;
-      }
-      const double len = net.lane(lit->second).length;
-      d.stops.push_back({static_cast<std::int32_t>(p), end < 0.0 ? len : std::min(end, len),
-                         static_cast<Step>(std::llround(st.duration / cfg.dt))});
-      from_pos = p;
-    }
-    if (!stops_ok) continue;
+    if (!stops_on_route(s, *v, world.routes()[route.index()], cfg.dt, sink, d.stops)) continue;
     d.v = v->depart_speed >= 0.0 ? v->depart_speed : -1.0;
     d.speed_factor = speed_factor(vt, RandomStream("sumo speedFactor", s.config.seed * 1000003ULL + v->order));
     world.schedule(d);

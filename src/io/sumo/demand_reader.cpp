@@ -14,6 +14,13 @@ namespace {
 constexpr double kDefaultAccel = 2.6, kDefaultDecel = 4.5, kDefaultEmergency = 9.0, kDefaultSigma = 0.5;
 constexpr double kDefaultTau = 1.0, kDefaultMinGap = 2.5, kDefaultMaxSpeed = 55.55, kDefaultLength = 5.0;
 
+// Our Krauss parameters from SUMO's vType values.
+ParamValues krauss_params(double max_speed, double accel, double decel, double min_gap, double tau, double sigma,
+                          double emergency) {
+  return {{"v_max", max_speed}, {"a_max", accel}, {"b", decel},        {"g_min", min_gap},
+          {"tau", tau},         {"sigma", sigma}, {"b_max", emergency}};
+}
+
 SumoVType read_vtype(const XmlFile& f, pugi::xml_node n, DiagnosticSink& sink, WarningLog& warnings) {
   XmlAttrs a(f, n, sink);
   SumoVType t;
@@ -39,8 +46,7 @@ SumoVType read_vtype(const XmlFile& f, pugi::xml_node n, DiagnosticSink& sink, W
   t.length = a.num_or("length", kDefaultLength);
   if (model == "Krauss" || model == "KraussOrig1") {
     t.model = "krauss";
-    t.params = {{"v_max", max_speed}, {"a_max", accel}, {"b", decel},   {"g_min", min_gap},
-                {"tau", tau},         {"sigma", value("sigma", kDefaultSigma)}, {"b_max", emergency}};
+    t.params = krauss_params(max_speed, accel, decel, min_gap, tau, value("sigma", kDefaultSigma), emergency);
   } else if (model == "IDM") {
     t.model = "idm";
     t.params = {{"v_max", max_speed}, {"a_max", accel}, {"b", decel}, {"g_min", min_gap},
@@ -197,8 +203,8 @@ void read_sumo_demand(const XmlFile& f, SumoDemand& d, DiagnosticSink& sink, War
       def.id = t;
       def.model = "krauss";
       def.vclass = *sumo_vclass("passenger");
-      def.params = {{"v_max", kDefaultMaxSpeed}, {"a_max", kDefaultAccel}, {"b", kDefaultDecel}, {"g_min", kDefaultMinGap},
-                    {"tau", kDefaultTau}, {"sigma", kDefaultSigma}, {"b_max", kDefaultEmergency}};
+      def.params = krauss_params(kDefaultMaxSpeed, kDefaultAccel, kDefaultDecel, kDefaultMinGap, kDefaultTau,
+                                 kDefaultSigma, kDefaultEmergency);
       d.type_index[t] = d.types.size();
       d.types.push_back(def);
     }

@@ -107,13 +107,19 @@ SumoNetwork read_sumo_net(const XmlFile& f, WarningLog& warnings) {
                                         id, type)));
   }
 
-  // Edges and lanes. Second-stage internal lanes (the via of a connection that starts on an
-  // internal lane) are folded into the first stage below, so they are not made lanes here.
+  // Internal junctions: a connection that starts on an internal lane and has a via leads from
+  // a first-stage junction lane to its second stage.
+  std::unordered_map<std::string, std::string> internal_next;  // first-stage lane -> second-stage lane
   std::unordered_set<std::string> second_stage;
   for (pugi::xml_node c : root.children("connection")) {
     const std::string from = c.attribute("from").value();
-    if (!from.empty() && from[0] == ':' && !c.attribute("via").empty()) second_stage.insert(c.attribute("via").value());
+    if (from.empty() || from[0] != ':' || c.attribute("via").empty()) continue;
+    internal_next[from + "_" + c.attribute("fromLane").value()] = c.attribute("via").value();
+    second_stage.insert(c.attribute("via").value());
   }
+
+  // Edges and lanes. Second-stage internal lanes are folded into the first stage below, so
+  // they are not made lanes here.
   std::unordered_map<std::string, double> internal_length;  // every internal lane's own length
   for (pugi::xml_node e : root.children("edge")) {
     XmlAttrs a(f, e, sink);
@@ -175,12 +181,6 @@ SumoNetwork read_sumo_net(const XmlFile& f, WarningLog& warnings) {
   }
 
   // Connections between normal edges; their junction lanes, through both stages.
-  std::unordered_map<std::string, std::string> internal_next;  // internal lane -> second-stage lane
-  for (pugi::xml_node c : root.children("connection")) {
-    const std::string from = c.attribute("from").value();
-    if (!from.empty() && from[0] == ':' && !c.attribute("via").empty())
-      internal_next[from + "_" + c.attribute("fromLane").value()] = c.attribute("via").value();
-  }
   std::unordered_map<std::string, ConnectionId> by_via;  // first-stage junction lane -> connection
   for (pugi::xml_node c : root.children("connection")) {
     XmlAttrs a(f, c, sink);
