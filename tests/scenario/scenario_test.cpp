@@ -52,6 +52,7 @@ TEST_P(Scenario, MatchesExpected) {
   const fs::path out = scratch("scenario_" + GetParam());
   std::string args = slurp(dir / "args.txt");
   args = replace_all(replace_all(args.substr(0, args.find('\n')), "{out}", out.string()), "{dir}", dir.string());
+  args = replace_all(args, "{src}", PSIM_SOURCE_DIR);
   const CmdResult r = run_cli(args);
   const std::string err = replace_all(replace_all(r.err, out.string(), "{out}"), dir.string(), "{dir}");
   const int want_status = fs::exists(expected / "status") ? std::stoi(slurp(expected / "status")) : 0;
