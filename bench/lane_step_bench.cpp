@@ -3,7 +3,7 @@
 // A long single lane closed into a ring (its successor is itself) holds n vehicles at random
 // spacings (12 to 60 m) and random safe speeds, so that at any moment some accelerate, some
 // brake and some cruise, as in real traffic. Each benchmark iteration starts again from that
-// same state (set up outside the timing) and runs 100 steps of World::step() at dt = 0.05 s:
+// same state (set up outside the timing) and runs 100 steps of Engine::step() at dt = 0.05 s:
 // leaders, accelerations, integration and lane ends. A uniform ring would converge to a
 // degenerate equilibrium (z = 1 for every vehicle) whose cost is not that of real traffic.
 // items_per_second = vehicle-updates per second.
@@ -13,7 +13,7 @@
 
 #include "core/rng.hpp"
 #include "exp/queue_discharge.hpp"
-#include "sim/world.hpp"
+#include "sim/engine.hpp"
 
 namespace psim {
 namespace {
@@ -58,7 +58,7 @@ void run_bench(benchmark::State& state, double share_cacc) {
   const auto ring = make_ring(n, share_cacc);
   for (auto _ : state) {
     state.PauseTiming();
-    World w(ring->net, ring->classes, SimConfig::with_dt(0.05));
+    Engine w(ring->net, ring->classes, SimConfig::with_dt(0.05));
     for (int k = 0; k < n; ++k) w.add_vehicle(ring->cls[k], ring->lane, ring->x[k], ring->v[k]);
     state.ResumeTiming();
     for (int s = 0; s < kStepsPerIteration; ++s) w.step();
@@ -87,7 +87,7 @@ void run_queue(benchmark::State& state, double share_cacc) {
   constexpr int kSteps = 4000;  // 200 s
   for (auto _ : state) {
     state.PauseTiming();
-    World w(net, classes, SimConfig::with_dt(0.05));
+    Engine w(net, classes, SimConfig::with_dt(0.05));
     for (int k = 0; k < n; ++k) w.add_vehicle(cls[k], lane, 10.0 * n + 10.0 + x0[k], 0.0);
     state.ResumeTiming();
     for (int s = 0; s < kSteps; ++s) w.step();

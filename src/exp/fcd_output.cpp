@@ -36,7 +36,7 @@ FcdWriter::FcdWriter(std::ostream& os, std::vector<std::string> names, double ev
   os_ << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<fcd-export>\n";
 }
 
-void FcdWriter::record(const World& w) {
+void FcdWriter::record(const Engine& w) {
   const double t = w.time();
   const double k = std::round(t / every_);
   if (std::abs(t - k * every_) > 1e-9) return;

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/world.hpp"
+#include "sim/engine.hpp"
 
 namespace psim {
 
@@ -15,7 +15,7 @@ class FcdWriter {
  public:
   // Records every `every` s (a multiple of the step); `names` are the vehicles' ids by trip.
   FcdWriter(std::ostream& os, std::vector<std::string> names, double every);
-  void record(const World& world);
+  void record(const Engine& world);
   void finish();
 
  private:

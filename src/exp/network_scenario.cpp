@@ -27,7 +27,7 @@ std::vector<std::string> link_names(const BuiltNetwork& b) {
 
 }  // namespace
 
-std::vector<Trip> make_trips(const ScenarioSpec& spec, const BuiltNetwork& built, World& world) {
+std::vector<Trip> make_trips(const ScenarioSpec& spec, const BuiltNetwork& built, Engine& world) {
   DiagnosticSink sink;
   const Router router(built.net);
   std::map<std::pair<std::string, std::string>, RouteId> od_routes;
@@ -146,7 +146,7 @@ NetworkRunResult run_network(const ScenarioSpec& spec, const ClassTable& classes
   cfg.dt = spec.dt;
   cfg.seed = mix64(hash_name(spec.name) ^ spec.seed);
   if (opt.platoons >= 0) cfg.platoons.enabled = opt.platoons == 1;
-  World world(built.net, classes, cfg);
+  Engine world(built.net, classes, cfg);
   const std::vector<Trip> trips = make_trips(spec, built, world);
   std::vector<char> is_equipped(trips.size(), 0);
   for (const Trip& t : trips) {

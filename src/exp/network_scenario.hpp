@@ -11,7 +11,7 @@
 #include "io/scenario_file.hpp"
 #include "model/vehicle_class.hpp"
 #include "net/build.hpp"
-#include "sim/world.hpp"
+#include "sim/engine.hpp"
 
 namespace psim {
 
@@ -91,6 +91,6 @@ struct NetworkRunOptions {
 NetworkRunResult run_network(const ScenarioSpec& spec, const ClassTable& classes, const NetworkRunOptions& opt);
 
 // The demand's trips on `net` with routes added to `world` (exposed for tests).
-std::vector<Trip> make_trips(const ScenarioSpec& spec, const BuiltNetwork& built, World& world);
+std::vector<Trip> make_trips(const ScenarioSpec& spec, const BuiltNetwork& built, Engine& world);
 
 }  // namespace psim

@@ -101,7 +101,7 @@ DischargeResult run_discharge(const DischargeConfig& cfg, const ClassTable& clas
   sc.seed = mix64(hash_name(cfg.experiment) ^ cfg.seed);
   sc.gridlock_time = std::numeric_limits<double>::infinity();  // standing behind the red light is the experiment
   sc.platoons.enabled = cfg.platoons;
-  World world(net, classes, sc);
+  Engine world(net, classes, sc);
   for (std::size_t k = 0; k < result.queue.size(); ++k)
     world.add_vehicle(result.queue[k], a_lane, approach_len + x0[k], 0.0);
 
@@ -121,7 +121,7 @@ DischargeResult run_discharge(const DischargeConfig& cfg, const ClassTable& clas
       world.step();
       sample();
     }
-    world.find_leaders();
+    world.check_final_state();
   } else {
     world.run(n);
   }

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "model/vehicle_class.hpp"
-#include "sim/world.hpp"
+#include "sim/engine.hpp"
 
 namespace psim {
 

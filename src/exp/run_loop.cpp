@@ -6,7 +6,7 @@
 
 namespace psim {
 
-double run_world(World& world, Step last, const std::function<void()>& before, const std::function<void()>& after) {
+double run_world(Engine& world, Step last, const std::function<void()>& before, const std::function<void()>& after) {
   const auto start = std::chrono::steady_clock::now();
   while (world.context().step < last) {
     if (before) before();
@@ -14,11 +14,11 @@ double run_world(World& world, Step last, const std::function<void()>& before, c
     if (after) after();
     if (world.not_yet_due() == 0 && world.waiting() == 0 && world.in_network() == 0) break;
   }
-  world.find_leaders();  // the no-collision check on the final state
+  world.check_final_state();  // the no-collision check on the final state
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-void check_conservation(const World& world, std::size_t departures) {
+void check_conservation(const Engine& world, std::size_t departures) {
   const std::size_t due = departures - world.not_yet_due();
   if (world.inserted() != world.arrived() + world.in_network() || due != world.inserted() + world.waiting())
     throw InvariantViolation(fmt::format("conservation broken: {} due, {} inserted, {} arrived, {} in the network, "
@@ -26,7 +26,7 @@ void check_conservation(const World& world, std::size_t departures) {
                                          due, world.inserted(), world.arrived(), world.in_network(), world.waiting()));
 }
 
-void collect_counts(const World& world, std::size_t demand, NetworkRunResult& res) {
+void collect_counts(const Engine& world, std::size_t demand, NetworkRunResult& res) {
   const Network& net = world.network();
   res.demand = demand;
   res.inserted = world.inserted();
@@ -58,7 +58,7 @@ void collect_counts(const World& world, std::size_t demand, NetworkRunResult& re
     if (!net.links[k].internal) res.link_counts.emplace_back(net.links[k].id, entered[k]);
 }
 
-TripRecord trip_record(const World& world, VehicleId i) {
+TripRecord trip_record(const Engine& world, VehicleId i) {
   const VehicleTable& vt = world.vehicles();
   const Network& net = world.network();
   const std::size_t n = i.index();

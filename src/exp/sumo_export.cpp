@@ -118,7 +118,7 @@ void export_sumo(const ScenarioSpec& spec, const ClassTable& classes, const Sumo
     }
   }
   // The demand: the scenario's trips with the class each one has at this share.
-  World world(net, classes, SimConfig::with_dt(spec.dt));
+  Engine world(net, classes, SimConfig::with_dt(spec.dt));
   const std::vector<Trip> trips = make_trips(spec, built, world);
   const double share = opt.share >= 0.0 ? opt.share : spec.share;
   const ClassId base = classes.find(spec.base_class);

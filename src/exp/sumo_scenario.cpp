@@ -200,7 +200,7 @@ NetworkRunResult run_sumo_scenario(const SumoScenario& s, const SumoRunOptions& 
   cfg.lane_change.mandatory_distance = 400;
   cfg.lane_change.interval = 1.0;
   cfg.lane_change.discretionary_interval = 2.0;
-  World world(net, s.classes, cfg);
+  Engine world(net, s.classes, cfg);
 
   // Routes (one per edge list and vClass), vehicle types drawn from their distributions.
   DiagnosticSink sink;

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "net/build.hpp"
-#include "sim/world.hpp"
+#include "sim/engine.hpp"
 
 namespace psim {
 

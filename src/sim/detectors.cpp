@@ -1,29 +1,40 @@
-// Point detectors (SPEC section 3): a crossing is recorded when a vehicle's front moves
-// from x0 <= p to x1 > p within a step, with the time interpolated inside the step on the
-// same motion law the integrator used.
+// Phase 7, point detectors (the paper's stop-bar detector): a crossing is recorded when a
+// vehicle's front moves from x0 <= p to x1 > p within a step, with the time interpolated
+// inside the step on the same motion law the integrator used.
 #include <cmath>
 #include <limits>
 
 #include "sim/integrate.hpp"
-#include "sim/world.hpp"
+#include "sim/phases.hpp"
 
 namespace psim {
 
-void World::detect(VehicleId i, LaneId lane, double from, double to, double v0, double a) {
+void record_crossings(const SimModel& m, const StepContext& ctx, const VehicleTable& veh, VehicleId i, LaneId lane,
+                      double from, double to, double v0, double a, DetectorLog& log) {
   const std::size_t n = i.index();
-  const bool speed_model = veh_.speed_model[n] != 0;
-  for (const DetectorId d : lane_detectors_[lane.index()]) {
-    const double p = net_.detectors[d.index()].pos;
+  const bool speed_model = veh.speed_model[n] != 0;
+  for (const DetectorId d : m.detectors[lane.index()]) {
+    const double p = m.net.detectors[d.index()].pos;
     if (!(from <= p && p < to)) continue;
-    const double tau = time_to_cover(v0, a, p - from, ctx_.dt, speed_model);
-    const double t = ctx_.t() + tau;
-    const double speed = speed_model ? veh_.v[n] : v0 + a * tau;
-    double& last = last_crossing_t_[d.index()];
+    const double tau = time_to_cover(v0, a, p - from, ctx.dt, speed_model);
+    const double t = ctx.t() + tau;
+    const double speed = speed_model ? veh.v[n] : v0 + a * tau;
+    double& last = log.last_crossing_t[d.index()];
     const double headway = std::isnan(last) ? std::numeric_limits<double>::quiet_NaN() : t - last;
     last = t;
-    crossings_.push_back({d, i, veh_.cls[n], ctx_.step, t, headway,
-                          veh_.gap[n],
-                          std::max(0.0, speed), a});
+    log.crossings.push_back({d, i, veh.cls[n], ctx.step, t, headway, veh.gap[n], std::max(0.0, speed), a});
+  }
+}
+
+void detect(const SimModel& m, const StepContext& ctx, const LaneState& lanes, const VehicleTable& veh,
+            DetectorLog& log) {
+  for (std::size_t l = 0; l < lanes.order.size(); ++l) {
+    if (m.detectors[l].empty()) continue;
+    const LaneId lane(static_cast<int>(l));
+    for (const VehicleId i : lanes.order[l]) {
+      const std::size_t n = i.index();
+      record_crossings(m, ctx, veh, i, lane, veh.x_prev[n], veh.x[n], veh.v_prev[n], veh.a[n], log);
+    }
   }
 }
 

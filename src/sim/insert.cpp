@@ -1,4 +1,4 @@
-// Phase "insert" (issue 4, "insertion at origins"): every vehicle whose departure step has
+// Phase 1, insertion (docs/scenarios.md, "Insertion"): every vehicle whose departure step has
 // come enters if its entry point is free, else it waits and is counted as delayed.
 // Policy, first come first served per entry lane (per origin link when the lane is chosen):
 //   lane   the given one, or on the route's first link the lane that continues farthest on
@@ -12,23 +12,50 @@
 #include <algorithm>
 #include <cmath>
 
-#include "sim/world.hpp"
+#include "sim/phases.hpp"
+#include "sim/road.hpp"
 
 namespace psim {
 
-bool World::try_insert(const Departure& d) {
-  const VehicleClass& cls = classes_[d.cls];
-  const Kinematics k = kinematics(cls.model);
+void insert_sorted(LaneState& lanes, const VehicleTable& veh, LaneId lane, VehicleId i) {
+  auto& order = lanes.order[lane.index()];
+  order.push_back(i);
+  // bubble towards the front while the vehicle ahead in the list is behind it
+  for (std::size_t k = order.size() - 1; k > 0 && veh.x[order[k - 1].index()] < veh.x[i.index()]; --k)
+    std::swap(order[k - 1], order[k]);
+}
+
+VehicleId place_vehicle(const SimModel& m, const StepContext& ctx, VehicleTable& veh, LaneState& lanes,
+                        PlatoonData& platoons, ClassId cls, LaneId lane, double x, double v, RouteId route) {
+  const VehicleId id = veh.push(cls, lane, x, v, m.classes[cls].length, ctx.step);
+  veh.route[id.index()] = route;
+  if (m.classes[cls].cooperative && m.cfg.platoons.enabled) {
+    veh.plat_id[id.index()] = static_cast<std::int32_t>(platoons.platoons.size());
+    platoons.live.push_back(static_cast<std::int32_t>(platoons.platoons.size()));
+    platoons.platoons.push_back({{id}});
+  }
+  veh.next_lane_change_check[id.index()] = ctx.step + id.value % m.lc_every;
+  veh.wall[id.index()] = wall_on(m, veh, id, lane);
+  insert_sorted(lanes, veh, lane, id);
+  return id;
+}
+
+namespace {
+
+bool try_insert(const SimModel& m, const StepContext& ctx, const Departure& d, VehicleTable& veh, LaneState& lanes,
+                PlatoonData& platoons, std::vector<VehicleId>& stopping) {
+  const VehicleClass& cls = m.classes[d.cls];
+  const ClassProfile& k = m.of(d.cls);
   LaneId lane = d.lane;
   if (!lane.valid()) {
     // the best lane of the route's first link
-    const auto& first = plans_[d.route.index()].at.front();
-    const Link& link = net_.link(routes_[d.route.index()].links.front());
+    const auto& first = m.plans[d.route.index()].at.front();
+    const Link& link = m.net.link(m.routes[d.route.index()].links.front());
     double best_run = -1.0, best_room = -1.0;
     for (std::size_t q = 0; q < link.lanes.size(); ++q) {
-      const auto& order = lane_order_[link.lanes[q].index()];
-      const double room = order.empty() ? net_.lane(link.lanes[q]).length
-                                        : veh_.x[order.back().index()] - veh_.length[order.back().index()];
+      const auto& order = lanes.order[link.lanes[q].index()];
+      const double room = order.empty() ? m.net.lane(link.lanes[q]).length
+                                        : veh.x[order.back().index()] - veh.length[order.back().index()];
       constexpr double kSameRun = 1.0;  // m
       if (first[q].run > best_run + kSameRun || (first[q].run > best_run - kSameRun && room > best_room)) {
         best_run = std::max(best_run, first[q].run);
@@ -37,21 +64,21 @@ bool World::try_insert(const Departure& d) {
       }
     }
   }
-  const Lane& l = net_.lane(lane);
+  const Lane& l = m.net.lane(lane);
   const double x = d.x >= 0.0 ? d.x : std::min(cls.length, l.length);
   // the vehicles ahead of and behind the entry point
-  const auto& order = lane_order_[lane.index()];
+  const auto& order = lanes.order[lane.index()];
   std::size_t ahead = order.size();
-  while (ahead > 0 && veh_.x[order[ahead - 1].index()] < x) --ahead;
+  while (ahead > 0 && veh.x[order[ahead - 1].index()] < x) --ahead;
   double v = d.v;
   if (ahead > 0) {
     const VehicleId j = order[ahead - 1];
-    const double gap = veh_.x[j.index()] - veh_.length[j.index()] - x;
+    const double gap = veh.x[j.index()] - veh.length[j.index()] - x;
     if (d.v >= 0.0) {
       if (gap < k.g_min + d.v * k.tau) return false;
     } else {
       if (gap < k.g_min) return false;
-      const double v_l = veh_.v[j.index()];
+      const double v_l = veh.v[j.index()];
       v = std::sqrt(v_l * v_l + 2.0 * k.b * (gap - k.g_min));
     }
   } else if (d.v < 0.0) {
@@ -60,49 +87,52 @@ bool World::try_insert(const Departure& d) {
   if (d.v < 0.0) v = std::min({v, l.speed_limit * d.speed_factor, k.v_max});
   if (ahead < order.size()) {
     const VehicleId j = order[ahead];
-    if (x - cls.length - veh_.x[j.index()] < k.g_min) return false;
+    if (x - cls.length - veh.x[j.index()] < k.g_min) return false;
   }
-  const VehicleId id = add_vehicle(d.cls, lane, x, v, d.route);
-  veh_.trip[id.index()] = d.trip;
+  const VehicleId id = place_vehicle(m, ctx, veh, lanes, platoons, d.cls, lane, x, v, d.route);
+  veh.trip[id.index()] = d.trip;
   if (!d.stops.empty()) {
-    stops_[id.index()] = d.stops;
-    veh_.next_stop[id.index()] = 0;
-    stopping_.push_back(id);
+    veh.stop_list[id.index()] = d.stops;
+    veh.next_stop[id.index()] = 0;
+    stopping.push_back(id);
   }
-  veh_.speed_factor[id.index()] = d.speed_factor;
-  veh_.planned_depart[id.index()] = d.step;
+  veh.speed_factor[id.index()] = d.speed_factor;
+  veh.planned_depart[id.index()] = d.step;
   return true;
 }
 
-void World::insert_departures() {
+}  // namespace
+
+void insert_departures(const SimModel& m, const StepContext& ctx, InsertionQueue& q, VehicleTable& veh,
+                       LaneState& lanes, PlatoonData& platoons, std::vector<VehicleId>& stopping, Counters& counters) {
   // the ones already waiting first, then those due now, each in order
-  while (next_pending_ < pending_.size() && pending_[next_pending_].step <= ctx_.step)
-    waiting_.push_back(std::move(pending_[next_pending_++]));
-  if (next_pending_ == pending_.size() && next_pending_ > 0) {
-    pending_.clear();
-    next_pending_ = 0;
+  while (q.next_pending < q.pending.size() && q.pending[q.next_pending].step <= ctx.step)
+    q.waiting.push_back(std::move(q.pending[q.next_pending++]));
+  if (q.next_pending == q.pending.size() && q.next_pending > 0) {
+    q.pending.clear();
+    q.next_pending = 0;
   }
-  if (waiting_.empty()) return;
+  if (q.waiting.empty()) return;
   // entry points that refused a vehicle this step (per lane, or per first link); the flags
   // are kept between steps and cleared behind use
-  lane_blocked_.resize(net_.lanes.size(), 0);
-  link_blocked_.resize(net_.links.size(), 0);
+  q.lane_blocked.resize(m.net.lanes.size(), 0);
+  q.link_blocked.resize(m.net.links.size(), 0);
+  auto flag = [&](const Departure& d) -> char& {
+    return d.lane.valid() ? q.lane_blocked[d.lane.index()]
+                          : q.link_blocked[m.routes[d.route.index()].links.front().index()];
+  };
   std::size_t kept = 0;
-  for (std::size_t k = 0; k < waiting_.size(); ++k) {
-    Departure& d = waiting_[k];
-    char* blocked = d.lane.valid() ? &lane_blocked_[d.lane.index()]
-                                   : &link_blocked_[routes_[d.route.index()].links.front().index()];
-    if (!*blocked && try_insert(d)) continue;
-    if (d.step == ctx_.step) ++delayed_insertions_;
-    *blocked = 1;
-    if (kept != k) waiting_[kept] = std::move(d);
+  for (std::size_t k = 0; k < q.waiting.size(); ++k) {
+    Departure& d = q.waiting[k];
+    char& blocked = flag(d);
+    if (!blocked && try_insert(m, ctx, d, veh, lanes, platoons, stopping)) continue;
+    if (d.step == ctx.step) ++counters.delayed_insertions;
+    blocked = 1;
+    if (kept != k) q.waiting[kept] = std::move(d);
     ++kept;
   }
-  waiting_.resize(kept);
-  for (const Departure& d : waiting_) {
-    if (d.lane.valid()) lane_blocked_[d.lane.index()] = 0;
-    else link_blocked_[routes_[d.route.index()].links.front().index()] = 0;
-  }
+  q.waiting.resize(kept);
+  for (const Departure& d : q.waiting) flag(d) = 0;
 }
 
 }  // namespace psim

@@ -1,7 +1,14 @@
+// Phase 6, the one integrator (paper eqs. 1-2; docs/engine.md, step 6), a pass over every
+// vehicle on the lanes: the ballistic update with stop inside the step for acceleration
+// models, SUMO's Euler update for speed-based models (integrate.hpp), and the odometer.
 #include "sim/integrate.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <fmt/format.h>
+
+#include "core/diag.hpp"
+#include "sim/phases.hpp"
 
 namespace psim {
 
@@ -19,6 +26,31 @@ double time_to_cover(double v, double a, double d, double dt, bool speed_model) 
     tau = (std::sqrt(disc) - v) / a;
   }
   return std::clamp(tau, 0.0, dt);
+}
+
+void integrate(const SimModel& /*m*/, const StepContext& ctx, const LaneState& lanes, VehicleTable& veh,
+               Counters& counters) {
+  const double dt = ctx.dt;
+  for (const auto& order : lanes.order) {
+    for (const VehicleId i : order) {
+      const std::size_t n = i.index();
+      const double v0 = veh.v[n];
+      const double a = veh.a[n];
+      const Motion mo = veh.speed_model[n] ? euler_speed_step(v0, a, dt) : ballistic_step(v0, a, dt);
+      // a negative speed or a non-finite position stops the run with the vehicle
+      if (!(mo.v1 >= 0.0) || !std::isfinite(mo.dx))
+        throw InvariantViolation(fmt::format(
+            "invalid motion at step {} (t = {:.2f} s): vehicle {} with v = {}, a = {} gives v' = {}, dx = {}",
+            ctx.step, ctx.t(), i.value, v0, a, mo.v1, mo.dx));
+      const double x0 = veh.x[n];
+      veh.x_prev[n] = x0;
+      veh.v_prev[n] = v0;
+      veh.v[n] = mo.v1;
+      veh.x[n] = x0 + mo.dx;
+      veh.distance[n] += mo.dx;
+    }
+    counters.vehicle_updates += static_cast<std::int64_t>(order.size());
+  }
 }
 
 }  // namespace psim

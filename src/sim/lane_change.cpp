@@ -1,6 +1,6 @@
-// Phase "lane change" (issue 4): each vehicle on a multi-lane link considers a change every
-// lc_every_ steps, staggered by its id (its first check is id mod lc_every_ steps after it
-// enters) so that a share of them does so at each step.
+// Phase 3, lane changes (docs/scenarios.md, "Lane changes"): each vehicle on a multi-lane
+// link considers a change every lc_every steps, staggered by its id (its first check is id
+// mod lc_every steps after it enters) so that a share of them does so at each step.
 //   mandatory     its lane leaves the route within min(best, mandatory_distance) of where it
 //                 is, where `best` is the farthest any lane of the link continues on the route
 //                 (net/route.hpp): it moves one lane towards such a lane as soon as that is safe
@@ -14,57 +14,90 @@
 // the new leader and to the new follower must be positive, and the follower may also be the
 // first vehicle of a lane that feeds the target lane.
 #include <algorithm>
+#include <array>
 #include <limits>
 
-#include "sim/world.hpp"
+#include "core/diag.hpp"
+#include "sim/phases.hpp"
+#include "sim/situation.hpp"
 
 namespace psim {
 
-void World::change_lanes() {
-  if (!cfg_.lane_change.enabled) return;
-  lc_candidates_.clear();
-  for (std::size_t l = 0; l < lane_order_.size(); ++l) {
-    if (lane_order_[l].empty()) continue;
-    const Link& link = net_.link(net_.lanes[l].link);
-    if (link.internal || link.lanes.size() < 2) continue;
-    const auto& order = lane_order_[l];
-    for (std::size_t k = 0; k < order.size(); ++k) {
-      Step& next = veh_.next_lane_change_check[order[k].index()];
-      if (next > ctx_.step) continue;
-      next = ctx_.step + lc_every_;
-      lc_candidates_.emplace_back(order[k], k);
-    }
-  }
-  for (const auto& [i, k] : lc_candidates_) consider_lane_change(i, k);
-}
+namespace {
 
-World::LaneNeed World::lane_need(VehicleId i) const {
+constexpr int kMaxLanes = 20;  // per link: 16 lanes and 4 pocket lanes (net/build.cpp)
+
+// How far each lane of the vehicle's link continues on its route from where it is.
+struct LaneNeed {
+  std::array<double, kMaxLanes> rem;  // per lane of the link: m it continues on the route from here
+  int lanes = 0;
+  double enough = 0.0;        // m a lane must continue to be kept
+  int mandatory_target = -1;  // lane index to move to now, -1: no mandatory change
+};
+
+// The lane changes of one step: the road, and what a change writes.
+class LaneChanger {
+ public:
+  LaneChanger(const SimModel& m, const StepContext& ctx, const SignalState& signals, const PlatoonData& platoons,
+              VehicleTable& veh, LaneState& lanes, Counters& counters)
+      : m_(m), ctx_(ctx), platoons_(platoons), veh_(veh), lanes_(lanes), counters_(counters),
+        road_{m, ctx, veh, lanes, signals} {}
+
+  // `k_hint`: i's place in its lane's order, if it has not moved since (checked)
+  void consider(VehicleId i, std::size_t k_hint);
+
+ private:
+  LaneNeed lane_need(VehicleId i) const;
+  bool try_change(VehicleId i, std::size_t k, int target, bool mandatory);
+  bool try_swap(VehicleId i, VehicleId j);
+  // Courtesy: a vehicle that has waited `force_after` at the end of its lane asks the target
+  // lane to make room; vehicles there behind its tail that can stop comfortably stop behind
+  // it until it has moved in (or the request lapses; Road::yield_to_merger).
+  void request_room(LaneId to, double tail) {
+    lanes_.yield_pos[to.index()] = tail;
+    lanes_.yield_until[to.index()] = ctx_.step + m_.lc_every + 1;  // renewed at the next consideration
+  }
+  void update_wall(VehicleId i) { veh_.wall[i.index()] = road_.wall_on(i, veh_.lane[i.index()]); }
+  double accel_behind(VehicleId i, const Road::Ahead& a, double v_limit) const {
+    return psim::accel_behind(road_, platoons_, i, a, v_limit);
+  }
+
+  const SimModel& m_;
+  const StepContext& ctx_;
+  const PlatoonData& platoons_;
+  VehicleTable& veh_;
+  LaneState& lanes_;
+  Counters& counters_;
+  const Road road_;
+};
+
+LaneNeed LaneChanger::lane_need(VehicleId i) const {
   const std::size_t n = i.index();
-  const Lane& lane = net_.lane(veh_.lane[n]);
-  const Link& link = net_.link(lane.link);
+  const Lane& lane = m_.net.lane(veh_.lane[n]);
+  const Link& link = m_.net.link(lane.link);
   // How far each lane of the link continues on the route from here (infinite: no route).
-  const int m = static_cast<int>(link.lanes.size());
+  const int lanes = static_cast<int>(link.lanes.size());
   LaneNeed need;
-  PSIM_ASSERT(m <= kMaxLanes, "too many lanes on a link");
-  need.lanes = m;
+  PSIM_ASSERT(lanes <= kMaxLanes, "too many lanes on a link");
+  need.lanes = lanes;
   if (veh_.route[n].valid()) {
-    const auto& at = plans_[veh_.route[n].index()].at[static_cast<std::size_t>(veh_.route_pos[n])];
+    const auto& at = m_.plans[veh_.route[n].index()].at[static_cast<std::size_t>(veh_.route_pos[n])];
     const double x = veh_.x[n];
-    for (int q = 0; q < m; ++q) {
+    for (int q = 0; q < lanes; ++q) {
       // the same relative position on lane q (lanes of a link mostly have one length)
-      const double len_q = net_.lane(link.lanes[static_cast<std::size_t>(q)]).length;
+      const double len_q = m_.net.lane(link.lanes[static_cast<std::size_t>(q)]).length;
       const double x_q = len_q == lane.length ? x : x * len_q / lane.length;
       need.rem[static_cast<std::size_t>(q)] = at[static_cast<std::size_t>(q)].run - x_q;
     }
   } else {
-    std::fill(need.rem.begin(), need.rem.begin() + m, std::numeric_limits<double>::infinity());
+    std::fill(need.rem.begin(), need.rem.begin() + lanes, std::numeric_limits<double>::infinity());
   }
-  const double best = *std::max_element(need.rem.begin(), need.rem.begin() + m);
-  need.enough = std::min(best, cfg_.lane_change.mandatory_distance);
+  const double best = *std::max_element(need.rem.begin(), need.rem.begin() + lanes);
+  need.enough = std::min(best, m_.cfg.lane_change.mandatory_distance);
   if (need.rem[static_cast<std::size_t>(lane.index)] >= need.enough) return need;
   // mandatory: one lane towards the nearest lane that continues far enough
-  for (int d = 1; d < m && need.mandatory_target < 0; ++d) {
-    if (lane.index + d < m && need.rem[static_cast<std::size_t>(lane.index + d)] >= need.enough)
+  for (int d = 1; d < lanes && need.mandatory_target < 0; ++d) {
+    if (lane.index + d < lanes && need.rem[static_cast<std::size_t>(lane.index + d)] >= need.enough)
       need.mandatory_target = lane.index + 1;
     else if (lane.index - d >= 0 && need.rem[static_cast<std::size_t>(lane.index - d)] >= need.enough)
       need.mandatory_target = lane.index - 1;
@@ -72,22 +105,22 @@ World::LaneNeed World::lane_need(VehicleId i) const {
   return need;
 }
 
-void World::consider_lane_change(VehicleId i, std::size_t k_hint) {
+void LaneChanger::consider(VehicleId i, std::size_t k_hint) {
   const std::size_t n = i.index();
   if (veh_.x[n] < veh_.length[n]) return;  // its tail is still on the lane behind
-  const Lane& lane = net_.lane(veh_.lane[n]);
-  // discretionary changes at every lc_discretionary_every_-th consideration (staggered by id)
-  const bool discretionary = lc_discretionary_every_ <= 1 ||
-                             (ctx_.step / lc_every_ + static_cast<Step>(i.value)) % lc_discretionary_every_ == 0;
+  const Lane& lane = m_.net.lane(veh_.lane[n]);
+  // discretionary changes at every lc_discretionary_every-th consideration (staggered by id)
+  const bool discretionary = m_.lc_discretionary_every <= 1 ||
+                             (ctx_.step / m_.lc_every + static_cast<Step>(i.value)) % m_.lc_discretionary_every == 0;
   // without a discretionary turn, only a lane that leaves the route soon, while another lane
   // goes on farther, needs a look (lane_need's mandatory rule, on the plan's best run)
   if (!discretionary && veh_.route[n].valid()) {
-    const RoutePlan& plan = plans_[veh_.route[n].index()];
+    const RoutePlan& plan = m_.plans[veh_.route[n].index()];
     const std::size_t p = static_cast<std::size_t>(veh_.route_pos[n]);
     const double own = plan.at[p][static_cast<std::size_t>(lane.index)].run;
-    if (own - veh_.x[n] >= cfg_.lane_change.mandatory_distance || own >= plan.best_run[p]) return;
+    if (own - veh_.x[n] >= m_.cfg.lane_change.mandatory_distance || own >= plan.best_run[p]) return;
   }
-  const auto& order = lane_order_[veh_.lane[n].index()];
+  const auto& order = lanes_.order[veh_.lane[n].index()];
   std::size_t k = k_hint;
   if (!(k < order.size() && order[k] == i)) {  // moved since: earlier changes of this step
     const auto it = std::partition_point(order.begin(), order.end(),
@@ -101,30 +134,25 @@ void World::consider_lane_change(VehicleId i, std::size_t k_hint) {
     return;
   }
   const Step last = veh_.last_lane_change[n];
-  if (last >= 0 && static_cast<double>(ctx_.step - last) * ctx_.dt < cfg_.lane_change.cooldown) return;
+  if (last >= 0 && static_cast<double>(ctx_.step - last) * ctx_.dt < m_.cfg.lane_change.cooldown) return;
   if (!discretionary) return;
-  const int m = need.lanes;
+  const int lanes = need.lanes;
   for (int target : {lane.index + 1, lane.index - 1})
-    if (target >= 0 && target < m && need.rem[static_cast<std::size_t>(target)] >= need.enough &&
+    if (target >= 0 && target < lanes && need.rem[static_cast<std::size_t>(target)] >= need.enough &&
         try_change(i, k, target, false))
       return;
 }
 
-void World::request_room(LaneId to, double tail) {
-  yield_pos_[to.index()] = tail;
-  yield_until_[to.index()] = ctx_.step + lc_every_ + 1;  // renewed at the next consideration
-}
-
 // Two standing vehicles side by side that each must move into the other's lane trade
 // places (SUMO's swap), or else neither could ever go.
-bool World::try_swap(VehicleId i, VehicleId j) {
+bool LaneChanger::try_swap(VehicleId i, VehicleId j) {
   constexpr double kStanding = 0.5;  // m/s
   const std::size_t n = i.index(), o = j.index();
   if (veh_.v[n] > kStanding || veh_.v[o] > kStanding || veh_.x[o] < veh_.length[o]) return false;
   const LaneId li = veh_.lane[n], lj = veh_.lane[o];
-  if (lane_need(j).mandatory_target != net_.lane(li).index) return false;
-  auto& oi = lane_order_[li.index()];
-  auto& oj = lane_order_[lj.index()];
+  if (lane_need(j).mandatory_target != m_.net.lane(li).index) return false;
+  auto& oi = lanes_.order[li.index()];
+  auto& oj = lanes_.order[lj.index()];
   const auto ki = std::find(oi.begin(), oi.end(), i) - oi.begin();
   const auto kj = std::find(oj.begin(), oj.end(), j) - oj.begin();
   // each takes the other's place in the lane order and keeps its own position (so its
@@ -145,9 +173,9 @@ bool World::try_swap(VehicleId i, VehicleId j) {
   // and each can stop at its emergency deceleration before what is now ahead of it (also a
   // vehicle beyond the lane end, still crossing it)
   auto room = [&](std::size_t lane, std::size_t k) {
-    const VehicleId v = lane_order_[lane][k];
+    const VehicleId v = lanes_.order[lane][k];
     const double speed = veh_.v[v.index()];
-    return nearest_ahead(lane, k).gap > speed * speed / (2.0 * class_b_max_[veh_.cls[v.index()].index()]) + 0.1;
+    return road_.nearest_ahead(lane, k).gap > speed * speed / (2.0 * m_.profile[veh_.cls[v.index()].index()].b_max) + 0.1;
   };
   const bool clear = room(lj.index(), static_cast<std::size_t>(kj)) && room(li.index(), static_cast<std::size_t>(ki));
   if (!clear || !fits(oi, static_cast<std::size_t>(ki)) || !fits(oj, static_cast<std::size_t>(kj))) {
@@ -160,51 +188,52 @@ bool World::try_swap(VehicleId i, VehicleId j) {
     return false;
   }
   veh_.last_lane_change[n] = veh_.last_lane_change[o] = ctx_.step;
-  lane_changes_ += 2;
+  counters_.lane_changes += 2;
   return true;
 }
 
-bool World::try_change(VehicleId i, std::size_t k, int target, bool mandatory) {
+bool LaneChanger::try_change(VehicleId i, std::size_t k, int target, bool mandatory) {
   const std::size_t n = i.index();
   const LaneId cur = veh_.lane[n];
-  const Lane& lane = net_.lane(cur);
-  const LaneId to = net_.link(lane.link).lanes[static_cast<std::size_t>(target)];
-  const Lane& tl = net_.lane(to);
+  const Lane& lane = m_.net.lane(cur);
+  const LaneId to = m_.net.link(lane.link).lanes[static_cast<std::size_t>(target)];
+  const Lane& tl = m_.net.lane(to);
   const double x = veh_.x[n];
   const double len = veh_.length[n];
   const double x_t = x * tl.length / lane.length;
-  auto& order_t = lane_order_[to.index()];
+  auto& order_t = lanes_.order[to.index()];
   const std::size_t ahead = static_cast<std::size_t>(
       std::partition_point(order_t.begin(), order_t.end(), [&](VehicleId j) { return veh_.x[j.index()] > x_t; }) -
       order_t.begin());
 
   // room ahead and behind on the target lane
-  const Ahead lead_after = ahead_at(to, x_t, i, ahead, wall_on(i, to));
-  const bool forced = mandatory && static_cast<double>(veh_.standing[n]) * ctx_.dt >= cfg_.lane_change.force_after;
+  const Road::Ahead lead_after = road_.ahead_at(to, x_t, i, ahead, road_.wall_on(i, to));
+  const bool forced =
+      mandatory && static_cast<double>(veh_.standing[n]) * ctx_.dt >= m_.cfg.lane_change.force_after;
   if (!(lead_after.gap > 0.0)) {
     if (forced) request_room(to, x_t - len);
     return mandatory && lead_after.leader.valid() && try_swap(i, lead_after.leader);
   }
   VehicleId follower;
-  Ahead follower_now;
-  double follower_gap = kNoGap;
+  Road::Ahead follower_now;
+  double follower_gap = Road::kNoGap;
   double follower_limit = tl.speed_limit;
   if (ahead < order_t.size()) {
     follower = order_t[ahead];
     follower_gap = x_t - len - veh_.x[follower.index()];
-    follower_now = ahead_at(to, veh_.x[follower.index()], follower, ahead, veh_.wall[follower.index()]);
+    follower_now = road_.ahead_at(to, veh_.x[follower.index()], follower, ahead, veh_.wall[follower.index()]);
   } else {
     for (const ConnectionId cid : tl.in) {  // the first vehicle of a lane feeding the target lane
-      const LaneId up = net_.connection(cid).from;
-      const auto& order_u = lane_order_[up.index()];
+      const LaneId up = m_.net.connection(cid).from;
+      const auto& order_u = lanes_.order[up.index()];
       if (order_u.empty() || order_u.front() == i) continue;
       const VehicleId u = order_u.front();
-      const double g = net_.lane(up).length - veh_.x[u.index()] + x_t - len;
+      const double g = m_.net.lane(up).length - veh_.x[u.index()] + x_t - len;
       if (g < follower_gap) {
         follower = u;
         follower_gap = g;
-        follower_now = nearest_ahead(up.index(), 0);
-        follower_limit = net_.lane(up).speed_limit;
+        follower_now = road_.nearest_ahead(up.index(), 0);
+        follower_limit = m_.net.lane(up).speed_limit;
       }
     }
   }
@@ -218,10 +247,10 @@ bool World::try_change(VehicleId i, std::size_t k, int target, bool mandatory) {
   constexpr double kSafetyMargin = 0.5;  // m
   auto can_stop_behind = [&](VehicleId back, double v_front, double gap) {
     const double v = veh_.v[back.index()];
-    return gap >= (v * v - v_front * v_front) / (2.0 * class_b_max_[veh_.cls[back.index()].index()]) + kSafetyMargin;
+    return gap >= (v * v - v_front * v_front) / (2.0 * m_.profile[veh_.cls[back.index()].index()].b_max) + kSafetyMargin;
   };
   const double v_lead = lead_after.leader.valid() ? veh_.v[lead_after.leader.index()] : 0.0;
-  if (lead_after.gap != kNoGap && !can_stop_behind(i, v_lead, lead_after.gap)) return false;
+  if (lead_after.gap != Road::kNoGap && !can_stop_behind(i, v_lead, lead_after.gap)) return false;
   if (follower.valid() && !can_stop_behind(follower, veh_.v[n], follower_gap)) {
     if (forced) request_room(to, x_t - len);
     return false;
@@ -229,36 +258,37 @@ bool World::try_change(VehicleId i, std::size_t k, int target, bool mandatory) {
 
   // MOBIL (model/lane_change/mobil.hpp): first the accelerations as they are now
   LaneChangeAccels acc;
-  const Ahead lead_now = nearest_ahead(cur.index(), k);
+  const Road::Ahead lead_now = road_.nearest_ahead(cur.index(), k);
   acc.self_now = accel_behind(i, lead_now, lane.speed_limit);
   acc.self_after = accel_behind(i, lead_after, tl.speed_limit);
   if (follower.valid()) acc.new_follower_now = accel_behind(follower, follower_now, follower_limit);
-  const auto& order = lane_order_[cur.index()];
+  const auto& order = lanes_.order[cur.index()];
   const VehicleId o = k + 1 < order.size() ? order[k + 1] : VehicleId();
   if (o.valid()) acc.old_follower_now = accel_behind(o, {i, x - len - veh_.x[o.index()]}, lane.speed_limit);
-  const MobilParams& mp = cfg_.lane_change.mobil;
+  const MobilParams& mp = m_.cfg.lane_change.mobil;
   if (!mandatory) {
     // A discretionary change whose incentive stays <= 0 even if both followers were to reach
     // the highest acceleration any model gives is rejected before the rest is evaluated.
-    const double best_gain = (follower.valid() ? std::max(0.0, max_a_max_ - acc.new_follower_now) : 0.0) +
-                             (o.valid() ? std::max(0.0, max_a_max_ - acc.old_follower_now) : 0.0);
+    const double best_gain = (follower.valid() ? std::max(0.0, m_.max_a_max - acc.new_follower_now) : 0.0) +
+                             (o.valid() ? std::max(0.0, m_.max_a_max - acc.old_follower_now) : 0.0);
     if (!(acc.self_after - acc.self_now + mp.politeness * best_gain - mp.threshold > 0.0)) return false;
   }
   if (follower.valid()) acc.new_follower_after = accel_behind(follower, {i, follower_gap}, follower_limit);
   if (o.valid()) {
     const double x_o = veh_.x[o.index()];
-    const Ahead o_after = lead_now.gap == kNoGap ? Ahead{} : Ahead{lead_now.leader, lead_now.gap + x - x_o};
+    const Road::Ahead o_after =
+        lead_now.gap == Road::kNoGap ? Road::Ahead{} : Road::Ahead{lead_now.leader, lead_now.gap + x - x_o};
     acc.old_follower_after = accel_behind(o, o_after, lane.speed_limit);
   }
   MobilParams p = mp;
-  if (mandatory) p.b_safe = cfg_.lane_change.b_safe_mandatory;
+  if (mandatory) p.b_safe = m_.cfg.lane_change.b_safe_mandatory;
   // A vehicle that has stood at the end of its lane for `force_after` takes any gap the new
   // follower can still stop behind at its comfortable deceleration b (drivers let it in).
   bool follower_can_stop = true;
   if (follower.valid()) {
     const double v_f = veh_.v[follower.index()];
     constexpr double kMargin = 0.5;  // m
-    follower_can_stop = follower_gap > v_f * v_f / (2.0 * class_b_[veh_.cls[follower.index()].index()]) + kMargin;
+    follower_can_stop = follower_gap > v_f * v_f / (2.0 * m_.profile[veh_.cls[follower.index()].index()].b) + kMargin;
   }
   if (!(forced && follower_can_stop) && !mobil_safe(p, acc)) {
     if (forced) request_room(to, x_t - len);
@@ -267,7 +297,7 @@ bool World::try_change(VehicleId i, std::size_t k, int target, bool mandatory) {
   if (!mandatory && !(mobil_advantage(p, acc) > 0.0)) return false;
 
   // apply: the vehicle moves sideways to the same relative position
-  auto& from_order = lane_order_[cur.index()];
+  auto& from_order = lanes_.order[cur.index()];
   from_order.erase(from_order.begin() + static_cast<std::ptrdiff_t>(k));
   order_t.insert(order_t.begin() + static_cast<std::ptrdiff_t>(ahead), i);
   veh_.x_prev[n] += x_t - x;
@@ -275,8 +305,31 @@ bool World::try_change(VehicleId i, std::size_t k, int target, bool mandatory) {
   veh_.lane[n] = to;
   update_wall(i);
   veh_.last_lane_change[n] = ctx_.step;
-  ++lane_changes_;
+  ++counters_.lane_changes;
   return true;
+}
+
+}  // namespace
+
+void change_lanes(const SimModel& m, const StepContext& ctx, const SignalState& signals, const PlatoonData& platoons,
+                  VehicleTable& veh, LaneState& lanes, Counters& counters, Scratch& scratch) {
+  if (!m.cfg.lane_change.enabled) return;
+  auto& candidates = scratch.lc_candidates;
+  candidates.clear();
+  for (std::size_t l = 0; l < lanes.order.size(); ++l) {
+    if (lanes.order[l].empty()) continue;
+    const Link& link = m.net.link(m.net.lanes[l].link);
+    if (link.internal || link.lanes.size() < 2) continue;
+    const auto& order = lanes.order[l];
+    for (std::size_t k = 0; k < order.size(); ++k) {
+      Step& next = veh.next_lane_change_check[order[k].index()];
+      if (next > ctx.step) continue;
+      next = ctx.step + m.lc_every;
+      candidates.emplace_back(order[k], k);
+    }
+  }
+  LaneChanger changer(m, ctx, signals, platoons, veh, lanes, counters);
+  for (const auto& [i, k] : candidates) changer.consider(i, k);
 }
 
 }  // namespace psim

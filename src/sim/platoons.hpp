@@ -1,4 +1,5 @@
-// Platoon management (issue 5; SPEC section 4): an explicit state machine per CACC vehicle.
+// Platoon management (docs/platoons.md; the paper's Section 5): an explicit state machine per
+// CACC vehicle.
 //
 //   standalone  the leader of a platoon (of size 1 when alone); drives with ACC parameters
 //   joining     closing in on the CACC vehicle ahead (the CACC law, no leader information)
@@ -6,7 +7,7 @@
 //               acceleration and intent as feed-forward (docs/platoons.md)
 //   leaving     just split off: ACC parameters again, for `leaving_time`, then standalone
 //
-// Transitions (sim/platoons.cpp, once per step after lane changes):
+// Transitions (sim/platoons.cpp, in the leaders phase, on the nearest thing ahead):
 //   standalone -> joining   the vehicle directly ahead is CACC, within join_distance and
 //                           join_time_gap, in another platoon, and both platoons fit max_size
 //   joining -> follower     the gap has closed to the CACC equilibrium gap (+ 20 %, + 2 m):
@@ -28,20 +29,10 @@
 
 namespace psim {
 
-struct PlatoonConfig {
-  bool enabled = false;
-  double join_distance = 80.0;   // m, largest gap to a CACC vehicle ahead that can be joined
-  double join_time_gap = 4.0;    // s, and largest gap / own speed
-  int max_size = 8;              // vehicles per platoon
-  double split_distance = 100.0; // m, a follower whose gap grows beyond this leaves
-  double info_delay = 0.0;       // s, age of the leader information followers receive
-  double leaving_time = 2.0;     // s in "leaving" before a vehicle may join again
-};
-
 enum class PlatoonState : std::uint8_t { kStandalone, kJoining, kFollower, kLeaving };
 const char* to_string(PlatoonState s);
 
-// What the platoon leader broadcasts (issue 5, "leader information").
+// What the platoon leader broadcasts (docs/platoons.md, "leader information").
 enum class Intent : std::uint8_t { kCruise, kGo, kBrake };
 const char* to_string(Intent i);
 

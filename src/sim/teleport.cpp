@@ -1,10 +1,11 @@
-// Teleports (SUMO's --time-to-teleport, for SUMO files; issue 6): a vehicle that has stood
-// for gridlock_time leaves its lane and moves on along its route, out of the traffic, at
-// each link's speed limit. It re-enters, standing, at the start of the first link ahead
-// with room on a lane that continues on its route, or arrives when its route is done.
+// Teleports (SUMO's --time-to-teleport, for SUMO files): a vehicle that has stood for
+// gridlock_time leaves its lane and moves on along its route, out of the traffic, at each
+// link's speed limit. It re-enters, standing, at the start of the first link ahead with room
+// on a lane that continues on its route, or arrives when its route is done.
 #include <algorithm>
 
-#include "sim/world.hpp"
+#include "sim/phases.hpp"
+#include "sim/road.hpp"
 
 namespace psim {
 
@@ -18,73 +19,75 @@ Step drive_steps(const Network& net, LinkId link, double dt) {
 
 }  // namespace
 
-void World::start_teleports() {
-  for (const VehicleId i : teleport_due_) {
+void start_teleports(const SimModel& m, const StepContext& ctx, TeleportData& tp, VehicleTable& veh, LaneState& lanes,
+                     Counters& counters) {
+  for (const VehicleId i : tp.due) {
     const std::size_t n = i.index();
-    auto& order = lane_order_[veh_.lane[n].index()];
+    auto& order = lanes.order[veh.lane[n].index()];
     order.erase(std::find(order.begin(), order.end(), i));
-    veh_.active[n] = 0;  // off the lanes until it re-enters
-    veh_.v[n] = 0.0;
-    ++teleports_;
+    veh.active[n] = 0;  // off the lanes until it re-enters
+    veh.v[n] = 0.0;
+    ++counters.teleports;
     // the next link of its route (on a junction lane, route_pos already names it)
-    const bool internal = net_.link(net_.lane(veh_.lane[n]).link).internal;
-    const std::int32_t pos = veh_.route_pos[n] + (internal ? 0 : 1);
-    const Route& route = routes_[veh_.route[n].index()];
+    const bool internal = m.net.link(m.net.lane(veh.lane[n]).link).internal;
+    const std::int32_t pos = veh.route_pos[n] + (internal ? 0 : 1);
+    const Route& route = m.routes[veh.route[n].index()];
     const Step next = static_cast<std::size_t>(pos) < route.links.size()
-                          ? ctx_.step + drive_steps(net_, route.links[static_cast<std::size_t>(pos)], ctx_.dt)
-                          : ctx_.step;
-    teleporting_.push_back({i, pos, next});
+                          ? ctx.step + drive_steps(m.net, route.links[static_cast<std::size_t>(pos)], ctx.dt)
+                          : ctx.step;
+    tp.under_way.push_back({i, pos, next});
   }
-  teleport_due_.clear();
+  tp.due.clear();
 }
 
-void World::continue_teleports() {
+void continue_teleports(const SimModel& m, const StepContext& ctx, TeleportData& tp, VehicleTable& veh,
+                        LaneState& lanes, std::vector<VehicleId>& arrivals) {
   std::size_t kept = 0;
-  for (Teleport tp : teleporting_) {
-    const std::size_t n = tp.vehicle.index();
-    const RouteId r = veh_.route[n];
-    const Route& route = routes_[r.index()];
-    if (static_cast<std::size_t>(tp.pos) >= route.links.size()) {
+  for (Teleport t : tp.under_way) {
+    const std::size_t n = t.vehicle.index();
+    const RouteId r = veh.route[n];
+    const Route& route = m.routes[r.index()];
+    if (static_cast<std::size_t>(t.pos) >= route.links.size()) {
       // the route is done: it arrives at the end of its last link
-      const Link& last = net_.link(route.links.back());
-      veh_.arrive_lane[n] = last.lanes.front();
-      veh_.arrive_pos[n] = net_.lane(last.lanes.front()).length;
-      veh_.arrive_speed[n] = 0.0;
-      veh_.arrive_step[n] = ctx_.step;
-      arrivals_.push_back(tp.vehicle);
+      const Link& last = m.net.link(route.links.back());
+      veh.arrive_lane[n] = last.lanes.front();
+      veh.arrive_pos[n] = m.net.lane(last.lanes.front()).length;
+      veh.arrive_speed[n] = 0.0;
+      veh.arrive_step[n] = ctx.step;
+      arrivals.push_back(t.vehicle);
       continue;
     }
     // room at the start of a lane of this link that continues on the route
-    const Link& link = net_.link(route.links[static_cast<std::size_t>(tp.pos)]);
-    const auto& plan = plans_[r.index()].at[static_cast<std::size_t>(tp.pos)];
-    const double g_min = class_g_min_[veh_.cls[n].index()];
+    const Link& link = m.net.link(route.links[static_cast<std::size_t>(t.pos)]);
+    const auto& plan = m.plans[r.index()].at[static_cast<std::size_t>(t.pos)];
+    const double g_min = m.profile[veh.cls[n].index()].g_min;
     LaneId best;
     double best_run = 0.0;
     for (std::size_t q = 0; q < link.lanes.size(); ++q) {
       const LaneId l = link.lanes[q];
-      const double x = std::min(veh_.length[n], net_.lane(l).length);
-      const auto& order = lane_order_[l.index()];
-      const bool room = order.empty() || veh_.x[order.back().index()] - veh_.length[order.back().index()] >= x + g_min;
+      const double x = std::min(veh.length[n], m.net.lane(l).length);
+      const auto& order = lanes.order[l.index()];
+      const bool room = order.empty() || veh.x[order.back().index()] - veh.length[order.back().index()] >= x + g_min;
       if (room && plan[q].run > best_run) best = l, best_run = plan[q].run;
     }
     if (best.valid()) {
-      veh_.lane[n] = best;
-      veh_.x[n] = veh_.x_prev[n] = std::min(veh_.length[n], net_.lane(best).length);
-      veh_.route_pos[n] = tp.pos;
-      veh_.active[n] = 1;
-      update_wall(tp.vehicle);
-      insert_sorted(best, tp.vehicle);
+      veh.lane[n] = best;
+      veh.x[n] = veh.x_prev[n] = std::min(veh.length[n], m.net.lane(best).length);
+      veh.route_pos[n] = t.pos;
+      veh.active[n] = 1;
+      veh.wall[n] = wall_on(m, veh, t.vehicle, best);
+      insert_sorted(lanes, veh, best, t.vehicle);
       continue;
     }
     // no room: once the time to drive this link has passed, it tries the next one
-    if (ctx_.step >= tp.next_link) {
-      ++tp.pos;
-      if (static_cast<std::size_t>(tp.pos) < route.links.size())
-        tp.next_link = ctx_.step + drive_steps(net_, route.links[static_cast<std::size_t>(tp.pos)], ctx_.dt);
+    if (ctx.step >= t.next_link) {
+      ++t.pos;
+      if (static_cast<std::size_t>(t.pos) < route.links.size())
+        t.next_link = ctx.step + drive_steps(m.net, route.links[static_cast<std::size_t>(t.pos)], ctx.dt);
     }
-    teleporting_[kept++] = tp;
+    tp.under_way[kept++] = t;
   }
-  teleporting_.resize(kept);
+  tp.under_way.resize(kept);
 }
 
 }  // namespace psim

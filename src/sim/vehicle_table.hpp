@@ -1,5 +1,7 @@
-// Vehicle state as structure of arrays (CONVENTIONS "sim"); the index is the VehicleId.
-// Slots are never reused: a vehicle that leaves stays in the table, inactive.
+// Vehicle state as structure of arrays (docs/engine.md, "State"); the index is the VehicleId.
+// Every per-vehicle column lives here: kinematics, leader, route, trip statistics, lane
+// changing, platoon state and leader information, stops. Slots are never reused: a vehicle
+// that leaves stays in the table, inactive.
 #pragma once
 #include <cstdint>
 #include <limits>
@@ -7,8 +9,18 @@
 
 #include "core/ids.hpp"
 #include "core/time.hpp"
+#include "sim/platoons.hpp"
 
 namespace psim {
+
+// A stop on a vehicle's route (SUMO's <stop>, a bus at its bus stop): on the link at route
+// position `route_pos`, in whatever lane the vehicle is, its front stands at `pos` for
+// `duration` steps, then it drives on.
+struct VehicleStop {
+  std::int32_t route_pos = 0;
+  double pos = 0.0;   // m, lane-local
+  Step duration = 0;
+};
 
 struct VehicleTable {
   // Hot state, read and written every step.
@@ -36,9 +48,10 @@ struct VehicleTable {
                                         // last one before the junction lane it is on)
   std::vector<double> wall;  // m, lane-local end of the lane when the route leaves it there
                              // (a lane change is due), inf otherwise
+  std::vector<double> speed_factor;  // its desired speed is this times the speed limit (SUMO's speedFactor)
 
-  // Cold bookkeeping: the trip record (io/trip_output) and the gridlock watch.
-  std::vector<std::uint8_t> active;  // 0 once the vehicle has left the network
+  // Trip record and the gridlock watch (sim/trips.cpp).
+  std::vector<std::uint8_t> active;  // 0 once the vehicle has left the network (or while teleporting)
   std::vector<std::int32_t> trip;    // demand index (same across scenario variants), -1: none
   std::vector<Step> planned_depart;  // the departure step asked for
   std::vector<Step> depart_step;     // the step it entered (later when the entry was occupied)
@@ -52,17 +65,33 @@ struct VehicleTable {
   std::vector<std::int32_t> stops;   // times the speed fell below 0.1 m/s
   std::vector<std::int32_t> standing;     // consecutive steps below 0.1 m/s (gridlock watch)
   std::vector<std::uint8_t> overlapping;  // 1 while it overlaps its leader (collisions counted, SUMO runs)
-  std::vector<double> speed_factor;       // its desired speed is this times the speed limit (SUMO's speedFactor)
-  std::vector<std::int32_t> next_stop;    // index of its next stop (World::stops_), -1: none left
+
+  // Lane changing (sim/lane_change.cpp).
+  std::vector<Step> last_lane_change;        // step of the last lane change, -1: none
+  std::vector<Step> next_lane_change_check;  // first step of its next lane-change consideration
+
+  // Scheduled stops (sim/stops.cpp).
+  std::vector<std::vector<VehicleStop>> stop_list;  // in route order
+  std::vector<std::int32_t> next_stop;    // index of its next stop in stop_list, -1: none left
   std::vector<Step> stop_until;           // while standing at a stop: the step it leaves; -1: not standing
   std::vector<double> stop_time;          // s stood at stops (SUMO's stopTime)
-  std::vector<Step> last_lane_change;     // step of the last lane change, -1: none
-  std::vector<Step> next_lane_change_check;  // first step of its next lane-change consideration
+
+  // Platoon management (sim/platoons.cpp).
+  std::vector<PlatoonState> plat_state;
+  std::vector<std::int32_t> plat_id;      // its platoon; -1: not cooperative (or platoons off)
+  std::vector<Step> plat_since;           // step of the last state change
+  std::vector<VehicleId> plat_target;     // joining: the vehicle closed in on
+  // Leader information (what a platoon leader broadcast, read by its followers info_delay
+  // later): a ring of `info_ring` slots per vehicle, vehicle n at [n * info_ring, (n + 1) * info_ring).
+  std::size_t info_ring = 1;
+  std::vector<double> info_a;             // m/s^2
+  std::vector<Intent> info_intent;
 
   std::size_t size() const { return x.size(); }
 
   VehicleId push(ClassId c, LaneId l, double pos, double speed, double len, Step now) {
     const VehicleId id(static_cast<std::int32_t>(x.size()));
+    constexpr double kInf = std::numeric_limits<double>::infinity();
     x.push_back(pos);
     x_prev.push_back(pos);
     v.push_back(speed);
@@ -73,10 +102,11 @@ struct VehicleTable {
     cls.push_back(c);
     speed_model.push_back(0);
     leader.push_back(VehicleId());
-    gap.push_back(std::numeric_limits<double>::infinity());
+    gap.push_back(kInf);
     route.push_back(RouteId());
     route_pos.push_back(0);
-    wall.push_back(std::numeric_limits<double>::infinity());
+    wall.push_back(kInf);
+    speed_factor.push_back(1.0);
     active.push_back(1);
     trip.push_back(-1);
     planned_depart.push_back(now);
@@ -94,12 +124,18 @@ struct VehicleTable {
     stops.push_back(0);
     standing.push_back(0);
     overlapping.push_back(0);
-    speed_factor.push_back(1.0);
+    last_lane_change.push_back(-1);
+    next_lane_change_check.push_back(now);
+    stop_list.emplace_back();
     next_stop.push_back(-1);
     stop_until.push_back(-1);
     stop_time.push_back(0.0);
-    last_lane_change.push_back(-1);
-    next_lane_change_check.push_back(now);
+    plat_state.push_back(PlatoonState::kStandalone);
+    plat_id.push_back(-1);
+    plat_since.push_back(now);
+    plat_target.push_back(VehicleId());
+    info_a.resize(info_a.size() + info_ring, 0.0);
+    info_intent.resize(info_intent.size() + info_ring, Intent::kCruise);
     return id;
   }
 };

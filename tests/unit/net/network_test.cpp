@@ -75,7 +75,7 @@ TEST(Network, YellowRuleStopsOnlyWhoCanStopAtB) {
     const SignalId s = net.add_signal({"tl", 0.0, {{3.0, "y"}, {60.0, "r"}}});
     net.connect(in, out, 's', StopLine{s, 0});
     net.add_detector("line", out, 0.0);
-    World w(net, classes, SimConfig::with_dt(0.05));
+    Engine w(net, classes, SimConfig::with_dt(0.05));
     const double v = 15.0;
     const double dist = fast ? 0.5 * v * v / (2.0 * b) : 2.0 * v * v / (2.0 * b);
     w.add_vehicle(ClassId(0), in, 300.0 - dist, v);
@@ -205,7 +205,7 @@ TEST(Network, GridlockIsReportedWithItsPlace) {
   net.add_obstacle(lane, 150.0, 5.0);
   SimConfig cfg = SimConfig::with_dt(0.05);
   cfg.gridlock_time = 20.0;
-  World w(net, classes, cfg);
+  Engine w(net, classes, cfg);
   w.add_vehicle(ClassId(0), lane, 10.0, 10.0);
   try {
     w.run(20 * 120);
@@ -231,7 +231,7 @@ TEST(Network, LeftTurnerReachesThePocket) {
   spec.demand.push_back(d);
   const BuiltNetwork b = build_network(spec.network);
   const ClassTable classes = default_classes();  // the world keeps a reference
-  World w(b.net, classes, spec.sim);
+  Engine w(b.net, classes, spec.sim);
   const std::vector<Trip> trips = make_trips(spec, b, w);
   ASSERT_FALSE(trips.empty());
   const LaneId rightmost = b.net.link(b.find("w_in")->first).lanes.front();

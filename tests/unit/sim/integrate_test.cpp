@@ -6,7 +6,7 @@
 
 #include "core/diag.hpp"
 #include "sim/integrate.hpp"
-#include "sim/world.hpp"
+#include "sim/engine.hpp"
 
 namespace psim {
 namespace {
@@ -75,7 +75,7 @@ TEST(Engine, FreeStartMatchesClosedForm) {
   for (double dt : kSteps) {
     OneLane w("iidm-paper", {{"delta2", 50.0}, {"a_max", 1.5}}, 1000.0);
     w.net.add_detector("d", w.lane, 3.0);
-    World world(w.net, w.classes, SimConfig::with_dt(dt));
+    Engine world(w.net, w.classes, SimConfig::with_dt(dt));
     world.add_vehicle(ClassId(0), w.lane, 0.0, 0.0);
     const int n = static_cast<int>(std::lround(6.0 / dt));
     world.run(n);
@@ -94,7 +94,7 @@ TEST(Engine, EmergencyStopInsideTheStep) {
   for (double dt : kSteps) {
     OneLane w("idm", {}, 100.0);
     w.net.add_obstacle(w.lane, 16.0, 5.0);  // tail at 11 m
-    World world(w.net, w.classes, SimConfig::with_dt(dt));
+    Engine world(w.net, w.classes, SimConfig::with_dt(dt));
     world.add_vehicle(ClassId(0), w.lane, 5.0, 10.0);  // gap 6 m at 10 m/s
     world.run(static_cast<int>(std::lround(3.0 / dt)));
     EXPECT_NEAR(world.vehicles().x[0], 5.0 + 100.0 / 18.0, 1e-9) << dt;
@@ -104,7 +104,7 @@ TEST(Engine, EmergencyStopInsideTheStep) {
 
 TEST(Engine, CollisionStopsTheRunNamingVehicleAndStep) {
   OneLane w("idm", {}, 100.0);
-  World world(w.net, w.classes, SimConfig::with_dt(0.05));
+  Engine world(w.net, w.classes, SimConfig::with_dt(0.05));
   world.add_vehicle(ClassId(0), w.lane, 50.0, 0.0);
   world.add_vehicle(ClassId(0), w.lane, 47.0, 0.0);  // overlaps: gap -2 m
   try {
@@ -122,7 +122,7 @@ TEST(Engine, CollisionStopsTheRunNamingVehicleAndStep) {
 // collides, and with equal spacing all settle at the equilibrium speed of that spacing.
 TEST(Engine, RingRoadLeadersWrapAround) {
   OneLane w("iidm-paper", {{"delta1", 8.0}, {"delta2", 4.0}}, 400.0, true);
-  World world(w.net, w.classes, SimConfig::with_dt(0.05));
+  Engine world(w.net, w.classes, SimConfig::with_dt(0.05));
   for (int k = 0; k < 10; ++k) world.add_vehicle(ClassId(0), w.lane, 400.0 - 40.0 * k - 1.0, 0.0);
   world.run(20 * 60 * 5);  // 5 minutes
   ASSERT_EQ(world.lane_order(w.lane).size(), 10u);
@@ -138,7 +138,7 @@ TEST(Engine, RedStopLineHoldsThenGreenReleases) {
   const SignalId s = w.net.add_signal({"tl", 0.0, {{60.0, "r"}, {60.0, "G"}}});
   w.net.connect(w.lane, after, 's', StopLine{s, 0});
   w.net.add_detector("bar", after, 0.0);
-  World world(w.net, w.classes, SimConfig::with_dt(0.05));
+  Engine world(w.net, w.classes, SimConfig::with_dt(0.05));
   world.add_vehicle(ClassId(0), w.lane, 0.0, 10.0);
   world.run(20 * 59);
   EXPECT_TRUE(world.crossings().empty());
@@ -152,7 +152,7 @@ TEST(Engine, RedStopLineHoldsThenGreenReleases) {
 
 TEST(Engine, DelayedInsertionWhenTheEntryIsOccupied) {
   OneLane w("iidm-paper", {}, 500.0);
-  World world(w.net, w.classes, SimConfig::with_dt(0.05));
+  Engine world(w.net, w.classes, SimConfig::with_dt(0.05));
   world.add_vehicle(ClassId(0), w.lane, 6.0, 0.0);  // standing near the entry
   world.schedule({0, ClassId(0), w.lane, 0.0, 0.0, RouteId(), -1});
   world.step();

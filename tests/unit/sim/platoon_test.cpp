@@ -6,7 +6,7 @@
 #include "io/scenario_file.hpp"
 #include "net/build.hpp"
 #include "net/routing.hpp"
-#include "sim/world.hpp"
+#include "sim/engine.hpp"
 
 namespace psim {
 namespace {
@@ -18,7 +18,7 @@ SimConfig platoon_config(int max_size = 8) {
   return c;
 }
 
-int count_events(const World& w, const std::string& event, const std::string& cause = "") {
+int count_events(const Engine& w, const std::string& event, const std::string& cause = "") {
   return static_cast<int>(std::count_if(w.platoon_events().begin(), w.platoon_events().end(), [&](const PlatoonEvent& e) {
     return e.event == event && (cause.empty() || e.cause == cause);
   }));
@@ -36,7 +36,7 @@ struct Road {
 // follower uses the CACC law, the leader its ACC parameters.
 TEST(Platoon, JoinsTheCaccVehicleAhead) {
   Road r(20.0);
-  World w(r.net, r.classes, platoon_config());
+  Engine w(r.net, r.classes, platoon_config());
   const VehicleId a = w.add_vehicle(r.cacc, r.lane, 300.0, 10.0);
   const VehicleId b = w.add_vehicle(r.cacc, r.lane, 260.0, 12.0);
   w.run(20 * 20);
@@ -52,7 +52,7 @@ TEST(Platoon, JoinsTheCaccVehicleAhead) {
 // With max_size 2 the third vehicle of a column stays alone.
 TEST(Platoon, JoinRefusedAtMaximumSize) {
   Road r(20.0);
-  World w(r.net, r.classes, platoon_config(2));
+  Engine w(r.net, r.classes, platoon_config(2));
   const VehicleId a = w.add_vehicle(r.cacc, r.lane, 400.0, 10.0);
   const VehicleId b = w.add_vehicle(r.cacc, r.lane, 380.0, 10.0);
   const VehicleId c = w.add_vehicle(r.cacc, r.lane, 360.0, 10.0);
@@ -70,7 +70,7 @@ TEST(Platoon, SplitAtASignalRestoresParameters) {
   const LaneId after = r.net.add_lane(r.net.add_link("after"), 1000.0, 10.0);
   const SignalId s = r.net.add_signal({"tl", 0.0, {{14.6, "G"}, {100.0, "r"}}});
   r.net.connect(r.lane, after, 's', StopLine{s, 0});
-  World w(r.net, r.classes, platoon_config());
+  Engine w(r.net, r.classes, platoon_config());
   const VehicleId a = w.add_vehicle(r.cacc, r.lane, 2860.0, 10.0);
   const VehicleId b = w.add_vehicle(r.cacc, r.lane, 2843.0, 10.0);
   w.run(20 * 10);
@@ -105,7 +105,7 @@ TEST(Platoon, SplitOnALaneChange) {
   const ClassTable classes = build_class_table(default_class_specs(), "paper-table");
   SimConfig cfg = platoon_config();
   cfg.lane_change.mobil.politeness = 0.0;
-  World w(b.net, classes, cfg);
+  Engine w(b.net, classes, cfg);
   Route rt = Router(b.net).shortest(b.find("ab")->first, b.find("bc")->last);
   const RouteId route = w.add_route(rt);
   const LaneId ends = b.net.link(b.find("ab")->first).lanes[1];
@@ -134,7 +134,7 @@ link = [
 TEST(Platoon, SplitOnATurn) {
   const BuiltNetwork b = network(kFork);
   const ClassTable classes = build_class_table(default_class_specs(), "paper-table");
-  World w(b.net, classes, platoon_config());
+  Engine w(b.net, classes, platoon_config());
   const Router router(b.net);
   const RouteId right = w.add_route(router.shortest(b.find("ab")->first, b.find("bd")->last));
   const RouteId straight = w.add_route(router.shortest(b.find("ab")->first, b.find("bc")->last));
@@ -164,7 +164,7 @@ TEST(Platoon, StartsTogetherAtGreen) {
     r.net.connect(r.lane, after, 's', StopLine{s, 0});
     SimConfig cfg = platoon_config();
     cfg.platoons.enabled = platoons;
-    World w(r.net, r.classes, cfg);
+    Engine w(r.net, r.classes, cfg);
     // a column standing at the line, 3 m (the CACC g_min) apart
     for (int k = 0; k < 5; ++k) w.add_vehicle(r.cacc, r.lane, 3000.0 - 8.0 * k, 0.0);
     std::vector<Step> moved(5, -1);

@@ -1,0 +1,69 @@
+// Everything that configures one run of the engine (docs/engine.md): the step length, the
+// look-ahead, the random key, lane changing, platoon management, and what the engine does on
+// gridlock and collisions. Readers fill it in; the engine only reads it.
+#pragma once
+#include <cstdint>
+#include <string>
+
+#include "core/time.hpp"
+#include "model/lane_change/mobil.hpp"
+
+namespace psim {
+
+// Lane changing (sim/lane_change.cpp): MOBIL for discretionary changes, and mandatory
+// changes towards the lanes that continue on the route.
+struct LaneChangeConfig {
+  bool enabled = true;
+  MobilParams mobil;
+  double interval = 0.5;                // s, each vehicle considers a change this often (staggered)
+  double discretionary_interval = 0.0;  // s, and a discretionary one this often (0: at every consideration)
+  double cooldown = 3.0;                // s, no discretionary change this soon after the last one
+  double mandatory_distance = 250.0;    // m, a lane that leaves the route within this is left
+  double b_safe_mandatory = 8.0;        // m/s^2, MOBIL's b_safe for mandatory changes (drivers accept
+                                        // shorter gaps when they must leave the lane)
+  double force_after = 10.0;            // s standing at the lane end, after which any gap the new
+                                        // follower can stop behind is taken
+};
+
+// Platoon management (sim/platoons.hpp, docs/platoons.md).
+struct PlatoonConfig {
+  bool enabled = false;
+  double join_distance = 80.0;    // m, largest gap to a CACC vehicle ahead that can be joined
+  double join_time_gap = 4.0;     // s, and largest gap / own speed
+  int max_size = 8;               // vehicles per platoon
+  double split_distance = 100.0;  // m, a follower whose gap grows beyond this leaves
+  double info_delay = 0.0;        // s, age of the leader information followers receive
+  double leaving_time = 2.0;      // s in "leaving" before a vehicle may join again
+};
+
+struct SimConfig {
+  double dt = kDefaultDt;     // s, step length
+  double lookahead = 1000.0;  // m, how far ahead leaders are searched across lanes
+  std::uint64_t seed = 0;     // key of the per-step draws of stochastic models (Krauss dawdling)
+  LaneChangeConfig lane_change;
+  PlatoonConfig platoons;
+  double gridlock_time = 300.0;  // s, a vehicle standing this long stops the run as gridlock
+  // What a collision (a negative gap to the leader) does: stop the run as an invariant
+  // violation (the paper's experiments), or, as SUMO's --collision.action warn, count it
+  // and go on with the follower held behind the leader (SUMO files).
+  enum class OnCollision { kStop, kCount };
+  OnCollision on_collision = OnCollision::kStop;
+  // After gridlock_time standing: false stops the run (Gridlock); true teleports the vehicle
+  // along its route as SUMO's --time-to-teleport does (sim/teleport.cpp).
+  bool teleport = false;
+  // A vehicle that can stop does not enter a junction lane while the lane after it has no
+  // room for it (SUMO's junction blocking rule).
+  bool keep_clear = false;
+
+  static SimConfig with_dt(double dt) {
+    SimConfig c;
+    c.dt = dt;
+    return c;
+  }
+};
+
+// "" if the configuration is valid, else what is wrong (the scenario reader adds the place).
+std::string check_config(const LaneChangeConfig& lc);
+std::string check_config(const PlatoonConfig& pc);
+
+}  // namespace psim

@@ -1,0 +1,126 @@
+// What the engine writes (MuJoCo's data, docs/engine.md): the vehicle table and the state
+// of lanes, signals, detectors, the insertion queue, platoons and teleports, and the counters.
+// Each phase (sim/phases.hpp) takes the parts it writes by reference and the rest as const.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "core/ids.hpp"
+#include "core/time.hpp"
+#include "model/cf/situation.hpp"
+#include "sim/accel_batch.hpp"
+#include "sim/platoons.hpp"
+#include "sim/vehicle_table.hpp"
+
+namespace psim {
+
+// Per lane: the vehicles on it, front first (x descending), and a request to make room for
+// a vehicle stuck at the end of a neighbour lane (sim/lane_change.cpp).
+struct LaneState {
+  std::vector<std::vector<VehicleId>> order;
+  std::vector<double> yield_pos;  // m, where vehicles stop to let a merger in
+  std::vector<Step> yield_until;  // the request holds while step < this
+
+  const std::vector<VehicleId>& of(LaneId l) const { return order[l.index()]; }
+};
+
+// Per signal: its phase state string at t, one character per link index.
+struct SignalState {
+  std::vector<const char*> state;
+  char at(SignalId s, int link_index) const { return state[s.index()][link_index]; }
+};
+
+// One front-bumper crossing of a point detector (the paper's stop-bar detector).
+struct Crossing {
+  DetectorId detector;
+  VehicleId vehicle;
+  ClassId cls;
+  Step step;       // the step during which the front crossed: (t, t + dt]
+  double t;        // s, interpolated crossing time
+  double headway;  // s, since the previous crossing at this detector (NaN for the first)
+  double gap;      // m, gap to the leader at the start of the crossing step (inf: none)
+  double speed;    // m/s, at the crossing
+  double accel;    // m/s^2, applied during the crossing step
+};
+
+struct DetectorLog {
+  std::vector<double> last_crossing_t;  // per detector, s (NaN: none yet)
+  std::vector<Crossing> crossings;
+};
+
+// A vehicle that waits to enter the network at its departure step.
+struct Departure {
+  Step step;
+  ClassId cls;
+  LaneId lane;                // invalid: the best lane of the route's first link
+  double x = -1.0;            // m, front position; < 0: the vehicle's length (tail at the lane start)
+  double v = -1.0;            // m/s; < 0: the fastest safe speed up to the speed limit
+  RouteId route = RouteId();  // invalid: no route (follow first connections)
+  std::int32_t trip = -1;     // demand index, kept in the trip record
+  double speed_factor = 1.0;  // desired speed = this times the speed limit (SUMO's speedFactor)
+  std::vector<VehicleStop> stops;  // in route order
+};
+
+struct InsertionQueue {
+  std::vector<Departure> pending;  // sorted by step; [next_pending, end) not yet due
+  std::size_t next_pending = 0;
+  std::vector<Departure> waiting;  // due, waiting for room, in order
+  std::vector<char> lane_blocked, link_blocked;  // this step's refusals (all 0 between steps)
+
+  std::size_t not_yet_due() const { return pending.size() - next_pending; }
+};
+
+// The platoons by id (emptied ones stay: ids are never reused), the events and the
+// stop-line crossings (per-vehicle platoon state is in the vehicle table).
+struct PlatoonData {
+  std::vector<Platoon> platoons;
+  std::vector<std::int32_t> live;  // ids of those with members (pruned each step)
+  std::vector<PlatoonEvent> events;
+  std::vector<PlatoonCrossing> crossings;
+};
+
+// Teleports under way (sim/teleport.cpp): the vehicle, the route position it tries to
+// enter, and the step at which it gives up that link for the next one.
+struct Teleport {
+  VehicleId vehicle;
+  std::int32_t pos;
+  Step next_link;
+};
+
+struct TeleportData {
+  std::vector<Teleport> under_way;
+  std::vector<VehicleId> due;  // this step's, from the gridlock watch
+};
+
+struct Counters {
+  std::int64_t vehicle_updates = 0;
+  std::int64_t delayed_insertions = 0;
+  std::int64_t lane_changes = 0;
+  std::int64_t wall_overshoots = 0;  // vehicles held at the end of a lane they overran a little
+  std::int64_t collisions = 0;       // counted under OnCollision::kCount
+  std::int64_t teleports = 0;
+};
+
+// Buffers a phase reuses from step to step (their content does not outlive the phase).
+struct Scratch {
+  std::vector<SituationBatch> batches;  // per class: the vehicles using its model
+  std::vector<std::pair<VehicleId, std::size_t>> lc_candidates;  // with each one's place in its lane
+  std::vector<VehicleId> moving;        // vehicles past a lane end
+};
+
+struct SimData {
+  StepContext ctx;
+  VehicleTable veh;
+  LaneState lanes;
+  SignalState signals;
+  DetectorLog detectors;
+  InsertionQueue queue;
+  PlatoonData platoons;
+  std::vector<VehicleId> stopping;  // vehicles with a scheduled stop left
+  TeleportData teleports;
+  std::vector<VehicleId> arrivals;  // vehicles that left the network, in the order they left
+  Counters counters;
+  Scratch scratch;
+};
+
+}  // namespace psim

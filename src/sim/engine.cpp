@@ -1,0 +1,76 @@
+#include "sim/engine.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+#include <limits>
+
+#include "sim/phases.hpp"
+#include "sim/situation.hpp"
+
+namespace psim {
+
+Engine::Engine(const Network& net, const ClassTable& classes, SimConfig cfg) : model_(net, classes, cfg) {
+  SimData& d = data_;
+  d.ctx.dt = model_.cfg.dt;
+  const std::size_t lanes = net.lanes.size();
+  d.lanes.order.resize(lanes);
+  d.lanes.yield_pos.assign(lanes, 0.0);
+  d.lanes.yield_until.assign(lanes, 0);
+  d.detectors.last_crossing_t.assign(net.detectors.size(), std::numeric_limits<double>::quiet_NaN());
+  d.signals.state.resize(net.signals.size());
+  d.scratch.batches.resize(classes.size());
+  d.veh.info_ring = static_cast<std::size_t>(model_.info_steps + 1);
+  update_signals(net, d.ctx, d.signals);
+}
+
+RouteId Engine::add_route(Route route) {
+  const Network& net = model_.net;
+  for (LinkId l : route.links)
+    if (!l.valid() || l.index() >= net.links.size() || net.link(l).internal)
+      throw InputError(fmt::format("route '{}' names a link that does not exist or is inside a junction", route.id));
+  model_.plans.push_back(plan_route(net, route));
+  model_.routes.push_back(std::move(route));
+  return RouteId(static_cast<int>(model_.routes.size() - 1));
+}
+
+VehicleId Engine::add_vehicle(ClassId cls, LaneId lane, double x, double v, RouteId route) {
+  const Network& net = model_.net;
+  if (!cls.valid() || cls.index() >= model_.classes.size()) throw InputError("add_vehicle: unknown class id");
+  if (!lane.valid() || lane.index() >= net.lanes.size()) throw InputError("add_vehicle: unknown lane id");
+  const Lane& l = net.lane(lane);
+  if (!(x >= 0.0 && x <= l.length) || !(v >= 0.0) || !std::isfinite(v))
+    throw InputError(fmt::format("vehicle at x = {} m, v = {} m/s does not fit lane '{}' of length {} m", x, v,
+                                 l.id, l.length));
+  if (route.valid() && (route.index() >= model_.routes.size() || model_.routes[route.index()].links.front() != l.link))
+    throw InputError(fmt::format("vehicle on lane '{}' is not on the first link of its route", l.id));
+  return place_vehicle(model_, data_.ctx, data_.veh, data_.lanes, data_.platoons, cls, lane, x, v, route);
+}
+
+void Engine::schedule(const Departure& d) {
+  const Network& net = model_.net;
+  if (!d.cls.valid() || d.cls.index() >= model_.classes.size()) throw InputError("schedule: unknown class id");
+  if (d.route.valid() ? d.route.index() >= model_.routes.size() : !d.lane.valid())
+    throw InputError("schedule: a departure needs a known route or a lane");
+  if (d.lane.valid() && (d.lane.index() >= net.lanes.size() ||
+                         (d.route.valid() && net.lane(d.lane).link != model_.routes[d.route.index()].links.front())))
+    throw InputError("schedule: the departure lane is not on the first link of the route");
+  if (d.step < data_.ctx.step) throw InputError("schedule: the departure step has passed");
+  auto& pending = data_.queue.pending;
+  auto it = std::upper_bound(pending.begin() + static_cast<std::ptrdiff_t>(data_.queue.next_pending), pending.end(),
+                             d.step, [](Step s, const Departure& e) { return s < e.step; });
+  pending.insert(it, d);
+}
+
+void Engine::run(Step n) {
+  for (Step k = 0; k < n; ++k) step();
+  check_final_state();
+}
+
+void Engine::check_final_state() {
+  store_leaders(model_, data_.ctx, data_.lanes, data_.signals, data_.veh, data_.counters);
+}
+
+bool Engine::uses_cooperative_model(VehicleId i) const { return cooperative_mode(data_.veh.plat_state[i.index()]); }
+
+}  // namespace psim

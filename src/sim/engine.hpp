@@ -1,0 +1,80 @@
+// The engine (docs/engine.md): an immutable model (sim/model.hpp) and the mutable data
+// (sim/data.hpp), set up before a run and stepped by step(), the one list of phases
+// (sim/step.cpp, sim/phases.hpp). Readers and experiments use this interface only.
+#pragma once
+#include <vector>
+
+#include "core/diag.hpp"
+#include "sim/data.hpp"
+#include "sim/model.hpp"
+
+namespace psim {
+
+// The run stopped because a vehicle stood still for gridlock_time; says where.
+class Gridlock : public InvariantViolation {
+ public:
+  using InvariantViolation::InvariantViolation;
+};
+
+class Engine {
+ public:
+  // Validates the network and the configuration (InputError).
+  Engine(const Network& net, const ClassTable& classes, SimConfig cfg);
+
+  // Place a vehicle now (initial conditions). Throws InputError if it does not fit.
+  VehicleId add_vehicle(ClassId cls, LaneId lane, double x, double v, RouteId route = RouteId());
+  // A route vehicles can follow; throws InputError if its links are not connected.
+  RouteId add_route(Route route);
+  // Insert a vehicle at its departure step, or later if its entry point is occupied.
+  void schedule(const Departure& d);
+
+  void step();             // one step of the phase list (step.cpp)
+  void run(Step n);        // n steps, then the invariant check on the final state
+  void check_final_state();  // the leader table of the current state, with the no-collision check
+
+  const SimModel& model() const { return model_; }
+  const SimData& data() const { return data_; }
+  const Network& network() const { return model_.net; }
+  const ClassTable& classes() const { return model_.classes; }
+  const SimConfig& config() const { return model_.cfg; }
+  const VehicleTable& vehicles() const { return data_.veh; }
+  const StepContext& context() const { return data_.ctx; }
+  double time() const { return data_.ctx.t(); }
+  const std::vector<Crossing>& crossings() const { return data_.detectors.crossings; }
+  const std::vector<VehicleId>& lane_order(LaneId l) const { return data_.lanes.of(l); }
+  const SignalState& signals() const { return data_.signals; }
+
+  const std::vector<Route>& routes() const { return model_.routes; }
+  const RoutePlan& plan(RouteId r) const { return model_.plans[r.index()]; }
+  // Vehicles that left the network, in the order they left.
+  const std::vector<VehicleId>& arrivals() const { return data_.arrivals; }
+
+  const Counters& counters() const { return data_.counters; }
+  std::int64_t vehicle_updates() const { return data_.counters.vehicle_updates; }
+  std::int64_t delayed_insertions() const { return data_.counters.delayed_insertions; }
+  std::int64_t lane_changes() const { return data_.counters.lane_changes; }
+  std::int64_t wall_overshoots() const { return data_.counters.wall_overshoots; }
+  std::int64_t collisions() const { return data_.counters.collisions; }
+  std::int64_t teleports() const { return data_.counters.teleports; }
+  // Departures that are due but wait for room at their entry, and those not yet due.
+  std::size_t waiting() const { return data_.queue.waiting.size(); }
+  std::size_t not_yet_due() const { return data_.queue.not_yet_due(); }
+  std::size_t inserted() const { return data_.veh.size(); }
+  std::size_t arrived() const { return data_.arrivals.size(); }
+  std::size_t in_network() const { return data_.veh.size() - data_.arrivals.size(); }
+
+  // Platoon management (platoons.cpp): per vehicle state, the platoons, events, crossings.
+  PlatoonState platoon_state(VehicleId i) const { return data_.veh.plat_state[i.index()]; }
+  std::int32_t platoon_of(VehicleId i) const { return data_.veh.plat_id[i.index()]; }
+  const std::vector<Platoon>& platoons() const { return data_.platoons.platoons; }
+  const std::vector<PlatoonEvent>& platoon_events() const { return data_.platoons.events; }
+  const std::vector<PlatoonCrossing>& platoon_crossings() const { return data_.platoons.crossings; }
+  // Whether vehicle i drives with its cooperative (CACC) model now.
+  bool uses_cooperative_model(VehicleId i) const;
+
+ private:
+  SimModel model_;
+  SimData data_;
+};
+
+}  // namespace psim

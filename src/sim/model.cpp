@@ -1,0 +1,59 @@
+#include "sim/model.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+
+#include "core/diag.hpp"
+
+namespace psim {
+
+SimModel::SimModel(const Network& network, const ClassTable& class_table, SimConfig config)
+    : net(network), classes(class_table), cfg(config) {
+  validate(net);
+  if (!(cfg.dt > 0.0) || !std::isfinite(cfg.dt)) throw InputError(fmt::format("dt = {} must be > 0", cfg.dt));
+  // Per class: the kinematics of its model, and its emergency bound where the model has one
+  // (else the comfortable deceleration).
+  for (const auto& c : classes.all()) {
+    const Kinematics k = kinematics(c.model);
+    ClassProfile p;
+    p.v_max = k.v_max;
+    p.a_max = k.a_max;
+    p.b = k.b;
+    p.g_min = k.g_min;
+    p.tau = k.tau;
+    p.b_max = c.params.count("b_max") ? c.params.at("b_max") : k.b;
+    p.speed_model = kind(c.model) == ModelKind::kNextSpeed ? 1 : 0;
+    max_a_max = std::max(max_a_max, p.a_max);
+    profile.push_back(p);
+  }
+  if (!(cfg.gridlock_time > 0.0)) throw InputError(fmt::format("gridlock time = {} must be > 0", cfg.gridlock_time));
+  const LaneChangeConfig& lc = cfg.lane_change;
+  if (const std::string e = check_config(lc); !e.empty()) throw InputError(e);
+  const StepContext ctx{cfg.dt, 0};
+  lc_every = std::max<Step>(1, ctx.steps(lc.interval));
+  if (lc.discretionary_interval > 0.0)
+    lc_discretionary_every = std::max<Step>(
+        1, static_cast<Step>(std::llround(lc.discretionary_interval / (static_cast<double>(lc_every) * cfg.dt))));
+  const PlatoonConfig& pc = cfg.platoons;
+  if (const std::string e = check_config(pc); !e.empty()) throw InputError(e);
+  info_steps = ctx.steps(pc.info_delay);
+
+  // Per lane: obstacles (pos descending), detectors, and whether it is a junction lane that
+  // merges into a lane with other feeders.
+  obstacles.resize(net.lanes.size());
+  detectors.resize(net.lanes.size());
+  merging.assign(net.lanes.size(), 0);
+  for (std::size_t l = 0; l < net.lanes.size(); ++l) {
+    const Lane& lane = net.lanes[l];
+    if (net.link(lane.link).internal && !lane.out.empty())
+      merging[l] = net.lane(net.connection(lane.out.front()).to).in.size() > 1 ? 1 : 0;
+  }
+  for (std::size_t k = 0; k < net.obstacles.size(); ++k) obstacles[net.obstacles[k].lane.index()].push_back(k);
+  for (auto& list : obstacles)
+    std::sort(list.begin(), list.end(), [&](std::size_t p, std::size_t q) { return net.obstacles[p].pos > net.obstacles[q].pos; });
+  for (std::size_t k = 0; k < net.detectors.size(); ++k)
+    detectors[net.detectors[k].lane.index()].push_back(DetectorId(static_cast<int>(k)));
+}
+
+}  // namespace psim

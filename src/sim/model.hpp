@@ -1,0 +1,57 @@
+// What the engine reads and never writes during a step (MuJoCo's model, docs/engine.md): the
+// network, the vehicle classes, the configuration, the routes with their lane plans, and the
+// tables derived from them once (per class: the kinematics of its model; per lane: its
+// obstacles, detectors and whether it merges). Routes may be added between steps.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "core/ids.hpp"
+#include "core/time.hpp"
+#include "model/vehicle_class.hpp"
+#include "net/network.hpp"
+#include "net/route.hpp"
+#include "sim/config.hpp"
+
+namespace psim {
+
+// Per vehicle class: what the engine needs of its model outside the kernel.
+struct ClassProfile {
+  double v_max = 0.0;   // m/s, desired speed (time loss)
+  double a_max = 0.0;   // m/s^2
+  double b = 0.0;       // m/s^2, comfortable deceleration (stop decisions)
+  double b_max = 0.0;   // m/s^2, emergency deceleration (kinematic safety)
+  double g_min = 0.0;   // m, minimal gap (stop lines, walls)
+  double tau = 0.0;     // s
+  std::uint8_t speed_model = 0;  // 1: a native speed update (Krauss)
+};
+
+struct SimModel {
+  const Network& net;
+  const ClassTable& classes;
+  SimConfig cfg;
+
+  std::vector<ClassProfile> profile;  // per class
+  double max_a_max = 0.0;             // m/s^2, the largest a_max of any class
+
+  // Per lane.
+  std::vector<std::vector<std::size_t>> obstacles;  // obstacle indices, pos descending
+  std::vector<std::vector<DetectorId>> detectors;
+  std::vector<std::uint8_t> merging;  // 1: a junction lane into a lane with other feeders
+
+  std::vector<Route> routes;
+  std::vector<RoutePlan> plans;  // per route
+
+  // Step counts derived from the configuration.
+  Step lc_every = 1;                // steps between two lane-change considerations of one vehicle
+  Step lc_discretionary_every = 1;  // considerations between two discretionary ones
+  Step info_steps = 0;              // age of leader information, steps
+
+  // Validates the network and the configuration (InputError) and derives the tables.
+  SimModel(const Network& net, const ClassTable& classes, SimConfig cfg);
+
+  const Lane& lane(LaneId l) const { return net.lane(l); }
+  const ClassProfile& of(ClassId c) const { return profile[c.index()]; }
+};
+
+}  // namespace psim

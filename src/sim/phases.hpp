@@ -1,0 +1,66 @@
+// The phases of one step (sim/step.cpp runs them in order; docs/engine.md explains why that
+// order). Each is a function of the immutable model and the step context, and takes by
+// reference exactly the parts of the data it writes, the rest as const: a signature says
+// what a phase touches.
+#pragma once
+#include <vector>
+
+#include "sim/data.hpp"
+#include "sim/model.hpp"
+
+namespace psim {
+
+// 1. insert (insert.cpp): vehicles whose departure step has come, if their entry point is free.
+void insert_departures(const SimModel& m, const StepContext& ctx, InsertionQueue& queue, VehicleTable& veh,
+                       LaneState& lanes, PlatoonData& platoons, std::vector<VehicleId>& stopping, Counters& counters);
+// 1b. teleporting vehicles (teleport.cpp) that find room ahead on their route re-enter, or arrive.
+void continue_teleports(const SimModel& m, const StepContext& ctx, TeleportData& teleports, VehicleTable& veh,
+                        LaneState& lanes, std::vector<VehicleId>& arrivals);
+// 2. signals (step.cpp): every program's state at t.
+void update_signals(const Network& net, const StepContext& ctx, SignalState& signals);
+// 3. lane changes (lane_change.cpp): mandatory and MOBIL, one at a time in lane order.
+void change_lanes(const SimModel& m, const StepContext& ctx, const SignalState& signals, const PlatoonData& platoons,
+                  VehicleTable& veh, LaneState& lanes, Counters& counters, Scratch& scratch);
+// 3b. platoons (platoons.cpp): members that left the network split off; leaders broadcast.
+void manage_platoons(const SimModel& m, const StepContext& ctx, VehicleTable& veh, PlatoonData& platoons);
+// 4. leaders (leaders.cpp): the nearest thing ahead of every vehicle, its platoon state, the
+// model it uses now and its situation, into that model's batch; checks "no collision".
+void find_leaders(const SimModel& m, const StepContext& ctx, const LaneState& lanes, const SignalState& signals,
+                  VehicleTable& veh, PlatoonData& platoons, Counters& counters, Scratch& scratch);
+// 5. accelerate (leaders.cpp): each model's kernel over its batch, into veh.a; checks finiteness.
+void accelerate(const SimModel& m, const StepContext& ctx, Scratch& scratch, VehicleTable& veh);
+// 6. integrate (integrate.cpp): every vehicle moves by the one integrator; its odometer.
+void integrate(const SimModel& m, const StepContext& ctx, const LaneState& lanes, VehicleTable& veh, Counters& counters);
+// 7. detect (detectors.cpp): the fronts that crossed a detector on their lane this step.
+void detect(const SimModel& m, const StepContext& ctx, const LaneState& lanes, const VehicleTable& veh,
+            DetectorLog& detectors);
+// 8. account trips (trips.cpp): time loss, waiting, stops, and the gridlock watch (or teleports due).
+void account_trips(const SimModel& m, const StepContext& ctx, const LaneState& lanes, VehicleTable& veh,
+                   TeleportData& teleports);
+// 9. lane ends (lane_ends.cpp): vehicles past a lane end move on along the connection their
+// route takes (detectors and platoon crossings on the way), or leave the network.
+void cross_lane_ends(const SimModel& m, const StepContext& ctx, VehicleTable& veh, LaneState& lanes,
+                     PlatoonData& platoons, DetectorLog& detectors, std::vector<VehicleId>& arrivals,
+                     Counters& counters, Scratch& scratch);
+// 10. stops (stops.cpp): the dwell at scheduled stops.
+void update_stops(const SimModel& m, const StepContext& ctx, VehicleTable& veh, std::vector<VehicleId>& stopping);
+// 11. teleports (teleport.cpp): the vehicles due leave their lanes.
+void start_teleports(const SimModel& m, const StepContext& ctx, TeleportData& teleports, VehicleTable& veh,
+                     LaneState& lanes, Counters& counters);
+
+// Shared by phases.
+// Puts a vehicle of class c on `lane` at x with speed v now (insert.cpp; no checks), as the
+// leader of a platoon of one when it is cooperative and platoons are on.
+VehicleId place_vehicle(const SimModel& m, const StepContext& ctx, VehicleTable& veh, LaneState& lanes,
+                        PlatoonData& platoons, ClassId c, LaneId lane, double x, double v, RouteId route);
+// Inserts i into its lane's order at its place (front first).
+void insert_sorted(LaneState& lanes, const VehicleTable& veh, LaneId lane, VehicleId i);
+// The detector crossings of i's front moving over [from, to) on `lane` (detectors.cpp).
+void record_crossings(const SimModel& m, const StepContext& ctx, const VehicleTable& veh, VehicleId i, LaneId lane,
+                      double from, double to, double v0, double a, DetectorLog& detectors);
+// The leader table for the current state, with the no-collision check (leaders.cpp); the
+// check on a run's final state.
+void store_leaders(const SimModel& m, const StepContext& ctx, const LaneState& lanes, const SignalState& signals,
+                   VehicleTable& veh, Counters& counters);
+
+}  // namespace psim

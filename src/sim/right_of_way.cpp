@@ -1,0 +1,113 @@
+// Right of way at junctions (docs/engine.md, "Junctions"): minor movements, gap acceptance,
+// wait points inside the junction, and the keep-clear rule. The foe relation and the
+// priority of each connection come from the network (net/junction.hpp derives them for
+// scenario files; SUMO networks carry them in their <request> tables).
+#include <algorithm>
+#include <cmath>
+
+#include "sim/road.hpp"
+
+namespace psim {
+
+bool Road::minor_now(const Connection& c) const {
+  if (c.foes.empty()) return false;
+  if (c.stop) {
+    const char s = signals.at(c.stop->signal, c.stop->link_index);
+    return s == 'g' || s == 'o';
+  }
+  return c.state != 'M' && c.state != 'O';
+}
+
+bool Road::exit_blocked(const Connection& c, VehicleId i) const {
+  constexpr double kMoving = 1.0;  // m/s, a rearmost vehicle this fast is taken to make room
+  const auto& order = lanes.order[c.to.index()];
+  if (order.empty()) return false;  // an empty lane has room
+  const VehicleId rear = order.back();
+  if (veh.v[rear.index()] > kMoving) return false;
+  double room = veh.x[rear.index()] - veh.length[rear.index()];
+  // the vehicles inside the junction on the way there need their room first
+  for (const VehicleId j : lanes.order[c.via.index()])
+    room -= veh.length[j.index()] + m.profile[veh.cls[j.index()].index()].g_min;
+  const std::size_t n = i.index();
+  return room < veh.length[n] + m.profile[veh.cls[n].index()].g_min;
+}
+
+bool Road::wait_point_blocks(const Connection& c, VehicleId i, double dist) const {
+  if (c.wait < 0.0 || dist < 0.0 || !minor_now(c)) return false;
+  return brake_distance(i) <= dist && must_yield(c, i, dist, m.net.lane(c.via).length - c.wait);
+}
+
+// Gap acceptance (a simplification of SUMO's approach windows): i waits while a foe vehicle
+// is inside the junction on a foe movement, or approaches a foe's line (not held by a red
+// signal) and would get there before i has cleared the junction, plus a safety margin. The
+// first vehicles of the foe's lane are looked at; a foe standing close behind its own leader
+// is held there and does not count. As SUMO's impatience, a vehicle that has stood waiting
+// for w s counts on foes to brake at min(1, w / 180 s) of their b: a foe that could stop
+// before its line that way does not count either, and after 90 s a foe standing inside the
+// junction no longer blocks.
+bool Road::must_yield(const Connection& c, VehicleId i, double dist, double rest) const {
+  constexpr double kMargin = 1.0;      // s, accepted gap beyond the time to clear
+  constexpr double kHorizon = 150.0;   // m, foe vehicles farther from their line are ignored
+  constexpr int kPerLane = 3;          // the first vehicles of each lane are looked at
+  constexpr double kTimeToImpatience = 180.0;  // s, SUMO's --time-to-impatience
+  const std::size_t n = i.index();
+  const ClassProfile& me = m.profile[veh.cls[n].index()];
+  const double impatience = std::min(1.0, static_cast<double>(veh.standing[n]) * ctx.dt / kTimeToImpatience);
+  // time to cover d from speed v at acceleration a, up to the speed v_top
+  auto time_to = [](double d, double v, double a, double v_top) {
+    v_top = std::max(v_top, v);
+    const double t_top = (v_top - v) / a, d_top = 0.5 * (v + v_top) * t_top;
+    if (d <= d_top) return (std::sqrt(v * v + 2.0 * a * d) - v) / a;
+    return t_top + (d - d_top) / std::max(v_top, 0.1);
+  };
+  const double v_in = c.via.valid() ? m.net.lane(c.via).speed_limit : m.net.lane(c.from).speed_limit;
+  const double t_clear = time_to(dist + rest + veh.length[n], veh.v[n], me.a_max,
+                                 std::min(v_in * veh.speed_factor[n], me.v_max));
+  // vehicle j, d m before the foe's line on `lane` at route position `pos`: 0 if it does not
+  // take foe movement f; else 1 if it would be there too soon, -1 if not (nor would the
+  // vehicles behind it)
+  auto threat = [&](VehicleId j, LaneId lane, std::int32_t pos, double d, ConnectionId f) {
+    const std::size_t q = j.index();
+    const RouteId r = veh.route[q];
+    ConnectionId takes;
+    if (r.valid() && !m.net.link(m.net.lane(lane).link).internal) {
+      const auto& at = m.plans[r.index()].at;
+      if (static_cast<std::size_t>(pos) >= at.size()) return 0;
+      takes = at[static_cast<std::size_t>(pos)][static_cast<std::size_t>(m.net.lane(lane).index)].conn;
+    } else {
+      bool leaves = false;
+      takes = next_connection(j, lane, pos, &leaves);
+    }
+    if (takes != f) return 0;
+    const ClassProfile& foe = m.profile[veh.cls[q].index()];
+    const double vj = veh.v[q];
+    if (vj < 0.5 && veh.gap[q] < 5.0) return -1;  // held behind its leader
+    if (impatience > 0.0 && vj * vj < 2.0 * impatience * foe.b * d) return -1;
+    const double t = time_to(d, vj, foe.a_max, m.net.lane(lane).speed_limit);
+    return t < t_clear + kMargin ? 1 : -1;
+  };
+  for (const ConnectionId f : c.foes) {
+    const Connection& fc = m.net.connection(f);
+    if (fc.stop && is_stop_state(signals.at(fc.stop->signal, fc.stop->link_index))) continue;
+    if (fc.via.valid() && !lanes.order[fc.via.index()].empty()) {
+      // a foe inside the junction blocks, unless i has waited long and the foes there stand
+      // (jammed: impatient drivers squeeze past them, and nobody could move otherwise)
+      bool all_stand = impatience >= 0.5;
+      for (const VehicleId j : lanes.order[fc.via.index()]) all_stand = all_stand && veh.v[j.index()] < 0.1;
+      if (!all_stand) return true;
+    }
+    const Lane& from = m.net.lane(fc.from);
+    const auto& order = lanes.order[fc.from.index()];
+    int verdict = 0;
+    for (std::size_t k = 0; k < order.size() && k < kPerLane && verdict == 0; ++k) {
+      const VehicleId j = order[k];
+      const double d = from.length - veh.x[j.index()];
+      if (d > kHorizon) break;
+      verdict = threat(j, fc.from, veh.route_pos[j.index()], d, f);
+    }
+    if (verdict > 0) return true;
+  }
+  return false;
+}
+
+}  // namespace psim

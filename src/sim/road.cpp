@@ -1,0 +1,235 @@
+// What is ahead of a vehicle (docs/engine.md, step 4): the vehicle ahead on its lane, a
+// standing obstacle, a stop line that holds it, the end of a lane it must leave by a lane
+// change, its next scheduled stop, or, for the first vehicle of a lane, the same beyond the
+// lane end along the connections its route takes, up to the look-ahead distance. A red stop
+// line is a standing virtual vehicle whose tail lies g_min beyond the line, so that each
+// vehicle stops with its front at the line (Treiber's red light as a standing vehicle).
+#include "sim/road.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace psim {
+
+ConnectionId next_connection(const SimModel& m, const VehicleTable& veh, VehicleId i, LaneId lane_id, std::int32_t pos,
+                             bool* leaves) {
+  const Lane& lane = m.net.lane(lane_id);
+  const RouteId r = veh.route[i.index()];
+  *leaves = false;
+  if (!r.valid() || m.net.link(lane.link).internal) {
+    if (lane.out.empty()) *leaves = true;
+    return lane.out.empty() ? ConnectionId() : lane.out.front();
+  }
+  const auto& at = m.plans[r.index()].at;
+  const ConnectionId c = at[static_cast<std::size_t>(pos)][static_cast<std::size_t>(lane.index)].conn;
+  if (!c.valid() && static_cast<std::size_t>(pos) + 1 == at.size()) *leaves = true;
+  return c;
+}
+
+double wall_on(const SimModel& m, const VehicleTable& veh, VehicleId i, LaneId l) {
+  bool leaves = false;
+  const ConnectionId c = next_connection(m, veh, i, l, veh.route_pos[i.index()], &leaves);
+  return c.valid() || leaves ? Road::kNoGap : m.net.lane(l).length;
+}
+
+double Road::brake_distance(VehicleId i) const {
+  const std::size_t n = i.index();
+  const double v = veh.v[n], b = m.profile[veh.cls[n].index()].b;
+  if (!veh.speed_model[n]) return v * v / (2.0 * b);
+  // a speed model (Krauss) moves v(t + dt) dt per step: braking by b dt a step covers less
+  const double dt = ctx.dt, bb = b * dt, k = std::floor(v / bb);
+  return dt * (k * v - bb * k * (k + 1.0) / 2.0);
+}
+
+bool Road::stop_line_blocks(const Connection& c, VehicleId i, double dist_to_line) const {
+  const bool can_stop = brake_distance(i) <= dist_to_line;
+  if (c.stop) {
+    const char s = signals.at(c.stop->signal, c.stop->link_index);
+    // yellow: stop if the line can be reached at the comfortable deceleration b, else go
+    if (is_stop_state(s)) return s != 'y' || can_stop;
+  }
+  if (!can_stop) return false;
+  // keep the junction clear (SUMO's junction blocking rule): do not enter it while the lane
+  // after it has no room for this vehicle behind a slow rearmost vehicle
+  if (m.cfg.keep_clear && c.via.valid() && exit_blocked(c, i)) return true;
+  if (c.foes.empty()) return false;
+  // a minor movement that waits at the line: for the foes
+  return c.wait < 0.0 && minor_now(c) &&
+         must_yield(c, i, dist_to_line, c.via.valid() ? m.net.lane(c.via).length : 0.0);
+}
+
+bool Road::held_by_signal(VehicleId i) const {
+  const std::size_t n = i.index();
+  const LaneId lane = veh.lane[n];
+  bool leaves = false;
+  const ConnectionId c = next_connection(i, lane, veh.route_pos[n], &leaves);
+  return c.valid() && stop_line_blocks(m.net.connection(c), i, m.net.lane(lane).length - veh.x[n]);
+}
+
+double Road::obstacle_gap(std::size_t lane, double x) const {
+  double gap = kNoGap;
+  for (std::size_t q : m.obstacles[lane]) {
+    const Obstacle& o = m.net.obstacles[q];
+    if (o.pos >= x) gap = std::min(gap, o.pos - o.length - x);
+  }
+  return gap;
+}
+
+// Merging inside a junction, first come first served: where several junction lanes lead into
+// one lane, the vehicle nearer to the merge point goes first, and the one behind follows it
+// as if it were ahead on the same lane; side by side, it waits before the merge point.
+void Road::merge_leader(LaneId via, VehicleId i, double offset, double& best, VehicleId& who) const {
+  const Lane& v = m.net.lane(via);
+  if (v.out.empty()) return;
+  const Lane& to = m.net.lane(m.net.connection(v.out.front()).to);
+  if (to.in.size() < 2) return;
+  const double mine = offset + v.length;  // from the front of i to the merge point
+  for (ConnectionId cid : to.in) {
+    const LaneId f = m.net.connection(cid).from;
+    if (f == via) continue;
+    const auto& order = lanes.order[f.index()];
+    VehicleId j;
+    double theirs = 0.0;  // from the front of j to the merge point
+    if (!order.empty()) {
+      j = order.front();
+      theirs = m.net.lane(f).length - veh.x[j.index()];
+    } else {
+      // nobody on that junction lane: the first vehicle on its way to it, unless a stop line
+      // holds it (with long steps a vehicle crosses a short junction lane in one step)
+      const Lane& fl = m.net.lane(f);
+      if (fl.in.empty()) continue;
+      const ConnectionId outer = fl.in.front();
+      const Connection& oc = m.net.connection(outer);
+      const auto& approach = lanes.order[oc.from.index()];
+      if (approach.empty()) continue;
+      j = approach.front();
+      const double d = m.net.lane(oc.from).length - veh.x[j.index()];
+      theirs = d + fl.length;
+      if (j == i || theirs > mine) continue;  // (the cheap test first)
+      bool leaves = false;
+      if (next_connection(j, oc.from, veh.route_pos[j.index()], &leaves) != outer || stop_line_blocks(oc, j, d))
+        continue;
+    }
+    if (j == i || theirs > mine || (theirs == mine && j.value > i.value)) continue;
+    const double g = mine - theirs - veh.length[j.index()];
+    if (g >= 0.0) {
+      if (g < best) best = g, who = j;
+      continue;
+    }
+    // side by side: its tail has not cleared the merge point, so i stops before that point,
+    // as at a stop line (a standing obstacle: the CAH must not count on the other's speed)
+    const double stop = std::max(0.0, mine - m.profile[veh.cls[i.index()].index()].g_min);
+    if (stop < best) best = stop, who = VehicleId();
+  }
+}
+
+void Road::tail_beyond(const Connection& c, VehicleId i, double offset, Ahead& a) const {
+  const auto& order = lanes.order[c.next().index()];
+  if (order.empty() || order.back() == i) return;
+  const VehicleId j = order.back();
+  // taken as standing (a stays an obstacle): never less cautious than either alone
+  a.gap = std::min(a.gap, offset + veh.x[j.index()] - veh.length[j.index()]);
+}
+
+Road::Ahead Road::leader_beyond(LaneId lane_id, VehicleId i, double dist_to_end) const {
+  const double g_min = m.profile[veh.cls[i.index()].index()].g_min;
+  std::int32_t pos = veh.route_pos[i.index()];
+  double offset = dist_to_end;  // distance from the front of i to the end of `lane_id`
+  // on a junction lane: the vehicles merging from the others come first
+  Ahead merging;
+  const Lane& here = m.net.lane(lane_id);
+  if (m.net.link(here.link).internal && !here.in.empty()) {
+    // before the wait point of its movement inside the junction
+    const Connection& outer = m.net.connection(here.in.front());
+    const double to_wait = outer.wait - (here.length - dist_to_end);
+    if (wait_point_blocks(outer, i, to_wait)) return {VehicleId(), to_wait + g_min};
+  }
+  if (m.net.link(here.link).internal) {
+    merge_leader(lane_id, i, dist_to_end - m.net.lane(lane_id).length, merging.gap, merging.leader);
+    if (merging.gap != kNoGap) return merging;  // the merge point comes before the lane after it
+  }
+  // A vehicle that merged from another junction lane may still have its tail behind the
+  // merge point (or, over a lane shorter than itself, behind lanes further back): its gap
+  // along i's path is then negative, and i waits before the nearest merge point instead.
+  double merge_at = -1.0;  // distance to the end of the first merging junction lane, < 0: none yet
+  auto before_merge = [&](Ahead a) {
+    if (a.gap < 0.0 && merge_at >= 0.0) a = {VehicleId(), merge_at};
+    return a;
+  };
+  for (int hops = 0; hops < 64; ++hops) {
+    if (merge_at < 0.0 && m.merging[lane_id.index()]) merge_at = offset;
+    bool leaves = false;
+    const ConnectionId cid = next_connection(i, lane_id, pos, &leaves);
+    if (!cid.valid()) {
+      if (leaves) return {};
+      // the lane ends for this route: stop at its end, behind whoever is still crossing it
+      Ahead a{VehicleId(), offset + g_min};
+      for (ConnectionId other : m.net.lane(lane_id).out) tail_beyond(m.net.connection(other), i, offset, a);
+      return before_merge(a);
+    }
+    const Connection& c = m.net.connection(cid);
+    // vehicles that left this lane by another connection may still reach back over its end
+    // (on the lanes ahead too: a lane may be shorter than a vehicle)
+    Ahead diverging{VehicleId(), kNoGap};
+    for (ConnectionId other : m.net.lane(lane_id).out)
+      if (other != cid) tail_beyond(m.net.connection(other), i, offset, diverging);
+    diverging = before_merge(diverging);
+    if (stop_line_blocks(c, i, offset)) {
+      Ahead a{VehicleId(), std::min(offset + g_min, diverging.gap)};
+      tail_beyond(c, i, offset, a);
+      return before_merge(a);
+    }
+    if (c.wait >= 0.0 && wait_point_blocks(c, i, offset + c.wait)) {
+      Ahead a{VehicleId(), std::min(offset + c.wait + g_min, diverging.gap)};
+      tail_beyond(c, i, offset, a);
+      return before_merge(a);
+    }
+    if (offset > m.cfg.lookahead) return diverging;
+    const LaneId next_id = c.next();
+    const Lane& next = m.net.lane(next_id);
+    if (!m.net.link(next.link).internal) ++pos;
+    // the rearmost vehicle and the rearmost obstacle of the next lane
+    double best = std::numeric_limits<double>::infinity();
+    const auto& order = lanes.order[next_id.index()];
+    VehicleId who;
+    if (!order.empty() && order.back() != i) {
+      who = order.back();
+      best = offset + veh.x[who.index()] - veh.length[who.index()];
+      if (best < 0.0 && merge_at >= 0.0) best = merge_at, who = VehicleId();
+    }
+    const auto& obs = m.obstacles[next_id.index()];
+    if (!obs.empty()) {
+      const Obstacle& o = m.net.obstacles[obs.back()];
+      const double g = offset + o.pos - o.length;
+      if (g < best) {
+        best = g;
+        who = VehicleId();
+      }
+    }
+    if (m.net.link(next.link).internal) merge_leader(next_id, i, offset, best, who);
+    if (veh.next_stop[i.index()] >= 0 && !m.net.link(next.link).internal) {
+      Ahead s{who, best};
+      stop_ahead(i, next_id, pos, offset, s);
+      best = s.gap, who = s.leader;
+    }
+    if (diverging.gap < best) return diverging;
+    if (std::isfinite(best)) return {who, best};
+    offset += next.length;
+    lane_id = next_id;
+  }
+  return {};
+}
+
+void Road::yield_to_merger(std::size_t l, VehicleId i, Ahead& a) const {
+  const std::size_t n = i.index();
+  const ClassProfile& p = m.profile[veh.cls[n].index()];
+  // it stops g_min behind the merger's tail; who is already nearer goes on
+  const double d = lanes.yield_pos[l] - p.g_min - veh.x[n];
+  if (!(d > 0.0) || !(d < a.gap)) return;
+  // only who can stop there at its comfortable deceleration makes room
+  if (veh.v[n] * veh.v[n] > 2.0 * p.b * d) return;
+  a = {VehicleId(), d};
+}
+
+}  // namespace psim
