@@ -13,11 +13,18 @@ void SituationBatch::grow() {
 
 namespace {
 
-// One kernel over the columns; inlined into each clone below so that it vectorizes.
+#if defined(__x86_64__) && defined(__GLIBC__)
+#define PSIM_CLONES __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
+#else
+#define PSIM_CLONES
+#endif
+
+// One kernel over the columns, cloned for AVX-512, AVX2 and baseline x86-64; std::visit below
+// instantiates it for every model of the closed set (model/cf/model.hpp).
 template <class Model>
-[[gnu::always_inline]] inline void run(const Model& m, double dt, std::size_t n, const double* v, const double* v_l,
-                                        const double* g, const double* a_l, const double* v_limit, const double* xi,
-                                        const VehicleId* vehicle, double* a_out) {
+PSIM_CLONES void batch(const Model& m, double dt, std::size_t n, const double* v, const double* v_l, const double* g,
+                       const double* a_l, const double* v_limit, const double* xi, const VehicleId* vehicle,
+                       double* a_out) {
 #pragma GCC ivdep
   for (std::size_t k = 0; k < n; ++k) {
     Situation s;
@@ -32,27 +39,6 @@ template <class Model>
     a_out[vehicle[k].index()] = m.accel(s);
   }
 }
-
-#if defined(__x86_64__) && defined(__GLIBC__)
-#define PSIM_CLONES __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
-#else
-#define PSIM_CLONES
-#endif
-
-// One overload per model of the closed set (model.hpp); std::visit below fails to compile if
-// a model has none.
-#define PSIM_BATCH_FOR(Model)                                                                                      \
-  PSIM_CLONES void batch(const Model& m, double dt, std::size_t n, const double* v, const double* v_l,    \
-                                 const double* g, const double* a_l, const double* v_limit, const double* xi,    \
-                                 const VehicleId* vehicle, double* a_out) {                                      \
-    run(m, dt, n, v, v_l, g, a_l, v_limit, xi, vehicle, a_out);                                                 \
-  }
-
-PSIM_BATCH_FOR(IidmPaper)
-PSIM_BATCH_FOR(IidmBook)
-PSIM_BATCH_FOR(Idm)
-PSIM_BATCH_FOR(Cacc)
-PSIM_BATCH_FOR(Krauss)
 
 }  // namespace
 

@@ -12,7 +12,7 @@
 
 namespace psim {
 
-// The situations of the vehicles that use one model, as columns (SPEC section 1 units).
+// The situations of the vehicles that use one model, as columns (model/cf/situation.hpp units).
 // The columns only grow: size() is the number in use this step. All are 8 bytes wide (no
 // vehicle has a leader where g is infinite), so the loop vectorizes 8 at a time, not 64.
 struct SituationBatch {

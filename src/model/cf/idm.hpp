@@ -7,11 +7,16 @@
 #include <cmath>
 
 #include "model/cf/math.hpp"
+#include "model/cf/param.hpp"
 #include "model/cf/situation.hpp"
 
 namespace psim {
 
 struct Idm {
+  static constexpr const char* kName = "idm";
+  static constexpr const char* kDescription = "Intelligent Driver Model (Treiber, Hennecke, Helbing 2000)";
+  static constexpr ModelKind kKind = ModelKind::kAcceleration;
+
   double v_max = 20.0;  // m/s, desired speed v0
   double a_max = 1.5;   // m/s^2, maximal acceleration
   double b = 2.0;       // m/s^2, desired deceleration
@@ -19,6 +24,12 @@ struct Idm {
   double tau = 2.05;    // s, desired time gap T
   double delta = 4.0;   // acceleration exponent
   double b_max = 9.0;   // m/s^2, emergency deceleration (lower bound of a)
+
+  static constexpr auto params() {
+    return kinematic_params<Idm>(std::array<Param<Idm>, 1>{{
+        {"delta", "1", &Idm::delta, 0.0, 50.0, true, "acceleration exponent"},
+    }});
+  }
 
   double accel(const Situation& s) const {
     const double v0 = std::min(v_max, s.v_limit);

@@ -12,11 +12,16 @@
 #include <cmath>
 
 #include "model/cf/math.hpp"
+#include "model/cf/param.hpp"
 #include "model/cf/situation.hpp"
 
 namespace psim {
 
 struct IidmBook {
+  static constexpr const char* kName = "iidm-book";
+  static constexpr const char* kDescription = "IIDM of Treiber & Kesting's book, section 11.3.5";
+  static constexpr ModelKind kKind = ModelKind::kAcceleration;
+
   double v_max = 20.0;  // m/s, desired speed v0
   double a_max = 1.5;   // m/s^2, maximal acceleration
   double b = 2.0;       // m/s^2, desired deceleration
@@ -24,6 +29,12 @@ struct IidmBook {
   double tau = 2.05;    // s, desired time gap T
   double delta = 4.0;   // acceleration exponent
   double b_max = 9.0;   // m/s^2, emergency deceleration (lower bound of a)
+
+  static constexpr auto params() {
+    return kinematic_params<IidmBook>(std::array<Param<IidmBook>, 1>{{
+        {"delta", "1", &IidmBook::delta, 0.0, 50.0, true, "acceleration exponent"},
+    }});
+  }
 
   double accel(const Situation& s) const {
     const double v0 = std::min(v_max, s.v_limit);

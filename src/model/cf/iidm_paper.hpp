@@ -14,11 +14,16 @@
 #include <cmath>
 
 #include "model/cf/math.hpp"
+#include "model/cf/param.hpp"
 #include "model/cf/situation.hpp"
 
 namespace psim {
 
 struct IidmPaper {
+  static constexpr const char* kName = "iidm-paper";
+  static constexpr const char* kDescription = "the paper's IIDM, eqs. 3-5 (docs/models.md)";
+  static constexpr ModelKind kKind = ModelKind::kAcceleration;
+
   double v_max = 20.0;  // m/s, desired speed
   double a_max = 1.5;   // m/s^2, maximal acceleration
   double b = 2.0;       // m/s^2, desired deceleration
@@ -27,6 +32,13 @@ struct IidmPaper {
   double delta1 = 4.0;  // exponent on z = g_d / g
   double delta2 = 8.0;  // exponent on v / v_max
   double b_max = 9.0;   // m/s^2, emergency deceleration (lower bound of a)
+
+  static constexpr auto params() {
+    return kinematic_params<IidmPaper>(std::array<Param<IidmPaper>, 2>{{
+        {"delta1", "1", &IidmPaper::delta1, 0.0, 50.0, true, "exponent on g_d/g (paper: 4 printed)"},
+        {"delta2", "1", &IidmPaper::delta2, 0.0, 50.0, true, "exponent on v/v_max (paper: 8 printed)"},
+    }});
+  }
 
   // Free-road acceleration a* (eq. 4), with the book's branch above v0: one power of
   // v / v0 (below) or v0 / v (above).

@@ -14,11 +14,16 @@
 #include <cmath>
 #include <limits>
 
+#include "model/cf/param.hpp"
 #include "model/cf/situation.hpp"
 
 namespace psim {
 
 struct Krauss {
+  static constexpr const char* kName = "krauss";
+  static constexpr const char* kDescription = "Krauss (SUMO's default), native speed update with dawdling sigma";
+  static constexpr ModelKind kKind = ModelKind::kNextSpeed;
+
   double v_max = 20.0;  // m/s, desired speed (SUMO maxSpeed)
   double a_max = 2.6;   // m/s^2, SUMO accel
   double b = 4.5;       // m/s^2, SUMO decel
@@ -26,6 +31,12 @@ struct Krauss {
   double tau = 1.0;     // s, SUMO tau
   double sigma = 0.5;   // dawdling, 0 = deterministic
   double b_max = 9.0;   // m/s^2, SUMO emergencyDecel
+
+  static constexpr auto params() {
+    return kinematic_params<Krauss>(std::array<Param<Krauss>, 1>{{
+        {"sigma", "1", &Krauss::sigma, 0.0, 1.0, false, "dawdling (driver imperfection)"},
+    }});
+  }
 
   double accel(const Situation& s) const {
     const double dt = s.dt;

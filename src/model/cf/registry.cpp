@@ -9,64 +9,25 @@ namespace psim {
 
 namespace {
 
-// Parameter rows shared by several models (SPEC section 1 defaults, paper Table 1).
-ParamSpec v_max_p(double def = 20.0) { return {"v_max", "m/s", def, 0.0, 100.0, true, "desired speed"}; }
-ParamSpec a_max_p(double def = 1.5) { return {"a_max", "m/s^2", def, 0.0, 10.0, true, "maximal acceleration"}; }
-ParamSpec b_p(double def = 2.0) { return {"b", "m/s^2", def, 0.0, 10.0, true, "desired deceleration"}; }
-ParamSpec g_min_p(double def = 4.0) { return {"g_min", "m", def, 0.0, 50.0, false, "minimal gap"}; }
-ParamSpec tau_p(double def = 2.05) { return {"tau", "s", def, 0.0, 10.0, false, "reaction time / desired time gap"}; }
-ParamSpec b_max_p() { return {"b_max", "m/s^2", 9.0, 0.0, 20.0, true, "emergency deceleration (lower bound of a)"}; }
-
-std::vector<ParamSpec> iidm_paper_params() {
-  return {v_max_p(), a_max_p(), b_p(), g_min_p(), tau_p(),
-          {"delta1", "1", 4.0, 0.0, 50.0, true, "exponent on g_d/g (paper: 4 printed)"},
-          {"delta2", "1", 8.0, 0.0, 50.0, true, "exponent on v/v_max (paper: 8 printed)"},
-          b_max_p()};
+// One registry row from a kernel's own declarations: its name, description, kind, parameter
+// rows with their defaults (the struct's initializers), and a factory that fills the struct.
+template <class M>
+ModelSpec spec_of() {
+  ModelSpec spec{M::kName, M::kDescription, M::kKind, {}, nullptr};
+  const M defaults{};
+  for (const Param<M>& p : M::params())
+    spec.params.push_back({p.name, p.unit, defaults.*p.field, p.lo, p.hi, p.lo_open, p.help});
+  spec.make = [](const ParamValues& values) -> CarFollowingModel {
+    M m;
+    for (const Param<M>& p : M::params()) m.*p.field = values.at(p.name);
+    return m;
+  };
+  return spec;
 }
 
-IidmPaper make_iidm_paper_struct(const ParamValues& p) {
-  return IidmPaper{p.at("v_max"), p.at("a_max"), p.at("b"), p.at("g_min"), p.at("tau"),
-                   p.at("delta1"), p.at("delta2"), p.at("b_max")};
-}
-
-std::vector<ModelSpec> build_registry() {
-  std::vector<ModelSpec> t;
-  // One row per model: name, description, kind, schema, factory.
-  t.push_back({"iidm-paper", "the paper's IIDM, eqs. 3-5 (SPEC section 2)", ModelKind::kAcceleration,
-               iidm_paper_params(),
-               [](const ParamValues& p) -> CarFollowingModel { return make_iidm_paper_struct(p); }});
-  t.push_back({"iidm-book", "IIDM of Treiber & Kesting's book, section 11.3.5", ModelKind::kAcceleration,
-               {v_max_p(), a_max_p(), b_p(), g_min_p(), tau_p(),
-                {"delta", "1", 4.0, 0.0, 50.0, true, "acceleration exponent"}, b_max_p()},
-               [](const ParamValues& p) -> CarFollowingModel {
-                 return IidmBook{p.at("v_max"), p.at("a_max"), p.at("b"), p.at("g_min"), p.at("tau"),
-                                 p.at("delta"), p.at("b_max")};
-               }});
-  t.push_back({"idm", "Intelligent Driver Model (Treiber, Hennecke, Helbing 2000)", ModelKind::kAcceleration,
-               {v_max_p(), a_max_p(), b_p(), g_min_p(), tau_p(),
-                {"delta", "1", 4.0, 0.0, 50.0, true, "acceleration exponent"}, b_max_p()},
-               [](const ParamValues& p) -> CarFollowingModel {
-                 return Idm{p.at("v_max"), p.at("a_max"), p.at("b"), p.at("g_min"), p.at("tau"),
-                            p.at("delta"), p.at("b_max")};
-               }});
-  {
-    auto params = iidm_paper_params();
-    params.push_back({"c", "1", 1.0, 0.0, 1.0, false, "coolness factor of the CAH blend"});
-    t.push_back({"cacc", "CACC law: paper IIDM blended with the CAH, eq. 12 (coolness c)",
-                 ModelKind::kAcceleration, params,
-                 [](const ParamValues& p) -> CarFollowingModel {
-                   return Cacc{make_iidm_paper_struct(p), p.at("c")};
-                 }});
-  }
-  t.push_back({"krauss", "Krauss (SUMO's default), native speed update with dawdling sigma",
-               ModelKind::kNextSpeed,
-               {v_max_p(), a_max_p(2.6), b_p(4.5), g_min_p(2.5), tau_p(1.0),
-                {"sigma", "1", 0.5, 0.0, 1.0, false, "dawdling (driver imperfection)"}, b_max_p()},
-               [](const ParamValues& p) -> CarFollowingModel {
-                 return Krauss{p.at("v_max"), p.at("a_max"), p.at("b"), p.at("g_min"), p.at("tau"),
-                               p.at("sigma"), p.at("b_max")};
-               }});
-  return t;
+template <class... Models>
+std::vector<ModelSpec> specs_of(ModelList<Models...>) {
+  return {spec_of<Models>()...};
 }
 
 std::vector<std::string> names_of(const auto& table) {
@@ -92,12 +53,12 @@ ParamValues ModelSpec::defaults() const {
 }
 
 const std::vector<ModelSpec>& model_registry() {
-  static const std::vector<ModelSpec> table = build_registry();
+  static const std::vector<ModelSpec> table = specs_of(ModelTypes{});
   return table;
 }
 
 const std::vector<Preset>& preset_registry() {
-  // SPEC section 3: the printed exponents do not reproduce Table 2; the swapped ones do.
+  // The printed exponents do not reproduce the paper's Table 2; the swapped ones do (docs/models.md).
   static const std::vector<Preset> table = {
       {"paper-table", "delta1 = 8, delta2 = 4: reproduces the paper's Table 2 (default)",
        {{"delta1", 8.0}, {"delta2", 4.0}}},
