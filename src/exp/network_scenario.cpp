@@ -87,7 +87,7 @@ std::vector<Trip> make_trips(const ScenarioSpec& spec, const BuiltNetwork& built
       }
     }
     // Poisson departures of this row, from its own stream: the same for every share
-    RandomStream rng(fmt::format("{}:demand", spec.name), spec.seed * 1000003ULL + r);
+    RandomStream rng = RunSeed{spec.name, spec.seed}.stream("demand", r);
     const double rate = d.flow / 3600.0;
     for (double t = d.begin;;) {
       t += -std::log1p(-rng.uniform()) / rate;
@@ -105,7 +105,7 @@ std::vector<Trip> make_trips(const ScenarioSpec& spec, const BuiltNetwork& built
     t.id = static_cast<std::int32_t>(k);
     t.depart = static_cast<Step>(std::llround(all[k].t / spec.dt));
     t.route = all[k].route;
-    t.u = RandomStream(fmt::format("{}:equipment", spec.name), spec.seed * 1000003ULL + k).uniform();
+    t.u = RunSeed{spec.name, spec.seed}.stream("equipment", k).uniform();
     t.share = d.share;
     t.origin = d.route.empty() ? d.from : d.route.front();
     t.destination = d.route.empty() ? d.to : d.route.back();
@@ -144,7 +144,7 @@ NetworkRunResult run_network(const ScenarioSpec& spec, const ClassTable& classes
 
   SimConfig cfg = spec.sim;
   cfg.dt = spec.dt;
-  cfg.seed = mix64(hash_name(spec.name) ^ spec.seed);
+  cfg.seed = RunSeed{spec.name, spec.seed}.engine_key();
   if (opt.platoons >= 0) cfg.platoons.enabled = opt.platoons == 1;
   Engine world(built.net, classes, cfg);
   const std::vector<Trip> trips = make_trips(spec, built, world);

@@ -54,7 +54,7 @@ std::vector<ClassId> build_queue(const DischargeConfig& cfg, const ClassTable& c
   }
   const ClassId ordinary = classes.find("ordinary");
   const ClassId equipped = classes.find(cfg.equipped);
-  RandomStream rng(cfg.experiment, cfg.seed);
+  RandomStream rng = RunSeed{cfg.experiment, cfg.seed}.stream();
   const double p = cfg.penetration / 100.0;
   for (int k = 0; k < cfg.vehicles; ++k) queue.push_back(rng.uniform() < p ? equipped : ordinary);
   return queue;
@@ -98,7 +98,7 @@ DischargeResult run_discharge(const DischargeConfig& cfg, const ClassTable& clas
 
   SimConfig sc;
   sc.dt = cfg.dt;
-  sc.seed = mix64(hash_name(cfg.experiment) ^ cfg.seed);
+  sc.seed = RunSeed{cfg.experiment, cfg.seed}.engine_key();
   sc.gridlock_time = std::numeric_limits<double>::infinity();  // standing behind the red light is the experiment
   sc.platoons.enabled = cfg.platoons;
   Engine world(net, classes, sc);

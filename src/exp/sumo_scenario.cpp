@@ -82,13 +82,17 @@ double speed_factor(const SumoVType& t, RandomStream rng) {
   return t.speed_mean;
 }
 
+// The random streams of a SUMO run: named "sumo" and keyed by the configuration's seed, so
+// that the same files and seed give the same run under any file name.
+RunSeed sumo_seed(const SumoScenario& s) { return {"sumo", s.config.seed}; }
+
 // The vType of vehicle v: its own, or one drawn from its distribution with the probabilities.
 std::size_t vtype_of(const SumoScenario& s, const SumoVehicle& v) {
   if (const auto it = s.demand.type_index.find(v.type); it != s.demand.type_index.end()) return it->second;
   const auto& members = s.demand.distributions.at(v.type);
   double total = 0.0;
   for (const auto& [_, p] : members) total += p;
-  double u = RandomStream("sumo vType " + v.type, s.config.seed * 1000003ULL + v.order).uniform() * total;
+  double u = sumo_seed(s).stream("vType " + v.type, v.order).uniform() * total;
   for (const auto& [k, p] : members) {
     if (u < p) return k;
     u -= p;
@@ -190,7 +194,7 @@ NetworkRunResult run_sumo_scenario(const SumoScenario& s, const SumoRunOptions& 
   const Network& net = s.net.net;
   SimConfig cfg;
   cfg.dt = s.config.step_length;
-  cfg.seed = mix64(s.config.seed);
+  cfg.seed = sumo_seed(s).engine_key();
   cfg.teleport = s.config.time_to_teleport > 0.0;
   cfg.gridlock_time = cfg.teleport ? s.config.time_to_teleport : 1e9;
   cfg.on_collision = SimConfig::OnCollision::kCount;  // as SUMO, which warns and goes on
@@ -284,7 +288,7 @@ NetworkRunResult run_sumo_scenario(const SumoScenario& s, const SumoRunOptions& 
     }
     if (!stops_on_route(s, *v, world.routes()[route.index()], cfg.dt, sink, d.stops)) continue;
     d.v = v->depart_speed >= 0.0 ? v->depart_speed : -1.0;
-    d.speed_factor = speed_factor(vt, RandomStream("sumo speedFactor", s.config.seed * 1000003ULL + v->order));
+    d.speed_factor = speed_factor(vt, sumo_seed(s).stream("speedFactor", v->order));
     world.schedule(d);
     names.push_back(v->id);
   }

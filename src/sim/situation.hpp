@@ -48,14 +48,10 @@ inline Situation situation_for(const SimModel& m, const StepContext& ctx, const 
   s.v_limit = v_limit * veh.speed_factor[n];
   s.dt = ctx.dt;
   s.has_leader = ahead.gap != Road::kNoGap;
-  if (draw && m.profile[owner->index()].speed_model) {
-    // one independent draw per (seed, vehicle, step): same on any thread count
-    s.xi = RandomStream(m.cfg.seed ^ mix64(static_cast<std::uint64_t>(n) * 0x100000001b3ULL +
-                                           static_cast<std::uint64_t>(ctx.step)))
-               .uniform();
-  }
+  if (draw && m.profile[owner->index()].speed_model) s.xi = step_draw(m.cfg.seed, n, ctx.step);
   return s;
 }
+
 // The acceleration i's model gives behind `a`, without the random draw.
 double accel_behind(const Road& road, const PlatoonData& platoons, VehicleId i, const Road::Ahead& a, double v_limit);
 

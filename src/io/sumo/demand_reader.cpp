@@ -279,7 +279,7 @@ void read_sumo_demand(const XmlFile& f, SumoDemand& d, DiagnosticSink& sink, War
       if (a.has("probability")) {
         const double p = a.num("probability");
         if (!(p > 0.0 && p <= 1.0)) sink.error(f.at(n, fmt::format("flow '{}': probability {} must be in (0, 1]", id, p)));
-        RandomStream rng("sumo flow " + id, d.seed);
+        RandomStream rng = RunSeed{"sumo", d.seed}.stream("flow " + id, 0);
         for (double t = begin; t < end; t += 1.0)
           if (rng.uniform() < p) departs.push_back(t);
       } else {
