@@ -1,12 +1,13 @@
-// The arterial for one hour of demand at dt = 0.05 s (issue 4 target: >= 13 million
-// vehicle-updates per second on one core, 30 times SUMO 1.15's 0.45 million). Each iteration
+// The arterial for one hour of demand at dt = 0.05 s (target: >= 13 million vehicle-updates
+// per second on one core, docs/performance.md). Each iteration
 // is one whole run of the embedded scenario (scenarios/arterial/arterial.toml) without the
 // time-space record, until every trip is done: network build, demand, routing and the
 // simulation. items_per_second = vehicle-updates per second; the counters give the memory.
 #include <benchmark/benchmark.h>
 
-#include "exp/network_scenario.hpp"
-#include "exp/scenarios.hpp"
+#include "io/scenario_sources.hpp"
+#include "run/from_toml.hpp"
+#include "run/pipeline.hpp"
 
 namespace psim {
 namespace {
@@ -14,15 +15,14 @@ namespace {
 void run_arterial(benchmark::State& state, const char* equipped, double share, int platoons = 0) {
   const ScenarioSpec spec = load_network_scenario("arterial");
   const ClassTable classes = build_class_table(default_class_specs(), spec.preset);
-  NetworkRunOptions opt;
-  opt.share = share;
-  opt.equipped_class = equipped;
-  opt.record_trajectories = false;
+  RunOptions opt;
+  opt.equipment = {share, {{classes.find(equipped), 1.0}}, equipped};
+  opt.record_path = false;
   opt.platoons = platoons;
   std::int64_t updates = 0;
   std::size_t peak = 0, vehicles = 0;
   for (auto _ : state) {
-    const NetworkRunResult r = run_network(spec, classes, opt);
+    const RunResult r = run_scenario(toml_scenario(spec, classes), opt);
     updates += r.vehicle_updates;
     peak = r.peak_vehicles;
     vehicles = r.inserted;
@@ -34,7 +34,7 @@ void run_arterial(benchmark::State& state, const char* equipped, double share, i
 
 void BM_ArterialHour(benchmark::State& state) { run_arterial(state, "acc", 0.0); }
 void BM_ArterialHourCacc50(benchmark::State& state) { run_arterial(state, "cacc", 50.0); }
-// issue 5 target: platoon management adds at most 20 % to the run time
+// target: platoon management adds at most 20 % to the run time (docs/performance.md)
 void BM_ArterialHourCacc50Platoons(benchmark::State& state) { run_arterial(state, "cacc", 50.0, 1); }
 
 }  // namespace

@@ -8,7 +8,7 @@
 #include "command.hpp"
 #include "core/diag.hpp"
 #include "core/strings.hpp"
-#include "exp/discharge_output.hpp"
+#include "exp/discharge_outputs.hpp"
 #include "exp/queue_discharge.hpp"
 
 namespace psim::app {

@@ -1,38 +1,37 @@
-// platoonsim export-sumo SCENARIO --out DIR: a TOML scenario as SUMO plain XML and routes
-// (issue 6; docs/sumo.md), for netconvert -c DIR/NAME.netccfg and sumo -c DIR/run.sumocfg.
+// platoonsim export-sumo SCENARIO --out DIR: a scenario file as SUMO plain XML and routes
+// (docs/sumo.md, "Export"), for netconvert -c DIR/NAME.netccfg and sumo -c DIR/run.sumocfg.
 #include <fmt/format.h>
 #include <iostream>
 #include <memory>
 
 #include "command.hpp"
-#include "exp/scenarios.hpp"
-#include "exp/sumo_export.hpp"
+#include "io/sumo/export.hpp"
 
 namespace psim::app {
 
 namespace {
 
 struct ExportOptions {
-  ClassOptions classes;
+  ScenarioOptions scenario_options;
   std::string scenario, out;
-  double share = -1.0;
-  std::string equipped;
-  const CLI::Option* preset = nullptr;
 };
 
 int run(ExportOptions& o) {
-  const ScenarioSpec spec = load_network_scenario(o.scenario);
-  if (o.preset->count() == 0) o.classes.preset = spec.preset;
-  const ClassTable classes = o.classes.build();
+  const Scenario s = o.scenario_options.load_toml(o.scenario);
+  const RunOptions ro = o.scenario_options.run_options(s);
+  const std::vector<ClassChoice> classes = vehicle_classes(s, ro.equipment);
+  SumoExport e{s.name, s.net, s.classes, {}, static_cast<double>(s.end) * s.config.dt, s.config.dt};
+  for (std::size_t k = 0; k < s.vehicles.size(); ++k) {
+    const Departure& d = s.vehicles[k].departure;
+    e.vehicles.push_back({std::to_string(d.trip), classes[k].cls, static_cast<double>(d.step) * s.config.dt,
+                          s.routes[d.route.index()].links});
+  }
   OutputDir out(o.out);
-  SumoExportOptions opt;
-  opt.share = o.share;
-  opt.equipped_class = o.equipped;
-  export_sumo(spec, classes, opt, out);
+  export_sumo(e, out);
   out.commit();
   std::cout << fmt::format("wrote {0}/{1}.{{nod,edg,con,tll,rou}}.xml, {0}/{1}.netccfg and {0}/run.sumocfg\n"
                            "next: netconvert -c {0}/{1}.netccfg && sumo -c {0}/run.sumocfg\n",
-                           o.out, spec.name);
+                           o.out, s.name);
   return 0;
 }
 
@@ -41,12 +40,8 @@ int run(ExportOptions& o) {
 Handler setup_export_sumo(CLI::App& sub) {
   auto o = std::make_shared<ExportOptions>();
   sub.add_option("scenario", o->scenario, "scenario file (TOML), or an embedded scenario: arterial")->required();
-  o->classes.add_to(sub, false);
-  o->preset = sub.get_option("--preset");
+  o->scenario_options.add_to(sub, false);
   sub.add_option("--out", o->out, "directory for the SUMO files")->required();
-  sub.add_option("--share", o->share, "percent of equipped vehicles, 0-100 (default: the scenario's)")
-      ->check(CLI::Range(0.0, 100.0));
-  sub.add_option("--equipped", o->equipped, "class of the equipped vehicles (default: the scenario's)");
   return [o] { return run(*o); };
 }
 

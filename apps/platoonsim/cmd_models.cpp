@@ -4,7 +4,7 @@
 #include <memory>
 
 #include "command.hpp"
-#include "exp/discharge_output.hpp"
+#include "exp/discharge_outputs.hpp"
 #include "model/cf/registry.hpp"
 
 namespace psim::app {

@@ -5,7 +5,7 @@
 
 #include "command.hpp"
 #include "core/diag.hpp"
-#include "exp/reproduce.hpp"
+#include "report/reproduce.hpp"
 #include "mpi_comm.hpp"
 
 namespace psim::app {

@@ -1,41 +1,32 @@
-// platoonsim run SCENARIO --out DIR: one network scenario (issue 4; docs/scenarios.md).
+// platoonsim run SCENARIO --out DIR: one scenario file, embedded scenario or SUMO configuration
+// through the one run pipeline (docs/scenarios.md, docs/sumo.md); its outputs (docs/outputs.md).
 #include <fmt/format.h>
 #include <iostream>
 #include <memory>
 
 #include "command.hpp"
 #include "core/diag.hpp"
-#include "exp/network_output.hpp"
-#include "exp/network_scenario.hpp"
-#include "exp/scenarios.hpp"
-#include "exp/sumo_scenario.hpp"
+#include "io/results/network_outputs.hpp"
+#include "run/from_sumo.hpp"
+#include "run/observers.hpp"
 
 namespace psim::app {
 
 namespace {
 
-struct RunOptions {
-  ClassOptions classes;
+struct RunCommand {
+  ScenarioOptions scenario_options;
   std::string scenario, out;
-  double share = -1.0;
-  std::string equipped;
   bool json = false;
   bool no_trajectories = false;
-  std::string platoons;
   bool fcd = false;
   double fcd_every = 1.0;
   double end = -1.0;
-  const CLI::Option* preset = nullptr;
   const CLI::Option *fcd_option = nullptr, *end_option = nullptr;
   std::vector<const CLI::Option*> toml_only;  // options that only a TOML scenario takes
 };
 
-bool is_sumo_config(const std::string& path) {
-  const std::string ext = ".sumocfg";
-  return path.size() > ext.size() && path.compare(path.size() - ext.size(), ext.size(), ext) == 0;
-}
-
-void print_counts(const NetworkRunResult& r) {
+void print_counts(const RunResult& r) {
   std::cout << fmt::format("trips: {} in the demand, {} inserted ({} delayed at entry), {} arrived, {} in the "
                            "network, {} waiting to enter, {} not yet due\n",
                            r.demand, r.inserted, r.delayed_insertions, r.arrived, r.in_network, r.waiting,
@@ -44,105 +35,86 @@ void print_counts(const NetworkRunResult& r) {
                            r.lane_changes, r.peak_vehicles, r.collisions, r.teleports);
 }
 
-// platoonsim run path/run.sumocfg --out DIR: the SUMO files as they are (issue 6).
-int run_sumo(RunOptions& o) {
-  for (const CLI::Option* opt : o.toml_only)
-    if (opt->count() > 0)
-      throw InputError(fmt::format("{} applies to TOML scenarios, not to a SUMO configuration", opt->get_name()));
-  const SumoScenario s = load_sumo_scenario(o.scenario);
-  std::cerr << s.warnings.format();
+int run(RunCommand& o) {
+  const bool sumo = is_sumo_config(o.scenario);
+  if (sumo) {
+    for (const CLI::Option* opt : o.toml_only)
+      if (opt->count() > 0)
+        throw InputError(fmt::format("{} applies to TOML scenarios, not to a SUMO configuration", opt->get_name()));
+  } else {
+    for (const CLI::Option* opt : {o.fcd_option, o.end_option})
+      if (opt->count() > 0) throw InputError(fmt::format("{} applies to SUMO configurations (.sumocfg)", opt->get_name()));
+  }
+  const Scenario s = sumo ? sumo_scenario(read_sumo_scenario(o.scenario)) : o.scenario_options.load_toml(o.scenario);
+  if (sumo) std::cerr << s.warnings.format();
+  RunOptions opt = o.scenario_options.run_options(s);
+  opt.record_path = !o.no_trajectories;
+  opt.end = o.end;
   std::unique_ptr<OutputDir> out;
   if (!o.out.empty()) out = std::make_unique<OutputDir>(o.out);
-  SumoRunOptions opt;
-  opt.end = o.end;
+  std::unique_ptr<FcdObserver> fcd;
   if (o.fcd) {
     if (!out) throw InputError("--fcd needs --out DIR");
-    opt.fcd = &out->open("fcd.xml");
-    opt.fcd_every = o.fcd_every;
+    fcd = std::make_unique<FcdObserver>(out->open("fcd.xml"), s, o.fcd_every);
   }
-  const NetworkRunResult r = run_sumo_scenario(s, opt);
+  std::vector<Observer*> extra;
+  if (fcd) extra.push_back(fcd.get());
+  const RunResult r = run_scenario(s, opt, extra);
   if (out) {
-    write_network_outputs(*out, r, {});
-    out->write("warnings.txt", s.warnings.format());
+    write_network_outputs(*out, r, s.reports);
+    if (sumo) out->write("warnings.txt", s.warnings.format());
     out->commit();
   }
   if (o.json) {
     std::cout << network_summary_json(r).dump(2) << "\n";
     return 0;
   }
-  const TripMeans m = trip_means(r);
-  std::cout << fmt::format("{}: {:.0f} s simulated in {:.2f} s ({:.1f} M vehicle-updates/s)\n", r.scenario, r.sim_time,
-                           r.wall_s, r.wall_s > 0 ? 1e-6 * static_cast<double>(r.vehicle_updates) / r.wall_s : 0.0);
+  const double rate = r.wall_s > 0 ? 1e-6 * static_cast<double>(r.vehicle_updates) / r.wall_s : 0.0;
+  if (sumo)
+    std::cout << fmt::format("{}: {:.0f} s simulated in {:.2f} s ({:.1f} M vehicle-updates/s)\n", r.scenario,
+                             r.sim_time, r.wall_s, rate);
+  else
+    std::cout << fmt::format("scenario {}: {} % {} vehicles, {:.0f} s simulated in {:.2f} s ({:.1f} M vehicle-updates/s)\n",
+                             r.scenario, r.share, r.equipped_class, r.sim_time, r.wall_s, rate);
   print_counts(r);
-  std::cout << fmt::format("arrived trips: route length {:.2f} m, speed {:.2f} m/s, duration {:.2f} s, waiting {:.2f} s, "
-                           "time loss {:.2f} s, depart delay {:.2f} s\n",
-                           m.route_length, m.speed, m.duration, m.waiting_time, m.time_loss, m.depart_delay);
-  if (out) std::cout << "wrote " << o.out << "/tripinfo.xml, trips.csv, summary.json and the other outputs\n";
-  return 0;
-}
-
-int run(RunOptions& o) {
-  if (is_sumo_config(o.scenario)) return run_sumo(o);
-  for (const CLI::Option* opt : {o.fcd_option, o.end_option})
-    if (opt->count() > 0) throw InputError(fmt::format("{} applies to SUMO configurations (.sumocfg)", opt->get_name()));
-  const ScenarioSpec spec = load_network_scenario(o.scenario);
-  if (o.preset->count() == 0) o.classes.preset = spec.preset;
-  const ClassTable classes = o.classes.build();
-  if (!o.equipped.empty()) classes.find(o.equipped);
-  std::unique_ptr<OutputDir> out;
-  if (!o.out.empty()) out = std::make_unique<OutputDir>(o.out);
-  NetworkRunOptions opt;
-  opt.share = o.share;
-  opt.equipped_class = o.equipped;
-  opt.record_trajectories = !o.no_trajectories;
-  if (o.platoons == "on") opt.platoons = 1;
-  else if (o.platoons == "off") opt.platoons = 0;
-  else if (!o.platoons.empty()) throw InputError(unknown_name("--platoons value", o.platoons, {"on", "off"}));
-  const NetworkRunResult r = run_network(spec, classes, opt);
-  if (out) {
-    write_network_outputs(*out, r, spec.reports);
-    out->commit();
-  }
-  if (o.json) {
-    std::cout << network_summary_json(r).dump(2) << "\n";
+  if (sumo) {
+    const TripMeans m = trip_means(r);
+    std::cout << fmt::format("arrived trips: route length {:.2f} m, speed {:.2f} m/s, duration {:.2f} s, waiting {:.2f} s, "
+                             "time loss {:.2f} s, depart delay {:.2f} s\n",
+                             m.route_length, m.speed, m.duration, m.waiting_time, m.time_loss, m.depart_delay);
+    if (out) std::cout << "wrote " << o.out << "/tripinfo.xml, trips.csv, summary.json and the other outputs\n";
     return 0;
   }
-  std::cout << fmt::format("scenario {}: {} % {} vehicles, {:.0f} s simulated in {:.2f} s ({:.1f} M vehicle-updates/s)\n",
-                           r.scenario, r.share, r.equipped_class, r.sim_time, r.wall_s,
-                           r.wall_s > 0 ? 1e-6 * static_cast<double>(r.vehicle_updates) / r.wall_s : 0.0);
-  print_counts(r);
-  for (const ReportSpec& rep : spec.reports) {
+  for (const ReportSpec& rep : s.reports) {
     const GroupStats g = group_stats(r, rep.from, rep.to);
     std::cout << fmt::format("{} ({} -> {}): ", rep.name, rep.from, rep.to);
-    for (const auto& [name, s] : {std::pair{"ordinary", g.ordinary}, {"equipped", g.equipped}, {"all", g.all}})
-      std::cout << fmt::format("{} {} trips, MTT {:.1f} s, STD {:.1f} s; ", name, s.trips, s.mtt, s.std);
+    for (const auto& [name, st] : {std::pair{"ordinary", g.ordinary}, {"equipped", g.equipped}, {"all", g.all}})
+      std::cout << fmt::format("{} {} trips, MTT {:.1f} s, STD {:.1f} s; ", name, st.trips, st.mtt, st.std);
     std::cout << "\n";
   }
-  if (out) std::cout << "wrote " << o.out << "/{trips,route_stats,class_stats,reports,detectors,detector_counts,link_counts}.csv, tripinfo.xml, summary.json\n";
+  if (out)
+    std::cout << "wrote " << o.out
+              << "/{trips,route_stats,class_stats,reports,detectors,detector_counts,link_counts}.csv, tripinfo.xml, "
+                 "summary.json\n";
   return 0;
 }
 
 }  // namespace
 
 Handler setup_run(CLI::App& sub) {
-  auto o = std::make_shared<RunOptions>();
+  auto o = std::make_shared<RunCommand>();
   sub.add_option("scenario", o->scenario,
                  "scenario file (TOML), a SUMO configuration (.sumocfg), or an embedded scenario: arterial")
       ->required();
-  o->classes.add_to(sub, false);
-  o->preset = sub.get_option("--preset");
+  o->scenario_options.add_to(sub);
   sub.add_option("--out", o->out, "directory for trips.csv and the other outputs (docs/outputs.md)");
-  sub.add_option("--share", o->share, "percent of equipped vehicles, 0-100 (default: the scenario's)")
-      ->check(CLI::Range(0.0, 100.0));
-  sub.add_option("--equipped", o->equipped, "class of the equipped vehicles: acc | cacc (default: the scenario's)");
-  sub.add_option("--platoons", o->platoons, "platoon management: on | off (default: the scenario's [platoons])");
   sub.add_flag("--no-trajectories", o->no_trajectories, "do not record the time-space path");
   sub.add_flag("--json", o->json, "print one JSON summary object");
   o->fcd_option = sub.add_flag("--fcd", o->fcd, "SUMO runs: also write SUMO's FCD output, DIR/fcd.xml");
   sub.add_option("--fcd-period", o->fcd_every, "SUMO runs: s between two FCD records (default 1)")
       ->check(CLI::PositiveNumber);
   o->end_option = sub.add_option("--end", o->end, "SUMO runs: end of the run, s (default: the configuration's end)")
-      ->check(CLI::NonNegativeNumber);
+                      ->check(CLI::NonNegativeNumber);
   for (const char* name : {"--share", "--equipped", "--platoons", "--no-trajectories", "--preset"})
     o->toml_only.push_back(sub.get_option(name));
   return [o] { return run(*o); };

@@ -8,6 +8,8 @@
 
 #include "io/class_file.hpp"
 #include "model/vehicle_class.hpp"
+#include "run/pipeline.hpp"
+#include "run/scenario.hpp"
 
 namespace psim::app {
 
@@ -41,5 +43,23 @@ struct ClassOptions {
   // Defaults < preset < class file < --amax < --set. Throws InputError.
   ClassTable build() const;
 };
+
+// Flags of the commands that take a scenario (run, export-sumo): a scenario file (TOML), an
+// embedded scenario or a SUMO configuration, its classes and equipment.
+struct ScenarioOptions {
+  ClassOptions classes;
+  const CLI::Option* preset = nullptr;
+  double share = -1.0;
+  std::string equipped;
+  std::string platoons;
+
+  void add_to(CLI::App& sub, bool with_platoons = true);
+  // A scenario file or embedded scenario with its classes.
+  Scenario load_toml(const std::string& path_or_name);
+  // The run's equipment and platoon management from the flags.
+  RunOptions run_options(const Scenario& s) const;
+};
+
+bool is_sumo_config(const std::string& path);
 
 }  // namespace psim::app

@@ -5,7 +5,7 @@
 
 #include "core/diag.hpp"
 #include "core/strings.hpp"
-#include "exp/discharge_output.hpp"
+#include "exp/discharge_outputs.hpp"
 #include "exp/experiment.hpp"
 #include "exp/queue_discharge.hpp"
 #include "io/class_file.hpp"

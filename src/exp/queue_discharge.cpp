@@ -7,6 +7,7 @@
 #include "core/diag.hpp"
 #include "core/rng.hpp"
 #include "net/network.hpp"
+#include "run/pipeline.hpp"
 
 namespace psim {
 
@@ -96,39 +97,53 @@ DischargeResult run_discharge(const DischargeConfig& cfg, const ClassTable& clas
   net.add_detector("stop_bar", d_lane, 0.0);
   if (cfg.downstream == Downstream::kRed) net.add_obstacle(d_lane, x_b, classes[ordinary].length);
 
-  SimConfig sc;
-  sc.dt = cfg.dt;
-  sc.seed = RunSeed{cfg.experiment, cfg.seed}.engine_key();
-  sc.gridlock_time = std::numeric_limits<double>::infinity();  // standing behind the red light is the experiment
-  sc.platoons.enabled = cfg.platoons;
-  Engine world(net, classes, sc);
+  // The run: the queue placed at t = 0, exactly n steps (run/pipeline.hpp).
+  Scenario sc;
+  sc.name = cfg.experiment;
+  sc.seed = cfg.seed;
+  sc.net = std::move(net);
+  sc.classes = classes;
+  sc.config.dt = cfg.dt;
+  sc.config.seed = RunSeed{cfg.experiment, cfg.seed}.engine_key();
+  sc.config.gridlock_time = std::numeric_limits<double>::infinity();  // standing behind the red light is the experiment
+  sc.config.platoons.enabled = cfg.platoons;
   for (std::size_t k = 0; k < result.queue.size(); ++k)
-    world.add_vehicle(result.queue[k], a_lane, approach_len + x0[k], 0.0);
-
-  auto sample = [&]() {
-    const VehicleTable& vt = world.vehicles();
-    for (std::size_t k = 0; k < vt.size(); ++k) {
-      if (!vt.active[k]) continue;
-      const double offset = vt.lane[k] == a_lane ? -approach_len : 0.0;
-      result.trajectories.push_back({world.time(), static_cast<int>(k), vt.x[k] + offset, vt.v[k], vt.a[k]});
-    }
-  };
+    sc.initial.push_back({result.queue[k], a_lane, approach_len + x0[k], 0.0, RouteId()});
   const Step n = static_cast<Step>(std::llround(cfg.duration / cfg.dt));
+  sc.end = n;
+  sc.stop_when_done = false;
+
+  // Every vehicle's position (relative to the stop bar), speed and acceleration at t = 0 and
+  // after every step.
+  class Trajectories : public Observer {
+   public:
+    Trajectories(DischargeResult& r, LaneId approach, double approach_len) : r_(r), a_lane_(approach), len_(approach_len) {}
+    void start(const Engine& e) override { sample(e); }
+    void after_step(const Engine& e) override { sample(e); }
+
+   private:
+    void sample(const Engine& e) {
+      const VehicleTable& vt = e.vehicles();
+      for (std::size_t k = 0; k < vt.size(); ++k) {
+        if (!vt.active[k]) continue;
+        const double offset = vt.lane[k] == a_lane_ ? -len_ : 0.0;
+        r_.trajectories.push_back({e.time(), static_cast<int>(k), vt.x[k] + offset, vt.v[k], vt.a[k]});
+      }
+    }
+    DischargeResult& r_;
+    LaneId a_lane_;
+    double len_;
+  } trajectories(result, a_lane, approach_len);
+  std::vector<Observer*> extra;
   if (cfg.record) {
     result.trajectories.reserve(static_cast<std::size_t>(n + 1) * result.queue.size());
-    sample();
-    for (Step k = 0; k < n; ++k) {
-      world.step();
-      sample();
-    }
-    world.check_final_state();
-  } else {
-    world.run(n);
+    extra.push_back(&trajectories);
   }
-  result.crossings = world.crossings();
+  const RunResult r = run_scenario(sc, {}, extra);
+  result.crossings = r.crossings;
   result.count = static_cast<int>(result.crossings.size());
   result.steps = n;
-  result.vehicle_updates = world.vehicle_updates();
+  result.vehicle_updates = r.vehicle_updates;
   return result;
 }
 

@@ -6,8 +6,10 @@
 #include <mutex>
 #include <thread>
 
-#include "exp/network_output.hpp"
-#include "exp/scenarios.hpp"
+#include "io/results/network_outputs.hpp"
+#include "io/scenario_sources.hpp"
+#include "run/from_toml.hpp"
+#include "run/pipeline.hpp"
 
 namespace psim {
 
@@ -48,15 +50,16 @@ Table4 run_table4(const std::string& scenario, int replicates, int threads) {
   auto worker = [&] {
     for (std::size_t k; (k = next++) < t.cases.size();) {
       try {
-        NetworkRunOptions opt;
-        opt.share = t.cases[k].share;
         const bool platoons = t.cases[k].equipped == "cacc-platoon";
-        opt.equipped_class = t.cases[k].share == 0.0 ? "acc" : platoons ? "cacc" : t.cases[k].equipped;
-        opt.platoons = platoons ? 1 : 0;
-        opt.record_trajectories = t.cases[k].equipped == "cacc" && t.cases[k].share == 50.0 && t.cases[k].replicate == 0;
+        const std::string equipped = t.cases[k].share == 0.0 ? "acc" : platoons ? "cacc" : t.cases[k].equipped;
         ScenarioSpec s = spec;
         s.seed = spec.seed + static_cast<std::uint64_t>(t.cases[k].replicate);
-        t.cases[k].result = run_network(s, classes, opt);
+        const Scenario scn = toml_scenario(s, classes);
+        RunOptions opt;
+        opt.equipment = {t.cases[k].share, parse_class_shares(equipped, scn.classes, "equipped"), equipped};
+        opt.platoons = platoons ? 1 : 0;
+        opt.record_path = t.cases[k].equipped == "cacc" && t.cases[k].share == 50.0 && t.cases[k].replicate == 0;
+        t.cases[k].result = run_scenario(scn, opt);
       } catch (...) {
         std::lock_guard<std::mutex> lock(m);
         if (!error) error = std::current_exception();
@@ -74,7 +77,7 @@ Table4 run_table4(const std::string& scenario, int replicates, int threads) {
   // the paper.
   for (const Table4Case& first : t.cases) {
     if (first.replicate != 0) continue;
-    NetworkRunResult pooled;
+    RunResult pooled;
     for (const Table4Case& c : t.cases)
       if (c.equipped == first.equipped && c.share == first.share)
         pooled.trips.insert(pooled.trips.end(), c.result.trips.begin(), c.result.trips.end());

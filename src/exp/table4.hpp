@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "exp/network_scenario.hpp"
+#include "io/results/run_result.hpp"
 
 namespace psim {
 
@@ -22,7 +22,7 @@ struct Table4Case {
   std::string equipped;
   double share;
   int replicate;  // demand seed = the scenario's seed + replicate
-  NetworkRunResult result;
+  RunResult result;
 };
 
 struct Table4 {

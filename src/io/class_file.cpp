@@ -11,7 +11,7 @@ namespace psim {
 
 namespace {
 
-const std::vector<std::string> kClassKeys = {"model", "letter", "length", "cooperative", "standalone"};
+const std::vector<std::string> kClassKeys = {"model", "letter", "length", "cooperative", "standalone", "equipped"};
 
 VehicleClassSpec& find_or_add(std::vector<VehicleClassSpec>& specs, const std::string& name) {
   for (auto& s : specs)
@@ -77,9 +77,9 @@ std::vector<VehicleClassSpec> parse_class_toml(const std::string& text, const st
         if (key == "letter" || key == "standalone") {
           if (auto s = v.value<std::string>()) (key == "letter" ? spec.letter : spec.standalone) = *s;
           else sink.error(diagnostic_at(file, where, fmt::format("'{}' must be a string", key)));
-        } else if (key == "cooperative") {
-          if (auto b = v.value<bool>()) spec.cooperative = *b;
-          else sink.error(diagnostic_at(file, where, "'cooperative' must be true or false"));
+        } else if (key == "cooperative" || key == "equipped") {
+          if (auto b = v.value<bool>()) (key == "cooperative" ? spec.cooperative : spec.equipped) = *b;
+          else sink.error(diagnostic_at(file, where, fmt::format("'{}' must be true or false", key)));
         } else if (key == "length") {
           auto x = v.value<double>();
           if (!x) sink.error(diagnostic_at(file, where, "'length' must be a number (m)"));

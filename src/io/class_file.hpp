@@ -1,11 +1,12 @@
-// Vehicle classes from TOML (SPEC section 2: classes are data) and from command-line
-// overrides. Format (docs/classes.md):
+// Vehicle classes from TOML (classes are data) and from command-line overrides. Format
+// (docs/classes.md):
 //   [class.acc]            # an existing class is modified, a new one is added
 //   model = "iidm-paper"   # registry name
 //   letter = "A"           # code for queue patterns
 //   length = 5.0           # m
 //   cooperative = false    # true: uses its own model only behind another cooperative vehicle
 //   standalone = "acc"     # class whose model it uses otherwise
+//   equipped = true        # an equipped class (ACC, CACC) in class mixes and statistics
 //   tau = 1.1              # any parameter of the model
 // Every problem is reported as file:line with what is wrong.
 #pragma once

@@ -147,7 +147,7 @@ void read_traffic(TomlReader& r, const toml::table& root, ScenarioSpec& s) {
   for (const toml::table* t : r.tables(root, "demand")) {
     DemandSpec d;
     d.line = r.line(*t);
-    r.keys(*t, {"from", "to", "route", "flow", "begin", "end", "share"}, "[[demand]]");
+    r.keys(*t, {"from", "to", "route", "flow", "begin", "end", "share", "classes"}, "[[demand]]");
     r.text(*t, "from", d.from);
     r.text(*t, "to", d.to);
     r.texts(*t, "route", d.route);
@@ -163,6 +163,22 @@ void read_traffic(TomlReader& r, const toml::table& root, ScenarioSpec& s) {
     if (!(d.begin >= 0.0 && d.end > d.begin)) r.error(*t, fmt::format("begin = {} s and end = {} s: need 0 <= begin < end", d.begin, d.end));
     if (t->get("share") && !(d.share >= 0.0 && d.share <= 100.0))
       r.error(*t->get("share"), fmt::format("share = {} must be in [0, 100] (%)", d.share));
+    if (const toml::node* c = t->get("classes")) {
+      // classes = { ordinary = 50, acc = 25, cacc = 25 }: weights of the row's classes
+      if (const toml::table* ct = c->as_table()) {
+        for (const auto& [k, v] : *ct) {
+          const auto w = v.value<double>();
+          if (!w || !std::isfinite(*w) || *w < 0.0)
+            r.error(v, fmt::format("classes: the weight of '{}' must be a number >= 0", k.str()));
+          else
+            d.classes.emplace_back(std::string(k.str()), *w);
+        }
+        if (ct->empty()) r.error(*c, "classes: give at least one class and its weight");
+      } else {
+        r.error(*c, "'classes' must be a table of class weights, e.g. { ordinary = 50, acc = 25, cacc = 25 }");
+      }
+      if (t->get("share")) r.error(*c, "a demand has either 'share' or 'classes', not both");
+    }
     s.demand.push_back(d);
   }
   for (const toml::table* t : r.tables(root, "detector")) {

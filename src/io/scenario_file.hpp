@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "net/build.hpp"
-#include "sim/engine.hpp"
+#include "sim/config.hpp"
 
 namespace psim {
 
@@ -19,6 +19,8 @@ struct DemandSpec {
   double flow = 0.0;               // veh/h, Poisson arrivals
   double begin = 0.0, end = 3600.0;  // s
   double share = -1.0;             // % equipped for this row; < 0: the scenario's share
+  // or the row's own class distribution: (class, weight) as given, e.g. ordinary 50, acc 25
+  std::vector<std::pair<std::string, double>> classes;
   int line = 0;
 };
 
@@ -43,12 +45,13 @@ struct TrajectorySpec {
 struct ScenarioSpec {
   std::string file;
   std::string name;
-  double dt = 0.05;      // s
+  double dt = kDefaultDt;  // s
   double end = 7200.0;   // s, the run stops here at the latest (earlier once every trip is done)
   std::uint64_t seed = 1;
   std::string preset = "paper-table";
-  // Equipment: every vehicle draws u in [0, 1) from its own stream and is equipped when
-  // u < share: the same vehicles at the same times for every share, and equipment nested.
+  // Equipment (run/classes.hpp): every vehicle draws u in [0, 1) from its own stream and is
+  // equipped when 100 u < share: the same vehicles at the same times for every share, and
+  // equipment nested. The equipped class may be a mix, "acc=1,cacc=1".
   std::string base_class = "ordinary", equipped_class = "acc";
   double share = 0.0;  // %
   SimConfig sim;       // dt, seed, lane changing, gridlock time (filled from the file)

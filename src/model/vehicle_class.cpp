@@ -6,9 +6,9 @@ namespace psim {
 
 std::vector<VehicleClassSpec> default_class_specs() {
   return {
-      {"ordinary", "O", "iidm-paper", {{"tau", 2.05}, {"g_min", 4.0}}, 5.0, false, ""},
-      {"acc", "A", "iidm-paper", {{"tau", 1.1}, {"g_min", 3.0}}, 5.0, false, ""},
-      {"cacc", "C", "cacc", {{"tau", 0.8}, {"g_min", 3.0}}, 5.0, true, "acc"},
+      {"ordinary", "O", "iidm-paper", {{"tau", 2.05}, {"g_min", 4.0}}, 5.0, false, "", false},
+      {"acc", "A", "iidm-paper", {{"tau", 1.1}, {"g_min", 3.0}}, 5.0, false, "", true},
+      {"cacc", "C", "cacc", {{"tau", 0.8}, {"g_min", 3.0}}, 5.0, true, "acc", true},
   };
 }
 
@@ -90,7 +90,8 @@ ClassTable build_class_table(const std::vector<VehicleClassSpec>& specs, const s
       }
     }
     if (!sink.empty()) continue;
-    out.push_back({s.name, s.letter, ms->name, values, ms->make(values), s.length, s.cooperative, standalone});
+    out.push_back(
+        {s.name, s.letter, ms->name, values, ms->make(values), s.length, s.cooperative, standalone, s.equipped});
   }
   sink.throw_if_any();
   return ClassTable(std::move(out));

@@ -26,6 +26,7 @@ struct VehicleClassSpec {
   double length = 5.0;     // m
   bool cooperative = false;
   std::string standalone;  // class whose model is used behind a non-cooperative leader ("" = own)
+  bool equipped = false;   // an equipped class (ACC, CACC): counted as "equipped" in class mixes and statistics
 };
 
 // The three classes of the paper with SPEC's values (Tables 1 and 3).
@@ -40,6 +41,7 @@ struct VehicleClass {
   double length;            // m
   bool cooperative;
   ClassId standalone;       // invalid = none
+  bool equipped;            // VehicleClassSpec::equipped
 };
 
 class ClassTable {

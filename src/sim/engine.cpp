@@ -29,7 +29,12 @@ RouteId Engine::add_route(Route route) {
   for (LinkId l : route.links)
     if (!l.valid() || l.index() >= net.links.size() || net.link(l).internal)
       throw InputError(fmt::format("route '{}' names a link that does not exist or is inside a junction", route.id));
-  model_.plans.push_back(plan_route(net, route));
+  RoutePlan plan = plan_route(net, route);
+  return add_route(std::move(route), std::move(plan));
+}
+
+RouteId Engine::add_route(Route route, RoutePlan plan) {
+  model_.plans.push_back(std::move(plan));
   model_.routes.push_back(std::move(route));
   return RouteId(static_cast<int>(model_.routes.size() - 1));
 }

@@ -25,6 +25,8 @@ class Engine {
   VehicleId add_vehicle(ClassId cls, LaneId lane, double x, double v, RouteId route = RouteId());
   // A route vehicles can follow; throws InputError if its links are not connected.
   RouteId add_route(Route route);
+  // The same with its lane plan already made (plan_route of this network).
+  RouteId add_route(Route route, RoutePlan plan);
   // Insert a vehicle at its departure step, or later if its entry point is occupied.
   void schedule(const Departure& d);
 

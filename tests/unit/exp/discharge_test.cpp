@@ -3,7 +3,7 @@
 
 #include "core/diag.hpp"
 #include "exp/queue_discharge.hpp"
-#include "exp/scenarios.hpp"
+#include "io/scenario_sources.hpp"
 #include "exp/sweep.hpp"
 
 namespace psim {

@@ -8,8 +8,9 @@
 #include <pugixml.hpp>
 
 #include "core/diag.hpp"
-#include "exp/network_output.hpp"
-#include "exp/network_scenario.hpp"
+#include "io/results/network_outputs.hpp"
+#include "run/from_toml.hpp"
+#include "run/pipeline.hpp"
 #include "io/scenario_file.hpp"
 #include "model/lane_change/mobil.hpp"
 #include "net/build.hpp"
@@ -22,11 +23,15 @@ const std::string kJunction = std::string(PSIM_SOURCE_DIR) + "/tests/data/networ
 
 ClassTable default_classes() { return build_class_table(default_class_specs(), "paper-table"); }
 
+RunResult run_network(const ScenarioSpec& spec, const ClassTable& classes, const RunOptions& opt = {}) {
+  return run_scenario(toml_scenario(spec, classes), opt);
+}
+
 // Every trip of the junction (left turns from the pocket included) arrives, and the
 // vehicles' counts add up; lane changes were needed to reach the pocket.
 TEST(Network, JunctionScenarioConservesAndDelivers) {
   const ScenarioSpec spec = read_scenario_file(kJunction);
-  const NetworkRunResult r = run_network(spec, default_classes(), {});
+  const RunResult r = run_network(spec, default_classes());
   EXPECT_GT(r.demand, 200u);
   EXPECT_EQ(r.inserted, r.demand);
   EXPECT_EQ(r.arrived, r.inserted);
@@ -156,7 +161,7 @@ TEST(Routing, UnreachableDestinationIsEmpty) {
 void expect_error(const std::string& toml, int line, const std::string& part) {
   try {
     const ScenarioSpec s = parse_scenario_toml(toml, "bad.toml");
-    run_network(s, default_classes(), {});
+    run_network(s, default_classes());
     FAIL() << "no error for: " << part;
   } catch (const InputError& e) {
     const Diagnostic& d = e.diagnostics().front();
@@ -229,15 +234,17 @@ TEST(Network, LeftTurnerReachesThePocket) {
   d.begin = 0.0;
   d.end = 1.5;  // one or two vehicles
   spec.demand.push_back(d);
-  const BuiltNetwork b = build_network(spec.network);
-  const ClassTable classes = default_classes();  // the world keeps a reference
-  Engine w(b.net, classes, spec.sim);
-  const std::vector<Trip> trips = make_trips(spec, b, w);
-  ASSERT_FALSE(trips.empty());
-  const LaneId rightmost = b.net.link(b.find("w_in")->first).lanes.front();
-  w.schedule({trips[0].depart, ClassId(0), rightmost, -1.0, -1.0, trips[0].route, 0});
+  const Scenario scn = toml_scenario(spec, default_classes());  // the engine keeps references
+  Engine w(scn.net, scn.classes, scn.config);
+  for (const Route& rt : scn.routes) w.add_route(rt);
+  ASSERT_FALSE(scn.vehicles.empty());
+  const LaneId rightmost = scn.net.link(scn.find_link("w_in")->first).lanes.front();
+  Departure first = scn.vehicles[0].departure;
+  first.cls = ClassId(0);
+  first.lane = rightmost;
+  w.schedule(first);
   bool in_pocket = false;
-  const LaneId pocket = b.net.link(b.find("w_in")->last).lanes.back();
+  const LaneId pocket = scn.net.link(scn.find_link("w_in")->last).lanes.back();
   for (int s = 0; s < 20 * 200 && w.arrived() == 0; ++s) {
     w.step();
     if (w.inserted() > 0 && w.vehicles().lane[0] == pocket) in_pocket = true;

@@ -1,4 +1,4 @@
-#include "exp/fcd_output.hpp"
+#include "io/sumo/fcd_writer.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -6,8 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "exp/network_scenario.hpp"
 #include "io/output_dir.hpp"
+#include "io/results/run_result.hpp"
+#include "io/scenario_file.hpp"
 
 namespace psim {
 
@@ -21,32 +22,32 @@ TravelStats travel_stats(const std::vector<double>& tt);
 struct GroupStats {
   TravelStats ordinary, equipped, all;
 };
-GroupStats group_stats(const NetworkRunResult& r, const std::string& from, const std::string& to);
+GroupStats group_stats(const RunResult& r, const std::string& from, const std::string& to);
 
 // Means over the arrived trips, as SUMO's --duration-log.statistics prints them (m, m/s, s).
 struct TripMeans {
   std::size_t trips = 0;
   double route_length = 0.0, speed = 0.0, duration = 0.0, waiting_time = 0.0, time_loss = 0.0, depart_delay = 0.0;
 };
-TripMeans trip_means(const NetworkRunResult& r);
+TripMeans trip_means(const RunResult& r);
 
-nlohmann::json network_summary_json(const NetworkRunResult& r);
+nlohmann::json network_summary_json(const RunResult& r);
 
 // trips.csv, tripinfo.xml, route_stats.csv, class_stats.csv, reports.csv, detectors.csv, detector_counts.csv, link_counts.csv,
 // trajectories.csv and signals.csv (when recorded), summary.json.
-void write_network_outputs(OutputDir& out, const NetworkRunResult& r, const std::vector<ReportSpec>& reports);
-std::string trips_csv(const NetworkRunResult& r);
+void write_network_outputs(OutputDir& out, const RunResult& r, const std::vector<ReportSpec>& reports);
+std::string trips_csv(const RunResult& r);
 // SUMO's tripinfo output (element <tripinfo>, SUMO's attribute names and units), so that
 // SUMO's own analysis tools read it unchanged (issue 6). Arrived trips, by trip id.
-std::string tripinfo_xml(const NetworkRunResult& r);
+std::string tripinfo_xml(const RunResult& r);
 // platoon_events.csv, platoon_sizes.csv, platoon_crossings.csv (runs with platoons on).
-void write_platoon_sizes(std::ostream& os, const NetworkRunResult& r);
+void write_platoon_sizes(std::ostream& os, const RunResult& r);
 // Per junction (node id): vehicles through its stop lines and how many inside a platoon.
 struct NodeCrossings {
   std::string node;
   std::int64_t vehicles = 0, in_platoon = 0;
 };
-std::vector<NodeCrossings> crossings_by_node(const NetworkRunResult& r);
-void write_platoon_outputs(OutputDir& out, const NetworkRunResult& r);
+std::vector<NodeCrossings> crossings_by_node(const RunResult& r);
+void write_platoon_outputs(OutputDir& out, const RunResult& r);
 
 }  // namespace psim

@@ -1,30 +1,18 @@
-// One network scenario run (issue 4): the network built from the scenario file, the demand
-// turned into trips (Poisson departures per demand row, routed by shortest path, equipment
-// drawn per trip so that shares are nested), the engine run until every trip is done or
-// the scenario's end, and what came out: trip records, detector crossings, link counts and
-// the time-space record.
+// What one run of a scenario yields (docs/outputs.md, "platoonsim run"): the records that the
+// run pipeline's observers collect (run/observers.hpp) and the writers of io/results write.
 #pragma once
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
-#include "io/scenario_file.hpp"
-#include "model/vehicle_class.hpp"
-#include "net/build.hpp"
-#include "sim/engine.hpp"
+#include "core/time.hpp"
+#include "sim/data.hpp"
+#include "sim/platoons.hpp"
 
 namespace psim {
 
-// One trip of the demand: the same list for every share (only `equipped` is compared to it).
-struct Trip {
-  std::int32_t id;
-  Step depart;
-  RouteId route;
-  double u;         // uniform in [0, 1): equipped when u < share / 100
-  double share;     // % equipped for its demand row
-  std::string origin, destination;  // described link ids
-};
-
+// One arrived vehicle, with SUMO's tripinfo definitions.
 struct TripRecord {
   std::int32_t trip;
   std::string name;  // the vehicle's id in the input (SUMO files); "" for generated trips
@@ -36,35 +24,40 @@ struct TripRecord {
   int stops;
   std::string depart_lane, arrival_lane;   // lane ids
   double depart_pos, depart_speed, arrival_pos, arrival_speed;  // m, m/s
-  bool equipped;
+  bool equipped = false;      // of an equipped class (ACC, CACC: docs/classes.md)
   double speed_factor = 1.0;  // its desired speed / the speed limit (SUMO's speedFactor)
   double stop_time = 0.0;     // s stood at scheduled stops (SUMO's stopTime)
 };
 
+// A vehicle on the time-space path at one instant.
 struct TrajectoryPoint {
   double t;
   std::int32_t trip;
   std::string cls;
-  double pos;  // m along the trajectory path
+  double pos;  // m along the path
   double v;    // m/s
 };
 
+// The state of the path's movement at one stop line on the path at one instant.
 struct SignalSample {
   double t;
   std::string node;
   double pos;  // m along the path: the stop line
-  char state;  // of the path's movement
+  char state;
 };
 
-struct NetworkRunResult {
+struct RunResult {
   std::string scenario;
-  std::string equipped_class;
-  double share = 0.0;
+  std::string equipped_class;  // the equipped class or mix, as given
+  double share = 0.0;          // % equipped
   std::vector<TripRecord> trips;  // arrived trips, by trip id
   std::size_t demand = 0;         // trips in the demand
   std::size_t inserted = 0, arrived = 0, in_network = 0, waiting = 0, not_yet_due = 0;
-  std::int64_t delayed_insertions = 0, lane_changes = 0, wall_overshoots = 0, collisions = 0, teleports = 0, vehicle_updates = 0, steps = 0;
+  std::int64_t delayed_insertions = 0, lane_changes = 0, wall_overshoots = 0, collisions = 0, teleports = 0,
+               vehicle_updates = 0, steps = 0;
   double sim_time = 0.0, wall_s = 0.0;
+  // Vehicles inserted per class (name, count), in the class table's order.
+  std::vector<std::pair<std::string, std::int64_t>> class_counts;
   std::vector<std::string> detector_ids;
   std::vector<Crossing> crossings;
   std::vector<std::pair<std::string, std::int64_t>> link_counts;  // vehicles that entered each link
@@ -78,19 +71,5 @@ struct NetworkRunResult {
   // Platoon sizes over time: every 1 s, how many platoons of each size (index = size).
   std::vector<std::pair<double, std::vector<std::int32_t>>> platoon_sizes;
 };
-
-struct NetworkRunOptions {
-  double share = -1.0;         // %, < 0: the scenario's
-  std::string equipped_class;  // "": the scenario's
-  bool record_trajectories = true;
-  int platoons = -1;           // 1: platoon management on, 0: off, -1: the scenario's
-};
-
-// Builds, checks and runs; throws InputError for a bad scenario (file:line), Gridlock or
-// InvariantViolation when the run breaks.
-NetworkRunResult run_network(const ScenarioSpec& spec, const ClassTable& classes, const NetworkRunOptions& opt);
-
-// The demand's trips on `net` with routes added to `world` (exposed for tests).
-std::vector<Trip> make_trips(const ScenarioSpec& spec, const BuiltNetwork& built, Engine& world);
 
 }  // namespace psim

@@ -1,4 +1,4 @@
-#include "exp/scenarios.hpp"
+#include "io/scenario_sources.hpp"
 
 #include <algorithm>
 #include <filesystem>

@@ -1,4 +1,4 @@
-#include "exp/network_output.hpp"
+#include "io/results/network_outputs.hpp"
 
 #include <charconv>
 #include <cmath>
@@ -28,7 +28,7 @@ TravelStats travel_stats(const std::vector<double>& tt) {
   return s;
 }
 
-GroupStats group_stats(const NetworkRunResult& r, const std::string& from, const std::string& to) {
+GroupStats group_stats(const RunResult& r, const std::string& from, const std::string& to) {
   std::vector<double> ord, eq, all;
   for (const TripRecord& t : r.trips) {
     if (t.origin != from || t.destination != to) continue;
@@ -38,7 +38,7 @@ GroupStats group_stats(const NetworkRunResult& r, const std::string& from, const
   return {travel_stats(ord), travel_stats(eq), travel_stats(all)};
 }
 
-TripMeans trip_means(const NetworkRunResult& r) {
+TripMeans trip_means(const RunResult& r) {
   TripMeans m;
   m.trips = r.trips.size();
   if (m.trips == 0) return m;
@@ -55,7 +55,7 @@ TripMeans trip_means(const NetworkRunResult& r) {
   return m;
 }
 
-nlohmann::json network_summary_json(const NetworkRunResult& r) {
+nlohmann::json network_summary_json(const RunResult& r) {
   const TripMeans m = trip_means(r);
   return {{"scenario", r.scenario},
           {"trip_means", {{"trips", m.trips},
@@ -86,7 +86,7 @@ nlohmann::json network_summary_json(const NetworkRunResult& r) {
           {"updates_per_s", r.wall_s > 0.0 ? static_cast<double>(r.vehicle_updates) / r.wall_s : 0.0}};
 }
 
-std::string trips_csv(const NetworkRunResult& r) {
+std::string trips_csv(const RunResult& r) {
   std::ostringstream os;
   CsvWriter w(os);
   w.header({"id", "class", "equipped", "origin", "destination", "route", "depart_planned", "depart", "arrival",
@@ -97,7 +97,7 @@ std::string trips_csv(const NetworkRunResult& r) {
   return os.str();
 }
 
-std::string tripinfo_xml(const NetworkRunResult& r) {
+std::string tripinfo_xml(const RunResult& r) {
   // written directly (no document in memory), numbers with std::to_chars to 2 decimals (as
   // printf's %.2f, which SUMO uses): tens of thousands of trips stay cheap
   std::string out = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<tripinfos>\n";
@@ -144,7 +144,7 @@ std::string tripinfo_xml(const NetworkRunResult& r) {
   return out;
 }
 
-std::vector<NodeCrossings> crossings_by_node(const NetworkRunResult& r) {
+std::vector<NodeCrossings> crossings_by_node(const RunResult& r) {
   std::map<std::int32_t, NodeCrossings> by_node;  // by node index: the nodes in network order
   for (const PlatoonCrossing& c : r.platoon_crossings) {
     NodeCrossings& n = by_node[c.node];
@@ -159,7 +159,7 @@ std::vector<NodeCrossings> crossings_by_node(const NetworkRunResult& r) {
   return out;
 }
 
-void write_platoon_sizes(std::ostream& os, const NetworkRunResult& r) {
+void write_platoon_sizes(std::ostream& os, const RunResult& r) {
   std::vector<std::string> cols{"t"};
   const std::size_t n = r.platoon_sizes.empty() ? 0 : r.platoon_sizes.front().second.size();
   for (std::size_t k = 1; k < n; ++k) cols.push_back(fmt::format("size_{}", k));
@@ -171,7 +171,7 @@ void write_platoon_sizes(std::ostream& os, const NetworkRunResult& r) {
   }
 }
 
-void write_platoon_outputs(OutputDir& out, const NetworkRunResult& r) {
+void write_platoon_outputs(OutputDir& out, const RunResult& r) {
   {
     CsvWriter w(out.open("platoon_events.csv"));
     w.header({"t", "event", "cause", "vehicle", "platoon", "size_ahead", "size_behind"});
@@ -186,7 +186,7 @@ void write_platoon_outputs(OutputDir& out, const NetworkRunResult& r) {
           c.vehicles ? static_cast<double>(c.in_platoon) / static_cast<double>(c.vehicles) : 0.0);
 }
 
-void write_network_outputs(OutputDir& out, const NetworkRunResult& r, const std::vector<ReportSpec>& reports) {
+void write_network_outputs(OutputDir& out, const RunResult& r, const std::vector<ReportSpec>& reports) {
   out.write("trips.csv", trips_csv(r));
   out.write("tripinfo.xml", tripinfo_xml(r));
   // per route and per class

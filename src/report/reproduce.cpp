@@ -1,4 +1,4 @@
-#include "exp/reproduce.hpp"
+#include "report/reproduce.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -12,8 +12,8 @@
 #include "core/diag.hpp"
 #include "exp/equilibrium_table.hpp"
 #include "exp/runner.hpp"
-#include "exp/network_output.hpp"
-#include "exp/scenarios.hpp"
+#include "io/results/network_outputs.hpp"
+#include "io/scenario_sources.hpp"
 #include "exp/table4.hpp"
 #include "io/csv.hpp"
 #include "io/output_dir.hpp"

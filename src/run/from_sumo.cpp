@@ -1,72 +1,18 @@
-#include "exp/sumo_scenario.hpp"
+#include "run/from_sumo.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
 #include <limits>
 #include <map>
-#include <memory>
 
 #include "core/rng.hpp"
 #include "core/strings.hpp"
-#include "exp/fcd_output.hpp"
-#include "exp/run_loop.hpp"
 #include "net/routing.hpp"
 
 namespace psim {
 
 namespace {
-
-// The elements of an additional file that are not demand: signal programs, detectors, and
-// what is warned about.
-void read_additional(const XmlFile& f, SumoScenario& s, DiagnosticSink& sink, WarningLog& warnings) {
-  SumoNetwork& sn = s.net;
-  for (pugi::xml_node n : f.root().children()) {
-    const std::string name = n.name();
-    if (name == "tlLogic") {
-      read_sumo_tl_logic(f, n, sn, sink, warnings);
-    } else if (name == "e1Detector" || name == "inductionLoop") {
-      XmlAttrs a(f, n, sink);
-      const std::string id = a.str("id"), lane = a.str("lane");
-      double pos = a.num("pos");
-      const auto it = sn.lanes.find(lane);
-      if (it == sn.lanes.end()) {
-        sink.error(f.at(n, fmt::format("detector '{}' is on lane '{}', which does not exist", id, lane)));
-        continue;
-      }
-      const double len = sn.net.lane(it->second).length;
-      if (pos < 0.0) pos += len;  // SUMO: negative positions count from the lane end
-      if (!(pos >= 0.0 && pos <= len)) {
-        sink.error(f.at(n, fmt::format("detector '{}': pos {} is not on lane '{}' ({} m)", id, a.num("pos"), lane, len)));
-        continue;
-      }
-      sn.net.add_detector(id, it->second, std::min(pos, len - 1e-6));
-      warnings.warn("detector output", f.at(n, "induction loops are simulated, but their SUMO output file is not "
-                                               "written: crossings go to detectors.csv and detector_counts.csv"));
-    } else if (is_sumo_demand_element(name)) {
-      continue;  // read by the demand reader
-    } else if (name == "busStop" || name == "trainStop" || name == "containerStop" || name == "parkingArea" ||
-               name == "chargingStation") {
-      XmlAttrs a(f, n, sink);
-      const std::string id = a.str("id"), lane = a.str("lane");
-      const auto it = sn.lanes.find(lane);
-      if (it == sn.lanes.end()) {
-        sink.error(f.at(n, fmt::format("<{}> '{}' is on lane '{}', which does not exist", name, id, lane)));
-        continue;
-      }
-      const double len = sn.net.lane(it->second).length;
-      double end = a.num_or("endPos", len);
-      if (end < 0.0) end += len;
-      s.stopping_places[id] = {lane, std::clamp(end, 0.0, len)};
-      if (name == "parkingArea")
-        warnings.warn("parkingArea", f.at(n, "a parkingArea is taken as a stop on the lane (vehicles do not leave it)"));
-      if (n.child("access") || n.attribute("lines").empty() == false)
-        warnings.warn("stop persons", f.at(n, "persons, lines and access of stopping places are not simulated"));
-    } else if (!name.empty()) {
-      warnings.warn("element " + name, f.at(n, fmt::format("<{}> is not simulated", name)));
-    }
-  }
-}
 
 // A vehicle's speed factor: a normal draw with the vType's mean and deviation, drawn again
 // until it lies in [min, max] (SUMO's normc).
@@ -162,37 +108,15 @@ ClassTable make_classes(const SumoDemand& d) {
 
 }  // namespace
 
-SumoScenario load_sumo_scenario(const std::string& sumocfg) {
-  SumoScenario s;
-  s.config = read_sumo_config(sumocfg, s.warnings);
-  s.net = read_sumo_net(XmlFile(s.config.net), s.warnings);
-  DiagnosticSink sink;
-  s.demand.begin = s.config.begin;
-  s.demand.end = s.config.end;
-  s.demand.seed = s.config.seed;
-  // SUMO's order: additional files (vTypes may be there), then route files
-  for (const std::string& p : s.config.additionals) {
-    const XmlFile f(p);
-    read_additional(f, s, sink, s.warnings);
-    read_sumo_demand(f, s.demand, sink, s.warnings);
-  }
-  for (const std::string& p : s.config.routes) {
-    const XmlFile f(p);
-    read_sumo_demand(f, s.demand, sink, s.warnings);
-    for (pugi::xml_node n : f.root().children())
-      if (!is_sumo_demand_element(n.name()) && *n.name())
-        s.warnings.warn(std::string("element ") + n.name(),
-                        f.at(n, fmt::format("<{}> in a route file is not simulated", n.name())));
-  }
-  sink.throw_if_any();
-  validate(s.net.net);
-  s.classes = make_classes(s.demand);
-  return s;
-}
-
-NetworkRunResult run_sumo_scenario(const SumoScenario& s, const SumoRunOptions& opt) {
+Scenario sumo_scenario(SumoScenario raw) {
+  const SumoScenario& s = raw;
+  Scenario out;
+  out.name = s.config.file;
+  out.file = s.config.file;
+  out.seed = s.config.seed;
+  out.classes = make_classes(s.demand);
   const Network& net = s.net.net;
-  SimConfig cfg;
+  SimConfig& cfg = out.config;
   cfg.dt = s.config.step_length;
   cfg.seed = sumo_seed(s).engine_key();
   cfg.teleport = s.config.time_to_teleport > 0.0;
@@ -204,7 +128,8 @@ NetworkRunResult run_sumo_scenario(const SumoScenario& s, const SumoRunOptions& 
   cfg.lane_change.mandatory_distance = 400;
   cfg.lane_change.interval = 1.0;
   cfg.lane_change.discretionary_interval = 2.0;
-  Engine world(net, s.classes, cfg);
+  // each vType is its own class: one mix per class, nobody equipped
+  for (std::size_t c = 0; c < out.classes.size(); ++c) out.mixes.push_back({{{ClassId(static_cast<int>(c)), 1.0}}, {}, 0.0, false});
 
   // Routes (one per edge list and vClass), vehicle types drawn from their distributions.
   DiagnosticSink sink;
@@ -215,7 +140,6 @@ NetworkRunResult run_sumo_scenario(const SumoScenario& s, const SumoRunOptions& 
   for (const SumoVehicle& v : s.demand.vehicles) order.push_back(&v);
   std::stable_sort(order.begin(), order.end(),
                    [](const SumoVehicle* a, const SumoVehicle* b) { return a->depart < b->depart; });
-  std::vector<std::string> names;
   for (const SumoVehicle* v : order) {
     const std::size_t type = vtype_of(s, *v);
     const SumoVType& vt = s.demand.types[type];
@@ -259,19 +183,22 @@ NetworkRunResult run_sumo_scenario(const SumoScenario& s, const SumoRunOptions& 
       }
       if (!ok) continue;
       try {
-        route = world.add_route(std::move(r));
+        out.plans.push_back(plan_route(net, r));
       } catch (const InputError& e) {
         error(fmt::format("vehicle '{}' (vClass {}): {}", v->id, vt.vclass_name, e.diagnostics().front().message));
         continue;
       }
+      out.routes.push_back(std::move(r));
+      route = RouteId(static_cast<int>(out.routes.size() - 1));
       routes[key] = route;
     }
+    const Route& rt = out.routes[route.index()];
     Departure d;
     d.step = static_cast<Step>(std::llround(v->depart / cfg.dt));
     d.cls = ClassId(static_cast<int>(type));
     d.route = route;
-    d.trip = static_cast<std::int32_t>(names.size());
-    const Link& first = net.link(world.routes()[route.index()].links.front());
+    d.trip = static_cast<std::int32_t>(out.vehicles.size());
+    const Link& first = net.link(rt.links.front());
     if (v->depart_lane >= 0) {
       if (v->depart_lane >= static_cast<int>(first.lanes.size())) {
         error(fmt::format("vehicle '{}': departLane {} does not exist on edge '{}' ({} lanes)", v->id, v->depart_lane,
@@ -286,37 +213,22 @@ NetworkRunResult run_sumo_scenario(const SumoScenario& s, const SumoRunOptions& 
           break;
         }
     }
-    if (!stops_on_route(s, *v, world.routes()[route.index()], cfg.dt, sink, d.stops)) continue;
+    if (!stops_on_route(s, *v, rt, cfg.dt, sink, d.stops)) continue;
     d.v = v->depart_speed >= 0.0 ? v->depart_speed : -1.0;
     d.speed_factor = speed_factor(vt, sumo_seed(s).stream("speedFactor", v->order));
-    world.schedule(d);
-    names.push_back(v->id);
+    ScenarioVehicle sv;
+    sv.id = v->id;
+    sv.origin = net.link(rt.links.front()).id;
+    sv.destination = net.link(rt.links.back()).id;
+    sv.mix = static_cast<std::int32_t>(type);
+    sv.departure = std::move(d);
+    out.vehicles.push_back(std::move(sv));
   }
   sink.throw_if_any();
-
-  NetworkRunResult res;
-  res.scenario = s.config.file;
-  const double end = opt.end >= 0.0 ? opt.end : s.config.end;
-  const Step last = end >= 0.0 ? static_cast<Step>(std::llround(end / cfg.dt)) : std::numeric_limits<Step>::max();
-  std::unique_ptr<FcdWriter> fcd;
-  if (opt.fcd) fcd = std::make_unique<FcdWriter>(*opt.fcd, names, opt.fcd_every);
-  res.wall_s = run_world(world, last, {}, [&] {
-    res.peak_vehicles = std::max(res.peak_vehicles, world.in_network());
-    if (fcd) fcd->record(world);
-  });
-  if (fcd) fcd->finish();
-  check_conservation(world, names.size());
-  collect_counts(world, names.size(), res);
-  for (const VehicleId i : world.arrivals()) {
-    TripRecord r = trip_record(world, i);
-    r.name = names[static_cast<std::size_t>(r.trip)];
-    const Route& rt = world.routes()[world.vehicles().route[i.index()].index()];
-    r.origin = net.link(rt.links.front()).id;
-    r.destination = net.link(rt.links.back()).id;
-    res.trips.push_back(std::move(r));
-  }
-  std::sort(res.trips.begin(), res.trips.end(), [](const TripRecord& a, const TripRecord& b) { return a.trip < b.trip; });
-  return res;
+  out.end = s.config.end >= 0.0 ? static_cast<Step>(std::llround(s.config.end / cfg.dt)) : std::numeric_limits<Step>::max();
+  out.warnings = std::move(raw.warnings);
+  out.net = std::move(raw.net.net);
+  return out;
 }
 
 }  // namespace psim

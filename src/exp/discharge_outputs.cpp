@@ -1,4 +1,4 @@
-#include "exp/discharge_output.hpp"
+#include "exp/discharge_outputs.hpp"
 
 #include <cmath>
 

@@ -1,4 +1,4 @@
-// SUMO input (issue 6): the reader on a hand-written network, the demand of a flow, lane
+// SUMO input (docs/sumo.md): the reader on a hand-written network, the demand of a flow, lane
 // permissions, and the errors that name the file and line.
 #include <gtest/gtest.h>
 
@@ -7,7 +7,9 @@
 #include <fstream>
 #include <sstream>
 
-#include "exp/sumo_scenario.hpp"
+#include "run/from_sumo.hpp"
+#include "run/observers.hpp"
+#include "run/pipeline.hpp"
 
 namespace psim {
 namespace {
@@ -42,9 +44,9 @@ fs::path edited_copy(const std::string& name, const std::string& file, const std
 // The message of the InputError that loading (or, for routes, starting the run) throws.
 std::string load_error(const fs::path& cfg) {
   try {
-    SumoRunOptions opt;
+    RunOptions opt;
     opt.end = 1.0;
-    run_sumo_scenario(load_sumo_scenario(cfg.string()), opt);
+    run_scenario(sumo_scenario(read_sumo_scenario(cfg.string())), opt);
   } catch (const InputError& e) {
     return e.what();
   }
@@ -52,7 +54,7 @@ std::string load_error(const fs::path& cfg) {
 }
 
 TEST(SumoScenario, ReadsTheNetworkAsWritten) {
-  const SumoScenario s = load_sumo_scenario((kData / "tiny.sumocfg").string());
+  const SumoScenario s = read_sumo_scenario((kData / "tiny.sumocfg").string());
   const Network& net = s.net.net;
   ASSERT_EQ(s.net.edges.size(), 2u);
   const Link& a = net.link(*s.net.edge("a"));
@@ -89,8 +91,8 @@ TEST(SumoScenario, ReadsTheNetworkAsWritten) {
 }
 
 TEST(SumoScenario, RunsEveryVehicleAndKeepsCarsOffTheBusLane) {
-  const SumoScenario s = load_sumo_scenario((kData / "tiny.sumocfg").string());
-  const NetworkRunResult r = run_sumo_scenario(s, {});
+  const SumoScenario s = read_sumo_scenario((kData / "tiny.sumocfg").string());
+  const RunResult r = run_scenario(sumo_scenario(s), {});
   EXPECT_EQ(r.inserted, 11u);
   EXPECT_EQ(r.arrived, 11u);
   EXPECT_EQ(r.collisions, 0);
@@ -148,12 +150,13 @@ TEST(SumoScenario, BadInputNamesTheFileAndLine) {
 }
 
 TEST(SumoScenario, FcdRecordsPositionsOnTheLaneShapes) {
-  const SumoScenario s = load_sumo_scenario((kData / "tiny.sumocfg").string());
+  const SumoScenario s = read_sumo_scenario((kData / "tiny.sumocfg").string());
   std::ostringstream fcd;
-  SumoRunOptions opt;
-  opt.fcd = &fcd;
+  const Scenario scn = sumo_scenario(s);
+  FcdObserver observer(fcd, scn, 1.0);
+  RunOptions opt;
   opt.end = 3.0;
-  run_sumo_scenario(s, opt);
+  run_scenario(scn, opt, {&observer});
   const std::string x = fcd.str();
   // f.0 enters at t = 0 with its front at 5 m of a_1 (shape y = -1.6, heading east: 90 degrees)
   EXPECT_NE(x.find("<timestep time=\"1.00\">"), std::string::npos) << x;

@@ -1,12 +1,12 @@
-#include "exp/sumo_export.hpp"
+#include "io/sumo/export.hpp"
 
 #include <cmath>
 #include <fmt/format.h>
 #include <pugixml.hpp>
 #include <sstream>
 
-#include "exp/network_scenario.hpp"
-#include "net/build.hpp"
+#include "core/diag.hpp"
+
 
 namespace psim {
 
@@ -58,10 +58,10 @@ void add_vtype(pugi::xml_node routes, const VehicleClass& c) {
 
 }  // namespace
 
-void export_sumo(const ScenarioSpec& spec, const ClassTable& classes, const SumoExportOptions& opt, OutputDir& out) {
-  const BuiltNetwork built = build_network(spec.network);
-  const Network& net = built.net;
-  const std::string name = spec.name;
+void export_sumo(const SumoExport& e, OutputDir& out) {
+  const Network& net = e.net;
+  const ClassTable& classes = e.classes;
+  const std::string& name = e.name;
 
   // Nodes and edges, with our lengths (netconvert keeps a given length).
   pugi::xml_document nodes, edges, cons, tll;
@@ -117,34 +117,23 @@ void export_sumo(const ScenarioSpec& spec, const ClassTable& classes, const Sumo
       }
     }
   }
-  // The demand: the scenario's trips with the class each one has at this share.
-  Engine world(net, classes, SimConfig::with_dt(spec.dt));
-  const std::vector<Trip> trips = make_trips(spec, built, world);
-  const double share = opt.share >= 0.0 ? opt.share : spec.share;
-  const ClassId base = classes.find(spec.base_class);
-  const ClassId equipped = classes.find(opt.equipped_class.empty() ? spec.equipped_class : opt.equipped_class);
+  // The demand: one vType per class in use (in class order), one vehicle per trip.
   pugi::xml_document rou;
   pugi::xml_node rr = root_of(rou, "routes");
-  std::vector<ClassId> cls;  // per trip
-  bool any_equipped = false;
-  for (const Trip& t : trips) {
-    const double s = t.share >= 0.0 ? t.share : share;
-    cls.push_back(t.u * 100.0 < s ? equipped : base);
-    any_equipped = any_equipped || cls.back() != base;
-  }
-  add_vtype(rr, classes[base]);
-  if (any_equipped) add_vtype(rr, classes[equipped]);
-  for (const Trip& t : trips) {
-    const ClassId c = cls[static_cast<std::size_t>(t.id)];
-    pugi::xml_node v = rr.append_child("vehicle");
-    set(v, "id", std::to_string(t.id));
-    set(v, "type", classes[c].name);
-    set(v, "depart", fmt::format("{:.2f}", static_cast<double>(t.depart) * spec.dt));
-    set(v, "departLane", "best");
-    set(v, "departSpeed", "max");
+  std::vector<char> used(classes.size(), 0);
+  for (const SumoExportVehicle& v : e.vehicles) used[v.cls.index()] = 1;
+  for (std::size_t c = 0; c < classes.size(); ++c)
+    if (used[c]) add_vtype(rr, classes[ClassId(static_cast<int>(c))]);
+  for (const SumoExportVehicle& v : e.vehicles) {
+    pugi::xml_node x = rr.append_child("vehicle");
+    set(x, "id", v.id);
+    set(x, "type", classes[v.cls].name);
+    set(x, "depart", fmt::format("{:.2f}", v.depart));
+    set(x, "departLane", "best");
+    set(x, "departSpeed", "max");
     std::string route;
-    for (LinkId l : world.routes()[t.route.index()].links) route += (route.empty() ? "" : " ") + net.link(l).id;
-    set(v.append_child("route"), "edges", route);
+    for (LinkId l : v.route) route += (route.empty() ? "" : " ") + net.link(l).id;
+    set(x.append_child("route"), "edges", route);
   }
 
   // netconvert: keep our lengths, link indices and programs; no turn-speed limit, no
@@ -169,8 +158,8 @@ void export_sumo(const ScenarioSpec& spec, const ClassTable& classes, const Sumo
   opt_of(sin, "net-file", name + ".net.xml");
   opt_of(sin, "route-files", name + ".rou.xml");
   pugi::xml_node time = sc.append_child("time");
-  opt_of(time, "end", num(spec.end));
-  opt_of(time, "step-length", num(spec.dt));
+  opt_of(time, "end", num(e.end));
+  opt_of(time, "step-length", num(e.dt));
 
   out.write(name + ".nod.xml", save(nodes));
   out.write(name + ".edg.xml", save(edges));

@@ -1,0 +1,91 @@
+#include "io/sumo/scenario_reader.hpp"
+
+#include <algorithm>
+#include <fmt/format.h>
+
+namespace psim {
+
+namespace {
+
+// The elements of an additional file that are not demand: signal programs, detectors, and
+// what is warned about.
+void read_additional(const XmlFile& f, SumoScenario& s, DiagnosticSink& sink, WarningLog& warnings) {
+  SumoNetwork& sn = s.net;
+  for (pugi::xml_node n : f.root().children()) {
+    const std::string name = n.name();
+    if (name == "tlLogic") {
+      read_sumo_tl_logic(f, n, sn, sink, warnings);
+    } else if (name == "e1Detector" || name == "inductionLoop") {
+      XmlAttrs a(f, n, sink);
+      const std::string id = a.str("id"), lane = a.str("lane");
+      double pos = a.num("pos");
+      const auto it = sn.lanes.find(lane);
+      if (it == sn.lanes.end()) {
+        sink.error(f.at(n, fmt::format("detector '{}' is on lane '{}', which does not exist", id, lane)));
+        continue;
+      }
+      const double len = sn.net.lane(it->second).length;
+      if (pos < 0.0) pos += len;  // SUMO: negative positions count from the lane end
+      if (!(pos >= 0.0 && pos <= len)) {
+        sink.error(f.at(n, fmt::format("detector '{}': pos {} is not on lane '{}' ({} m)", id, a.num("pos"), lane, len)));
+        continue;
+      }
+      sn.net.add_detector(id, it->second, std::min(pos, len - 1e-6));
+      warnings.warn("detector output", f.at(n, "induction loops are simulated, but their SUMO output file is not "
+                                               "written: crossings go to detectors.csv and detector_counts.csv"));
+    } else if (is_sumo_demand_element(name)) {
+      continue;  // read by the demand reader
+    } else if (name == "busStop" || name == "trainStop" || name == "containerStop" || name == "parkingArea" ||
+               name == "chargingStation") {
+      XmlAttrs a(f, n, sink);
+      const std::string id = a.str("id"), lane = a.str("lane");
+      const auto it = sn.lanes.find(lane);
+      if (it == sn.lanes.end()) {
+        sink.error(f.at(n, fmt::format("<{}> '{}' is on lane '{}', which does not exist", name, id, lane)));
+        continue;
+      }
+      const double len = sn.net.lane(it->second).length;
+      double end = a.num_or("endPos", len);
+      if (end < 0.0) end += len;
+      s.stopping_places[id] = {lane, std::clamp(end, 0.0, len)};
+      if (name == "parkingArea")
+        warnings.warn("parkingArea", f.at(n, "a parkingArea is taken as a stop on the lane (vehicles do not leave it)"));
+      if (n.child("access") || n.attribute("lines").empty() == false)
+        warnings.warn("stop persons", f.at(n, "persons, lines and access of stopping places are not simulated"));
+    } else if (!name.empty()) {
+      warnings.warn("element " + name, f.at(n, fmt::format("<{}> is not simulated", name)));
+    }
+  }
+}
+
+}  // namespace
+
+SumoScenario read_sumo_scenario(const std::string& sumocfg, std::optional<std::uint64_t> seed) {
+  SumoScenario s;
+  s.config = read_sumo_config(sumocfg, s.warnings);
+  if (seed) s.config.seed = *seed;
+  s.net = read_sumo_net(XmlFile(s.config.net), s.warnings);
+  DiagnosticSink sink;
+  s.demand.begin = s.config.begin;
+  s.demand.end = s.config.end;
+  s.demand.seed = s.config.seed;
+  // SUMO's order: additional files (vTypes may be there), then route files
+  for (const std::string& p : s.config.additionals) {
+    const XmlFile f(p);
+    read_additional(f, s, sink, s.warnings);
+    read_sumo_demand(f, s.demand, sink, s.warnings);
+  }
+  for (const std::string& p : s.config.routes) {
+    const XmlFile f(p);
+    read_sumo_demand(f, s.demand, sink, s.warnings);
+    for (pugi::xml_node n : f.root().children())
+      if (!is_sumo_demand_element(n.name()) && *n.name())
+        s.warnings.warn(std::string("element ") + n.name(),
+                        f.at(n, fmt::format("<{}> in a route file is not simulated", n.name())));
+  }
+  sink.throw_if_any();
+  validate(s.net.net);
+  return s;
+}
+
+}  // namespace psim

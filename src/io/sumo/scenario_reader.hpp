@@ -1,0 +1,35 @@
+// A SUMO configuration and every file it names, read as they are (docs/sumo.md): the network,
+// the additional files (tlLogic programs, induction loops, stopping places; vTypes and
+// vehicles) and the route files. run/from_sumo.hpp makes a run of it.
+#pragma once
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <unordered_map>
+
+#include "core/diag.hpp"
+#include "io/sumo/config_reader.hpp"
+#include "io/sumo/demand_reader.hpp"
+#include "io/sumo/net_reader.hpp"
+
+namespace psim {
+
+// A stopping place of an additional file (busStop, ...): where the vehicles that stop there stand.
+struct SumoStoppingPlace {
+  std::string lane;
+  double end_pos = 0.0;  // m: vehicles stop with their front here
+};
+
+struct SumoScenario {
+  SumoConfig config;
+  SumoNetwork net;
+  std::unordered_map<std::string, SumoStoppingPlace> stopping_places;
+  SumoDemand demand;
+  WarningLog warnings;  // what the files hold that is not simulated
+};
+
+// Reads a .sumocfg and every file it names; `seed` replaces the configuration's random seed
+// (flows with a probability draw from it). Throws InputError (file:line) for bad input.
+SumoScenario read_sumo_scenario(const std::string& sumocfg, std::optional<std::uint64_t> seed = std::nullopt);
+
+}  // namespace psim
