@@ -1,5 +1,6 @@
 #include "command.hpp"
 #include "core/diag.hpp"
+#include "run/load.hpp"
 
 namespace psim::app {
 
@@ -13,17 +14,18 @@ void ClassOptions::add_to(CLI::App& sub, bool with_amax) {
         "maximal acceleration a_max of every class, m/s^2 (default 1.5)");
 }
 
+ClassSource ClassOptions::source() const {
+  ClassSource src;
+  src.class_file = class_file;
+  src.overrides = overrides;
+  src.preset = preset;
+  if (a_max_given) src.a_max = a_max;
+  return src;
+}
+
 ClassTable ClassOptions::build() const {
   find_preset(preset);  // unknown preset: error before anything else
-  std::vector<VehicleClassSpec> specs = default_class_specs();
-  if (!class_file.empty()) specs = read_class_file(class_file, specs);
-  if (a_max_given) {
-    const ParamSpec* p = find_model("iidm-paper").find_param("a_max");
-    if (auto err = check_value(*p, a_max)) throw InputError("--amax: " + *err);
-    set_param_everywhere(specs, "a_max", a_max);
-  }
-  for (const auto& o : overrides) apply_class_override(specs, o, "--set");
-  return build_class_table(specs, preset);
+  return build_class_table(class_specs(source()), preset);
 }
 
 }  // namespace psim::app

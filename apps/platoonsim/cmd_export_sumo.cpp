@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "command.hpp"
+#include "core/diag.hpp"
 #include "io/sumo/export.hpp"
 
 namespace psim::app {
@@ -17,7 +18,10 @@ struct ExportOptions {
 };
 
 int run(ExportOptions& o) {
-  const Scenario s = o.scenario_options.load_toml(o.scenario);
+  if (is_sumo_config(o.scenario))
+    throw InputError(fmt::format("export-sumo writes a scenario file as SUMO input; '{}' is already a SUMO configuration",
+                                 o.scenario));
+  const Scenario s = o.scenario_options.load(o.scenario);
   const RunOptions ro = o.scenario_options.run_options(s);
   const std::vector<ClassChoice> classes = vehicle_classes(s, ro.equipment);
   SumoExport e{s.name, s.net, s.classes, {}, static_cast<double>(s.end) * s.config.dt, s.config.dt};

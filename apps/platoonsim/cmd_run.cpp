@@ -45,7 +45,7 @@ int run(RunCommand& o) {
     for (const CLI::Option* opt : {o.fcd_option, o.end_option})
       if (opt->count() > 0) throw InputError(fmt::format("{} applies to SUMO configurations (.sumocfg)", opt->get_name()));
   }
-  const Scenario s = sumo ? sumo_scenario(read_sumo_scenario(o.scenario)) : o.scenario_options.load_toml(o.scenario);
+  const Scenario s = o.scenario_options.load(o.scenario);
   if (sumo) std::cerr << s.warnings.format();
   RunOptions opt = o.scenario_options.run_options(s);
   opt.record_path = !o.no_trajectories;

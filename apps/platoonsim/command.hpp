@@ -8,6 +8,7 @@
 
 #include "io/class_file.hpp"
 #include "model/vehicle_class.hpp"
+#include "run/load.hpp"
 #include "run/pipeline.hpp"
 #include "run/scenario.hpp"
 
@@ -42,6 +43,7 @@ struct ClassOptions {
   void add_to(CLI::App& sub, bool with_amax = true);
   // Defaults < preset < class file < --amax < --set. Throws InputError.
   ClassTable build() const;
+  ClassSource source() const;
 };
 
 // Flags of the commands that take a scenario (run, export-sumo): a scenario file (TOML), an
@@ -54,12 +56,11 @@ struct ScenarioOptions {
   std::string platoons;
 
   void add_to(CLI::App& sub, bool with_platoons = true);
-  // A scenario file or embedded scenario with its classes.
-  Scenario load_toml(const std::string& path_or_name);
+  // A scenario file, an embedded scenario or a SUMO configuration, with its classes.
+  Scenario load(const std::string& path_or_name) const;
   // The run's equipment and platoon management from the flags.
   RunOptions run_options(const Scenario& s) const;
 };
 
-bool is_sumo_config(const std::string& path);
 
 }  // namespace psim::app

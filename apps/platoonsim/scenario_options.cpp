@@ -2,15 +2,8 @@
 
 #include "command.hpp"
 #include "core/diag.hpp"
-#include "io/scenario_sources.hpp"
-#include "run/from_toml.hpp"
 
 namespace psim::app {
-
-bool is_sumo_config(const std::string& path) {
-  const std::string ext = ".sumocfg";
-  return path.size() > ext.size() && path.compare(path.size() - ext.size(), ext.size(), ext) == 0;
-}
 
 void ScenarioOptions::add_to(CLI::App& sub, bool with_platoons) {
   classes.add_to(sub, false);
@@ -23,10 +16,11 @@ void ScenarioOptions::add_to(CLI::App& sub, bool with_platoons) {
     sub.add_option("--platoons", platoons, "platoon management: on | off (default: the scenario's [platoons])");
 }
 
-Scenario ScenarioOptions::load_toml(const std::string& path_or_name) {
-  const ScenarioSpec spec = load_network_scenario(path_or_name);
-  if (preset->count() == 0) classes.preset = spec.preset;
-  return toml_scenario(spec, classes.build());
+Scenario ScenarioOptions::load(const std::string& path_or_name) const {
+  LoadOptions opt;
+  opt.classes = classes.source();
+  if (preset->count() == 0) opt.classes.preset = "";  // the scenario's
+  return load_scenario(path_or_name, opt);
 }
 
 RunOptions ScenarioOptions::run_options(const Scenario& s) const {

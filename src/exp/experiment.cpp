@@ -21,7 +21,7 @@ std::vector<std::string> ExperimentKind::param_names() const {
 }
 
 const std::vector<ExperimentKind>& experiment_kinds() {
-  static const std::vector<ExperimentKind> table = {discharge_kind()};
+  static const std::vector<ExperimentKind> table = {discharge_kind(), network_kind()};
   return table;
 }
 

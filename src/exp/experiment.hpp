@@ -31,6 +31,8 @@ struct RunContext {
   std::uint64_t run = 0;   // run index: the other key
   bool save_detector = false;
   bool save_trajectories = false;
+  int replicate = 0;       // the run's replicate within its case
+  bool save_trips = false;
 };
 
 struct RunOutput {
@@ -64,7 +66,8 @@ const std::string& str(const RunParams& p, const std::string& key);
 // nullopt if v fits d, else the message ("penetration = 140 is out of range; ...").
 std::optional<std::string> check_param(const ParamDecl& d, const ParamValue& v);
 
-// The queue-discharge kind (SPEC section 3), in discharge_kind.cpp.
+// The queue-discharge kind (discharge_kind.cpp) and the network-run kind (network_kind.cpp).
 ExperimentKind discharge_kind();
+ExperimentKind network_kind();
 
 }  // namespace psim

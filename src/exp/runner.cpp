@@ -95,17 +95,20 @@ std::map<std::size_t, std::string> read_partials(const fs::path& dir, const Plan
   return rows;
 }
 
-std::vector<double> metric_of(const Plan& plan, const std::map<std::size_t, std::string>& rows) {
+// Per run, every metric (the last m fields of its row, plain numbers; an empty field is NaN).
+std::vector<std::vector<double>> metrics_of(const Plan& plan, const std::map<std::size_t, std::string>& rows) {
   const std::size_t m = plan.kind->metrics.size();
-  std::vector<double> first(plan.runs.size(), std::nan(""));
+  std::vector<std::vector<double>> out(plan.runs.size(), std::vector<double>(m, std::nan("")));
   for (const auto& [index, line] : rows) {
-    // metrics are the last m fields, plain numbers
-    std::size_t end = line.size() - 1, start = end;
-    for (std::size_t k = 0; k < m; ++k) start = line.rfind(',', start - 1);
-    const std::size_t stop = line.find(',', start + 1);
-    first[index] = std::stod(line.substr(start + 1, (stop == std::string::npos ? end : stop) - start - 1));
+    std::size_t end = line.size() - 1;  // the newline
+    for (std::size_t k = m; k-- > 0;) {
+      const std::size_t start = line.rfind(',', end - 1);
+      const std::string field = line.substr(start + 1, end - start - 1);
+      out[index][k] = field.empty() ? std::nan("") : std::stod(field);
+      end = start;
+    }
   }
-  return first;
+  return out;
 }
 
 class PartialWriter {
@@ -140,7 +143,10 @@ std::vector<CaseSummary> write_results(const Plan& plan, const fs::path& dir, co
   runs << runs_header(plan);
   for (const auto& [index, line] : rows) runs << line;
 
-  const std::vector<CaseSummary> cases = summarize_cases(plan, metric_of(plan, rows));
+  const std::vector<std::vector<double>> metrics = metrics_of(plan, rows);
+  std::vector<double> first;
+  for (const auto& run : metrics) first.push_back(run.front());
+  const std::vector<CaseSummary> cases = summarize_cases(plan, first);
   std::vector<std::string> cols = {"case"};
   for (const auto& a : plan.axis_names) cols.push_back(a);
   for (const char* c : {"runs", "median", "q1", "q3", "min", "max", "mean", "equilibrium"}) cols.push_back(c);
@@ -176,6 +182,26 @@ std::vector<CaseSummary> write_results(const Plan& plan, const fs::path& dir, co
                           {"equilibrium", num_or_null(c.equilibrium)}});
   }
   out.write("summary.json", j.dump(2) + "\n");
+  // every metric of every case: the mean over its runs with a 95 % confidence interval
+  std::vector<std::string> mcols = {"case"};
+  for (const auto& a : plan.axis_names) mcols.push_back(a);
+  for (const char* c : {"metric", "runs", "mean", "sd", "ci95_low", "ci95_high", "median", "min", "max"})
+    mcols.push_back(c);
+  std::ostream& per_metric = out.open("summary_metrics.csv");
+  CsvWriter(per_metric).header(mcols);
+  for (const CaseSpec& c : plan.cases)
+    for (std::size_t k = 0; k < plan.kind->metrics.size(); ++k) {
+      std::vector<double> sample;
+      for (std::size_t r = c.first_run; r < c.first_run + c.runs; ++r) sample.push_back(metrics[r][k]);
+      const MeanInterval mi = mean_interval(sample);
+      const Summary sm = summarize(finite_values(sample));
+      std::vector<std::string> fields = {CsvWriter::field(c.index)};
+      for (const auto& l : c.labels) fields.push_back(CsvWriter::field(l));
+      fields.push_back(CsvWriter::field(plan.kind->metrics[k]));
+      fields.push_back(CsvWriter::field(mi.n));
+      for (double v : {mi.mean, mi.sd, mi.low, mi.high, sm.median, sm.min, sm.max}) fields.push_back(CsvWriter::field(v));
+      per_metric << CsvWriter::line(fields);
+    }
   out.commit();
   return cases;
 }
@@ -187,7 +213,7 @@ std::vector<CaseSummary> summarize_cases(const Plan& plan, const std::vector<dou
   for (const auto& c : plan.cases) {
     std::vector<double> sample;
     for (std::size_t r = c.first_run; r < c.first_run + c.runs; ++r) sample.push_back(metric_by_run[r]);
-    out.push_back({&c, summarize(sample), plan.kind->equilibrium(c.params)});
+    out.push_back({&c, summarize(finite_values(sample)), plan.kind->equilibrium(c.params)});
   }
   return out;
 }
@@ -195,7 +221,7 @@ std::vector<CaseSummary> summarize_cases(const Plan& plan, const std::vector<dou
 SweepOutcome run_sweep(const Plan& plan, const std::string& out_dir, const RunnerOptions& opt, Communicator& comm) {
   const auto t0 = std::chrono::steady_clock::now();
   const fs::path dir(out_dir), partial = dir / ".partial", runs_dir = dir / "runs";
-  const bool saves_files = plan.spec.save_detector || plan.spec.save_trajectories;
+  const bool saves_files = plan.spec.save_detector || plan.spec.save_trajectories || plan.spec.save_trips;
 
   // Directories: rank 0 prepares, everyone learns whether that worked.
   std::string problem;
@@ -234,7 +260,8 @@ SweepOutcome run_sweep(const Plan& plan, const std::string& out_dir, const Runne
     for (std::size_t k; !failed && (k = next++) < todo.size();) {
       try {
         const RunSpec& r = plan.runs[todo[k]];
-        const RunContext ctx{plan.spec.name, r.index, plan.spec.save_detector, plan.spec.save_trajectories};
+        const RunContext ctx{plan.spec.name, r.index,     plan.spec.save_detector, plan.spec.save_trajectories,
+                             r.replicate,    plan.spec.save_trips};
         const RunOutput out = plan.kind->run(plan.params_of(r), ctx);
         if (!out.files.empty()) {
           OutputDir files(runs_dir);  // the run's files appear together, or not at all

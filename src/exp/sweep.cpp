@@ -116,6 +116,7 @@ Plan make_plan(SweepSpec spec) {
   }
   sink.throw_if_any();
   h = mix64(h ^ (spec.save_detector ? 1 : 2) ^ (spec.save_trajectories ? 4 : 8));
+  if (spec.save_trips) h = mix64(h ^ 16);
   plan.hash = h;
   plan.spec = std::move(spec);
   return plan;

@@ -1,5 +1,6 @@
 // Minimal CSV writing: a header, then rows of strings and numbers. Doubles are written in
-// the shortest form that reads back to the same value; NaN is an empty field.
+// the shortest form that reads back to the same value; NaN is an empty field. And the reading
+// of what it wrote (parse_csv), for the report's own files.
 #pragma once
 #include <cmath>
 #include <fmt/format.h>
@@ -55,5 +56,31 @@ class CsvWriter {
   }
   std::ostream& out_;
 };
+
+// The rows of CSV text as written above (quoted fields with "" for a quote), header included.
+inline std::vector<std::vector<std::string>> parse_csv(std::string_view text) {
+  std::vector<std::vector<std::string>> rows;
+  std::vector<std::string> row(1);
+  bool quoted = false;
+  for (std::size_t k = 0; k < text.size(); ++k) {
+    const char c = text[k];
+    if (quoted) {
+      if (c == '"' && k + 1 < text.size() && text[k + 1] == '"') row.back() += '"', ++k;
+      else if (c == '"') quoted = false;
+      else row.back() += c;
+    } else if (c == '"') {
+      quoted = true;
+    } else if (c == ',') {
+      row.emplace_back();
+    } else if (c == '\n') {
+      rows.push_back(std::move(row));
+      row.assign(1, "");
+    } else if (c != '\r') {
+      row.back() += c;
+    }
+  }
+  if (row.size() > 1 || !row.front().empty()) rows.push_back(std::move(row));
+  return rows;
+}
 
 }  // namespace psim

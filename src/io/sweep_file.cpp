@@ -160,8 +160,9 @@ SweepSpec parse_sweep_toml(const std::string& text, const std::string& file) {
 
   // [output]
   if (const toml::table* o = root["output"].as_table()) {
-    rd.unknown_keys(*o, {"detector", "trajectories"}, "output");
-    for (auto [key, target] : {std::pair{"detector", &spec.save_detector}, std::pair{"trajectories", &spec.save_trajectories}}) {
+    rd.unknown_keys(*o, {"detector", "trajectories", "trips"}, "output");
+    for (auto [key, target] : {std::pair{"detector", &spec.save_detector}, std::pair{"trajectories", &spec.save_trajectories},
+                               std::pair{"trips", &spec.save_trips}}) {
       if (const toml::node* n = o->get(key)) {
         if (auto b = n->value<bool>()) *target = *b;
         else rd.error(*n, fmt::format("'{}' must be true or false", key));

@@ -16,6 +16,7 @@
 //   [output]
 //   detector = true            # per-run detector CSV in runs/
 //   trajectories = false
+//   trips = false              # network runs: per-run trips, summary and platoon files
 //   [[paper]]                  # reference values printed beside ours
 //   a_max = 0.8
 //   value = 20
@@ -62,6 +63,7 @@ struct SweepSpec {
   int once_when_line = 0;
   bool save_detector = false;
   bool save_trajectories = false;
+  bool save_trips = false;
   std::vector<ParamSet> paper;  // each: case parameters and `value`
 };
 

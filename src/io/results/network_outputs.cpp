@@ -171,82 +171,102 @@ void write_platoon_sizes(std::ostream& os, const RunResult& r) {
   }
 }
 
-void write_platoon_outputs(OutputDir& out, const RunResult& r) {
-  {
-    CsvWriter w(out.open("platoon_events.csv"));
-    w.header({"t", "event", "cause", "vehicle", "platoon", "size_ahead", "size_behind"});
-    for (const PlatoonEvent& e : r.platoon_events)
-      w.row(e.t, e.event, e.cause, e.vehicle.value, e.platoon, e.size_ahead, e.size_behind);
-  }
-  write_platoon_sizes(out.open("platoon_sizes.csv"), r);
-  CsvWriter w(out.open("platoon_crossings.csv"));
-  w.header({"node", "vehicles", "in_platoon", "share"});
-  for (const NodeCrossings& c : crossings_by_node(r))
-    w.row(c.node, c.vehicles, c.in_platoon,
-          c.vehicles ? static_cast<double>(c.in_platoon) / static_cast<double>(c.vehicles) : 0.0);
+namespace {
+
+// The content of a CSV file made by `fill` with a writer.
+template <class Fill>
+std::string csv_text(Fill fill) {
+  std::ostringstream os;
+  CsvWriter w(os);
+  fill(w);
+  return os.str();
 }
 
-void write_network_outputs(OutputDir& out, const RunResult& r, const std::vector<ReportSpec>& reports) {
-  out.write("trips.csv", trips_csv(r));
-  out.write("tripinfo.xml", tripinfo_xml(r));
+}  // namespace
+
+NamedFiles platoon_files(const RunResult& r) {
+  NamedFiles files;
+  files.emplace_back("platoon_events.csv", csv_text([&](CsvWriter& w) {
+                       w.header({"t", "event", "cause", "vehicle", "platoon", "size_ahead", "size_behind"});
+                       for (const PlatoonEvent& e : r.platoon_events)
+                         w.row(e.t, e.event, e.cause, e.vehicle.value, e.platoon, e.size_ahead, e.size_behind);
+                     }));
+  std::ostringstream sizes;
+  write_platoon_sizes(sizes, r);
+  files.emplace_back("platoon_sizes.csv", sizes.str());
+  files.emplace_back("platoon_crossings.csv", csv_text([&](CsvWriter& w) {
+                       w.header({"node", "vehicles", "in_platoon", "share"});
+                       for (const NodeCrossings& c : crossings_by_node(r))
+                         w.row(c.node, c.vehicles, c.in_platoon,
+                               c.vehicles ? static_cast<double>(c.in_platoon) / static_cast<double>(c.vehicles) : 0.0);
+                     }));
+  return files;
+}
+
+NamedFiles time_space_files(const RunResult& r) {
+  NamedFiles files;
+  if (r.trajectories.empty()) return files;
+  files.emplace_back("trajectories.csv", csv_text([&](CsvWriter& w) {
+                       w.header({"t", "trip", "class", "pos", "v"});
+                       for (const TrajectoryPoint& p : r.trajectories) w.row(p.t, p.trip, p.cls, p.pos, p.v);
+                     }));
+  files.emplace_back("signals.csv", csv_text([&](CsvWriter& w) {
+                       w.header({"t", "node", "pos", "state"});
+                       for (const SignalSample& g : r.signals) w.row(g.t, g.node, g.pos, std::string(1, g.state));
+                     }));
+  return files;
+}
+
+NamedFiles network_files(const RunResult& r, const std::vector<ReportSpec>& reports) {
+  NamedFiles files;
+  files.emplace_back("trips.csv", trips_csv(r));
+  files.emplace_back("tripinfo.xml", tripinfo_xml(r));
   // per route and per class
   std::map<std::string, std::vector<double>> by_route, by_class;
   for (const TripRecord& t : r.trips) {
     by_route[t.route].push_back(t.travel_time);
     by_class[t.cls].push_back(t.travel_time);
   }
-  {
-    CsvWriter w(out.open("route_stats.csv"));
-    w.header({"route", "trips", "mtt", "std"});
-    for (const auto& [k, v] : by_route) {
-      const TravelStats s = travel_stats(v);
-      w.row(k, s.trips, s.mtt, s.std);
-    }
-  }
-  {
-    CsvWriter w(out.open("class_stats.csv"));
-    w.header({"class", "trips", "mtt", "std"});
-    for (const auto& [k, v] : by_class) {
-      const TravelStats s = travel_stats(v);
-      w.row(k, s.trips, s.mtt, s.std);
-    }
-  }
-  {
-    CsvWriter w(out.open("reports.csv"));
-    w.header({"report", "from", "to", "class", "trips", "mtt", "std"});
-    for (const ReportSpec& rep : reports) {
-      const GroupStats g = group_stats(r, rep.from, rep.to);
-      for (const auto& [name, s] : {std::pair{"ordinary", g.ordinary}, {"equipped", g.equipped}, {"all", g.all}})
-        w.row(rep.name, rep.from, rep.to, name, s.trips, s.mtt, s.std);
-    }
-  }
-  {
-    CsvWriter w(out.open("detectors.csv"));
-    w.header({"detector", "t", "vehicle", "speed"});
-    for (const Crossing& c : r.crossings) w.row(r.detector_ids[c.detector.index()], c.t, c.vehicle.value, c.speed);
-  }
-  {
-    std::vector<std::int64_t> count(r.detector_ids.size(), 0);
-    for (const Crossing& c : r.crossings) ++count[c.detector.index()];
-    CsvWriter w(out.open("detector_counts.csv"));
-    w.header({"detector", "vehicles"});
-    for (std::size_t k = 0; k < count.size(); ++k) w.row(r.detector_ids[k], count[k]);
-  }
-  {
-    CsvWriter w(out.open("link_counts.csv"));
-    w.header({"link", "vehicles"});
-    for (const auto& [k, v] : r.link_counts) w.row(k, v);
-  }
-  if (!r.trajectories.empty()) {
-    CsvWriter w(out.open("trajectories.csv"));
-    w.header({"t", "trip", "class", "pos", "v"});
-    for (const TrajectoryPoint& p : r.trajectories) w.row(p.t, p.trip, p.cls, p.pos, p.v);
-    CsvWriter s(out.open("signals.csv"));
-    s.header({"t", "node", "pos", "state"});
-    for (const SignalSample& g : r.signals) s.row(g.t, g.node, g.pos, std::string(1, g.state));
-  }
-  if (r.platoons) write_platoon_outputs(out, r);
-  out.write("summary.json", network_summary_json(r).dump(2) + "\n");
+  for (const auto& [name, groups] : {std::pair{"route_stats.csv", &by_route}, {"class_stats.csv", &by_class}})
+    files.emplace_back(name, csv_text([&](CsvWriter& w) {
+                         w.header({name == std::string("route_stats.csv") ? "route" : "class", "trips", "mtt", "std"});
+                         for (const auto& [k, v] : *groups) {
+                           const TravelStats st = travel_stats(v);
+                           w.row(k, st.trips, st.mtt, st.std);
+                         }
+                       }));
+  files.emplace_back("reports.csv", csv_text([&](CsvWriter& w) {
+                       w.header({"report", "from", "to", "class", "trips", "mtt", "std"});
+                       for (const ReportSpec& rep : reports) {
+                         const GroupStats g = group_stats(r, rep.from, rep.to);
+                         for (const auto& [name, st] : {std::pair{"ordinary", g.ordinary}, {"equipped", g.equipped}, {"all", g.all}})
+                           w.row(rep.name, rep.from, rep.to, name, st.trips, st.mtt, st.std);
+                       }
+                     }));
+  files.emplace_back("detectors.csv", csv_text([&](CsvWriter& w) {
+                       w.header({"detector", "t", "vehicle", "speed"});
+                       for (const Crossing& c : r.crossings)
+                         w.row(r.detector_ids[c.detector.index()], c.t, c.vehicle.value, c.speed);
+                     }));
+  files.emplace_back("detector_counts.csv", csv_text([&](CsvWriter& w) {
+                       std::vector<std::int64_t> count(r.detector_ids.size(), 0);
+                       for (const Crossing& c : r.crossings) ++count[c.detector.index()];
+                       w.header({"detector", "vehicles"});
+                       for (std::size_t k = 0; k < count.size(); ++k) w.row(r.detector_ids[k], count[k]);
+                     }));
+  files.emplace_back("link_counts.csv", csv_text([&](CsvWriter& w) {
+                       w.header({"link", "vehicles"});
+                       for (const auto& [k, v] : r.link_counts) w.row(k, v);
+                     }));
+  for (auto& f : time_space_files(r)) files.push_back(std::move(f));
+  if (r.platoons)
+    for (auto& f : platoon_files(r)) files.push_back(std::move(f));
+  files.emplace_back("summary.json", network_summary_json(r).dump(2) + "\n");
+  return files;
+}
+
+void write_network_outputs(OutputDir& out, const RunResult& r, const std::vector<ReportSpec>& reports) {
+  for (const auto& [name, content] : network_files(r, reports)) out.write(name, content);
 }
 
 }  // namespace psim

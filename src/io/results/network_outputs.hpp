@@ -33,14 +33,20 @@ TripMeans trip_means(const RunResult& r);
 
 nlohmann::json network_summary_json(const RunResult& r);
 
-// trips.csv, tripinfo.xml, route_stats.csv, class_stats.csv, reports.csv, detectors.csv, detector_counts.csv, link_counts.csv,
-// trajectories.csv and signals.csv (when recorded), summary.json.
+// Files by name and content.
+using NamedFiles = std::vector<std::pair<std::string, std::string>>;
+
+// trips.csv, tripinfo.xml, route_stats.csv, class_stats.csv, reports.csv, detectors.csv,
+// detector_counts.csv, link_counts.csv, trajectories.csv and signals.csv (when recorded), the
+// platoon files (when platoons were on), summary.json.
+NamedFiles network_files(const RunResult& r, const std::vector<ReportSpec>& reports);
 void write_network_outputs(OutputDir& out, const RunResult& r, const std::vector<ReportSpec>& reports);
+// trajectories.csv and signals.csv: the time-space record (none when nothing was recorded).
+NamedFiles time_space_files(const RunResult& r);
 std::string trips_csv(const RunResult& r);
 // SUMO's tripinfo output (element <tripinfo>, SUMO's attribute names and units), so that
 // SUMO's own analysis tools read it unchanged (issue 6). Arrived trips, by trip id.
 std::string tripinfo_xml(const RunResult& r);
-// platoon_events.csv, platoon_sizes.csv, platoon_crossings.csv (runs with platoons on).
 void write_platoon_sizes(std::ostream& os, const RunResult& r);
 // Per junction (node id): vehicles through its stop lines and how many inside a platoon.
 struct NodeCrossings {
@@ -48,6 +54,7 @@ struct NodeCrossings {
   std::int64_t vehicles = 0, in_platoon = 0;
 };
 std::vector<NodeCrossings> crossings_by_node(const RunResult& r);
-void write_platoon_outputs(OutputDir& out, const RunResult& r);
+// platoon_events.csv, platoon_sizes.csv, platoon_crossings.csv (runs with platoons on).
+NamedFiles platoon_files(const RunResult& r);
 
 }  // namespace psim

@@ -60,10 +60,16 @@ void read_additional(const XmlFile& f, SumoScenario& s, DiagnosticSink& sink, Wa
 
 }  // namespace
 
-SumoScenario read_sumo_scenario(const std::string& sumocfg, std::optional<std::uint64_t> seed) {
+SumoScenario read_sumo_scenario(const std::string& sumocfg, const SumoReadOptions& opt) {
   SumoScenario s;
   s.config = read_sumo_config(sumocfg, s.warnings);
-  if (seed) s.config.seed = *seed;
+  if (opt.seed) s.config.seed = *opt.seed;
+  s.config.seed += opt.seed_offset;
+  if (opt.step_length) {
+    if (!(*opt.step_length > 0.0 && *opt.step_length <= 10.0))
+      throw InputError(fmt::format("step length {} s must be in (0, 10]", *opt.step_length));
+    s.config.step_length = *opt.step_length;
+  }
   s.net = read_sumo_net(XmlFile(s.config.net), s.warnings);
   DiagnosticSink sink;
   s.demand.begin = s.config.begin;

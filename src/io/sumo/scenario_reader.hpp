@@ -28,8 +28,14 @@ struct SumoScenario {
   WarningLog warnings;  // what the files hold that is not simulated
 };
 
-// Reads a .sumocfg and every file it names; `seed` replaces the configuration's random seed
-// (flows with a probability draw from it). Throws InputError (file:line) for bad input.
-SumoScenario read_sumo_scenario(const std::string& sumocfg, std::optional<std::uint64_t> seed = std::nullopt);
+// What a run changes of the configuration before the files are read.
+struct SumoReadOptions {
+  std::optional<std::uint64_t> seed;  // replaces the random seed (flows with a probability draw from it)
+  std::uint64_t seed_offset = 0;      // added to the seed
+  std::optional<double> step_length;  // s, replaces the step length
+};
+
+// Reads a .sumocfg and every file it names. Throws InputError (file:line) for bad input.
+SumoScenario read_sumo_scenario(const std::string& sumocfg, const SumoReadOptions& opt = {});
 
 }  // namespace psim
