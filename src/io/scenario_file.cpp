@@ -18,22 +18,36 @@ void read_network(TomlReader& r, const toml::table& root, NetworkSpec& net) {
   for (const toml::table* t : r.tables(root, "node")) {
     NodeSpec n;
     n.line = r.line(*t);
-    r.keys(*t, {"id", "x", "y", "type", "radius"}, "[[node]]");
+    r.keys(*t, {"id", "x", "y", "type", "radius", "major"}, "[[node]]");
     r.text(*t, "id", n.id, true, t);
     r.number(*t, "x", n.x);
     r.number(*t, "y", n.y);
     r.number(*t, "radius", n.radius);
+    r.texts(*t, "major", n.major);
     std::string type = "priority";
     r.text(*t, "type", type);
-    if (type == "traffic_light") n.signal = true;
-    else if (type != "priority")
-      r.error(*t->get("type"), fmt::format("node type '{}' is not known; expected \"priority\" or \"traffic_light\"", type));
+    static const std::vector<std::pair<std::string, NodeKind>> kTypes = {
+        {"priority", NodeKind::kPriority},        {"traffic_light", NodeKind::kTrafficLight},
+        {"right_before_left", NodeKind::kRightBeforeLeft}, {"allway_stop", NodeKind::kAllwayStop},
+        {"unregulated", NodeKind::kUnregulated}};
+    bool known = false;
+    std::vector<std::string> names;
+    for (const auto& [name, kind] : kTypes) {
+      names.push_back(name);
+      if (name == type) n.kind = kind, known = true;
+    }
+    if (!known) {
+      const Diagnostic d = unknown_name("node type", type, names);
+      r.error(*t->get("type"), d.message, d.hint);
+    }
+    if (!n.major.empty() && n.kind != NodeKind::kPriority && n.kind != NodeKind::kTrafficLight)
+      r.error(*t->get("major"), fmt::format("node '{}': 'major' applies to priority and traffic_light nodes", n.id));
     net.nodes.push_back(n);
   }
   for (const toml::table* t : r.tables(root, "link")) {
     LinkSpec l;
     l.line = r.line(*t);
-    r.keys(*t, {"id", "from", "to", "lanes", "speed", "length", "pocket_lanes", "pocket_length"}, "[[link]]");
+    r.keys(*t, {"id", "from", "to", "lanes", "speed", "length", "pocket_lanes", "pocket_length", "priority"}, "[[link]]");
     r.text(*t, "id", l.id, true, t);
     r.text(*t, "from", l.from, true, t);
     r.text(*t, "to", l.to, true, t);
@@ -44,6 +58,7 @@ void read_network(TomlReader& r, const toml::table& root, NetworkSpec& net) {
       r.error(*t->get("length"), fmt::format("link '{}' has length {}; must be > 0 m", l.id, l.length));
     r.integer(*t, "pocket_lanes", l.pocket_lanes);
     r.number(*t, "pocket_length", l.pocket_length);
+    r.integer(*t, "priority", l.priority);
     net.links.push_back(l);
   }
   for (const toml::table* t : r.tables(root, "connection")) {
@@ -75,13 +90,15 @@ void read_network(TomlReader& r, const toml::table& root, NetworkSpec& net) {
     for (const toml::table* p : r.tables(*t, "phase")) {
       PhaseSpec ph;
       ph.line = r.line(*p);
-      r.keys(*p, {"duration", "state", "green"}, "[[signal.phase]]");
+      r.keys(*p, {"duration", "state", "green", "permissive"}, "[[signal.phase]]");
       if (!p->get("duration")) r.error(*p, "a phase needs a 'duration' (s)");
       r.number(*p, "duration", ph.duration);
       r.text(*p, "state", ph.state);
       r.texts(*p, "green", ph.green);
-      if (p->get("state") && p->get("green")) r.error(*p, "a phase has either 'state' or 'green', not both");
-      if (!p->get("state") && !p->get("green")) r.error(*p, "a phase needs 'state' or 'green'");
+      r.texts(*p, "permissive", ph.permissive);
+      const bool movements = p->get("green") || p->get("permissive");
+      if (p->get("state") && movements) r.error(*p, "a phase has either 'state' or 'green' / 'permissive', not both");
+      if (!p->get("state") && !movements) r.error(*p, "a phase needs 'state', or 'green' and / or 'permissive'");
       s.phases.push_back(ph);
     }
     net.signals.push_back(s);

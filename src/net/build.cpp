@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "core/diag.hpp"
+#include "net/junction.hpp"
 
 namespace psim {
 
@@ -54,6 +55,8 @@ class Builder {
     signals();
     sink_.throw_if_any();
     connections();
+    right_of_way();
+    sink_.throw_if_any();
     try {
       validate(out_.net);
     } catch (const InputError& e) {
@@ -79,7 +82,7 @@ class Builder {
       if (!(n.radius >= 0.0) || !std::isfinite(n.x) || !std::isfinite(n.y))
         error(n.line, fmt::format("node '{}' needs finite x, y and a radius >= 0", n.id));
       node_index_[n.id] = out_.net.add_node(n.id, n.x, n.y);
-      if (n.signal) out_.net.nodes.back().kind = NodeKind::kTrafficLight;
+      out_.net.nodes.back().kind = n.kind;
     }
   }
 
@@ -159,6 +162,7 @@ class Builder {
       }
       out_.links[l.id] = seg;
       pocket_[l.id] = l.pocket_lanes;
+      net.links[seg.first.index()].priority = net.links[seg.last.index()].priority = l.priority;
     }
   }
 
@@ -255,7 +259,7 @@ class Builder {
         error(s.line, fmt::format("signal at node '{}', which does not exist", s.node), d.hint);
         continue;
       }
-      if (!n->signal) {
+      if (n->kind != NodeKind::kTrafficLight) {
         error(s.line, fmt::format("signal at node '{}', which is not a traffic-light node (type = \"traffic_light\")",
                                   s.node));
         continue;
@@ -267,7 +271,7 @@ class Builder {
       program(s, movements_.at(s.node));
     }
     for (const NodeSpec& n : spec_.nodes)
-      if (n.signal && !count.count(n.id))
+      if (n.kind == NodeKind::kTrafficLight && !count.count(n.id))
         error(n.line, fmt::format("traffic-light node '{}' has no [[signal]] program", n.id));
   }
 
@@ -295,25 +299,34 @@ class Builder {
         continue;
       }
       std::string state(n, 'r');
-      for (const std::string& mv : p.green) {
-        const auto colon = mv.find(':');
-        const std::string link = mv.substr(0, colon);
-        const std::string dirs = colon == std::string::npos ? "slr" : mv.substr(colon + 1);
-        bool found_link = false, found = false;
-        for (std::size_t k = 0; k < n; ++k) {
-          if (moves[k].from_name != link) continue;
-          found_link = true;
-          if (dirs.find(moves[k].dir) == std::string::npos) continue;
-          state[k] = 'G';
-          found = true;
+      for (const auto& [movements, ch] : {std::pair{&p.green, 'G'}, std::pair{&p.permissive, 'g'}})
+        for (const std::string& mv : *movements) {
+          const auto colon = mv.find(':');
+          const std::string link = mv.substr(0, colon);
+          const std::string dirs = colon == std::string::npos ? "slr" : mv.substr(colon + 1);
+          if (dirs.empty() || dirs.find_first_not_of("slrt") != std::string::npos) {
+            error(p.line, fmt::format("signal '{}': movement '{}' has the direction '{}'; directions are letters of "
+                                      "s (straight), l (left), r (right), t (U-turn)",
+                                      s.node, mv, dirs));
+            continue;
+          }
+          bool found_link = false, found = false;
+          for (std::size_t k = 0; k < n; ++k) {
+            if (moves[k].from_name != link) continue;
+            found_link = true;
+            if (dirs.find(moves[k].dir) == std::string::npos) continue;
+            if (state[k] != 'r')
+              error(p.line, fmt::format("signal '{}': movement '{}' is listed twice in one phase", s.node, mv));
+            state[k] = ch;
+            found = true;
+          }
+          if (!found_link)
+            error(p.line, fmt::format("signal '{}': movement '{}' names link '{}', which does not enter node '{}'",
+                                      s.node, mv, link, s.node));
+          else if (!found)
+            error(p.line, fmt::format("signal '{}': link '{}' has no '{}' movement at node '{}'", s.node, link, dirs,
+                                      s.node));
         }
-        if (!found_link)
-          error(p.line, fmt::format("signal '{}': movement '{}' names link '{}', which does not enter node '{}'",
-                                    s.node, mv, link, s.node));
-        else if (!found)
-          error(p.line, fmt::format("signal '{}': link '{}' has no '{}' movement at node '{}'", s.node, link, dirs,
-                                    s.node));
-      }
       go.push_back(state);
     }
     if (go.size() != s.phases.size() || !sink_.empty()) return;
@@ -340,6 +353,7 @@ class Builder {
       if (s.yellow > 0.0) prog.phases.push_back({s.yellow, yellow});
       if (s.all_red > 0.0) prog.phases.push_back({s.all_red, red});
     }
+    for (std::size_t p = 0; p < s.phases.size(); ++p) phases_[s.node].push_back({s.phases[p].line, go[p]});
     signal_of_[s.node] = out_.net.add_signal(std::move(prog));
     for (Node& nd : out_.net.nodes)
       if (nd.id == s.node) nd.signal = signal_of_[s.node];
@@ -362,8 +376,41 @@ class Builder {
           const double speed = std::min(net.lane(from).speed_limit, net.lane(to).speed_limit);
           via = net.add_lane(inner, junction_length(mv.dir, n.radius), speed);
         }
-        net.connect(from, to, mv.dir, stop, via);
+        node_connections_[n.id].push_back(net.connect(from, to, mv.dir, stop, via));
       }
+    }
+  }
+
+  // The right of way of every described node (net/junction.hpp), and at each signal: no phase
+  // gives priority ('G') to two movements that conflict.
+  void right_of_way() {
+    Network& net = out_.net;
+    std::vector<int> priority;
+    for (const Link& l : net.links) priority.push_back(l.priority);
+    for (const NodeSpec& n : spec_.nodes) {
+      std::vector<LinkId> major;
+      for (const std::string& id : n.major) {
+        const auto* seg = out_.find(id);
+        if (!seg || link_spec(id).to != n.id) {
+          error(n.line, fmt::format("node '{}': major link '{}' does not enter node '{}'", n.id, id, n.id));
+          continue;
+        }
+        major.push_back(seg->last);
+      }
+      derive_right_of_way(net, node_index_.at(n.id), major, priority);
+      const auto it = phases_.find(n.id);
+      if (it == phases_.end()) continue;
+      const auto& conns = node_connections_[n.id];
+      const auto& moves = movements_.at(n.id);
+      auto name = [&](std::size_t k) { return fmt::format("{}:{}", moves[k].from_name, moves[k].dir); };
+      for (const auto& [line, state] : it->second)
+        for (std::size_t a = 0; a < conns.size(); ++a)
+          for (std::size_t b = a + 1; b < conns.size(); ++b)
+            if (state[a] == 'G' && state[b] == 'G' && connections_conflict(net, conns[a], conns[b]))
+              error(line, fmt::format("signal '{}': this phase gives priority to both '{}' and '{}', whose paths cross "
+                                      "or merge; make one of them permissive (permissive = [...]) or give them "
+                                      "different phases",
+                                      n.id, name(a), name(b)));
     }
   }
 
@@ -375,6 +422,12 @@ class Builder {
   std::unordered_map<std::string, int> pocket_;
   std::unordered_map<std::string, std::vector<Movement>> movements_;
   std::unordered_map<std::string, SignalId> signal_of_;
+  std::unordered_map<std::string, std::vector<ConnectionId>> node_connections_;  // by link index
+  struct UserPhase {
+    int line;
+    std::string state;
+  };
+  std::unordered_map<std::string, std::vector<UserPhase>> phases_;  // per signal node, as given
 };
 
 }  // namespace

@@ -1,8 +1,9 @@
-// Networks from a plain description (docs/scenarios.md): nodes with coordinates, links
-// with lane counts and turn pockets, optional explicit connections, and signal programs
-// given as phase state strings or as the movements each phase lets go. What is not given
-// is generated the way netconvert would: turn directions from the geometry, lane-to-lane
-// connections, junction lanes, link indices, yellow and all-red intervals.
+// Networks from a plain description (docs/scenarios.md): nodes with coordinates and a
+// junction type, links with lane counts and turn pockets, optional explicit connections, and
+// signal programs given as phase state strings or as the movements each phase lets go. What
+// is not given is generated the way netconvert would: turn directions from the geometry,
+// lane-to-lane connections, junction lanes, link indices, yellow and all-red intervals, and
+// the right of way of every junction (net/junction.hpp).
 //
 // Every spec keeps the line it came from, and every problem is reported as file:line.
 #pragma once
@@ -17,7 +18,8 @@ namespace psim {
 struct NodeSpec {
   std::string id;
   double x = 0.0, y = 0.0;  // m
-  bool signal = false;      // a traffic-light node (needs a SignalSpec)
+  NodeKind kind = NodeKind::kPriority;  // a traffic-light node needs a SignalSpec (net/junction.hpp)
+  std::vector<std::string> major;       // priority nodes: the incoming links of the major roads ("": by priority)
   double radius = 10.0;     // m, half the junction's size: the through junction lane is 2 r long
   int line = 0;
 };
@@ -29,6 +31,7 @@ struct LinkSpec {
   double length = -1.0;  // m; < 0: the node distance less both junction radii
   int pocket_lanes = 0;  // left-turn pocket lanes added on the last `pocket_length` m
   double pocket_length = 0.0;
+  int priority = 0;      // the road's rank at priority junctions (higher: major road)
   int line = 0;
 };
 
@@ -42,7 +45,8 @@ struct ConnectionSpec {
 struct PhaseSpec {
   double duration = 0.0;               // s (the green time when `green` is used)
   std::string state;                   // SUMO state string, or
-  std::vector<std::string> green;      // "LINK:DIRS" movements that go, e.g. "a_in:sr"
+  std::vector<std::string> green;      // "LINK:DIRS" movements that go with priority ('G'), e.g. "a_in:sr"
+  std::vector<std::string> permissive; // and those that go but yield to conflicting traffic ('g')
   int line = 0;
 };
 

@@ -36,7 +36,7 @@ NodeId Network::add_node(std::string id, double x, double y) {
 
 LinkId Network::add_link(std::string id, NodeId from, NodeId to, bool internal) {
   const LinkId lid(static_cast<int>(links.size()));
-  links.push_back({std::move(id), from, to, internal, {}});
+  links.push_back({std::move(id), from, to, internal, {}, 0});
   if (from.valid() && from.index() < nodes.size()) nodes[from.index()].outgoing.push_back(lid);
   if (to.valid() && to.index() < nodes.size()) nodes[to.index()].incoming.push_back(lid);
   return lid;

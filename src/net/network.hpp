@@ -42,7 +42,8 @@ struct StopLine {
   int link_index = 0;
 };
 
-enum class NodeKind { kPriority, kTrafficLight };
+// How a junction decides right of way (docs/scenarios.md, "Junctions"; SUMO's junction types).
+enum class NodeKind { kPriority, kTrafficLight, kRightBeforeLeft, kAllwayStop, kUnregulated };
 
 // Which vehicle classes may use a lane: one bit per SUMO vClass (io/sumo/vclass.hpp).
 using VClassMask = std::uint64_t;
@@ -77,6 +78,7 @@ struct Link {
   NodeId from, to;        // invalid for links built without nodes (single-lane experiments)
   bool internal = false;  // a lane inside a junction (SUMO's function="internal")
   std::vector<LaneId> lanes;
+  int priority = 0;       // the road's rank at priority junctions (SUMO's edge priority)
 };
 
 // A movement from the end of `from` to the start of `to`, through the junction lane `via`
@@ -86,11 +88,14 @@ struct Connection {
   LaneId via;      // invalid: `to` follows `from` directly
   char dir = 's';  // SUMO's dir: s(traight), l(eft), r(ight), t(urn), L, R (partial)
   std::optional<StopLine> stop;
-  // Right of way (SUMO's junction logic): the static state ('M' major, 'm' minor, '=' all-way
-  // stop, 's' stop sign, 'O'/'o' uncontrolled) and the connections this one yields to when it
-  // is minor (the 'm' state, or a signal showing 'g' or 'o').
+  // Right of way (SUMO's junction logic): the static state ('M' major, 'm' minor, '=' right
+  // before left, 's' stop sign, 'w' all-way stop, 'O'/'o' uncontrolled) and the connections this
+  // one yields to when it is minor (the 'm', '=', 's', 'w' states, or a signal showing 'g' or
+  // 'o'). foe_always[k] (when given; else 1) tells whether it yields to foes[k] also when that one
+  // is minor itself (0: only while foes[k] has priority, as a green 'G' at a signal).
   char state = 'M';
   std::vector<ConnectionId> foes;
+  std::vector<std::uint8_t> foe_always;
   // m along the junction lane where a minor vehicle waits for its foes (SUMO's internal
   // junction, where left turners wait inside the junction); < 0: it waits at the stop line.
   double wait = -1.0;

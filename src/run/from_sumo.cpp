@@ -122,7 +122,6 @@ Scenario sumo_scenario(SumoScenario raw) {
   cfg.teleport = s.config.time_to_teleport > 0.0;
   cfg.gridlock_time = cfg.teleport ? s.config.time_to_teleport : 1e9;
   cfg.on_collision = SimConfig::OnCollision::kCount;  // as SUMO, which warns and goes on
-  cfg.keep_clear = true;
   // lane changes: strategic ones from 400 m before the lane leaves the route, considered
   // every step; discretionary ones (MOBIL) every 2 s, as LC2013 wants a lasting speed gain
   cfg.lane_change.mandatory_distance = 400;

@@ -53,7 +53,7 @@ struct SimConfig {
   bool teleport = false;
   // A vehicle that can stop does not enter a junction lane while the lane after it has no
   // room for it (SUMO's junction blocking rule).
-  bool keep_clear = false;
+  bool keep_clear = true;
 
   static SimConfig with_dt(double dt) {
     SimConfig c;

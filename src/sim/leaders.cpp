@@ -46,6 +46,19 @@ void store_leader(const SimModel& m, const StepContext& ctx, VehicleTable& veh, 
   }
 }
 
+// A vehicle standing at the line of a stop sign or all-way stop it takes has made its stop there.
+void note_stop(const Road& road, VehicleTable& veh, std::size_t l, VehicleId i) {
+  constexpr double kAtLine = 2.0;  // m
+  const std::size_t n = i.index();
+  const Lane& lane = road.m.net.lanes[l];
+  if (lane.length - veh.x[n] > kAtLine) return;
+  bool leaves = false;
+  const ConnectionId c = road.next_connection(i, LaneId(static_cast<int>(l)), veh.route_pos[n], &leaves);
+  if (!c.valid()) return;
+  const Connection& cc = road.m.net.connection(c);
+  if (!cc.stop && (cc.state == 's' || cc.state == 'w')) veh.stopped_at[n] = c;
+}
+
 }  // namespace
 
 void find_leaders(const SimModel& m, const StepContext& ctx, const LaneState& lanes, const SignalState& signals,
@@ -60,6 +73,7 @@ void find_leaders(const SimModel& m, const StepContext& ctx, const LaneState& la
     for (std::size_t k = 0; k < order.size(); ++k) {
       const VehicleId i = order[k];
       const std::size_t n = i.index();
+      if (k == 0 && veh.v[n] < 0.1) note_stop(road, veh, l, i);
       Road::Ahead ahead = road.nearest_ahead(l, k);
       if (yielding) road.yield_to_merger(l, i, ahead);
       store_leader(m, ctx, veh, counters, i, ahead);

@@ -18,6 +18,11 @@ bool Road::minor_now(const Connection& c) const {
   return c.state != 'M' && c.state != 'O';
 }
 
+bool Road::must_stop_first(const Connection& c, VehicleId i) const {
+  if (c.stop || (c.state != 's' && c.state != 'w')) return false;
+  return veh.stopped_at[i.index()] != ConnectionId(static_cast<int>(&c - m.net.connections.data()));
+}
+
 bool Road::exit_blocked(const Connection& c, VehicleId i) const {
   constexpr double kMoving = 1.0;  // m/s, a rearmost vehicle this fast is taken to make room
   const auto& order = lanes.order[c.to.index()];
@@ -44,8 +49,10 @@ bool Road::wait_point_blocks(const Connection& c, VehicleId i, double dist) cons
 // is held there and does not count. As SUMO's impatience, a vehicle that has stood waiting
 // for w s counts on foes to brake at min(1, w / 180 s) of their b: a foe that could stop
 // before its line that way does not count either, and after 90 s a foe standing inside the
-// junction no longer blocks.
+// junction no longer blocks. At an all-way stop ('w') a vehicle that has stopped yields to the
+// vehicles inside the junction and to those standing at their lines for longer.
 bool Road::must_yield(const Connection& c, VehicleId i, double dist, double rest) const {
+  constexpr double kAtLine = 2.0;      // m, a vehicle this near its line stands at it
   constexpr double kMargin = 1.0;      // s, accepted gap beyond the time to clear
   constexpr double kHorizon = 150.0;   // m, foe vehicles farther from their line are ignored
   constexpr int kPerLane = 3;          // the first vehicles of each lane are looked at
@@ -86,9 +93,13 @@ bool Road::must_yield(const Connection& c, VehicleId i, double dist, double rest
     const double t = time_to(d, vj, foe.a_max, m.net.lane(lane).speed_limit);
     return t < t_clear + kMargin ? 1 : -1;
   };
-  for (const ConnectionId f : c.foes) {
+  const bool allway = !c.stop && c.state == 'w';
+  for (std::size_t q = 0; q < c.foes.size(); ++q) {
+    const ConnectionId f = c.foes[q];
     const Connection& fc = m.net.connection(f);
     if (fc.stop && is_stop_state(signals.at(fc.stop->signal, fc.stop->link_index))) continue;
+    // a foe i yields to only while the foe has priority (a green 'G'): not while it is minor too
+    if (!c.foe_always.empty() && !c.foe_always[q] && minor_now(fc)) continue;
     if (fc.via.valid() && !lanes.order[fc.via.index()].empty()) {
       // a foe inside the junction blocks, unless i has waited long and the foes there stand
       // (jammed: impatient drivers squeeze past them, and nobody could move otherwise)
@@ -98,6 +109,17 @@ bool Road::must_yield(const Connection& c, VehicleId i, double dist, double rest
     }
     const Lane& from = m.net.lane(fc.from);
     const auto& order = lanes.order[fc.from.index()];
+    if (allway) {
+      // all-way stop: first stopped, first to go; the foes still approaching must stop first
+      if (!order.empty()) {
+        const VehicleId j = order.front();
+        const std::size_t q2 = j.index();
+        const bool stopped_there = veh.stopped_at[q2] == f && from.length - veh.x[q2] < kAtLine;
+        if (stopped_there && (veh.standing[q2] > veh.standing[n] || (veh.standing[q2] == veh.standing[n] && j.value < i.value)))
+          return true;
+      }
+      continue;
+    }
     int verdict = 0;
     for (std::size_t k = 0; k < order.size() && k < kPerLane && verdict == 0; ++k) {
       const VehicleId j = order[k];

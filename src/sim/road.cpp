@@ -50,6 +50,8 @@ bool Road::stop_line_blocks(const Connection& c, VehicleId i, double dist_to_lin
     if (is_stop_state(s)) return s != 'y' || can_stop;
   }
   if (!can_stop) return false;
+  // a stop sign or an all-way stop: stop at the line first (sim/right_of_way.cpp)
+  if (must_stop_first(c, i)) return true;
   // keep the junction clear (SUMO's junction blocking rule): do not enter it while the lane
   // after it has no room for this vehicle behind a slow rearmost vehicle
   if (m.cfg.keep_clear && c.via.valid() && exit_blocked(c, i)) return true;

@@ -68,6 +68,8 @@ struct Road {
   // that point; whether the lane after c's junction lane lacks room for i (behind a slow
   // rearmost vehicle); whether i, `dist` before c's wait point inside the junction, stops there.
   bool minor_now(const Connection& c) const;
+  // Whether c is a stop sign or all-way stop ('s', 'w') at which i has not stopped yet.
+  bool must_stop_first(const Connection& c, VehicleId i) const;
   bool must_yield(const Connection& c, VehicleId i, double dist, double rest) const;
   bool exit_blocked(const Connection& c, VehicleId i) const;
   bool wait_point_blocks(const Connection& c, VehicleId i, double dist) const;

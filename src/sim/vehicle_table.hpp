@@ -65,6 +65,7 @@ struct VehicleTable {
   std::vector<std::int32_t> stops;   // times the speed fell below 0.1 m/s
   std::vector<std::int32_t> standing;     // consecutive steps below 0.1 m/s (gridlock watch)
   std::vector<std::uint8_t> overlapping;  // 1 while it overlaps its leader (collisions counted, SUMO runs)
+  std::vector<ConnectionId> stopped_at;   // the stop-sign or all-way-stop connection it has stopped at
 
   // Lane changing (sim/lane_change.cpp).
   std::vector<Step> last_lane_change;        // step of the last lane change, -1: none
@@ -124,6 +125,7 @@ struct VehicleTable {
     stops.push_back(0);
     standing.push_back(0);
     overlapping.push_back(0);
+    stopped_at.push_back(ConnectionId());
     last_lane_change.push_back(-1);
     next_lane_change_check.push_back(now);
     stop_list.emplace_back();

@@ -56,6 +56,18 @@ void add_vtype(pugi::xml_node routes, const VehicleClass& c) {
   set(t, "speedDev", "0");
 }
 
+// netconvert's node type of a junction kind.
+const char* sumo_node_type(NodeKind k) {
+  switch (k) {
+    case NodeKind::kTrafficLight: return "traffic_light";
+    case NodeKind::kRightBeforeLeft: return "right_before_left";
+    case NodeKind::kAllwayStop: return "allway_stop";
+    case NodeKind::kUnregulated: return "unregulated";
+    case NodeKind::kPriority: break;
+  }
+  return "priority";
+}
+
 }  // namespace
 
 void export_sumo(const SumoExport& e, OutputDir& out) {
@@ -72,7 +84,7 @@ void export_sumo(const SumoExport& e, OutputDir& out) {
     set(n, "id", nd.id);
     set(n, "x", num(nd.x));
     set(n, "y", num(nd.y));
-    set(n, "type", nd.kind == NodeKind::kTrafficLight ? "traffic_light" : "priority");
+    set(n, "type", sumo_node_type(nd.kind));
     if (nd.kind == NodeKind::kTrafficLight) set(n, "tl", net.signals[nd.signal.index()].id);
   }
   for (const Link& l : net.links) {
@@ -82,6 +94,7 @@ void export_sumo(const SumoExport& e, OutputDir& out) {
     set(e, "from", net.nodes[l.from.index()].id);
     set(e, "to", net.nodes[l.to.index()].id);
     set(e, "numLanes", std::to_string(l.lanes.size()));
+    set(e, "priority", std::to_string(l.priority));
     set(e, "speed", num(net.lane(l.lanes.front()).speed_limit));
     set(e, "length", num(net.link_length(LinkId(static_cast<int>(&l - net.links.data())))));
   }

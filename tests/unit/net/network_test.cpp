@@ -121,7 +121,7 @@ NetworkSpec grid(bool one_way_middle) {
   NetworkSpec s;
   s.file = "grid";
   for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) s.nodes.push_back({fmt::format("n{}{}", i, j), 200.0 * i, 200.0 * j, false, 0.0, 0});
+    for (int j = 0; j < 3; ++j) s.nodes.push_back({fmt::format("n{}{}", i, j), 200.0 * i, 200.0 * j, NodeKind::kPriority, {}, 0.0, 0});
   auto link = [&](int i, int j, int k, int l) {
     s.links.push_back({fmt::format("l{}{}_{}{}", i, j, k, l), fmt::format("n{}{}", i, j), fmt::format("n{}{}", k, l), 1,
                        10.0, -1.0, 0, 0.0, 0});
@@ -150,8 +150,8 @@ TEST(Routing, ShortestRouteOnAGrid) {
 
 TEST(Routing, UnreachableDestinationIsEmpty) {
   NetworkSpec s = grid(false);
-  s.nodes.push_back({"island", 1000.0, 1000.0, false, 0.0, 0});
-  s.nodes.push_back({"island2", 1200.0, 1000.0, false, 0.0, 0});
+  s.nodes.push_back({"island", 1000.0, 1000.0, NodeKind::kPriority, {}, 0.0, 0});
+  s.nodes.push_back({"island2", 1200.0, 1000.0, NodeKind::kPriority, {}, 0.0, 0});
   s.links.push_back({"iso", "island", "island2", 1, 10.0, -1.0, 0, 0.0, 0});
   const BuiltNetwork b = build_network(s);
   EXPECT_TRUE(Router(b.net).shortest(b.find("l00_10")->first, b.find("iso")->last).links.empty());
