@@ -31,8 +31,9 @@ int run(ExportOptions& o) {
                           s.routes[d.route.index()].links});
   }
   OutputDir out(o.out);
-  export_sumo(e, out);
+  const std::vector<std::string> notes = export_sumo(e, out);
   out.commit();
+  for (const std::string& n : notes) std::cout << "note: " << n << "\n";
   std::cout << fmt::format("wrote {0}/{1}.{{nod,edg,con,tll,rou}}.xml, {0}/{1}.netccfg and {0}/run.sumocfg\n"
                            "next: netconvert -c {0}/{1}.netccfg && sumo -c {0}/run.sumocfg\n",
                            o.out, s.name);

@@ -22,8 +22,8 @@ struct RunCommand {
   bool fcd = false;
   double fcd_every = 1.0;
   double end = -1.0;
-  const CLI::Option *fcd_option = nullptr, *end_option = nullptr;
-  std::vector<const CLI::Option*> toml_only;  // options that only a TOML scenario takes
+  const CLI::Option* fcd_option = nullptr;
+  const CLI::Option* no_trajectories_option = nullptr;
 };
 
 void print_counts(const RunResult& r) {
@@ -37,14 +37,10 @@ void print_counts(const RunResult& r) {
 
 int run(RunCommand& o) {
   const bool sumo = is_sumo_config(o.scenario);
-  if (sumo) {
-    for (const CLI::Option* opt : o.toml_only)
-      if (opt->count() > 0)
-        throw InputError(fmt::format("{} applies to TOML scenarios, not to a SUMO configuration", opt->get_name()));
-  } else {
-    for (const CLI::Option* opt : {o.fcd_option, o.end_option})
-      if (opt->count() > 0) throw InputError(fmt::format("{} applies to SUMO configurations (.sumocfg)", opt->get_name()));
-  }
+  if (sumo && o.no_trajectories_option->count() > 0)
+    throw InputError("--no-trajectories applies to TOML scenarios (a SUMO configuration has no time-space path)");
+  if (!sumo && o.fcd_option->count() > 0)
+    throw InputError("--fcd applies to SUMO configurations (.sumocfg); scenario files have no lane shapes");
   const Scenario s = o.scenario_options.load(o.scenario);
   if (sumo) std::cerr << s.warnings.format();
   RunOptions opt = o.scenario_options.run_options(s);
@@ -108,15 +104,13 @@ Handler setup_run(CLI::App& sub) {
       ->required();
   o->scenario_options.add_to(sub);
   sub.add_option("--out", o->out, "directory for trips.csv and the other outputs (docs/outputs.md)");
-  sub.add_flag("--no-trajectories", o->no_trajectories, "do not record the time-space path");
+  o->no_trajectories_option = sub.add_flag("--no-trajectories", o->no_trajectories, "do not record the time-space path");
   sub.add_flag("--json", o->json, "print one JSON summary object");
   o->fcd_option = sub.add_flag("--fcd", o->fcd, "SUMO runs: also write SUMO's FCD output, DIR/fcd.xml");
   sub.add_option("--fcd-period", o->fcd_every, "SUMO runs: s between two FCD records (default 1)")
       ->check(CLI::PositiveNumber);
-  o->end_option = sub.add_option("--end", o->end, "SUMO runs: end of the run, s (default: the configuration's end)")
-                      ->check(CLI::NonNegativeNumber);
-  for (const char* name : {"--share", "--equipped", "--platoons", "--no-trajectories", "--preset"})
-    o->toml_only.push_back(sub.get_option(name));
+  sub.add_option("--end", o->end, "end of the run, s (default: the scenario's or configuration's end)")
+      ->check(CLI::NonNegativeNumber);
   return [o] { return run(*o); };
 }
 

@@ -54,6 +54,8 @@ struct ScenarioOptions {
   double share = -1.0;
   std::string equipped;
   std::string platoons;
+  std::int64_t seed = -1;
+  const CLI::Option* seed_option = nullptr;
 
   void add_to(CLI::App& sub, bool with_platoons = true);
   // A scenario file, an embedded scenario or a SUMO configuration, with its classes.

@@ -14,12 +14,15 @@ void ScenarioOptions::add_to(CLI::App& sub, bool with_platoons) {
                  "equipped class, or a mix of classes with weights: acc | cacc | acc=1,cacc=1 (default: the scenario's)");
   if (with_platoons)
     sub.add_option("--platoons", platoons, "platoon management: on | off (default: the scenario's [platoons])");
+  seed_option = sub.add_option("--seed", seed, "demand seed (default: the scenario's; SUMO: the configuration's)")
+                    ->check(CLI::Range(std::int64_t{0}, std::int64_t{9007199254740992}));
 }
 
 Scenario ScenarioOptions::load(const std::string& path_or_name) const {
   LoadOptions opt;
   opt.classes = classes.source();
   if (preset->count() == 0) opt.classes.preset = "";  // the scenario's
+  if (seed_option->count() > 0) opt.seed = static_cast<std::uint64_t>(seed);
   return load_scenario(path_or_name, opt);
 }
 

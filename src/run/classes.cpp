@@ -32,6 +32,7 @@ ClassChoice choose_class(const ClassMix& mix, double u, double w) {
 
 ClassMix apply(const ClassMix& mix, const EquipmentRequest& request) {
   ClassMix m = mix;
+  if (mix.fixed) return m;
   if (request.share >= 0.0 && !mix.own_share) m.share = request.share;
   if (!request.equipped.empty()) m.equipped = request.equipped;
   return m;

@@ -23,6 +23,7 @@ struct ClassMix {
   std::vector<ClassShare> equipped;  // none: nobody is equipped
   double share = 0.0;                // % equipped
   bool own_share = false;            // the share was given for this mix (a demand row's): a run's --share keeps it
+  bool fixed = false;                // never equipped, whatever the run asks (SUMO buses, trucks)
 };
 
 struct ClassChoice {

@@ -84,38 +84,96 @@ bool stops_on_route(const SumoScenario& s, const SumoVehicle& v, const Route& rt
   return ok;
 }
 
-ClassTable make_classes(const SumoDemand& d) {
+// The vClasses whose vehicles may be equipped (cars; not buses, trucks, two-wheelers, trains).
+bool car_like(const std::string& vclass) {
+  for (const char* c : {"passenger", "private", "taxi", "hov", "evehicle", "ignoring", "custom1", "custom2"})
+    if (vclass == c) return true;
+  return false;
+}
+
+// The class table of a SUMO run: one class per vType in use (or of a model we simulate), then
+// the platoonsim classes (docs/classes.md) that equipment and platoonsim.class name. A vType of
+// a model we do not simulate is an error when a vehicle uses it and a warning otherwise.
+ClassTable make_classes(const SumoScenario& s, const std::vector<char>& used, const SumoClasses& opt,
+                        std::vector<ClassId>& of_vtype, WarningLog& warnings) {
+  const SumoDemand& d = s.demand;
+  build_class_table(opt.platoonsim, opt.preset);  // the platoonsim classes alone first (a class file's errors)
   std::vector<VehicleClassSpec> specs;
   DiagnosticSink sink;
-  for (const SumoVType& t : d.types) {
-    VehicleClassSpec s;
-    s.name = t.id;
-    s.letter = t.id;
-    s.model = t.model;
-    s.params = t.params;
-    s.length = t.length;
-    try {
-      build_class_table({s}, "");
-    } catch (const InputError& e) {
-      for (const Diagnostic& x : e.diagnostics()) sink.error({t.file, t.line, 0, "vType " + x.message, x.hint});
+  std::vector<std::string> ours;
+  for (const VehicleClassSpec& p : opt.platoonsim) ours.push_back(p.name);
+  of_vtype.assign(d.types.size(), ClassId());
+  for (std::size_t k = 0; k < d.types.size(); ++k) {
+    const SumoVType& t = d.types[k];
+    auto error = [&](int line, std::string msg, std::string hint = "") { sink.error({t.file, line, 0, std::move(msg), std::move(hint)}); };
+    if (std::find(ours.begin(), ours.end(), t.id) != ours.end()) {
+      error(t.line, fmt::format("vType '{}' has the name of a platoonsim class; rename the vType", t.id));
       continue;
     }
-    specs.push_back(std::move(s));
+    VehicleClassSpec spec;
+    if (!t.platoonsim_class.empty()) {
+      // that platoonsim class, with the vType's length (and, in its route, its vClass)
+      const auto it = std::find_if(opt.platoonsim.begin(), opt.platoonsim.end(),
+                                   [&](const VehicleClassSpec& p) { return p.name == t.platoonsim_class; });
+      if (it == opt.platoonsim.end()) {
+        const Diagnostic u = unknown_name("platoonsim class", t.platoonsim_class, ours);
+        error(t.line, fmt::format("vType '{}': {}", t.id, u.message), u.hint);
+        continue;
+      }
+      spec = *it;
+    } else if (!t.platoonsim_model.empty() || !t.model.empty()) {
+      // a model of ours: SUMO's Krauss or IDM as read, or platoonsim.model with the vType's values
+      spec.model = t.platoonsim_model.empty() ? t.model : t.platoonsim_model;
+      spec.params = t.platoonsim_model.empty() ? t.params : t.kinematics;
+    } else {
+      const std::string msg = fmt::format("vType '{}': car-following model '{}' is not supported (supported: Krauss, "
+                                          "IDM, or a platoonsim class or model named by a <param>, docs/sumo.md)",
+                                          t.id, t.sumo_model);
+      if (used[k]) error(t.model_line, msg + "; its results would be wrong");
+      else warnings.warn("vType model " + t.sumo_model, {t.file, t.model_line, 0, msg + "; no vehicle uses it", ""});
+      continue;
+    }
+    spec.name = spec.letter = t.id;
+    spec.length = t.length;
+    try {  // checked beside the platoonsim classes, which its standalone class may be
+      std::vector<VehicleClassSpec> with = opt.platoonsim;
+      with.push_back(spec);
+      build_class_table(with, opt.preset);
+    } catch (const InputError& e) {
+      for (const Diagnostic& x : e.diagnostics()) error(t.line, "vType " + x.message, x.hint);
+      continue;
+    }
+    of_vtype[k] = ClassId(static_cast<int>(specs.size()));
+    specs.push_back(std::move(spec));
   }
   sink.throw_if_any();
-  return build_class_table(specs, "");
+  for (const VehicleClassSpec& p : opt.platoonsim) specs.push_back(p);
+  return build_class_table(specs, opt.preset);
 }
 
 }  // namespace
 
-Scenario sumo_scenario(SumoScenario raw) {
+Scenario sumo_scenario(SumoScenario raw, const SumoClasses& opt) {
   const SumoScenario& s = raw;
   Scenario out;
   out.name = s.config.file;
   out.file = s.config.file;
   out.seed = s.config.seed;
-  out.classes = make_classes(s.demand);
+  out.preset = opt.preset;
   const Network& net = s.net.net;
+  // Each vehicle's vType (drawn from its distribution), then the classes of the vTypes in use.
+  std::vector<const SumoVehicle*> order;
+  for (const SumoVehicle& v : s.demand.vehicles) order.push_back(&v);
+  std::stable_sort(order.begin(), order.end(),
+                   [](const SumoVehicle* a, const SumoVehicle* b) { return a->depart < b->depart; });
+  std::vector<std::size_t> vtype;
+  std::vector<char> used(s.demand.types.size(), 0);
+  for (const SumoVehicle* v : order) {
+    vtype.push_back(vtype_of(s, *v));
+    used[vtype.back()] = 1;
+  }
+  std::vector<ClassId> class_of;
+  out.classes = make_classes(s, used, opt, class_of, raw.warnings);
   SimConfig& cfg = out.config;
   cfg.dt = s.config.step_length;
   cfg.seed = sumo_seed(s).engine_key();
@@ -127,20 +185,22 @@ Scenario sumo_scenario(SumoScenario raw) {
   cfg.lane_change.mandatory_distance = 400;
   cfg.lane_change.interval = 1.0;
   cfg.lane_change.discretionary_interval = 2.0;
-  // each vType is its own class: one mix per class, nobody equipped
-  for (std::size_t c = 0; c < out.classes.size(); ++c) out.mixes.push_back({{{ClassId(static_cast<int>(c)), 1.0}}, {}, 0.0, false});
+  // one mix per vType: its own class, nobody equipped unless the run asks (and for cars only)
+  for (std::size_t k = 0; k < s.demand.types.size(); ++k) {
+    ClassMix m;
+    if (class_of[k].valid()) m.base = {{class_of[k], 1.0}};
+    m.fixed = !car_like(s.demand.types[k].vclass_name) || !s.demand.types[k].platoonsim_class.empty();
+    out.mixes.push_back(m);
+  }
 
   // Routes (one per edge list and vClass), vehicle types drawn from their distributions.
   DiagnosticSink sink;
   const Router router(net);
   std::map<std::pair<std::string, VClassMask>, RouteId> routes;
   std::map<std::pair<std::string, std::string>, std::string> trip_routes;
-  std::vector<const SumoVehicle*> order;
-  for (const SumoVehicle& v : s.demand.vehicles) order.push_back(&v);
-  std::stable_sort(order.begin(), order.end(),
-                   [](const SumoVehicle* a, const SumoVehicle* b) { return a->depart < b->depart; });
-  for (const SumoVehicle* v : order) {
-    const std::size_t type = vtype_of(s, *v);
+  for (std::size_t q = 0; q < order.size(); ++q) {
+    const SumoVehicle* v = order[q];
+    const std::size_t type = vtype[q];
     const SumoVType& vt = s.demand.types[type];
     auto error = [&](std::string msg) { sink.error({v->file, v->line, 0, std::move(msg), ""}); };
     const std::string* edges = &v->edges;
@@ -194,7 +254,7 @@ Scenario sumo_scenario(SumoScenario raw) {
     const Route& rt = out.routes[route.index()];
     Departure d;
     d.step = static_cast<Step>(std::llround(v->depart / cfg.dt));
-    d.cls = ClassId(static_cast<int>(type));
+    d.cls = class_of[type];
     d.route = route;
     d.trip = static_cast<std::int32_t>(out.vehicles.size());
     const Link& first = net.link(rt.links.front());
@@ -220,6 +280,8 @@ Scenario sumo_scenario(SumoScenario raw) {
     sv.origin = net.link(rt.links.front()).id;
     sv.destination = net.link(rt.links.back()).id;
     sv.mix = static_cast<std::int32_t>(type);
+    sv.u = sumo_seed(s).stream("equipment", v->order).uniform();
+    sv.w = sumo_seed(s).stream("class", v->order).uniform();
     sv.departure = std::move(d);
     out.vehicles.push_back(std::move(sv));
   }

@@ -35,7 +35,11 @@ Scenario load_scenario(const std::string& path_or_name, const LoadOptions& opt) 
     read.seed = opt.seed;
     read.seed_offset = opt.seed_offset;
     read.step_length = opt.dt;
-    return sumo_scenario(read_sumo_scenario(path_or_name, read));
+    SumoClasses classes;
+    classes.platoonsim = class_specs(opt.classes);
+    if (!opt.classes.preset.empty()) classes.preset = opt.classes.preset;
+    find_preset(classes.preset);
+    return sumo_scenario(read_sumo_scenario(path_or_name, read), classes);
   }
   ScenarioSpec spec = load_network_scenario(path_or_name);
   if (opt.seed) spec.seed = *opt.seed;

@@ -1,5 +1,6 @@
-// platoonsim run on SUMO files (issue 6): the outputs SUMO's tools read, bad flags, and the
-// Bologna scenarios beside SUMO 1.15 itself when it is installed.
+// platoonsim run on SUMO files (docs/sumo.md): the outputs SUMO's tools read, bad flags, the
+// paper's classes on a SUMO network, and the Bologna scenarios beside SUMO 1.15 itself when it
+// is installed.
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
@@ -28,13 +29,60 @@ TEST(SumoCli, WritesTripinfoWithTheVehicleIds) {
   EXPECT_FALSE(fs::exists(kTiny.parent_path() / "tripinfos.xml"));
 }
 
-TEST(SumoCli, OptionsOfTomlScenariosAreRefused) {
-  const CmdResult r = run_cli("run " + kTiny.string() + " --share 50");
+TEST(SumoCli, OptionsThatDoNotApplyAreRefused) {
+  const CmdResult r = run_cli("run " + kTiny.string() + " --no-trajectories");
   EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.err.find("--share applies to TOML scenarios"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--no-trajectories applies to TOML scenarios"), std::string::npos) << r.err;
   const CmdResult f = run_cli("run arterial --fcd");
   EXPECT_EQ(f.status, 2);
   EXPECT_NE(f.err.find("--fcd applies to SUMO configurations"), std::string::npos) << f.err;
+  const CmdResult e = run_cli("run " + kTiny.string() + " --equipped cacc=1,truck=1");
+  EXPECT_EQ(e.status, 2);
+  EXPECT_NE(e.err.find("--equipped: unknown vehicle class 'truck'"), std::string::npos) << e.err;
+}
+
+// The paper's classes on a SUMO network: at 100 % every car is CACC, the bus (not a car) keeps
+// its vType; the summary counts the classes; equal seeds give equal runs, other seeds others.
+TEST(SumoCli, EquipsTheCarsOfASumoNetwork) {
+  const CmdResult r = run_cli("run " + kTiny.string() + " --share 100 --equipped cacc --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["classes"]["cacc"], 10);
+  EXPECT_EQ(j["classes"]["coach"], 1);
+  EXPECT_FALSE(j["classes"].contains("car"));
+  EXPECT_EQ(j["arrived"], 11);
+  const CmdResult mix = run_cli("run " + kTiny.string() + " --share 100 --equipped acc=1,cacc=1 --json");
+  ASSERT_EQ(mix.status, 0) << mix.err;
+  const auto m = nlohmann::json::parse(mix.out);
+  EXPECT_EQ(m["classes"]["acc"].get<int>() + m["classes"]["cacc"].get<int>(), 10);
+  EXPECT_GT(m["classes"]["acc"].get<int>(), 0);
+  EXPECT_GT(m["classes"]["cacc"].get<int>(), 0);
+}
+
+// Pasubio (Bologna) with half of its cars CACC in platoons, and with a mix of ACC and CACC: the
+// runs complete, platoons form, and the summary counts every class.
+TEST(SumoCli, PasubioWithCaccPlatoonsAndAClassMix) {
+  fs::path data;
+  for (const fs::path& p : {fs::path(PSIM_SOURCE_DIR) / "../shared/data/bologna", fs::path("/work/shared/data/bologna")})
+    if (fs::exists(p / "pasubio/run.sumocfg")) data = p;
+  if (data.empty()) GTEST_SKIP() << "the Bologna scenarios (shared/data/bologna) are not on this machine";
+  const std::string cfg = (data / "pasubio/run.sumocfg").string();
+  const fs::path out = scratch("pasubio_cacc");
+  const CmdResult r = run_cli("run " + cfg + " --share 50 --equipped cacc --platoons on --end 3600 --json --out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  const double cars = j["inserted"].get<double>() - j["classes"].value("bus", 0);
+  EXPECT_NEAR(j["classes"]["cacc"].get<double>() / cars, 0.5, 0.05);
+  EXPECT_GT(j["classes"]["passenger1"].get<int>(), 100);
+  EXPECT_GT(j["classes"]["bus"].get<int>(), 10);
+  int joins = 0;
+  std::istringstream events(slurp(out / "platoon_events.csv"));
+  for (std::string line; std::getline(events, line);) joins += line.find(",join,") != std::string::npos;
+  EXPECT_GT(joins, 50);
+  const CmdResult m = run_cli("run " + cfg + " --share 50 --equipped acc=1,cacc=1 --end 3600 --json");
+  ASSERT_EQ(m.status, 0) << m.err;
+  const auto mj = nlohmann::json::parse(m.out);
+  EXPECT_NEAR(mj["classes"]["acc"].get<double>(), mj["classes"]["cacc"].get<double>(), 0.1 * cars);
 }
 
 // SUMO's own statistics line "Name: value" after "Statistics" (and the vehicle counts).

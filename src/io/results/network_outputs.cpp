@@ -67,6 +67,12 @@ nlohmann::json network_summary_json(const RunResult& r) {
                           {"depart_delay", m.depart_delay}}},
           {"equipped", r.equipped_class},
           {"share", r.share},
+          {"classes", [&] {
+             nlohmann::json c = nlohmann::json::object();
+             for (const auto& [name, n] : r.class_counts)
+               if (n > 0) c[name] = n;
+             return c;
+           }()},
           {"demand", r.demand},
           {"inserted", r.inserted},
           {"arrived", r.arrived},

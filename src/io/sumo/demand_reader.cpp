@@ -44,6 +44,17 @@ SumoVType read_vtype(const XmlFile& f, pugi::xml_node n, DiagnosticSink& sink, W
   const double tau = value("tau", kDefaultTau), min_gap = value("minGap", kDefaultMinGap);
   const double max_speed = value("maxSpeed", kDefaultMaxSpeed);
   t.length = a.num_or("length", kDefaultLength);
+  t.sumo_model = model;
+  t.model_line = f.line_of(params);
+  t.kinematics = {{"v_max", max_speed}, {"a_max", accel}, {"b", decel},
+                  {"g_min", min_gap}, {"tau", tau},       {"b_max", emergency}};
+  for (pugi::xml_node c : n.children("param")) {
+    const std::string key = c.attribute("key").value(), value = c.attribute("value").value();
+    if (key == "platoonsim.class") t.platoonsim_class = value;
+    else if (key == "platoonsim.model") t.platoonsim_model = value;
+  }
+  if (!t.platoonsim_class.empty() && !t.platoonsim_model.empty())
+    sink.error(f.at(n, fmt::format("vType '{}': give platoonsim.class or platoonsim.model, not both", t.id)));
   if (model == "Krauss" || model == "KraussOrig1") {
     t.model = "krauss";
     t.params = krauss_params(max_speed, accel, decel, min_gap, tau, value("sigma", kDefaultSigma), emergency);
@@ -53,11 +64,7 @@ SumoVType read_vtype(const XmlFile& f, pugi::xml_node n, DiagnosticSink& sink, W
                 {"tau", tau},         {"delta", value("delta", 4.0)}, {"b_max", emergency}};
     if (p.has("stepping"))
       warnings.warn("IDM stepping", f.at(params, "IDM 'stepping' is not simulated: IDM is integrated once per step"));
-  } else {
-    sink.error(f.at(params, fmt::format("vType '{}': car-following model '{}' is not supported (supported: Krauss, "
-                                        "IDM); its results would be wrong",
-                                        t.id, model)));
-  }
+  }  // any other model: the run decides (an error if a vehicle uses it, run/from_sumo.cpp)
   t.vclass_name = a.str_or("vClass", "passenger");
   if (const auto bit = sumo_vclass(t.vclass_name)) {
     t.vclass = *bit;

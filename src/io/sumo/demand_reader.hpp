@@ -17,8 +17,14 @@ namespace psim {
 
 struct SumoVType {
   std::string id;
-  std::string model;      // our registry name: "krauss" or "idm"
+  std::string model;      // our registry name: "krauss" or "idm"; "" for a model we do not simulate
+  std::string sumo_model; // SUMO's carFollowModel as written
   ParamValues params;     // of that model, from SUMO's attributes
+  // <param key="platoonsim.class" value="cacc"/>: its vehicles are of that platoonsim class
+  // (docs/classes.md), with the vType's length and vClass; <param key="platoonsim.model"
+  // value="iidm-paper"/>: that model with the vType's accel, decel, tau, minGap, maxSpeed.
+  std::string platoonsim_class, platoonsim_model;
+  ParamValues kinematics;  // the vType's values as v_max, a_max, b, g_min, tau, b_max
   double length = 5.0;    // m
   VClassMask vclass = 0;  // one bit (or all, for "ignoring")
   std::string vclass_name = "passenger";
@@ -27,6 +33,7 @@ struct SumoVType {
   double speed_mean = 1.0, speed_dev = 0.1, speed_min = 0.2, speed_max = 2.0;
   std::string file;
   int line = 0;
+  int model_line = 0;  // where its car-following model is given
 };
 
 // A <stop> of a vehicle: at a busStop (or another stopping place) or at a lane position.

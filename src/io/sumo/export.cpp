@@ -29,20 +29,43 @@ pugi::xml_node root_of(pugi::xml_document& doc, const char* name) {
 
 void set(pugi::xml_node n, const char* k, const std::string& v) { n.append_attribute(k) = v.c_str(); }
 
-// A class as a SUMO vType: Krauss or IDM with our parameter values, no speed deviation.
-void add_vtype(pugi::xml_node routes, const VehicleClass& c) {
+// A class as a SUMO vType with our parameter values and no speed deviation; the nearest SUMO
+// model where SUMO has not ours (docs/sumo.md, "Export"): the paper's IIDM as SUMO's IDM (delta
+// = delta2, the free-road exponent; SUMO's IDM has the exponent 2 on the gap term, the paper's
+// delta1, and no IIDM branch below the desired gap), the CACC law as SUMO's CACC (tau the CACC
+// time gap, tauCACCToACC the time gap of the class it drives as behind a non-CACC vehicle;
+// SUMO's CACC law is Milanes and Shladover's, not the IIDM blended with the CAH). Returns what
+// differs, for the user.
+std::vector<std::string> add_vtype(pugi::xml_node routes, const ClassTable& classes, const VehicleClass& c) {
+  std::vector<std::string> notes;
   pugi::xml_node t = routes.append_child("vType");
   set(t, "id", c.name);
   const auto& p = c.params;
   if (c.model_name == "krauss") {
     set(t, "carFollowModel", "Krauss");
     set(t, "sigma", num(p.at("sigma")));
-  } else if (c.model_name == "idm") {
+  } else if (c.model_name == "idm" || c.model_name == "iidm-book") {
     set(t, "carFollowModel", "IDM");
     set(t, "delta", num(p.at("delta")));
+    if (c.model_name == "iidm-book")
+      notes.push_back(fmt::format("class '{}': the book's IIDM is written as SUMO's IDM (no IIDM branch)", c.name));
+  } else if (c.model_name == "iidm-paper") {
+    set(t, "carFollowModel", "IDM");
+    set(t, "delta", num(p.at("delta2")));
+    notes.push_back(fmt::format("class '{}': the paper's IIDM is written as SUMO's IDM (delta = delta2 = {}; SUMO's gap "
+                                "term has exponent 2, not delta1 = {}, and no IIDM branch below the desired gap)",
+                                c.name, num(p.at("delta2")), num(p.at("delta1"))));
+  } else if (c.model_name == "cacc") {
+    set(t, "carFollowModel", "CACC");
+    const double tau_acc = c.standalone.valid() ? kinematics(classes[c.standalone].model).tau : p.at("tau");
+    set(t, "tauCACCToACC", num(tau_acc));
+    notes.push_back(fmt::format("class '{}': the CACC law is written as SUMO's CACC model (tau {} s behind a CACC "
+                                "vehicle, tauCACCToACC {} s behind others; SUMO's CACC law and gains are its own, not the "
+                                "IIDM blended with the CAH; platoon management is not exported)",
+                                c.name, num(p.at("tau")), num(tau_acc)));
   } else {
-    throw InputError(fmt::format("class '{}' uses model '{}', which SUMO does not have; export classes of model "
-                                 "krauss or idm (--classes FILE)",
+    throw InputError(fmt::format("class '{}' uses model '{}', which has no SUMO counterpart; export classes of model "
+                                 "krauss, idm, iidm-book, iidm-paper or cacc (--classes FILE)",
                                  c.name, c.model_name));
   }
   set(t, "accel", num(p.at("a_max")));
@@ -54,6 +77,7 @@ void add_vtype(pugi::xml_node routes, const VehicleClass& c) {
   set(t, "length", num(c.length));
   set(t, "speedFactor", "1");
   set(t, "speedDev", "0");
+  return notes;
 }
 
 // netconvert's node type of a junction kind.
@@ -70,7 +94,8 @@ const char* sumo_node_type(NodeKind k) {
 
 }  // namespace
 
-void export_sumo(const SumoExport& e, OutputDir& out) {
+std::vector<std::string> export_sumo(const SumoExport& e, OutputDir& out) {
+  std::vector<std::string> notes;
   const Network& net = e.net;
   const ClassTable& classes = e.classes;
   const std::string& name = e.name;
@@ -136,7 +161,8 @@ void export_sumo(const SumoExport& e, OutputDir& out) {
   std::vector<char> used(classes.size(), 0);
   for (const SumoExportVehicle& v : e.vehicles) used[v.cls.index()] = 1;
   for (std::size_t c = 0; c < classes.size(); ++c)
-    if (used[c]) add_vtype(rr, classes[ClassId(static_cast<int>(c))]);
+    if (used[c])
+      for (std::string& n : add_vtype(rr, classes, classes[ClassId(static_cast<int>(c))])) notes.push_back(std::move(n));
   for (const SumoExportVehicle& v : e.vehicles) {
     pugi::xml_node x = rr.append_child("vehicle");
     set(x, "id", v.id);
@@ -181,6 +207,7 @@ void export_sumo(const SumoExport& e, OutputDir& out) {
   out.write(name + ".rou.xml", save(rou));
   out.write(name + ".netccfg", save(ncfg));
   out.write("run.sumocfg", save(scfg));
+  return notes;
 }
 
 }  // namespace psim

@@ -28,8 +28,8 @@ struct SumoExport {
 };
 
 // Writes DIR/{NAME.nod.xml, NAME.edg.xml, NAME.con.xml, NAME.tll.xml, NAME.rou.xml,
-// NAME.netccfg, run.sumocfg}. The classes in use must have models SUMO has (krauss, idm);
-// otherwise InputError names the class and its model.
-void export_sumo(const SumoExport& e, OutputDir& out);
+// NAME.netccfg, run.sumocfg}. Each class in use becomes the nearest SUMO vType (Krauss, IDM for
+// IDM and IIDM, CACC for the CACC law); returns what differs from our model, one line a class.
+std::vector<std::string> export_sumo(const SumoExport& e, OutputDir& out);
 
 }  // namespace psim

@@ -149,6 +149,33 @@ TEST(SumoScenario, BadInputNamesTheFileAndLine) {
   }
 }
 
+// A vType may name a platoonsim class or model; a vType of a model we do not simulate is a
+// warning while no vehicle uses it.
+TEST(SumoScenario, VTypesNamePlatoonsimClassesAndModels) {
+  const fs::path cfg = edited_copy("as_cacc", "tiny.rou.xml", "speedDev=\"0\"/>",
+                                   "speedDev=\"0\"><param key=\"platoonsim.class\" value=\"cacc\"/></vType>\n"
+                                   "    <vType id=\"w99\" carFollowModel=\"W99\"/>");
+  const Scenario s = sumo_scenario(read_sumo_scenario(cfg.string()));
+  const VehicleClass& car = s.classes[s.classes.find("car")];
+  EXPECT_EQ(car.model_name, "cacc");
+  EXPECT_TRUE(car.cooperative);
+  EXPECT_EQ(s.classes[car.standalone].name, "acc");
+  EXPECT_DOUBLE_EQ(car.length, 5.0);
+  EXPECT_NE(s.warnings.format().find("car-following model 'W99' is not supported"), std::string::npos)
+      << s.warnings.format();
+  RunOptions opt;
+  opt.platoons = 1;
+  const RunResult r = run_scenario(s, opt);
+  EXPECT_EQ(r.arrived, 11u);
+  const fs::path model = edited_copy("as_model", "tiny.rou.xml", "speedDev=\"0\"/>",
+                                     "speedDev=\"0\"><param key=\"platoonsim.model\" value=\"iidm-paper\"/></vType>");
+  const Scenario m = sumo_scenario(read_sumo_scenario(model.string()));
+  const VehicleClass& iidm = m.classes[m.classes.find("car")];
+  EXPECT_EQ(iidm.model_name, "iidm-paper");
+  EXPECT_DOUBLE_EQ(iidm.params.at("a_max"), 2.6);   // the vType's accel
+  EXPECT_DOUBLE_EQ(iidm.params.at("v_max"), 30.0);  // its maxSpeed
+}
+
 TEST(SumoScenario, FcdRecordsPositionsOnTheLaneShapes) {
   const SumoScenario s = read_sumo_scenario((kData / "tiny.sumocfg").string());
   std::ostringstream fcd;
