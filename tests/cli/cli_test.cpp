@@ -94,3 +94,25 @@ TEST(Cli, NothingHalfWrittenOnBadInput) {
 }
 
 }  // namespace
+
+namespace {
+
+using namespace psim::test;
+
+// run --seed: equal seeds give equal runs, another seed other demand draws; a bad seed is refused.
+TEST(Cli, RunSeedDrawsTheDemand) {
+  const std::string junction = std::string(PSIM_SOURCE_DIR) + "/tests/data/networks/junction.toml";
+  auto trips = [&](const std::string& seed) {
+    const fs::path out = scratch("seed" + seed + std::to_string(std::rand()));
+    const CmdResult r = run_cli("run " + junction + " --seed " + seed + " --out " + out.string());
+    EXPECT_EQ(r.status, 0) << r.err;
+    return slurp(out / "trips.csv");
+  };
+  const std::string a = trips("3"), b = trips("3"), c = trips("4");
+  EXPECT_FALSE(a.empty());
+  EXPECT_EQ(a, b);
+  EXPECT_NE(a, c);
+  expect_bad_input("run " + junction + " --seed -1", "--seed");
+}
+
+}  // namespace

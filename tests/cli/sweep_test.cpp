@@ -1,7 +1,7 @@
-// platoonsim sweep end to end: the same bytes on 1, 2 and 7 threads and on 2 MPI ranks (with
-// and without platoon management); a
-// sweep killed with SIGKILL part-way and resumed gives the files of an uninterrupted one;
-// bad sweep files get exit status 2 and no output.
+// platoonsim sweep end to end, for queue-discharge and network runs: the same bytes on 1, 2
+// and 7 threads and on 2 MPI ranks (with and without platoon management); a sweep killed with
+// SIGKILL part-way and resumed gives the files of an uninterrupted one; bad sweep files get
+// exit status 2 and no output.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <spawn.h>
@@ -32,54 +32,75 @@ count = 10
 detector = true
 )";
 
-std::string files_of(const fs::path& dir) {
+// A network sweep on the junction of tests/data/networks: shares, classes and platoon
+// management, two demand replicates each, with the per-run files.
+const std::string kNetworkSweep = R"(
+[experiment]
+name = "network_determinism"
+kind = "network"
+[base]
+scenario = ")" + std::string(PSIM_SOURCE_DIR) + R"(/tests/data/networks/junction.toml"
+end = 600
+[sweep]
+share = [0, 50]
+equipped = ["acc", "cacc", "acc=1,cacc=1"]
+platoons = ["off", "on"]
+[replicates]
+count = 2
+[output]
+trips = true
+)";
+
+std::string files_of(const fs::path& dir, const std::vector<std::string>& names) {
   std::string all;
-  for (const char* f : {"runs.csv", "summary.csv", "summary.json", "runs/000007.detector.csv"}) all += slurp(dir / f) + "\x1f";
+  for (const std::string& f : names) all += slurp(dir / f) + "\x1f";
   return all;
 }
 
-TEST(SweepCli, ByteIdenticalForAnyThreadCountAndMpiRanks) {
-  const fs::path file = scratch("det") / "det.toml";
-  write_text(file, kDeterminism);
+// The sweep `text` on 1, 2 and 7 threads and on 2 MPI ranks: `names` are byte for byte the same.
+void expect_byte_identical(const std::string& tag, const std::string& text, const std::vector<std::string>& names) {
+  const fs::path file = scratch(tag) / (tag + ".toml");
+  write_text(file, text);
   std::string reference;
   for (int threads : {1, 2, 7}) {
-    const fs::path out = scratch("det_t" + std::to_string(threads));
+    const fs::path out = scratch(tag + "_t" + std::to_string(threads));
     const CmdResult r = run_cli("sweep " + file.string() + " --quiet --threads " + std::to_string(threads) + " --out " + out.string());
     ASSERT_EQ(r.status, 0) << r.err;
-    const std::string files = files_of(out);
+    const std::string files = files_of(out, names);
     EXPECT_GT(files.size(), 1000u);
     if (reference.empty()) reference = files;
     EXPECT_EQ(files, reference) << threads << " threads";
   }
   if (std::string(PSIM_MPIEXEC).empty()) GTEST_SKIP() << "built without MPI: the 2-rank comparison is skipped";
-  const fs::path out = scratch("det_mpi");
+  const fs::path out = scratch(tag + "_mpi");
   const CmdResult r = run_cli("sweep " + file.string() + " --quiet --out " + out.string(),
                               "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 " + std::string(PSIM_MPIEXEC) +
                                   " -n 2 --oversubscribe ");
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.out.find("on 2 rank(s)"), std::string::npos) << r.out;
-  EXPECT_EQ(files_of(out), reference) << "mpirun -n 2";
+  EXPECT_EQ(files_of(out, names), reference) << "mpirun -n 2";
 }
 
-TEST(SweepCli, KilledAndResumedEqualsUninterrupted) {
-  const fs::path file = scratch("kill") / "kill.toml";
-  write_text(file, R"(
-[experiment]
-name = "resume"
-kind = "discharge"
-[base]
-equipped = "cacc"
-[sweep]
-downstream = ["free", "red"]
-penetration = [10, 50, 90]
-[replicates]
-count = 300
-)");
-  const fs::path whole = scratch("kill_whole");
+TEST(SweepCli, ByteIdenticalForAnyThreadCountAndMpiRanks) {
+  expect_byte_identical("det", kDeterminism, {"runs.csv", "summary.csv", "summary.json", "runs/000007.detector.csv"});
+}
+
+TEST(SweepCli, NetworkSweepByteIdenticalForAnyThreadCountAndMpiRanks) {
+  expect_byte_identical("netdet", kNetworkSweep,
+                        {"runs.csv", "summary.csv", "summary.json", "summary_metrics.csv", "runs/000003.trips.csv",
+                         "runs/000021.trips.csv", "runs/000021.platoon_events.csv"});
+}
+
+// Kills the sweep `text` with SIGKILL once `kill_after` rows are written, resumes it, and
+// compares with an uninterrupted run of `total` runs.
+void expect_resume(const std::string& tag, const std::string& text, std::size_t kill_after, std::size_t total) {
+  const fs::path file = scratch(tag) / (tag + ".toml");
+  write_text(file, text);
+  const fs::path whole = scratch(tag + "_whole");
   ASSERT_EQ(run_cli("sweep " + file.string() + " --quiet --threads 2 --out " + whole.string()).status, 0);
 
   // Start the same sweep, kill it with SIGKILL once some rows are written.
-  const fs::path cut = scratch("kill_cut");
+  const fs::path cut = scratch(tag + "_cut");
   const std::string bin = PSIM_BINARY;
   std::vector<std::string> args = {bin, "sweep", file.string(), "--quiet", "--threads", "1", "--out", cut.string()};
   std::vector<char*> argv;
@@ -93,7 +114,7 @@ count = 300
   while (std::chrono::steady_clock::now() < deadline) {
     const std::string text = slurp(partial);
     rows = static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
-    if (rows > 200) break;
+    if (rows > kill_after) break;
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
   ::kill(pid, SIGKILL);
@@ -101,7 +122,7 @@ count = 300
   ::waitpid(pid, &status, 0);
   ASSERT_TRUE(WIFSIGNALED(status)) << "the sweep finished before it could be killed";
   EXPECT_FALSE(fs::exists(cut / "runs.csv"));
-  EXPECT_GT(rows, 200u);
+  EXPECT_GT(rows, kill_after);
 
   // Without --resume the unfinished sweep is refused; with it, the rest is run.
   const CmdResult refused = run_cli("sweep " + file.string() + " --quiet --out " + cut.string());
@@ -109,12 +130,44 @@ count = 300
   EXPECT_NE(refused.err.find("--resume"), std::string::npos) << refused.err;
   const CmdResult resumed = run_cli("sweep " + file.string() + " --quiet --resume --threads 2 --out " + cut.string());
   ASSERT_EQ(resumed.status, 0) << resumed.err;
-  EXPECT_NE(resumed.out.find("1800 runs"), std::string::npos) << resumed.out;
-  EXPECT_EQ(resumed.out.find("(1800 now"), std::string::npos) << "nothing was resumed: " << resumed.out;
-  EXPECT_EQ(slurp(cut / "runs.csv"), slurp(whole / "runs.csv"));
-  EXPECT_EQ(slurp(cut / "summary.csv"), slurp(whole / "summary.csv"));
-  EXPECT_EQ(slurp(cut / "summary.json"), slurp(whole / "summary.json"));
+  EXPECT_NE(resumed.out.find(std::to_string(total) + " runs"), std::string::npos) << resumed.out;
+  EXPECT_EQ(resumed.out.find("(" + std::to_string(total) + " now"), std::string::npos)
+      << "nothing was resumed: " << resumed.out;
+  for (const char* f : {"runs.csv", "summary.csv", "summary.json", "summary_metrics.csv"})
+    EXPECT_EQ(slurp(cut / f), slurp(whole / f)) << f;
   EXPECT_FALSE(fs::exists(cut / ".partial"));
+}
+
+TEST(SweepCli, KilledAndResumedEqualsUninterrupted) {
+  expect_resume("kill", R"(
+[experiment]
+name = "resume"
+kind = "discharge"
+[base]
+equipped = "cacc"
+[sweep]
+downstream = ["free", "red"]
+penetration = [10, 50, 90]
+[replicates]
+count = 300
+)",
+                200, 1800);
+}
+
+TEST(SweepCli, NetworkSweepKilledAndResumedEqualsUninterrupted) {
+  expect_resume("netkill", R"(
+[experiment]
+name = "network_resume"
+kind = "network"
+[base]
+scenario = ")" + std::string(PSIM_SOURCE_DIR) + R"(/tests/data/networks/junction.toml"
+equipped = "cacc"
+[sweep]
+share = [25, 75]
+[replicates]
+count = 100
+)",
+                40, 200);
 }
 
 TEST(SweepCli, BadSweepFilesWriteNothing) {

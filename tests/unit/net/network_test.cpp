@@ -256,3 +256,73 @@ TEST(Network, LeftTurnerReachesThePocket) {
 
 }  // namespace
 }  // namespace psim
+
+namespace psim {
+namespace {
+
+// A demand seed gives the same run every time, and another seed other draws.
+TEST(Network, EqualSeedsEqualRunsOtherSeedsOtherDraws) {
+  ScenarioSpec spec = read_scenario_file(kJunction);
+  auto trips_of = [&](std::uint64_t seed) {
+    spec.seed = seed;
+    return trips_csv(run_network(spec, default_classes()));
+  };
+  const std::string a = trips_of(5), b = trips_of(5), c = trips_of(6);
+  EXPECT_EQ(a, b);
+  EXPECT_NE(a, c);
+}
+
+// A demand row's class distribution (ordinary 50 / acc 25 / cacc 25, and a truck class of its
+// own length), and a run's mix of equipped classes: the shares come out, the run inserts the
+// trucks as trucks, and equipment is nested across shares for every class (a vehicle equipped
+// at 25 % has the same class at 50 %).
+TEST(Network, ClassMixesAreDrawnPerVehicleAndNested) {
+  ScenarioSpec spec = read_scenario_file(kJunction);
+  for (DemandSpec& d : spec.demand) d.end = 3600, d.flow *= 3;
+  spec.end = 7200;
+  spec.demand.front().classes = {{"ordinary", 45}, {"truck", 5}, {"acc", 25}, {"cacc", 25}};
+  std::vector<VehicleClassSpec> specs = default_class_specs();
+  specs.push_back({"truck", "T", "iidm-paper", {{"tau", 2.5}, {"g_min", 5.0}, {"a_max", 0.8}}, 12.0, false, "", false});
+  const ClassTable classes = build_class_table(specs, "paper-table");
+  const Scenario s = toml_scenario(spec, classes);
+  const std::vector<ClassChoice> row = vehicle_classes(s, {});
+  std::map<std::string, int> n;
+  int in_row = 0;
+  for (std::size_t k = 0; k < s.vehicles.size(); ++k) {
+    if (s.vehicles[k].mix == 0) continue;  // the other rows: the scenario's own mix
+    ++in_row;
+    ++n[classes[row[k].cls].name];
+    EXPECT_EQ(row[k].equipped, classes[row[k].cls].equipped);
+  }
+  ASSERT_GT(in_row, 1000);
+  EXPECT_NEAR(n["ordinary"] / double(in_row), 0.45, 0.04);
+  EXPECT_NEAR(n["truck"] / double(in_row), 0.05, 0.02);
+  EXPECT_NEAR(n["acc"] / double(in_row), 0.25, 0.04);
+  EXPECT_NEAR(n["cacc"] / double(in_row), 0.25, 0.04);
+  const RunResult r = run_scenario(s, {});
+  for (const auto& [name, count] : r.class_counts)
+    if (name == "truck") {
+      EXPECT_GT(count, 0);
+      EXPECT_LE(count, n["truck"]);
+    }
+  // the scenario's own rows at 25 % and 50 % of a mix of ACC and CACC
+  const std::vector<ClassShare> mix = parse_class_shares("acc=1,cacc=1", classes, "test");
+  const std::vector<ClassChoice> at25 = vehicle_classes(s, {25.0, mix, "acc=1,cacc=1"});
+  const std::vector<ClassChoice> at50 = vehicle_classes(s, {50.0, mix, "acc=1,cacc=1"});
+  int equipped25 = 0, equipped50 = 0, own = 0;
+  for (std::size_t k = 0; k < s.vehicles.size(); ++k) {
+    if (s.vehicles[k].mix != 0) continue;
+    ++own;
+    equipped25 += at25[k].equipped;
+    equipped50 += at50[k].equipped;
+    if (at25[k].equipped) {
+      EXPECT_TRUE(at50[k].equipped) << k;
+      EXPECT_EQ(at50[k].cls, at25[k].cls) << k;
+    }
+  }
+  EXPECT_NEAR(equipped25 / double(own), 0.25, 0.04);
+  EXPECT_NEAR(equipped50 / double(own), 0.50, 0.04);
+}
+
+}  // namespace
+}  // namespace psim
