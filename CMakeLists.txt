@@ -33,7 +33,7 @@ find_package(pugixml REQUIRED)
 find_package(Threads REQUIRED)
 
 # The library: src/{core,model,net,sim,io,exp}; dependencies run one way
-# core <- model <- net <- sim <- io <- exp (CONVENTIONS).
+# core <- model <- net <- sim <- io <- run <- exp <- report (docs/engine.md).
 file(GLOB_RECURSE PSIM_SOURCES CONFIGURE_DEPENDS src/*.cpp)
 # The paper's sweep files and the network scenarios, embedded so that `platoonsim reproduce`
 # and `platoonsim run NAME` need no files beside the binary.

@@ -1,4 +1,4 @@
-// Lane-step throughput (issue 2 target: >= 50 million vehicle-updates per second on one core).
+// Lane-step throughput (target: >= 50 million vehicle-updates per second on one core, docs/performance.md).
 //
 // A long single lane closed into a ring (its successor is itself) holds n vehicles at random
 // spacings (12 to 60 m) and random safe speeds, so that at any moment some accelerate, some

@@ -9,10 +9,10 @@ target_compile_definitions(platoonsim_tests PRIVATE PSIM_BINARY="$<TARGET_FILE:p
 add_dependencies(platoonsim_tests platoonsim)
 gtest_discover_tests(platoonsim_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
-# Round trip (issue 6): the arterial with Krauss (sigma 0) exported, run by netconvert and sumo,
+# Round trip (docs/sumo.md): the arterial with Krauss (sigma 0) exported, run by netconvert and sumo,
 # and by platoonsim; mean durations within 20 % of SUMO's (docs/sumo.md). About a minute: "slow".
 add_test(NAME SumoRoundTrip.Arterial
-         COMMAND python3 ${CMAKE_SOURCE_DIR}/tools/sumo/compare.py arterial --out ${CMAKE_BINARY_DIR}/sumo_round_trip
+         COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/sumo/compare.py arterial --out ${CMAKE_BINARY_DIR}/sumo_round_trip
                  --classes ${CMAKE_SOURCE_DIR}/tests/data/sumo/krauss_sigma0.toml --tolerance 0.20
                  --platoonsim $<TARGET_FILE:platoonsim>)
 set_tests_properties(SumoRoundTrip.Arterial PROPERTIES LABELS slow SKIP_RETURN_CODE 77)

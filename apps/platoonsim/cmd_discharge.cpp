@@ -1,4 +1,4 @@
-// platoonsim discharge: one queue-discharge run (SPEC section 3).
+// platoonsim discharge: one queue-discharge run (the paper's Section 3; docs/usage.md).
 #include <chrono>
 #include <cmath>
 #include <fmt/format.h>

@@ -12,7 +12,7 @@ namespace psim::app {
 const std::vector<Command>& commands() {
   static const std::vector<Command> table = {
       {"models", "list car-following models, presets, parameters and vehicle classes", setup_models},
-      {"discharge", "queue discharge at a signal: free road or red light downstream (SPEC 3)", setup_discharge},
+      {"discharge", "queue discharge at a signal: free road or red light downstream (paper Section 3)", setup_discharge},
       {"equilibrium", "equilibrium headways, flows and f(lambda) curves (eqs. 6, 14-16)", setup_equilibrium},
       {"run", "run one network scenario (TOML) or SUMO configuration (.sumocfg): trip statistics", setup_run},
       {"export-sumo", "write a network scenario as SUMO plain XML and routes, for netconvert and sumo",

@@ -43,8 +43,8 @@ class DiagnosticSink {
   std::vector<Diagnostic> diags_;
 };
 
-// Warnings about input that is read but not simulated as written (issue 6, "What is not
-// supported"). Each kind is reported once, with the place of its first occurrence and the
+// Warnings about input that is read but not simulated as written (docs/sumo.md, "What is not
+// simulated"). Each kind is reported once, with the place of its first occurrence and the
 // number of occurrences, so that a file with a thousand bus stops gives one line.
 class WarningLog {
  public:

@@ -129,7 +129,7 @@ double equilibrium(const RunParams& p) {
 ExperimentKind discharge_kind() {
   return {
       "discharge",
-      "queue discharge at a signal that turns green at t = 0 (SPEC section 3); metric: count",
+      "queue discharge at a signal that turns green at t = 0 (the paper's Section 3); metric: count",
       {
           {"preset", T::kString, std::string("paper-table"), 0, 0, false, preset_names(), "IIDM exponent preset"},
           {"a_max", T::kNumber, 1.5, 0.0, 10.0, true, {}, "maximal acceleration of every class, m/s^2"},
@@ -145,7 +145,7 @@ ExperimentKind discharge_kind() {
            "car-following model of the ordinary class"},
           {"set", T::kString, std::string(""), 0, 0, false, {}, "class overrides \"CLASS.PARAM=V, ...\""},
           {"platoons", T::kString, std::string("off"), 0, 0, false, {"off", "on"},
-           "platoon management of the CACC vehicles (issue 5)"},
+           "platoon management of the CACC vehicles (docs/platoons.md)"},
       },
       {"count"},
       check,

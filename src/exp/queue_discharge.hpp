@@ -1,4 +1,4 @@
-// The queue-discharge experiment (SPEC section 3) as a scenario on the lane engine:
+// The queue-discharge experiment (the paper's Section 3; docs/reproduce.md) on the engine:
 // a queue stands behind a stop bar at x = 0 that turns green at t = 0; downstream is
 // either free road or a red light at `distance`, modelled as the paper's standing
 // blocking vehicle at x_b = distance + g_min + l (ordinary g_min and l).
@@ -28,7 +28,7 @@ struct DischargeConfig {
   std::string experiment = "discharge";  // random stream key: (experiment, seed)
   std::uint64_t seed = 1;
   bool record = false;               // keep trajectories (detector records are always kept)
-  bool platoons = false;             // platoon management on (sim/platoons.hpp; issue 5)
+  bool platoons = false;             // platoon management on (docs/platoons.md)
 };
 
 // Checks ranges and names; `flag` spelling follows the command line (--amax, ...).
@@ -57,7 +57,7 @@ std::vector<ClassId> build_queue(const DischargeConfig& cfg, const ClassTable& c
 
 // Front positions of a standing queue relative to its first front (0, then negative): each
 // vehicle at the g_min of the model it uses behind its leader, so every initial acceleration
-// is exactly 0 (SPEC section 3).
+// is exactly 0 (the paper's Section 3).
 std::vector<double> queue_positions(const std::vector<ClassId>& queue, const ClassTable& classes);
 
 DischargeResult run_discharge(const DischargeConfig& cfg, const ClassTable& classes);

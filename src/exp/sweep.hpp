@@ -1,4 +1,4 @@
-// A sweep file expanded into an integer-indexed run list (CONVENTIONS "experiments").
+// A sweep file expanded into an integer-indexed run list (docs/sweeps.md).
 // Cases are the Cartesian product of the axes in file order (the first axis slowest);
 // each case has `replicates` runs (one if the case matches `once_when`). Run i of a sweep
 // named N draws its random numbers from the stream (N, i), on any thread or rank.

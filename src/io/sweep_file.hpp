@@ -1,4 +1,4 @@
-// Sweep files (TOML): an experiment is data (CONVENTIONS "experiments"). A base scenario plus
+// Sweep files (TOML): an experiment is data (docs/sweeps.md). A base scenario plus
 // axes whose Cartesian product, times the replicates, is the indexed run list (docs/sweeps.md).
 //
 //   [experiment]

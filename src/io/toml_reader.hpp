@@ -1,5 +1,5 @@
 // Reading TOML input files (scenario, sweep and class files) with every problem reported as
-// file:line:col (CONVENTIONS "errors"): parsing, typed access to values, unknown keys.
+// file:line:col: parsing, typed access to values, unknown keys.
 #pragma once
 #include <algorithm>
 #include <cmath>

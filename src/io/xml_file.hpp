@@ -1,5 +1,5 @@
 // An XML input file held in memory with pugixml, and the file:line of every element, so that
-// readers of SUMO files can name the place of each problem (issue 6, "What must hold").
+// readers of SUMO files can name the place of each problem.
 #pragma once
 #include <pugixml.hpp>
 #include <string>

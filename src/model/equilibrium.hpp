@@ -1,4 +1,4 @@
-// Equilibrium headway and flow (paper eqs. 6 and 14-16; SPEC sections 2-3), computed
+// Equilibrium headway and flow (paper eqs. 6 and 14-16; docs/models.md), computed
 // from the same kernels the simulation uses.
 #pragma once
 #include "model/cf/model.hpp"

@@ -17,7 +17,7 @@ ClassTable::ClassTable(std::vector<VehicleClass> classes) : classes_(std::move(c
   for (std::size_t c = 0; c < classes_.size(); ++c) {
     const VehicleClass& vc = classes_[c];
     const ClassId self(static_cast<int>(c));
-    // SPEC section 2: a cooperative class uses its own model only behind a cooperative leader
+    // a cooperative class uses its own model only behind a cooperative leader (docs/classes.md)
     const ClassId alone = vc.cooperative && vc.standalone.valid() ? vc.standalone : self;
     owner_.push_back(alone);  // leader not cooperative (or none)
     owner_.push_back(self);   // leader cooperative

@@ -1,4 +1,4 @@
-// Vehicle classes (SPEC section 2, paper Table 3) are data: a model name, parameter
+// Vehicle classes (docs/classes.md, paper Table 3) are data: a model name, parameter
 // overrides, a length, and whether the class is cooperative (CACC). A cooperative class
 // uses its own model only behind another cooperative vehicle and the model of its
 // `standalone` class otherwise ("a CACC vehicle behaves like an ACC vehicle when its
@@ -29,7 +29,7 @@ struct VehicleClassSpec {
   bool equipped = false;   // an equipped class (ACC, CACC): counted as "equipped" in class mixes and statistics
 };
 
-// The three classes of the paper with SPEC's values (Tables 1 and 3).
+// The three classes of the paper with its values (Tables 1 and 3).
 std::vector<VehicleClassSpec> default_class_specs();
 
 struct VehicleClass {

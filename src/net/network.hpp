@@ -1,4 +1,4 @@
-// The road network as index tables (CONVENTIONS "net"): nodes, links made of lanes,
+// The road network as index tables (docs/engine.md): nodes, links made of lanes,
 // lane-to-lane connections through junctions, fixed-time signal programs, standing
 // obstacles and point detectors. Positions are lane-local: 0 at the lane start, `length`
 // at its end (where the stop line of a controlled connection is).
@@ -103,7 +103,7 @@ struct Connection {
 };
 
 // A standing obstacle: its front at `pos` on `lane`, its tail at pos - length
-// (the paper's "blocking vehicle", a red light downstream; SPEC section 3).
+// (the paper's "blocking vehicle", a red light downstream; docs/reproduce.md).
 struct Obstacle {
   LaneId lane;
   double pos = 0.0;     // m

@@ -1,5 +1,5 @@
 // Shortest routes over the link graph by free-flow travel time (length / speed limit,
-// junction lanes included): OD demand becomes routes (issue 4, "OD demand").
+// junction lanes included): OD demand becomes routes (docs/scenarios.md).
 #pragma once
 #include <vector>
 

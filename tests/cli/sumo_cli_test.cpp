@@ -93,7 +93,7 @@ double sumo_figure(const std::string& out, const std::string& name, bool after_s
   return std::stod(out.substr(p + name.size() + 3));
 }
 
-// Bologna (issue 6, item 4): both scenarios for one hour in SUMO 1.15 and in platoonsim.
+// Bologna (docs/sumo.md): both scenarios for one hour in SUMO 1.15 and in platoonsim.
 // Tolerances, relative to SUMO: inserted 5 %, arrived 15 %, mean duration 35 %, mean waiting
 // time and time loss 70 %. SUMO's own spread over seeds is about 1 % (docs/sumo.md), so these
 // bounds are not Krauss noise: they hold the model gap we measured (docs/sumo.md, "Bologna":

@@ -1,7 +1,7 @@
 """Shared helpers for the figure scripts: read platoonsim's CSV files, save PNG + SVG.
 
 Every figure is drawn from the CSV files under a results directory alone
-(CONVENTIONS: plots read only CSV).
+(plots read only CSV).
 """
 import csv
 import os

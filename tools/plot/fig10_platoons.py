@@ -1,4 +1,4 @@
-"""Platoon management (issue 5), from RESULTS/platoon_queues.csv, RESULTS/platoon_events.csv
+"""Platoon management (docs/platoons.md), from RESULTS/platoon_queues.csv, RESULTS/platoon_events.csv
 and RESULTS/arterial_platoon_sizes.csv."""
 import os
 from collections import Counter

@@ -1,4 +1,4 @@
-"""Travel times on the arterial's west-to-east through route by share (issue 4), from
+"""Travel times on the arterial's west-to-east through route by share, from
 RESULTS/arterial_trips_<equipped>_<share>_r<replicate>.csv (all replicates pooled): the
 distributions behind table4.csv."""
 import glob

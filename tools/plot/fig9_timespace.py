@@ -1,6 +1,6 @@
 """Time-space diagram of the arterial's west-to-east direction at 50 % CACC, with the through
 signal state at every stop line, from RESULTS/arterial_timespace.csv and
-RESULTS/arterial_timespace_signals.csv (issue 4)."""
+RESULTS/arterial_timespace_signals.csv."""
 import os
 from collections import defaultdict
 

@@ -45,7 +45,7 @@ void write_network_outputs(OutputDir& out, const RunResult& r, const std::vector
 NamedFiles time_space_files(const RunResult& r);
 std::string trips_csv(const RunResult& r);
 // SUMO's tripinfo output (element <tripinfo>, SUMO's attribute names and units), so that
-// SUMO's own analysis tools read it unchanged (issue 6). Arrived trips, by trip id.
+// SUMO's own analysis tools read it unchanged. Arrived trips, by trip id.
 std::string tripinfo_xml(const RunResult& r);
 void write_platoon_sizes(std::ostream& os, const RunResult& r);
 // Per junction (node id): vehicles through its stop lines and how many inside a platoon.

@@ -1,4 +1,4 @@
-// SUMO's floating car data (FCD) output (issue 6): every vehicle's position on the map, speed,
+// SUMO's floating car data (FCD) output (docs/outputs.md): every vehicle's position on the map, speed,
 // lane and lane position at every recorded step, in the element and attribute names of
 // sumo --fcd-output (<fcd-export><timestep time><vehicle id x y angle type speed pos lane/>),
 // so that the scripts that read SUMO's FCD read it unchanged.

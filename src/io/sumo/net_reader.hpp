@@ -1,4 +1,4 @@
-// SUMO networks (.net.xml) read into the engine's network tables (issue 6): normal edges and
+// SUMO networks (.net.xml) read into the engine's network tables (docs/sumo.md): normal edges and
 // their lanes (length, speed, allow/disallow, shape), junctions, connections with their
 // junction lanes, signal and link index, the right of way of each junction (<request>), and
 // static tlLogic programs, which an additional file's tlLogic of the same id replaces.

@@ -1,4 +1,4 @@
-// Constant-acceleration heuristic (paper eq. 11 with the sign corrected; SPEC section 2;
+// Constant-acceleration heuristic (paper eq. 11 with the sign corrected, docs/models.md;
 // Treiber & Kesting, "Traffic Flow Dynamics", eq. 11.26):
 //   a_l~  = min(a_l, a_max)
 //   a_CAH = v^2 a_l~ / (v_l^2 - 2 s a_l~)              if v_l (v - v_l) Theta(v - v_l) <= -2 s a_l~

@@ -1,10 +1,10 @@
-// The IIDM as printed in the paper (eqs. 3-5; SPEC section 2).
+// The IIDM as printed in the paper (eqs. 3-5; docs/models.md).
 //   a*  = a_max (1 - (v / v_max)^delta2)
 //   g_d = g_min + max(0, v tau + v (v - v_l) / (2 sqrt(a_max b)))
 //   z   = g_d / g
 //   a   = a_max (1 - z^delta1)               if z > 1
 //   a   = a* (1 - z^(delta1 a_max / a*))     otherwise
-// Limits (SPEC section 2): v > v_max uses the book's free branch
+// Limits (docs/models.md): v > v_max uses the book's free branch
 // a_free = -b (1 - (v_max / v)^(a_max delta2 / b)), and then, as in the book,
 // a = a_free + a_max (1 - z^delta1) for z > 1 and a = a_free otherwise;
 // a* -> 0 (v = v_max) gives 0 for z <= 1; g <= 0 gives -b_max.

@@ -1,5 +1,5 @@
 // The model table: name, description, kind, parameter schema and factory per model,
-// and the named parameter presets (SPEC section 3). The schema gives validation,
+// and the named parameter presets (docs/models.md). The schema gives validation,
 // defaults and the output of `platoonsim models`.
 #pragma once
 #include <map>

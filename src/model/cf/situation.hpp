@@ -1,4 +1,4 @@
-// What a car-following kernel sees: the vehicle's own speed and its leader (SPEC section 1).
+// What a car-following kernel sees: the vehicle's own speed and its leader (docs/engine.md).
 // Kernels never see a vehicle, a lane or the world; the engine fills this in.
 #pragma once
 #include <limits>
@@ -9,7 +9,7 @@ struct Situation {
   double v = 0.0;        // m/s, own speed
   double v_l = 0.0;      // m/s, leader speed (0 for a standing obstacle or a red stop line)
   double g = 0.0;        // m, gap g = x_l - x - l_l (front of this vehicle to the leader's tail)
-  double a_l = 0.0;      // m/s^2, leader's effective acceleration over the last step (SPEC section 3)
+  double a_l = 0.0;      // m/s^2, leader's effective acceleration over the last step (as SUMO reports it)
   double v_limit = std::numeric_limits<double>::infinity();  // m/s, speed limit of the lane
   double dt = 0.05;      // s, step length (only speed-based models use it)
   double xi = 0.0;       // uniform draw in [0,1) (only stochastic models use it)
@@ -18,7 +18,7 @@ struct Situation {
 
 // How the integrator applies a kernel's result (MovSim's model category).
 enum class ModelKind {
-  kAcceleration,  // result is a(t); ballistic update with stop-inside-the-step (SPEC section 1)
+  kAcceleration,  // result is a(t); ballistic update with stop-inside-the-step (paper eqs. 1-2)
   kNextSpeed,     // result is (v(t+dt) - v(t)) / dt of a native speed update (Krauss, as SUMO)
 };
 

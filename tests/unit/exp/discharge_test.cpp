@@ -1,4 +1,4 @@
-// The queue-discharge experiment (SPEC section 3): the paper's Table 2 and the queue rules.
+// The queue-discharge experiment (the paper's Section 3): the paper's Table 2 and the queue rules.
 #include <gtest/gtest.h>
 
 #include "core/diag.hpp"
@@ -31,7 +31,7 @@ TEST(Discharge, Table2ExactWithPaperTablePreset) {
   EXPECT_EQ(count(2.5, Downstream::kRed, "paper-table"), 22);
 }
 
-// SPEC section 3: the printed exponents give 18/18, 22/21, 24/22.
+// the printed exponents give 18/18, 22/21, 24/22 (docs/models.md).
 TEST(Discharge, PaperPrintedPresetCountsAsComputedInSpec) {
   EXPECT_EQ(count(0.8, Downstream::kFree, "paper-printed"), 18);
   EXPECT_EQ(count(0.8, Downstream::kRed, "paper-printed"), 18);
@@ -104,7 +104,7 @@ TEST(Discharge, RandomQueuesFollowPenetrationAndSeed) {
   for (ClassId k : build_queue(cfg, c)) EXPECT_EQ(c[k].name, "cacc");
 }
 
-// A CACC vehicle behind an ordinary one drives as ACC (SPEC section 2), so the interleaved
+// A CACC vehicle behind an ordinary one drives as ACC (docs/classes.md), so the interleaved
 // queue O,C,O,C,... discharges exactly like O,A,O,A,...; a pure CACC queue beats pure ACC.
 TEST(Discharge, InterleavedCaccGainsNothingOverAcc) {
   const ClassTable c = classes_with(1.5, "paper-table");

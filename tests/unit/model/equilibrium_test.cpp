@@ -10,7 +10,7 @@ ClassTable paper_classes() { return build_class_table(default_class_specs(), "pa
 
 TEST(Equilibrium, FlowsPerClass1440_2400_3000) {
   const ClassTable c = paper_classes();
-  const double expected[] = {1440.0, 2400.0, 3000.0};  // SPEC Table 3
+  const double expected[] = {1440.0, 2400.0, 3000.0};  // paper Table 3
   for (std::size_t k = 0; k < 3; ++k) {
     const VehicleClass& vc = c.all()[k];
     const double h = equilibrium_headway(vc.model, vc.length);  // from the kernel

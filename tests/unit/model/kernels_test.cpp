@@ -1,4 +1,4 @@
-// Car-following kernels (SPEC section 2): equilibrium, limits, branch continuity, and
+// Car-following kernels (docs/models.md): equilibrium, limits, branch continuity, and
 // values worked out by hand from the equations.
 #include <gtest/gtest.h>
 
@@ -36,7 +36,7 @@ IidmPaper paper(double tau, double g_min, double d1, double d2) {
   return m;
 }
 
-// a = 0 at the equilibrium gap g_min + v tau for each class (v = v_l = v_max), SPEC Table 3.
+// a = 0 at the equilibrium gap g_min + v tau for each class (v = v_l = v_max), paper Table 3.
 TEST(Kernels, ZeroAccelerationAtEquilibriumGapPerClass) {
   struct Row { double tau, g_min; };
   for (Row r : {Row{2.05, 4.0}, Row{1.1, 3.0}, Row{0.8, 3.0}}) {
@@ -126,7 +126,7 @@ TEST(Kernels, KraussFreeRoadAndDawdlingAsSumo) {
   EXPECT_NEAR(k.accel(fast), 5.5 - 10.0, 1e-12);  // 5.6 - 2.6 0.999 would be below 10 - 4.5
 }
 
-// Finite results in every limit (SPEC section 2).
+// Finite results in every limit (docs/models.md).
 TEST(Kernels, FiniteInEveryLimit) {
   const double eps = 1e-12;
   std::vector<CarFollowingModel> models;

@@ -1,4 +1,4 @@
-// Network scenarios on small hand-built networks (issue 4): a signalized junction with a
+// Network scenarios on small hand-built networks (docs/scenarios.md): a signalized junction with a
 // left-turn pocket, the yellow rule, MOBIL's rules, shortest routes on a grid, and bad
 // scenario files that must name the place of the problem.
 #include <gtest/gtest.h>

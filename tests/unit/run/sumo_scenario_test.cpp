@@ -96,8 +96,11 @@ TEST(SumoScenario, RunsEveryVehicleAndKeepsCarsOffTheBusLane) {
   EXPECT_EQ(r.inserted, 11u);
   EXPECT_EQ(r.arrived, 11u);
   EXPECT_EQ(r.collisions, 0);
-  for (const TripRecord& t : r.trips)
-    if (t.name != "bus1") EXPECT_EQ(t.depart_lane, "a_1") << t.name;
+  for (const TripRecord& t : r.trips) {
+    if (t.name != "bus1") {
+      EXPECT_EQ(t.depart_lane, "a_1") << t.name;
+    }
+  }
   // The first car drives alone through the green: Krauss with sigma 0 and the Euler update
   // accelerates by 2.6 m/s per 1 s step up to 13.89 m/s and moves v(t+1) each step; it
   // enters with its tail at the start (front at 5 m) and leaves when its front passes

@@ -154,7 +154,7 @@ TEST(Engine, DelayedInsertionWhenTheEntryIsOccupied) {
   OneLane w("iidm-paper", {}, 500.0);
   Engine world(w.net, w.classes, SimConfig::with_dt(0.05));
   world.add_vehicle(ClassId(0), w.lane, 6.0, 0.0);  // standing near the entry
-  world.schedule({0, ClassId(0), w.lane, 0.0, 0.0, RouteId(), -1});
+  world.schedule({0, ClassId(0), w.lane, 0.0, 0.0, RouteId(), -1, 1.0, {}});
   world.step();
   EXPECT_EQ(world.waiting(), 1u);
   EXPECT_EQ(world.delayed_insertions(), 1);

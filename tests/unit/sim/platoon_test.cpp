@@ -1,4 +1,4 @@
-// The platoon state machine (issue 5) on small hand-built situations: every transition.
+// The platoon state machine (docs/platoons.md) on small hand-built situations: every transition.
 #include <gtest/gtest.h>
 
 #include <algorithm>
