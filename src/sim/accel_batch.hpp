@@ -1,4 +1,4 @@
-// Phase 4 of the step, vectorized: the situations of all vehicles that use one model are
+// Phase 5 of the step, vectorized: the situations of all vehicles that use one model are
 // gathered into columns, and that model's kernel runs over them in one loop, which the
 // compiler turns into SIMD code (the kernels have no branches; glibc's libmvec supplies vector
 // exp2, log2 and tanh). The loop is built for AVX-512, AVX2 and baseline x86-64, and the best one

@@ -12,7 +12,7 @@ namespace psim {
 void record_crossings(const SimModel& m, const StepContext& ctx, const VehicleTable& veh, VehicleId i, LaneId lane,
                       double from, double to, double v0, double a, DetectorLog& log) {
   const std::size_t n = i.index();
-  const bool speed_model = veh.speed_model[n] != 0;
+  const bool speed_model = veh.update[n] == Update::kSpeed;
   for (const DetectorId d : m.detectors[lane.index()]) {
     const double p = m.net.detectors[d.index()].pos;
     if (!(from <= p && p < to)) continue;
@@ -28,10 +28,8 @@ void record_crossings(const SimModel& m, const StepContext& ctx, const VehicleTa
 
 void detect(const SimModel& m, const StepContext& ctx, const LaneState& lanes, const VehicleTable& veh,
             DetectorLog& log) {
-  for (std::size_t l = 0; l < lanes.order.size(); ++l) {
-    if (m.detectors[l].empty()) continue;
-    const LaneId lane(static_cast<int>(l));
-    for (const VehicleId i : lanes.order[l]) {
+  for (const LaneId lane : m.detector_lanes) {
+    for (const VehicleId i : lanes.order[lane.index()]) {
       const std::size_t n = i.index();
       record_crossings(m, ctx, veh, i, lane, veh.x_prev[n], veh.x[n], veh.v_prev[n], veh.a[n], log);
     }

@@ -1,6 +1,7 @@
 // Phase 6, the one integrator (paper eqs. 1-2; docs/engine.md, step 6), a pass over every
 // vehicle on the lanes: the ballistic update with stop inside the step for acceleration
-// models, SUMO's Euler update for speed-based models (integrate.hpp), and the odometer.
+// models, SUMO's Euler update for speed-based models (integrate.hpp), the odometer and the
+// trip clock (trip_clock.hpp), in one pass so that each vehicle's columns are read once.
 #include "sim/integrate.hpp"
 
 #include <algorithm>
@@ -9,6 +10,7 @@
 
 #include "core/diag.hpp"
 #include "sim/phases.hpp"
+#include "sim/trip_clock.hpp"
 
 namespace psim {
 
@@ -28,15 +30,19 @@ double time_to_cover(double v, double a, double d, double dt, bool speed_model) 
   return std::clamp(tau, 0.0, dt);
 }
 
-void integrate(const SimModel& /*m*/, const StepContext& ctx, const LaneState& lanes, VehicleTable& veh,
-               Counters& counters) {
+void integrate(const SimModel& m, const StepContext& ctx, const LaneState& lanes, VehicleTable& veh,
+               Counters& counters, TeleportData& teleports) {
   const double dt = ctx.dt;
-  for (const auto& order : lanes.order) {
+  const TripClock clock(m, ctx);
+  for (std::size_t l = 0; l < lanes.order.size(); ++l) {
+    const auto& order = lanes.order[l];
+    if (order.empty()) continue;
+    const double v_limit = m.net.lanes[l].speed_limit;
     for (const VehicleId i : order) {
       const std::size_t n = i.index();
       const double v0 = veh.v[n];
       const double a = veh.a[n];
-      const Motion mo = veh.speed_model[n] ? euler_speed_step(v0, a, dt) : ballistic_step(v0, a, dt);
+      const Motion mo = veh.update[n] == Update::kSpeed ? euler_speed_step(v0, a, dt) : ballistic_step(v0, a, dt);
       // a negative speed or a non-finite position stops the run with the vehicle
       if (!(mo.v1 >= 0.0) || !std::isfinite(mo.dx))
         throw InvariantViolation(fmt::format(
@@ -48,6 +54,8 @@ void integrate(const SimModel& /*m*/, const StepContext& ctx, const LaneState& l
       veh.v[n] = mo.v1;
       veh.x[n] = x0 + mo.dx;
       veh.distance[n] += mo.dx;
+      const double v_allowed = std::min(v_limit * veh.speed_factor[n], m.profile[veh.cls[n].index()].v_max);
+      if (clock.tick(veh, n, v0, mo.v1, v_allowed)) stood_too_long(m, ctx, lanes, veh, teleports, i);
     }
     counters.vehicle_updates += static_cast<std::int64_t>(order.size());
   }

@@ -1,4 +1,4 @@
-// The one integrator (SPEC section 1): ballistic update for acceleration models with
+// The one integrator (paper eqs. 1-2; docs/engine.md): ballistic update for acceleration models with
 // stop-inside-the-step, and SUMO's Euler position update for speed-based models.
 #pragma once
 

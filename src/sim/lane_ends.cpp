@@ -1,4 +1,4 @@
-// Phase 9, lane ends: the front vehicles of each lane that passed its end move on along the
+// Phase 8, lane ends: the front vehicles of each lane that passed its end move on along the
 // connection their route takes, or leave the network at the end of their route. Lanes are
 // handled one by one; a vehicle moved onto a later lane is not moved twice because it enters
 // behind that lane's vehicles and its position is lane-local.

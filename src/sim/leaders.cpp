@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "core/diag.hpp"
+#include "core/rng.hpp"
 #include "sim/phases.hpp"
 #include "sim/platoon_steps.hpp"
 #include "sim/situation.hpp"
@@ -38,15 +39,16 @@ void store_leader(const SimModel& m, const StepContext& ctx, VehicleTable& veh, 
   veh.gap[n] = a.gap;
   if (a.gap < -kTolerance) {
     if (m.cfg.on_collision == SimConfig::OnCollision::kStop) collision(m, ctx, veh, i, a.leader, a.gap);
-    if (!veh.overlapping[n]) ++counters.collisions;
-    veh.overlapping[n] = 1;
+    if (veh.contact[n] == Contact::kClear) ++counters.collisions;
+    veh.contact[n] = Contact::kOverlapping;
     a.gap = veh.gap[n] = 0.0;
   } else {
-    veh.overlapping[n] = 0;
+    veh.contact[n] = Contact::kClear;
   }
 }
 
-// A vehicle standing at the line of a stop sign or all-way stop it takes has made its stop there.
+// A lane's front vehicle standing at the line of a stop sign or all-way stop it takes has made
+// its stop there.
 void note_stop(const Road& road, VehicleTable& veh, std::size_t l, VehicleId i) {
   constexpr double kAtLine = 2.0;  // m
   const std::size_t n = i.index();
@@ -68,12 +70,13 @@ void find_leaders(const SimModel& m, const StepContext& ctx, const LaneState& la
   const bool with_platoons = m.cfg.platoons.enabled;
   for (std::size_t l = 0; l < lanes.order.size(); ++l) {
     const auto& order = lanes.order[l];
+    if (order.empty()) continue;
     const double v_limit = m.net.lanes[l].speed_limit;
     const bool yielding = lanes.yield_until[l] > ctx.step;
+    if (m.stop_signs[l] && veh.v[order[0].index()] < 0.1) note_stop(road, veh, l, order[0]);
     for (std::size_t k = 0; k < order.size(); ++k) {
       const VehicleId i = order[k];
       const std::size_t n = i.index();
-      if (k == 0 && veh.v[n] < 0.1) note_stop(road, veh, l, i);
       Road::Ahead ahead = road.nearest_ahead(l, k);
       if (yielding) road.yield_to_merger(l, i, ahead);
       store_leader(m, ctx, veh, counters, i, ahead);
@@ -81,17 +84,21 @@ void find_leaders(const SimModel& m, const StepContext& ctx, const LaneState& la
       ClassId owner;
       const Situation s = situation_for(m, ctx, veh, platoons, i, ahead, v_limit, &owner);
       scratch.batches[owner.index()].push(i, s);
-      veh.speed_model[n] = m.profile[owner.index()].speed_model;
+      veh.update[n] = m.profile[owner.index()].update;
     }
   }
   if (with_platoons) check_platoons(m, veh, platoons);
 }
 
 void accelerate(const SimModel& m, const StepContext& ctx, Scratch& scratch, VehicleTable& veh) {
-  // Every model over its vehicles at once (vectorized), straight into `a`.
+  // Every model over its vehicles at once (vectorized), straight into `a`; a stochastic
+  // (speed-based) model gets each vehicle's draw of this step.
   for (std::size_t c = 0; c < scratch.batches.size(); ++c) {
-    const SituationBatch& b = scratch.batches[c];
-    if (b.size() > 0) accel_batch(m.classes.all()[c].model, ctx.dt, b, veh.a.data());
+    SituationBatch& b = scratch.batches[c];
+    if (b.size() == 0) continue;
+    if (m.profile[c].update == Update::kSpeed)
+      for (std::size_t k = 0; k < b.size(); ++k) b.xi[k] = step_draw(m.cfg.seed, b.vehicle[k].index(), ctx.step);
+    accel_batch(m.classes.all()[c].model, ctx.dt, b, veh.a.data());
   }
   // A NaN or infinite acceleration stops the run with the vehicle and its inputs.
   for (std::size_t c = 0; c < scratch.batches.size(); ++c) {

@@ -23,7 +23,7 @@ SimModel::SimModel(const Network& network, const ClassTable& class_table, SimCon
     p.g_min = k.g_min;
     p.tau = k.tau;
     p.b_max = c.params.count("b_max") ? c.params.at("b_max") : k.b;
-    p.speed_model = kind(c.model) == ModelKind::kNextSpeed ? 1 : 0;
+    p.update = kind(c.model) == ModelKind::kNextSpeed ? Update::kSpeed : Update::kBallistic;
     max_a_max = std::max(max_a_max, p.a_max);
     profile.push_back(p);
   }
@@ -39,21 +39,28 @@ SimModel::SimModel(const Network& network, const ClassTable& class_table, SimCon
   if (const std::string e = check_config(pc); !e.empty()) throw InputError(e);
   info_steps = ctx.steps(pc.info_delay);
 
-  // Per lane: obstacles (pos descending), detectors, and whether it is a junction lane that
-  // merges into a lane with other feeders.
+  // Per lane: obstacles (pos descending), detectors, whether it is a junction lane that
+  // merges into a lane with other feeders, and whether a stop sign or all-way stop ends it.
   obstacles.resize(net.lanes.size());
   detectors.resize(net.lanes.size());
   merging.assign(net.lanes.size(), 0);
+  stop_signs.assign(net.lanes.size(), 0);
   for (std::size_t l = 0; l < net.lanes.size(); ++l) {
     const Lane& lane = net.lanes[l];
     if (net.link(lane.link).internal && !lane.out.empty())
       merging[l] = net.lane(net.connection(lane.out.front()).to).in.size() > 1 ? 1 : 0;
+    for (const ConnectionId c : lane.out) {
+      const Connection& cc = net.connection(c);
+      if (!cc.stop && (cc.state == 's' || cc.state == 'w')) stop_signs[l] = 1;
+    }
   }
   for (std::size_t k = 0; k < net.obstacles.size(); ++k) obstacles[net.obstacles[k].lane.index()].push_back(k);
   for (auto& list : obstacles)
     std::sort(list.begin(), list.end(), [&](std::size_t p, std::size_t q) { return net.obstacles[p].pos > net.obstacles[q].pos; });
   for (std::size_t k = 0; k < net.detectors.size(); ++k)
     detectors[net.detectors[k].lane.index()].push_back(DetectorId(static_cast<int>(k)));
+  for (std::size_t l = 0; l < detectors.size(); ++l)
+    if (!detectors[l].empty()) detector_lanes.push_back(LaneId(static_cast<int>(l)));
 }
 
 }  // namespace psim

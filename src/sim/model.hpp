@@ -12,18 +12,19 @@
 #include "net/network.hpp"
 #include "net/route.hpp"
 #include "sim/config.hpp"
+#include "sim/flags.hpp"
 
 namespace psim {
 
 // Per vehicle class: what the engine needs of its model outside the kernel.
-struct ClassProfile {
+struct alignas(64) ClassProfile {  // one cache line: indexed by a shift
   double v_max = 0.0;   // m/s, desired speed (time loss)
   double a_max = 0.0;   // m/s^2
   double b = 0.0;       // m/s^2, comfortable deceleration (stop decisions)
   double b_max = 0.0;   // m/s^2, emergency deceleration (kinematic safety)
   double g_min = 0.0;   // m, minimal gap (stop lines, walls)
   double tau = 0.0;     // s
-  std::uint8_t speed_model = 0;  // 1: a native speed update (Krauss)
+  Update update = Update::kBallistic;  // kSpeed: a native speed update (Krauss)
 };
 
 struct SimModel {
@@ -37,7 +38,9 @@ struct SimModel {
   // Per lane.
   std::vector<std::vector<std::size_t>> obstacles;  // obstacle indices, pos descending
   std::vector<std::vector<DetectorId>> detectors;
-  std::vector<std::uint8_t> merging;  // 1: a junction lane into a lane with other feeders
+  std::vector<LaneId> detector_lanes;  // the lanes with a detector, ascending
+  std::vector<std::uint8_t> merging;     // 1: a junction lane into a lane with other feeders
+  std::vector<std::uint8_t> stop_signs;  // 1: a connection at its end is a stop sign or all-way stop
 
   std::vector<Route> routes;
   std::vector<RoutePlan> plans;  // per route

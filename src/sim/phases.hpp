@@ -29,22 +29,21 @@ void find_leaders(const SimModel& m, const StepContext& ctx, const LaneState& la
                   VehicleTable& veh, PlatoonData& platoons, Counters& counters, Scratch& scratch);
 // 5. accelerate (leaders.cpp): each model's kernel over its batch, into veh.a; checks finiteness.
 void accelerate(const SimModel& m, const StepContext& ctx, Scratch& scratch, VehicleTable& veh);
-// 6. integrate (integrate.cpp): every vehicle moves by the one integrator; its odometer.
-void integrate(const SimModel& m, const StepContext& ctx, const LaneState& lanes, VehicleTable& veh, Counters& counters);
+// 6. integrate (integrate.cpp): every vehicle moves by the one integrator; its odometer, its
+// trip statistics (time loss, waiting, stops) and the gridlock watch (or teleports due).
+void integrate(const SimModel& m, const StepContext& ctx, const LaneState& lanes, VehicleTable& veh,
+               Counters& counters, TeleportData& teleports);
 // 7. detect (detectors.cpp): the fronts that crossed a detector on their lane this step.
 void detect(const SimModel& m, const StepContext& ctx, const LaneState& lanes, const VehicleTable& veh,
             DetectorLog& detectors);
-// 8. account trips (trips.cpp): time loss, waiting, stops, and the gridlock watch (or teleports due).
-void account_trips(const SimModel& m, const StepContext& ctx, const LaneState& lanes, VehicleTable& veh,
-                   TeleportData& teleports);
-// 9. lane ends (lane_ends.cpp): vehicles past a lane end move on along the connection their
+// 8. lane ends (lane_ends.cpp): vehicles past a lane end move on along the connection their
 // route takes (detectors and platoon crossings on the way), or leave the network.
 void cross_lane_ends(const SimModel& m, const StepContext& ctx, VehicleTable& veh, LaneState& lanes,
                      PlatoonData& platoons, DetectorLog& detectors, std::vector<VehicleId>& arrivals,
                      Counters& counters, Scratch& scratch);
-// 10. stops (stops.cpp): the dwell at scheduled stops.
+// 9. stops (stops.cpp): the dwell at scheduled stops.
 void update_stops(const SimModel& m, const StepContext& ctx, VehicleTable& veh, std::vector<VehicleId>& stopping);
-// 11. teleports (teleport.cpp): the vehicles due leave their lanes.
+// 10. teleports (teleport.cpp): the vehicles due leave their lanes.
 void start_teleports(const SimModel& m, const StepContext& ctx, TeleportData& teleports, VehicleTable& veh,
                      LaneState& lanes, Counters& counters);
 

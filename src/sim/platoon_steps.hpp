@@ -1,6 +1,6 @@
 // The parts of platoon management (sim/platoons.cpp) that run inside other phases: the state
 // machine's step on the leader just found (phase 4), the invariant check after that phase,
-// and the record of a vehicle crossing a stop line (phase 9).
+// and the record of a vehicle crossing a stop line (phase 8).
 #pragma once
 #include "sim/road.hpp"
 

@@ -36,7 +36,7 @@ double wall_on(const SimModel& m, const VehicleTable& veh, VehicleId i, LaneId l
 double Road::brake_distance(VehicleId i) const {
   const std::size_t n = i.index();
   const double v = veh.v[n], b = m.profile[veh.cls[n].index()].b;
-  if (!veh.speed_model[n]) return v * v / (2.0 * b);
+  if (veh.update[n] == Update::kBallistic) return v * v / (2.0 * b);
   // a speed model (Krauss) moves v(t + dt) dt per step: braking by b dt a step covers less
   const double dt = ctx.dt, bb = b * dt, k = std::floor(v / bb);
   return dt * (k * v - bb * k * (k + 1.0) / 2.0);

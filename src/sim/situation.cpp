@@ -14,7 +14,7 @@ void leader_info(const SimModel& m, const StepContext& ctx, const VehicleTable& 
 
 double accel_behind(const Road& road, const PlatoonData& platoons, VehicleId i, const Road::Ahead& a, double v_limit) {
   ClassId owner;
-  const Situation s = situation_for(road.m, road.ctx, road.veh, platoons, i, a, v_limit, &owner, false);
+  const Situation s = situation_for(road.m, road.ctx, road.veh, platoons, i, a, v_limit, &owner);
   return accel(road.m.classes[owner].model, s);
 }
 

@@ -5,7 +5,6 @@
 #pragma once
 #include <algorithm>
 
-#include "core/rng.hpp"
 #include "sim/road.hpp"
 
 namespace psim {
@@ -18,12 +17,12 @@ void leader_info(const SimModel& m, const StepContext& ctx, const VehicleTable& 
                  std::size_t n, double* a, Intent* intent);
 
 // The situation of vehicle i behind `a` on a lane with speed limit v_limit, and in `owner`
-// the class whose model it uses. `draw`: with the step's random draw of a stochastic model;
-// without it the lane-change decisions compare the accelerations drivers intend.
-// Inline: it runs for every vehicle in every step.
+// the class whose model it uses; without the random draw of a stochastic model (accelerate
+// adds the step's draw, so that the lane-change decisions compare the accelerations drivers
+// intend). Inline: it runs for every vehicle in every step.
 inline Situation situation_for(const SimModel& m, const StepContext& ctx, const VehicleTable& veh,
                                const PlatoonData& platoons, VehicleId i, const Road::Ahead& ahead, double v_limit,
-                               ClassId* owner, bool draw = true) {
+                               ClassId* owner) {
   const std::size_t n = i.index();
   const VehicleId lead = ahead.leader;
   const bool in_platoons = m.cfg.platoons.enabled && veh.plat_id[n] >= 0;
@@ -48,7 +47,6 @@ inline Situation situation_for(const SimModel& m, const StepContext& ctx, const 
   s.v_limit = v_limit * veh.speed_factor[n];
   s.dt = ctx.dt;
   s.has_leader = ahead.gap != Road::kNoGap;
-  if (draw && m.profile[owner->index()].speed_model) s.xi = step_draw(m.cfg.seed, n, ctx.step);
   return s;
 }
 

@@ -10,13 +10,13 @@
 //   5. accelerate   every kernel from the state at t into `a` (synchronous update: nothing moves
 //                   before every vehicle has its acceleration); each model's kernel runs over
 //                   its vehicles in one vectorized loop (accel_batch.cpp)
-//   6. integrate    all vehicles move at once (the one integrator)
+//   6. integrate    all vehicles move at once (the one integrator); in the same pass their
+//                   trip statistics and the gridlock watch (or teleports due)
 //   7. detect       detector crossings on the vehicles' lanes
-//   8. trips        trip statistics and the gridlock watch (or teleports due)
-//   9. lane ends    moves across connections at lane ends, detectors on the lanes entered; exits
-//  10. stops        the dwell of vehicles at their scheduled stops
-//  11. teleports    vehicles due leave their lanes
-//  12. ++step       t = step * dt is computed, never accumulated
+//   8. lane ends    moves across connections at lane ends, detectors on the lanes entered; exits
+//   9. stops        the dwell of vehicles at their scheduled stops
+//  10. teleports    vehicles due leave their lanes
+//  11. ++step       t = step * dt is computed, never accumulated
 // Invariants are checked on the way: a negative gap (phase 4, and after the last step), a NaN
 // or infinite acceleration (phase 5), a negative speed or non-finite position (phase 6).
 #include "sim/engine.hpp"
@@ -40,9 +40,8 @@ void Engine::step() {
   if (m.cfg.platoons.enabled) manage_platoons(m, ctx, d.veh, d.platoons);
   find_leaders(m, ctx, d.lanes, d.signals, d.veh, d.platoons, d.counters, d.scratch);
   accelerate(m, ctx, d.scratch, d.veh);
-  integrate(m, ctx, d.lanes, d.veh, d.counters);
+  integrate(m, ctx, d.lanes, d.veh, d.counters, d.teleports);
   detect(m, ctx, d.lanes, d.veh, d.detectors);
-  account_trips(m, ctx, d.lanes, d.veh, d.teleports);
   cross_lane_ends(m, ctx, d.veh, d.lanes, d.platoons, d.detectors, d.arrivals, d.counters, d.scratch);
   if (!d.stopping.empty()) update_stops(m, ctx, d.veh, d.stopping);
   if (!d.teleports.due.empty()) start_teleports(m, ctx, d.teleports, d.veh, d.lanes, d.counters);

@@ -1,12 +1,10 @@
-// Phase 8, trip statistics as SUMO's tripinfo defines them (time loss against the allowed
-// speed, waiting time and stops below 0.1 m/s; time at a scheduled stop is stopTime, not
-// waiting or lost), and the gridlock watch: a vehicle standing for gridlock_time stops the
-// run as gridlock, or, under SimConfig::teleport, is due to be teleported (teleport.cpp).
+// The trip clock's gridlock watch (trip_clock.hpp): a vehicle standing for gridlock_time stops
+// the run as gridlock, or, under SimConfig::teleport, is due to be teleported (teleport.cpp).
 #include <algorithm>
 #include <fmt/format.h>
 
 #include "sim/engine.hpp"
-#include "sim/phases.hpp"
+#include "sim/trip_clock.hpp"
 
 namespace psim {
 
@@ -27,35 +25,14 @@ namespace {
 
 }  // namespace
 
-void account_trips(const SimModel& m, const StepContext& ctx, const LaneState& lanes, VehicleTable& veh,
-                   TeleportData& teleports) {
-  const double dt = ctx.dt;
-  constexpr double kStopped = 0.1;  // m/s, SUMO's "waiting" speed
-  const auto gridlock_steps = static_cast<std::int32_t>(std::min(m.cfg.gridlock_time / dt, 2e9));
-  for (std::size_t l = 0; l < lanes.order.size(); ++l) {
-    const double v_limit = m.net.lanes[l].speed_limit;
-    for (const VehicleId i : lanes.order[l]) {
-      const std::size_t n = i.index();
-      if (veh.stop_until[n] >= 0) {
-        veh.stop_time[n] += dt;
-        continue;
-      }
-      const double v1 = veh.v[n];
-      const double v_allowed = std::min(v_limit * veh.speed_factor[n], m.profile[veh.cls[n].index()].v_max);
-      veh.time_loss[n] += dt * std::max(0.0, 1.0 - v1 / v_allowed);
-      if (v1 < kStopped) {
-        veh.waiting[n] += dt;
-        if (veh.v_prev[n] >= kStopped) ++veh.stops[n];
-        if (++veh.standing[n] > gridlock_steps) {
-          if (!m.cfg.teleport) gridlock(m, ctx, lanes, veh, i);
-          veh.standing[n] = 0;
-          teleports.due.push_back(i);
-        }
-      } else {
-        veh.standing[n] = 0;
-      }
-    }
-  }
+TripClock::TripClock(const SimModel& m, const StepContext& ctx)
+    : dt(ctx.dt), gridlock_steps(static_cast<std::int32_t>(std::min(m.cfg.gridlock_time / ctx.dt, 2e9))) {}
+
+void stood_too_long(const SimModel& m, const StepContext& ctx, const LaneState& lanes, VehicleTable& veh,
+                    TeleportData& teleports, VehicleId i) {
+  if (!m.cfg.teleport) gridlock(m, ctx, lanes, veh, i);
+  veh.standing[i.index()] = 0;
+  teleports.due.push_back(i);
 }
 
 }  // namespace psim

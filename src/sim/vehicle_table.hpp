@@ -9,6 +9,7 @@
 
 #include "core/ids.hpp"
 #include "core/time.hpp"
+#include "sim/flags.hpp"
 #include "sim/platoons.hpp"
 
 namespace psim {
@@ -34,7 +35,7 @@ struct VehicleTable {
   std::vector<double> length;  // m
   std::vector<LaneId> lane;
   std::vector<ClassId> cls;
-  std::vector<std::uint8_t> speed_model;  // 1: the model used this step is speed-based (Krauss)
+  std::vector<Update> update;  // kSpeed: the model used this step is speed-based (Krauss)
 
   // The nearest thing ahead, found at the start of each step from the state at t. The
   // leader's speed and acceleration are read from its own columns (0 for obstacles).
@@ -50,7 +51,7 @@ struct VehicleTable {
                              // (a lane change is due), inf otherwise
   std::vector<double> speed_factor;  // its desired speed is this times the speed limit (SUMO's speedFactor)
 
-  // Trip record and the gridlock watch (sim/trips.cpp).
+  // Trip record and the gridlock watch (sim/trip_clock.hpp).
   std::vector<std::uint8_t> active;  // 0 once the vehicle has left the network (or while teleporting)
   std::vector<std::int32_t> trip;    // demand index (same across scenario variants), -1: none
   std::vector<Step> planned_depart;  // the departure step asked for
@@ -64,7 +65,7 @@ struct VehicleTable {
   std::vector<double> waiting;       // s with v < 0.1 m/s (SUMO's waitingTime)
   std::vector<std::int32_t> stops;   // times the speed fell below 0.1 m/s
   std::vector<std::int32_t> standing;     // consecutive steps below 0.1 m/s (gridlock watch)
-  std::vector<std::uint8_t> overlapping;  // 1 while it overlaps its leader (collisions counted, SUMO runs)
+  std::vector<Contact> contact;  // kOverlapping while it overlaps its leader (collisions counted, SUMO runs)
   std::vector<ConnectionId> stopped_at;   // the stop-sign or all-way-stop connection it has stopped at
 
   // Lane changing (sim/lane_change.cpp).
@@ -101,7 +102,7 @@ struct VehicleTable {
     length.push_back(len);
     lane.push_back(l);
     cls.push_back(c);
-    speed_model.push_back(0);
+    update.push_back(Update::kBallistic);
     leader.push_back(VehicleId());
     gap.push_back(kInf);
     route.push_back(RouteId());
@@ -124,7 +125,7 @@ struct VehicleTable {
     waiting.push_back(0.0);
     stops.push_back(0);
     standing.push_back(0);
-    overlapping.push_back(0);
+    contact.push_back(Contact::kClear);
     stopped_at.push_back(ConnectionId());
     last_lane_change.push_back(-1);
     next_lane_change_check.push_back(now);
