@@ -32,7 +32,7 @@ int run(const SweepCmdOptions& o) {
     ro.progress = !o.quiet;
     const SweepOutcome r = run_sweep(plan, o.out, ro, *comm);
     if (comm->rank() == 0)
-      std::cout << fmt::format("{}: {} runs ({} now, {} resumed) in {:.2f} s on {} rank(s); wrote {}/{{runs.csv,summary.csv,summary.json}}\n",
+      std::cout << fmt::format("{}: {} runs ({} now, {} resumed) in {:.2f} s on {} rank(s); wrote {}/{{runs.csv,summary.csv,summary_metrics.csv,summary.json}}\n",
                                plan.spec.name, r.runs_total, r.runs_now, r.runs_resumed, r.wall_s, comm->size(), o.out);
     return 0;
   } catch (const InputError&) {
