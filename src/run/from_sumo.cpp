@@ -106,8 +106,11 @@ ClassTable make_classes(const SumoScenario& s, const std::vector<char>& used, co
   for (std::size_t k = 0; k < d.types.size(); ++k) {
     const SumoVType& t = d.types[k];
     auto error = [&](int line, std::string msg, std::string hint = "") { sink.error({t.file, line, 0, std::move(msg), std::move(hint)}); };
-    if (std::find(ours.begin(), ours.end(), t.id) != ours.end()) {
-      error(t.line, fmt::format("vType '{}' has the name of a platoonsim class; rename the vType", t.id));
+    // a vType may have a platoonsim class's id only if it is that class (as export-sumo writes it)
+    const bool is_ours = std::find(ours.begin(), ours.end(), t.id) != ours.end();
+    if (is_ours && t.platoonsim_class != t.id) {
+      error(t.line, fmt::format("vType '{}' has the name of a platoonsim class", t.id),
+            fmt::format("rename the vType, or make it that class: <param key=\"platoonsim.class\" value=\"{}\"/>", t.id));
       continue;
     }
     VehicleClassSpec spec;
@@ -133,7 +136,8 @@ ClassTable make_classes(const SumoScenario& s, const std::vector<char>& used, co
       else warnings.warn("vType model " + t.sumo_model, {t.file, t.model_line, 0, msg + "; no vehicle uses it", ""});
       continue;
     }
-    spec.name = spec.letter = t.id;
+    spec.name = t.id;
+    if (!is_ours) spec.letter = t.id;
     spec.length = t.length;
     try {  // checked beside the platoonsim classes, which its standalone class may be
       std::vector<VehicleClassSpec> with = opt.platoonsim;
@@ -147,7 +151,10 @@ ClassTable make_classes(const SumoScenario& s, const std::vector<char>& used, co
     specs.push_back(std::move(spec));
   }
   sink.throw_if_any();
-  for (const VehicleClassSpec& p : opt.platoonsim) specs.push_back(p);
+  // the platoonsim classes, but for those a vType of the same id already is
+  for (const VehicleClassSpec& p : opt.platoonsim)
+    if (std::none_of(specs.begin(), specs.end(), [&](const VehicleClassSpec& q) { return q.name == p.name; }))
+      specs.push_back(p);
   return build_class_table(specs, opt.preset);
 }
 

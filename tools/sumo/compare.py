@@ -67,8 +67,8 @@ def main():
                          "--no-step-log", "--duration-log.statistics"], out / "sumo/log.txt")
     walls["platoonsim"] = run([ps, "run", a.scenario, "--share", str(a.share), "--no-trajectories", "--out",
                                out / "platoonsim"] + cls, out / "platoonsim.log")
-    walls["platoonsim_on_sumo_net"] = run([ps, "run", out / "run.sumocfg", "--out", out / "platoonsim_on_sumo_net"],
-                                          out / "platoonsim_on_sumo_net.log")
+    walls["platoonsim_on_sumo_net"] = run([ps, "run", out / "run.sumocfg", "--out", out / "platoonsim_on_sumo_net"]
+                                          + cls, out / "platoonsim_on_sumo_net.log")
     trips = {k: tripinfos(out / k / "tripinfo.xml") for k in walls}
     ref = trips["sumo"]
     rows = []

@@ -77,6 +77,10 @@ std::vector<std::string> add_vtype(pugi::xml_node routes, const ClassTable& clas
   set(t, "length", num(c.length));
   set(t, "speedFactor", "1");
   set(t, "speedDev", "0");
+  // platoonsim reads the vType back as this class (SUMO ignores the parameter)
+  pugi::xml_node param = t.append_child("param");
+  set(param, "key", "platoonsim.class");
+  set(param, "value", c.name);
   return notes;
 }
 

@@ -179,6 +179,28 @@ TEST(SumoScenario, VTypesNamePlatoonsimClassesAndModels) {
   EXPECT_DOUBLE_EQ(iidm.params.at("v_max"), 30.0);  // its maxSpeed
 }
 
+// A vType with a platoonsim class's id is that class if its platoonsim.class names it (as
+// export-sumo writes it: the class, not a second one of the same name) and an error otherwise.
+TEST(SumoScenario, AVTypeWithAClassNameIsThatClassOrAnError) {
+  const fs::path same = edited_copy("self_named", "tiny.rou.xml", "<vType id=\"car\"", "<vType id=\"cacc\"");
+  std::string rou = slurp(same.parent_path() / "tiny.rou.xml");
+  for (std::size_t p = rou.find("\"car\""); p != std::string::npos; p = rou.find("\"car\"", p)) rou.replace(p, 5, "\"cacc\"");
+  std::ofstream(same.parent_path() / "tiny.rou.xml") << rou;
+  EXPECT_NE(load_error(same).find("vType 'cacc' has the name of a platoonsim class"), std::string::npos) << load_error(same);
+  const auto p = rou.find("speedDev=\"0\"/>");
+  ASSERT_NE(p, std::string::npos);
+  rou.replace(p, 14, "speedDev=\"0\"><param key=\"platoonsim.class\" value=\"cacc\"/></vType>");
+  std::ofstream(same.parent_path() / "tiny.rou.xml") << rou;
+  const Scenario s = sumo_scenario(read_sumo_scenario(same.string()));
+  int named = 0;
+  for (const VehicleClass& c : s.classes.all()) named += c.name == "cacc";
+  EXPECT_EQ(named, 1);
+  const VehicleClass& cacc = s.classes[s.classes.find("cacc")];
+  EXPECT_EQ(cacc.model_name, "cacc");
+  EXPECT_EQ(cacc.letter, "C");
+  EXPECT_EQ(run_scenario(s, {}).arrived, 11u);
+}
+
 TEST(SumoScenario, FcdRecordsPositionsOnTheLaneShapes) {
   const SumoScenario s = read_sumo_scenario((kData / "tiny.sumocfg").string());
   std::ostringstream fcd;
