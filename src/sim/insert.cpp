@@ -25,15 +25,22 @@ void insert_sorted(LaneState& lanes, const VehicleTable& veh, LaneId lane, Vehic
     std::swap(order[k - 1], order[k]);
 }
 
+void lead_own_platoon(const SimModel& m, const StepContext& ctx, VehicleTable& veh, PlatoonData& platoons,
+                      VehicleId i) {
+  const std::size_t n = i.index();
+  if (!m.classes[veh.cls[n]].cooperative || !m.cfg.platoons.enabled) return;
+  veh.plat_id[n] = static_cast<std::int32_t>(platoons.platoons.size());
+  veh.plat_state[n] = PlatoonState::kStandalone;
+  veh.plat_since[n] = ctx.step;
+  platoons.live.push_back(veh.plat_id[n]);
+  platoons.platoons.push_back({{i}});
+}
+
 VehicleId place_vehicle(const SimModel& m, const StepContext& ctx, VehicleTable& veh, LaneState& lanes,
                         PlatoonData& platoons, ClassId cls, LaneId lane, double x, double v, RouteId route) {
   const VehicleId id = veh.push(cls, lane, x, v, m.classes[cls].length, ctx.step);
   veh.route[id.index()] = route;
-  if (m.classes[cls].cooperative && m.cfg.platoons.enabled) {
-    veh.plat_id[id.index()] = static_cast<std::int32_t>(platoons.platoons.size());
-    platoons.live.push_back(static_cast<std::int32_t>(platoons.platoons.size()));
-    platoons.platoons.push_back({{id}});
-  }
+  lead_own_platoon(m, ctx, veh, platoons, id);
   veh.next_lane_change_check[id.index()] = ctx.step + id.value % m.lc_every;
   veh.wall[id.index()] = wall_on(m, veh, id, lane);
   insert_sorted(lanes, veh, lane, id);

@@ -42,13 +42,16 @@ void integrate(const SimModel& m, const StepContext& ctx, const LaneState& lanes
       const std::size_t n = i.index();
       const double v0 = veh.v[n];
       const double a = veh.a[n];
-      const Motion mo = veh.update[n] == Update::kSpeed ? euler_speed_step(v0, a, dt) : ballistic_step(v0, a, dt);
+      Motion mo = veh.update[n] == Update::kSpeed ? euler_speed_step(v0, a, dt) : ballistic_step(v0, a, dt);
       // a negative speed or a non-finite position stops the run with the vehicle
       if (!(mo.v1 >= 0.0) || !std::isfinite(mo.dx))
         throw InvariantViolation(fmt::format(
             "invalid motion at step {} (t = {:.2f} s): vehicle {} with v = {}, a = {} gives v' = {}, dx = {}",
             ctx.step, ctx.t(), i.value, v0, a, mo.v1, mo.dx));
       const double x0 = veh.x[n];
+      // a line that holds it (red, yield, wait point) is not passed in this step: the kernel
+      // stops at it, and what the discrete step overshoots ends at the line
+      if (x0 + mo.dx > veh.hold[n]) mo = {0.0, std::max(0.0, veh.hold[n] - x0)};
       veh.x_prev[n] = x0;
       veh.v_prev[n] = v0;
       veh.v[n] = mo.v1;

@@ -80,6 +80,7 @@ void find_leaders(const SimModel& m, const StepContext& ctx, const LaneState& la
       Road::Ahead ahead = road.nearest_ahead(l, k);
       if (yielding) road.yield_to_merger(l, i, ahead);
       store_leader(m, ctx, veh, counters, i, ahead);
+      veh.hold[n] = veh.x[n] + ahead.line;
       if (with_platoons && veh.plat_id[n] >= 0) platoon_step(road, veh, platoons, i, ahead);
       ClassId owner;
       const Situation s = situation_for(m, ctx, veh, platoons, i, ahead, v_limit, &owner);

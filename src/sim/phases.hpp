@@ -15,7 +15,7 @@ void insert_departures(const SimModel& m, const StepContext& ctx, InsertionQueue
                        LaneState& lanes, PlatoonData& platoons, std::vector<VehicleId>& stopping, Counters& counters);
 // 1b. teleporting vehicles (teleport.cpp) that find room ahead on their route re-enter, or arrive.
 void continue_teleports(const SimModel& m, const StepContext& ctx, TeleportData& teleports, VehicleTable& veh,
-                        LaneState& lanes, std::vector<VehicleId>& arrivals);
+                        LaneState& lanes, PlatoonData& platoons, std::vector<VehicleId>& arrivals);
 // 2. signals (step.cpp): every program's state at t.
 void update_signals(const Network& net, const StepContext& ctx, SignalState& signals);
 // 3. lane changes (lane_change.cpp): mandatory and MOBIL, one at a time in lane order.
@@ -43,11 +43,15 @@ void cross_lane_ends(const SimModel& m, const StepContext& ctx, VehicleTable& ve
                      Counters& counters, Scratch& scratch);
 // 9. stops (stops.cpp): the dwell at scheduled stops.
 void update_stops(const SimModel& m, const StepContext& ctx, VehicleTable& veh, std::vector<VehicleId>& stopping);
-// 10. teleports (teleport.cpp): the vehicles due leave their lanes.
+// 10. teleports (teleport.cpp): the vehicles due leave their lanes (and their platoons).
 void start_teleports(const SimModel& m, const StepContext& ctx, TeleportData& teleports, VehicleTable& veh,
-                     LaneState& lanes, Counters& counters);
+                     LaneState& lanes, PlatoonData& platoons, Counters& counters);
 
 // Shared by phases.
+// Vehicle i, if cooperative and platoons are on, becomes the standalone leader of a new
+// platoon of one (insert.cpp; on insertion, and on re-entry after a teleport).
+void lead_own_platoon(const SimModel& m, const StepContext& ctx, VehicleTable& veh, PlatoonData& platoons,
+                      VehicleId i);
 // Puts a vehicle of class c on `lane` at x with speed v now (insert.cpp; no checks), as the
 // leader of a platoon of one when it is cooperative and platoons are on.
 VehicleId place_vehicle(const SimModel& m, const StepContext& ctx, VehicleTable& veh, LaneState& lanes,

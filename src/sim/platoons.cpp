@@ -76,6 +76,17 @@ void record_leader_info(const SimModel& m, const StepContext& ctx, VehicleTable&
 
 }  // namespace
 
+void leave_platoon(const StepContext& ctx, VehicleTable& veh, PlatoonData& pd, VehicleId i, const char* cause) {
+  const std::size_t n = i.index();
+  if (veh.plat_id[n] < 0) return;
+  if (pd.platoons[static_cast<std::size_t>(veh.plat_id[n])].members.front() != i)
+    split_platoon(ctx, veh, pd, i, cause);  // i now heads the vehicles behind it
+  const auto& members = pd.platoons[static_cast<std::size_t>(veh.plat_id[n])].members;
+  if (members.size() > 1) split_platoon(ctx, veh, pd, members[1], cause);  // they go on without it
+  veh.plat_state[n] = PlatoonState::kStandalone;
+  veh.plat_since[n] = ctx.step;
+}
+
 void manage_platoons(const SimModel& m, const StepContext& ctx, VehicleTable& veh, PlatoonData& pd) {
   // members that left the network end their platoon there ("arrival")
   // only the platoons that still have members are visited (in the order they were made)

@@ -33,9 +33,9 @@ double wall_on(const SimModel& m, const VehicleTable& veh, VehicleId i, LaneId l
   return c.valid() || leaves ? Road::kNoGap : m.net.lane(l).length;
 }
 
-double Road::brake_distance(VehicleId i) const {
+double Road::brake_distance(VehicleId i, double b) const {
   const std::size_t n = i.index();
-  const double v = veh.v[n], b = m.profile[veh.cls[n].index()].b;
+  const double v = veh.v[n];
   if (veh.update[n] == Update::kBallistic) return v * v / (2.0 * b);
   // a speed model (Krauss) moves v(t + dt) dt per step: braking by b dt a step covers less
   const double dt = ctx.dt, bb = b * dt, k = std::floor(v / bb);
@@ -46,8 +46,15 @@ bool Road::stop_line_blocks(const Connection& c, VehicleId i, double dist_to_lin
   const bool can_stop = brake_distance(i) <= dist_to_line;
   if (c.stop) {
     const char s = signals.at(c.stop->signal, c.stop->link_index);
-    // yellow: stop if the line can be reached at the comfortable deceleration b, else go
-    if (is_stop_state(s)) return s != 'y' || can_stop;
+    // yellow: stop if the line can be reached at the comfortable deceleration b, else go;
+    // red: stop unless not even the emergency deceleration b_max can, allowing for what one
+    // discrete step of braking misses (b_max dt^2; the line is then held, sim/integrate.cpp):
+    // past that point of no return it goes on rather than stop inside the junction
+    if (s == 'y') return can_stop;
+    if (is_stop_state(s)) {
+      const double b_max = m.profile[veh.cls[i.index()].index()].b_max;
+      return can_stop || brake_distance(i, b_max) <= dist_to_line + b_max * ctx.dt * ctx.dt;
+    }
   }
   if (!can_stop) return false;
   // a stop sign or an all-way stop: stop at the line first (sim/right_of_way.cpp)
@@ -145,7 +152,7 @@ Road::Ahead Road::leader_beyond(LaneId lane_id, VehicleId i, double dist_to_end)
     // before the wait point of its movement inside the junction
     const Connection& outer = m.net.connection(here.in.front());
     const double to_wait = outer.wait - (here.length - dist_to_end);
-    if (wait_point_blocks(outer, i, to_wait)) return {VehicleId(), to_wait + g_min};
+    if (wait_point_blocks(outer, i, to_wait)) return {VehicleId(), to_wait + g_min, to_wait};
   }
   if (m.net.link(here.link).internal) {
     merge_leader(lane_id, i, dist_to_end - m.net.lane(lane_id).length, merging.gap, merging.leader);
@@ -156,7 +163,7 @@ Road::Ahead Road::leader_beyond(LaneId lane_id, VehicleId i, double dist_to_end)
   // along i's path is then negative, and i waits before the nearest merge point instead.
   double merge_at = -1.0;  // distance to the end of the first merging junction lane, < 0: none yet
   auto before_merge = [&](Ahead a) {
-    if (a.gap < 0.0 && merge_at >= 0.0) a = {VehicleId(), merge_at};
+    if (a.gap < 0.0 && merge_at >= 0.0) a = {VehicleId(), merge_at, a.line};
     return a;
   };
   for (int hops = 0; hops < 64; ++hops) {
@@ -178,12 +185,12 @@ Road::Ahead Road::leader_beyond(LaneId lane_id, VehicleId i, double dist_to_end)
       if (other != cid) tail_beyond(m.net.connection(other), i, offset, diverging);
     diverging = before_merge(diverging);
     if (stop_line_blocks(c, i, offset)) {
-      Ahead a{VehicleId(), std::min(offset + g_min, diverging.gap)};
+      Ahead a{VehicleId(), std::min(offset + g_min, diverging.gap), offset};
       tail_beyond(c, i, offset, a);
       return before_merge(a);
     }
     if (c.wait >= 0.0 && wait_point_blocks(c, i, offset + c.wait)) {
-      Ahead a{VehicleId(), std::min(offset + c.wait + g_min, diverging.gap)};
+      Ahead a{VehicleId(), std::min(offset + c.wait + g_min, diverging.gap), offset + c.wait};
       tail_beyond(c, i, offset, a);
       return before_merge(a);
     }
@@ -231,7 +238,7 @@ void Road::yield_to_merger(std::size_t l, VehicleId i, Ahead& a) const {
   if (!(d > 0.0) || !(d < a.gap)) return;
   // only who can stop there at its comfortable deceleration makes room
   if (veh.v[n] * veh.v[n] > 2.0 * p.b * d) return;
-  a = {VehicleId(), d};
+  a = {VehicleId(), d, a.line};
 }
 
 }  // namespace psim

@@ -30,6 +30,8 @@ struct Road {
   struct Ahead {
     VehicleId leader;     // invalid: an obstacle, a holding stop line, or nothing
     double gap = kNoGap;  // m; kNoGap: free road within the look-ahead
+    double line = kNoGap; // m from its front to a line that holds it (it may not pass it this
+                          // step, whatever is nearer); kNoGap: none
   };
 
   // Of the k-th vehicle (front first) of lane l.
@@ -48,7 +50,7 @@ struct Road {
       const double v_l = veh.v[a.leader.index()];
       if (g > a.gap + v_l * v_l / (2.0 * p.b)) return;
     }
-    a = {VehicleId(), g};
+    a = {VehicleId(), g, a.line};
   }
   double wall_on(VehicleId i, LaneId l) const { return psim::wall_on(m, veh, i, l); }
   ConnectionId next_connection(VehicleId i, LaneId lane, std::int32_t pos, bool* leaves) const {
@@ -59,8 +61,10 @@ struct Road {
   bool stop_line_blocks(const Connection& c, VehicleId i, double dist_to_line) const;
   // Whether a stop line that holds i is the nearest thing ahead of it on its way.
   bool held_by_signal(VehicleId i) const;
-  // How far i travels braking at its comfortable b from now (the Euler sum for speed models).
-  double brake_distance(VehicleId i) const;
+  // How far i travels braking at `decel` from now (the Euler sum for speed models); by
+  // default at its comfortable b.
+  double brake_distance(VehicleId i, double decel) const;
+  double brake_distance(VehicleId i) const { return brake_distance(i, m.profile[veh.cls[i.index()].index()].b); }
 
   // Right of way (sim/right_of_way.cpp): whether c is a minor movement now; whether i, `dist`
   // before the point where it waits (the stop line, or c.wait inside the junction), must wait

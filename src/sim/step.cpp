@@ -34,7 +34,7 @@ void Engine::step() {
   SimData& d = data_;
   const StepContext& ctx = d.ctx;
   insert_departures(m, ctx, d.queue, d.veh, d.lanes, d.platoons, d.stopping, d.counters);
-  if (!d.teleports.under_way.empty()) continue_teleports(m, ctx, d.teleports, d.veh, d.lanes, d.arrivals);
+  if (!d.teleports.under_way.empty()) continue_teleports(m, ctx, d.teleports, d.veh, d.lanes, d.platoons, d.arrivals);
   update_signals(m.net, ctx, d.signals);
   change_lanes(m, ctx, d.signals, d.platoons, d.veh, d.lanes, d.counters, d.scratch);
   if (m.cfg.platoons.enabled) manage_platoons(m, ctx, d.veh, d.platoons);
@@ -44,7 +44,7 @@ void Engine::step() {
   detect(m, ctx, d.lanes, d.veh, d.detectors);
   cross_lane_ends(m, ctx, d.veh, d.lanes, d.platoons, d.detectors, d.arrivals, d.counters, d.scratch);
   if (!d.stopping.empty()) update_stops(m, ctx, d.veh, d.stopping);
-  if (!d.teleports.due.empty()) start_teleports(m, ctx, d.teleports, d.veh, d.lanes, d.counters);
+  if (!d.teleports.due.empty()) start_teleports(m, ctx, d.teleports, d.veh, d.lanes, d.platoons, d.counters);
   ++d.ctx.step;
 }
 

@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "sim/phases.hpp"
+#include "sim/platoon_steps.hpp"
 #include "sim/road.hpp"
 
 namespace psim {
@@ -20,9 +21,10 @@ Step drive_steps(const Network& net, LinkId link, double dt) {
 }  // namespace
 
 void start_teleports(const SimModel& m, const StepContext& ctx, TeleportData& tp, VehicleTable& veh, LaneState& lanes,
-                     Counters& counters) {
+                     PlatoonData& platoons, Counters& counters) {
   for (const VehicleId i : tp.due) {
     const std::size_t n = i.index();
+    if (m.cfg.platoons.enabled) leave_platoon(ctx, veh, platoons, i, "teleport");
     auto& order = lanes.order[veh.lane[n].index()];
     order.erase(std::find(order.begin(), order.end(), i));
     veh.active[n] = 0;  // off the lanes until it re-enters
@@ -41,7 +43,7 @@ void start_teleports(const SimModel& m, const StepContext& ctx, TeleportData& tp
 }
 
 void continue_teleports(const SimModel& m, const StepContext& ctx, TeleportData& tp, VehicleTable& veh,
-                        LaneState& lanes, std::vector<VehicleId>& arrivals) {
+                        LaneState& lanes, PlatoonData& platoons, std::vector<VehicleId>& arrivals) {
   std::size_t kept = 0;
   for (Teleport t : tp.under_way) {
     const std::size_t n = t.vehicle.index();
@@ -77,6 +79,7 @@ void continue_teleports(const SimModel& m, const StepContext& ctx, TeleportData&
       veh.active[n] = 1;
       veh.wall[n] = wall_on(m, veh, t.vehicle, best);
       insert_sorted(lanes, veh, best, t.vehicle);
+      lead_own_platoon(m, ctx, veh, platoons, t.vehicle);  // its old platoon went on without it
       continue;
     }
     // no room: once the time to drive this link has passed, it tries the next one

@@ -49,6 +49,8 @@ struct VehicleTable {
                                         // last one before the junction lane it is on)
   std::vector<double> wall;  // m, lane-local end of the lane when the route leaves it there
                              // (a lane change is due), inf otherwise
+  std::vector<double> hold;  // m, lane-local position of the line that holds it this step (a red
+                             // or yield line, a wait point; set with its leader), inf: none
   std::vector<double> speed_factor;  // its desired speed is this times the speed limit (SUMO's speedFactor)
 
   // Trip record and the gridlock watch (sim/trip_clock.hpp).
@@ -108,6 +110,7 @@ struct VehicleTable {
     route.push_back(RouteId());
     route_pos.push_back(0);
     wall.push_back(kInf);
+    hold.push_back(kInf);
     speed_factor.push_back(1.0);
     active.push_back(1);
     trip.push_back(-1);
