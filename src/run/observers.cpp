@@ -40,6 +40,18 @@ void TripObserver::finish(const Engine& e, RunResult& r) {
     r.trips.push_back(std::move(t));
   }
   std::sort(r.trips.begin(), r.trips.end(), [](const TripRecord& a, const TripRecord& b) { return a.trip < b.trip; });
+  // the collisions, their vehicles by input id (the trip number for generated trips)
+  auto name = [&](VehicleId i) {
+    if (!i.valid()) return std::string();
+    const std::int32_t trip = vt.trip[i.index()];
+    if (trip < 0) return std::to_string(i.value);
+    const std::string& id = s_.vehicles[static_cast<std::size_t>(trip)].id;
+    return id.empty() ? std::to_string(trip) : id;
+  };
+  for (const CollisionEvent& c : e.collision_events())
+    r.collision_records.push_back({c.t, name(c.vehicle), name(c.leader), net.lane(c.lane).id,
+                                   c.leader_lane.valid() ? net.lane(c.leader_lane).id : std::string(), c.gap, c.v,
+                                   c.v_leader, c.cause});
 }
 
 void CountObserver::after_step(const Engine& e) { peak_ = std::max(peak_, e.in_network()); }

@@ -92,6 +92,20 @@ struct TeleportData {
   std::vector<VehicleId> due;  // this step's, from the gridlock watch
 };
 
+// A vehicle found overlapping what is ahead of it (counted under OnCollision::kCount), with
+// what moved it there: "insertion" (one of the two entered in this step or the last),
+// "lane_change" (one of them changed lanes in this step or the last), "junction" (the leader
+// is on another lane: beyond the lane end, or merging), or "following" (motion on one lane).
+struct CollisionEvent {
+  Step step;
+  double t;               // s
+  VehicleId vehicle, leader;  // leader invalid: an obstacle, a stop line or the lane end
+  LaneId lane, leader_lane;
+  double gap;             // m, negative
+  double v, v_leader;     // m/s
+  const char* cause;
+};
+
 struct Counters {
   std::int64_t vehicle_updates = 0;
   std::int64_t delayed_insertions = 0;
@@ -99,6 +113,7 @@ struct Counters {
   std::int64_t wall_overshoots = 0;  // vehicles held at the end of a lane they overran a little
   std::int64_t collisions = 0;       // counted under OnCollision::kCount
   std::int64_t teleports = 0;
+  std::vector<CollisionEvent> collision_events;  // each counted collision, in order
 };
 
 // Buffers a phase reuses from step to step (their content does not outlive the phase).

@@ -38,7 +38,7 @@ void integrate(const SimModel& m, const StepContext& ctx, const LaneState& lanes
     const auto& order = lanes.order[l];
     if (order.empty()) continue;
     const double v_limit = m.net.lanes[l].speed_limit;
-    for (const VehicleId i : order) {
+    auto move = [&]<bool kFront>(VehicleId i) {
       const std::size_t n = i.index();
       const double v0 = veh.v[n];
       const double a = veh.a[n];
@@ -49,9 +49,11 @@ void integrate(const SimModel& m, const StepContext& ctx, const LaneState& lanes
             "invalid motion at step {} (t = {:.2f} s): vehicle {} with v = {}, a = {} gives v' = {}, dx = {}",
             ctx.step, ctx.t(), i.value, v0, a, mo.v1, mo.dx));
       const double x0 = veh.x[n];
-      // a line that holds it (red, yield, wait point) is not passed in this step: the kernel
-      // stops at it, and what the discrete step overshoots ends at the line
-      if (x0 + mo.dx > veh.hold[n]) mo = {0.0, std::max(0.0, veh.hold[n] - x0)};
+      // the lane's front vehicle does not pass a line that holds it (red, yield, wait point)
+      // in this step: the kernel stops at it, and what the discrete step overshoots ends at
+      // the line (the others have a vehicle ahead on the lane)
+      if constexpr (kFront)
+        if (x0 + mo.dx > veh.hold[n]) mo = {0.0, std::max(0.0, veh.hold[n] - x0)};
       veh.x_prev[n] = x0;
       veh.v_prev[n] = v0;
       veh.v[n] = mo.v1;
@@ -59,7 +61,9 @@ void integrate(const SimModel& m, const StepContext& ctx, const LaneState& lanes
       veh.distance[n] += mo.dx;
       const double v_allowed = std::min(v_limit * veh.speed_factor[n], m.profile[veh.cls[n].index()].v_max);
       if (clock.tick(veh, n, v0, mo.v1, v_allowed)) stood_too_long(m, ctx, lanes, veh, teleports, i);
-    }
+    };
+    move.template operator()<true>(order.front());
+    for (std::size_t k = 1; k < order.size(); ++k) move.template operator()<false>(order[k]);
     counters.vehicle_updates += static_cast<std::int64_t>(order.size());
   }
 }

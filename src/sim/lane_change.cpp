@@ -242,16 +242,20 @@ bool LaneChanger::try_change(VehicleId i, std::size_t k, int target, bool mandat
     return mandatory && ahead < order_t.size() && try_swap(i, follower);
   }
   // Kinematic safety, whatever the models expect of each other (a CAH follower trusts its
-  // leader to keep going): each of the changer and its new follower can stop behind the
-  // vehicle ahead of it at its emergency deceleration if that one brakes as hard.
+  // leader to keep going): the changer can stop behind its new leader at its comfortable
+  // deceleration b if that one brakes as hard (a changer that needed more would brake
+  // harder than its new follower counts on: Krauss's safe speed assumes a leader braking at
+  // most b), and its new follower can stop behind it at its emergency deceleration.
   constexpr double kSafetyMargin = 0.5;  // m
-  auto can_stop_behind = [&](VehicleId back, double v_front, double gap) {
+  auto can_stop_behind = [&](VehicleId back, double v_front, double gap, double decel) {
     const double v = veh_.v[back.index()];
-    return gap >= (v * v - v_front * v_front) / (2.0 * m_.profile[veh_.cls[back.index()].index()].b_max) + kSafetyMargin;
+    return gap >= (v * v - v_front * v_front) / (2.0 * decel) + kSafetyMargin;
   };
+  const ClassProfile& mine = m_.profile[veh_.cls[n].index()];
   const double v_lead = lead_after.leader.valid() ? veh_.v[lead_after.leader.index()] : 0.0;
-  if (lead_after.gap != Road::kNoGap && !can_stop_behind(i, v_lead, lead_after.gap)) return false;
-  if (follower.valid() && !can_stop_behind(follower, veh_.v[n], follower_gap)) {
+  if (lead_after.gap != Road::kNoGap && !can_stop_behind(i, v_lead, lead_after.gap, mine.b)) return false;
+  if (follower.valid() &&
+      !can_stop_behind(follower, veh_.v[n], follower_gap, m_.profile[veh_.cls[follower.index()].index()].b_max)) {
     if (forced) request_room(to, x_t - len);
     return false;
   }

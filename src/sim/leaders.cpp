@@ -29,6 +29,21 @@ namespace {
       veh.a[i.index()], gap, other));
 }
 
+CollisionEvent collision_event(const StepContext& ctx, const VehicleTable& veh, VehicleId i, const Road::Ahead& a) {
+  const std::size_t n = i.index();
+  const VehicleId j = a.leader;
+  // this step or the last (the move that made the overlap may be the last step's)
+  auto moved = [&](const std::vector<Step>& col) {
+    return col[n] >= ctx.step - 1 || (j.valid() && col[j.index()] >= ctx.step - 1);
+  };
+  const char* cause = moved(veh.depart_step)        ? "insertion"
+                      : moved(veh.last_lane_change) ? "lane_change"
+                      : j.valid() && veh.lane[j.index()] != veh.lane[n] ? "junction"
+                                                                        : "following";
+  return {ctx.step, ctx.t(), i, j, veh.lane[n], j.valid() ? veh.lane[j.index()] : LaneId(), a.gap, veh.v[n],
+          j.valid() ? veh.v[j.index()] : 0.0, cause};
+}
+
 // Records the leader columns; a negative gap is a collision (InvariantViolation, or counted
 // and clamped to 0 under OnCollision::kCount: the kernel then sees a touching leader and stops).
 void store_leader(const SimModel& m, const StepContext& ctx, VehicleTable& veh, Counters& counters, VehicleId i,
@@ -39,7 +54,10 @@ void store_leader(const SimModel& m, const StepContext& ctx, VehicleTable& veh, 
   veh.gap[n] = a.gap;
   if (a.gap < -kTolerance) {
     if (m.cfg.on_collision == SimConfig::OnCollision::kStop) collision(m, ctx, veh, i, a.leader, a.gap);
-    if (veh.contact[n] == Contact::kClear) ++counters.collisions;
+    if (veh.contact[n] == Contact::kClear) {
+      ++counters.collisions;
+      counters.collision_events.push_back(collision_event(ctx, veh, i, a));
+    }
     veh.contact[n] = Contact::kOverlapping;
     a.gap = veh.gap[n] = 0.0;
   } else {
@@ -80,7 +98,7 @@ void find_leaders(const SimModel& m, const StepContext& ctx, const LaneState& la
       Road::Ahead ahead = road.nearest_ahead(l, k);
       if (yielding) road.yield_to_merger(l, i, ahead);
       store_leader(m, ctx, veh, counters, i, ahead);
-      veh.hold[n] = veh.x[n] + ahead.line;
+      if (k == 0) veh.hold[n] = veh.x[n] + ahead.line;  // only a lane's front vehicle meets a line
       if (with_platoons && veh.plat_id[n] >= 0) platoon_step(road, veh, platoons, i, ahead);
       ClassId owner;
       const Situation s = situation_for(m, ctx, veh, platoons, i, ahead, v_limit, &owner);

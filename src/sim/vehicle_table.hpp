@@ -50,7 +50,7 @@ struct VehicleTable {
   std::vector<double> wall;  // m, lane-local end of the lane when the route leaves it there
                              // (a lane change is due), inf otherwise
   std::vector<double> hold;  // m, lane-local position of the line that holds it this step (a red
-                             // or yield line, a wait point; set with its leader), inf: none
+                             // or yield line, a wait point; set for a lane's front vehicle), inf: none
   std::vector<double> speed_factor;  // its desired speed is this times the speed limit (SUMO's speedFactor)
 
   // Trip record and the gridlock watch (sim/trip_clock.hpp).

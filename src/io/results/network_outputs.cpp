@@ -260,6 +260,11 @@ NamedFiles network_files(const RunResult& r, const std::vector<ReportSpec>& repo
                        w.header({"detector", "vehicles"});
                        for (std::size_t k = 0; k < count.size(); ++k) w.row(r.detector_ids[k], count[k]);
                      }));
+  files.emplace_back("collisions.csv", csv_text([&](CsvWriter& w) {
+                       w.header({"t", "vehicle", "lane", "speed", "leader", "leader_lane", "leader_speed", "gap", "cause"});
+                       for (const CollisionRecord& c : r.collision_records)
+                         w.row(c.t, c.vehicle, c.lane, c.speed, c.leader, c.leader_lane, c.leader_speed, c.gap, c.cause);
+                     }));
   files.emplace_back("link_counts.csv", csv_text([&](CsvWriter& w) {
                        w.header({"link", "vehicles"});
                        for (const auto& [k, v] : r.link_counts) w.row(k, v);

@@ -13,6 +13,15 @@
 namespace psim {
 
 // One arrived vehicle, with SUMO's tripinfo definitions.
+// A collision as written to collisions.csv (docs/outputs.md): vehicles by their input ids.
+struct CollisionRecord {
+  double t;                        // s
+  std::string vehicle, leader;     // leader "": an obstacle, a stop line or the lane end
+  std::string lane, leader_lane;
+  double gap, speed, leader_speed;  // m (negative), m/s
+  std::string cause;                // insertion, lane_change, junction, following
+};
+
 struct TripRecord {
   std::int32_t trip;
   std::string name;  // the vehicle's id in the input (SUMO files); "" for generated trips
@@ -60,6 +69,7 @@ struct RunResult {
   std::vector<std::pair<std::string, std::int64_t>> class_counts;
   std::vector<std::string> detector_ids;
   std::vector<Crossing> crossings;
+  std::vector<CollisionRecord> collision_records;  // every counted collision (collisions.csv)
   std::vector<std::pair<std::string, std::int64_t>> link_counts;  // vehicles that entered each link
   std::vector<TrajectoryPoint> trajectories;
   std::vector<SignalSample> signals;
