@@ -2,11 +2,13 @@
 // at several step sizes (the Jolt pattern), directly and through the engine.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/diag.hpp"
 #include "sim/integrate.hpp"
 #include "sim/engine.hpp"
+#include "sim/phases.hpp"
 
 namespace psim {
 namespace {
@@ -159,6 +161,32 @@ TEST(Engine, DelayedInsertionWhenTheEntryIsOccupied) {
   EXPECT_EQ(world.waiting(), 1u);
   EXPECT_EQ(world.delayed_insertions(), 1);
   EXPECT_EQ(world.vehicles().size(), 1u);
+}
+
+}  // namespace
+}  // namespace psim
+
+namespace psim {
+namespace {
+
+// The safety bound (docs/engine.md, "Safe by construction"): after a ballistic step at
+// safe_accel, the vehicle can exactly stop behind where its leader stops braking at b_l.
+TEST(SafeAccel, LeavesExactlyTheRoomToStopBehindTheLeader) {
+  const double b = 9.0, b_l = 9.0;
+  for (const double dt : {0.05, 0.5, 1.0})
+    for (const double v : {5.0, 15.0, 30.0})
+      for (const double v_l : {0.0, 4.0, 15.0})
+        for (const double gap : {2.0, 10.0, 30.0}) {
+          const double a = safe_accel(v, gap, v_l, b_l, b, dt);
+          const Motion mo = ballistic_step(v, a, dt);
+          const double v_l1 = std::max(0.0, v_l - b_l * dt);
+          const double dx_l = v_l1 > 0.0 ? 0.5 * (v_l + v_l1) * dt : v_l * v_l / (2.0 * b_l);
+          const double leader_stops = gap + dx_l + v_l1 * v_l1 / (2.0 * b_l);
+          const double i_stops = mo.dx + mo.v1 * mo.v1 / (2.0 * b);
+          EXPECT_NEAR(i_stops, leader_stops, 1e-9) << "dt " << dt << " v " << v << " v_l " << v_l << " gap " << gap;
+        }
+  // far behind, it does not bind: more than any kernel's acceleration
+  EXPECT_GT(safe_accel(15.0, 200.0, 15.0, 9.0, 9.0, 0.05), 10.0);
 }
 
 }  // namespace
