@@ -24,7 +24,8 @@ namespace {
 template <class Model>
 PSIM_CLONES void batch(const Model& m, double dt, std::size_t n, const double* v, const double* v_l, const double* g,
                        const double* a_l, const double* v_limit, const double* xi, const VehicleId* vehicle,
-                       double* a_out) {
+                       double* a_out, double b_max) {
+  const bool bounded = b_max > 0.0;
 #pragma GCC ivdep
   for (std::size_t k = 0; k < n; ++k) {
     Situation s;
@@ -36,17 +37,20 @@ PSIM_CLONES void batch(const Model& m, double dt, std::size_t n, const double* v
     s.dt = dt;
     s.xi = xi[k];
     s.has_leader = g[k] != std::numeric_limits<double>::infinity();
-    a_out[vehicle[k].index()] = m.accel(s);
+    const double a = m.accel(s);
+    const double lim = safe_accel(s.v, s.g, s.v_l, b_max, b_max, dt);
+    // (a non-finite a stays as it is, for the invariant check)
+    a_out[vehicle[k].index()] = bounded && a > lim && a < std::numeric_limits<double>::infinity() ? lim : a;
   }
 }
 
 }  // namespace
 
-void accel_batch(const CarFollowingModel& m, double dt, const SituationBatch& b, double* a_out) {
+void accel_batch(const CarFollowingModel& m, double dt, const SituationBatch& b, double* a_out, double b_max) {
   std::visit(
       [&](const auto& model) {
         batch(model, dt, b.size(), b.v.data(), b.v_l.data(), b.g.data(), b.a_l.data(), b.v_limit.data(), b.xi.data(),
-              b.vehicle.data(), a_out);
+              b.vehicle.data(), a_out, b_max);
       },
       m);
 }

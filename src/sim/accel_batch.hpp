@@ -4,6 +4,8 @@
 // exp2, log2 and tanh). The loop is built for AVX-512, AVX2 and baseline x86-64, and the best one
 // the CPU has is chosen when the program starts.
 #pragma once
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -38,7 +40,25 @@ struct SituationBatch {
   std::size_t n_ = 0;
 };
 
-// a_out[vehicle k] = accel(m, situation k) for every k of b, with time step dt.
-void accel_batch(const CarFollowingModel& m, double dt, const SituationBatch& b, double* a_out);
+// Safe by construction (docs/engine.md): the largest acceleration over the next step after
+// which a vehicle at speed v, g behind a leader at v_l, can still stop behind it braking at b
+// should that leader brake at b_l from now (a standing obstacle: v_l = 0; g infinite: no
+// bound). Without branches, so that it vectorizes with the kernels.
+inline double safe_accel(double v, double g, double v_l, double b_l, double b, double dt) {
+  const double half_inv_bl = 0.5 / b_l, inv_dt = 1.0 / dt;  // loop invariants: hoisted
+  // where the leader stops, from i's front: over the step, then after it
+  const double v_l1 = std::max(0.0, v_l - b_l * dt);
+  const double dx_l = v_l1 > 0.0 ? 0.5 * (v_l + v_l1) * dt : v_l * v_l * half_inv_bl;
+  const double room = g + dx_l + v_l1 * v_l1 * half_inv_bl;
+  // the largest v' with (v + v') dt / 2 + v'^2 / (2 b) <= room, or a stop within the step
+  const double c = 2.0 * room - v * dt;
+  const double u = -0.5 * b * dt + std::sqrt(0.25 * b * b * dt * dt + b * std::max(c, 0.0));
+  const double stop = room > 0.0 ? -v * v / (2.0 * room) : -v * inv_dt - b;
+  return c > 0.0 ? (u - v) * inv_dt : stop;
+}
+
+// a_out[vehicle k] = accel(m, situation k) for every k of b, with time step dt; with
+// b_max > 0 bounded by safe_accel (leader and vehicle braking at b_max).
+void accel_batch(const CarFollowingModel& m, double dt, const SituationBatch& b, double* a_out, double b_max = 0.0);
 
 }  // namespace psim

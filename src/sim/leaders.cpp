@@ -109,18 +109,6 @@ void find_leaders(const SimModel& m, const StepContext& ctx, const LaneState& la
   if (with_platoons) check_platoons(m, veh, platoons);
 }
 
-double safe_accel(double v, double gap, double v_l, double b_l, double b, double dt) {
-  // the leader brakes at b_l from now: where it stops, counted from i's front
-  const double v_l1 = std::max(0.0, v_l - b_l * dt);
-  const double dx_l = v_l1 > 0.0 ? 0.5 * (v_l + v_l1) * dt : v_l * v_l / (2.0 * b_l);
-  const double room = gap + dx_l + v_l1 * v_l1 / (2.0 * b_l);
-  // the largest v' with v' dt / 2 + v dt / 2 + v'^2 / (2 b) <= room (ballistic step, then b)
-  const double c = 2.0 * room - v * dt;
-  if (c <= 0.0) return room > 0.0 ? -v * v / (2.0 * room) : -v / dt - b;  // stop within the step
-  const double u = -0.5 * b * dt + std::sqrt(0.25 * b * b * dt * dt + b * c);
-  return (u - v) / dt;
-}
-
 void accelerate(const SimModel& m, const StepContext& ctx, Scratch& scratch, VehicleTable& veh) {
   // Every model over its vehicles at once (vectorized), straight into `a`; a stochastic
   // (speed-based) model gets each vehicle's draw of this step.
@@ -129,25 +117,16 @@ void accelerate(const SimModel& m, const StepContext& ctx, Scratch& scratch, Veh
     if (b.size() == 0) continue;
     if (m.profile[c].update == Update::kSpeed)
       for (std::size_t k = 0; k < b.size(); ++k) b.xi[k] = step_draw(m.cfg.seed, b.vehicle[k].index(), ctx.step);
-    accel_batch(m.classes.all()[c].model, ctx.dt, b, veh.a.data());
+    // a ballistic model's acceleration bounded to stay safe; Krauss keeps its own safe speed
+    const double bound = m.profile[c].update == Update::kBallistic ? m.profile[c].b_max : 0.0;
+    accel_batch(m.classes.all()[c].model, ctx.dt, b, veh.a.data(), bound);
   }
-  // A NaN or infinite acceleration stops the run with the vehicle and its inputs; a finite
-  // one is bounded so that the vehicle stays safe (safe_accel).
-  const double dt = ctx.dt;
+  // A NaN or infinite acceleration stops the run with the vehicle and its inputs.
   for (std::size_t c = 0; c < scratch.batches.size(); ++c) {
     const SituationBatch& b = scratch.batches[c];
-    const bool ballistic = m.profile[c].update == Update::kBallistic;
     for (std::size_t k = 0; k < b.size(); ++k) {
       const std::size_t n = b.vehicle[k].index();
-      if (std::isfinite(veh.a[n])) {
-        if (ballistic && veh.gap[n] != Road::kNoGap) {
-          const VehicleId j = veh.leader[n];
-          const double v_l = j.valid() ? veh.v[j.index()] : 0.0;
-          const double b_l = j.valid() ? m.profile[veh.cls[j.index()].index()].b_max : 1.0;
-          veh.a[n] = std::min(veh.a[n], safe_accel(veh.v[n], veh.gap[n], v_l, b_l, m.profile[c].b_max, dt));
-        }
-        continue;
-      }
+      if (std::isfinite(veh.a[n])) continue;
       throw InvariantViolation(fmt::format(
           "non-finite acceleration at step {} (t = {:.2f} s): vehicle {} (class {}, model of class {}) got a = {} "
           "from Situation{{v = {}, v_l = {}, g = {}, a_l = {}, v_limit = {}, has_leader = {}}}",

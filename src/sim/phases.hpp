@@ -29,11 +29,6 @@ void find_leaders(const SimModel& m, const StepContext& ctx, const LaneState& la
                   VehicleTable& veh, PlatoonData& platoons, Counters& counters, Scratch& scratch);
 // 5. accelerate (leaders.cpp): each model's kernel over its batch, into veh.a; checks finiteness.
 void accelerate(const SimModel& m, const StepContext& ctx, Scratch& scratch, VehicleTable& veh);
-// Safe by construction (docs/engine.md): the largest acceleration over the next step after
-// which a vehicle at speed v, `gap` behind a leader at v_l, can still stop behind it braking
-// at b should that leader brake at b_l from now (a standing obstacle: v_l = 0). Every
-// kernel's acceleration of a ballistic model is bounded by it.
-double safe_accel(double v, double gap, double v_l, double b_l, double b, double dt);
 // 6. integrate (integrate.cpp): every vehicle moves by the one integrator; its odometer, its
 // trip statistics (time loss, waiting, stops) and the gridlock watch (or teleports due).
 void integrate(const SimModel& m, const StepContext& ctx, const LaneState& lanes, VehicleTable& veh,

@@ -12,7 +12,7 @@ void platoon_step(const Road& road, VehicleTable& veh, PlatoonData& platoons, Ve
 // are followers, and it has at most max_size members; else InvariantViolation.
 void check_platoons(const SimModel& m, const VehicleTable& veh, const PlatoonData& platoons);
 // Vehicle i leaves its platoon (a teleport): the vehicles behind it form a platoon of their
-// own, and i stays alone in its platoon, standalone.
+// own, and i is in none, standalone, until it re-enters (lead_own_platoon).
 void leave_platoon(const StepContext& ctx, VehicleTable& veh, PlatoonData& platoons, VehicleId i, const char* cause);
 void platoon_crossing(const SimModel& m, const StepContext& ctx, const VehicleTable& veh, PlatoonData& platoons,
                       VehicleId i, const Connection& c);

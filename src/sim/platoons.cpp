@@ -83,6 +83,8 @@ void leave_platoon(const StepContext& ctx, VehicleTable& veh, PlatoonData& pd, V
     split_platoon(ctx, veh, pd, i, cause);  // i now heads the vehicles behind it
   const auto& members = pd.platoons[static_cast<std::size_t>(veh.plat_id[n])].members;
   if (members.size() > 1) split_platoon(ctx, veh, pd, members[1], cause);  // they go on without it
+  pd.platoons[static_cast<std::size_t>(veh.plat_id[n])].members.clear();  // and it is in none
+  veh.plat_id[n] = -1;
   veh.plat_state[n] = PlatoonState::kStandalone;
   veh.plat_since[n] = ctx.step;
 }

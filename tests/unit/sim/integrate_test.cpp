@@ -8,7 +8,7 @@
 #include "core/diag.hpp"
 #include "sim/integrate.hpp"
 #include "sim/engine.hpp"
-#include "sim/phases.hpp"
+#include "sim/accel_batch.hpp"
 
 namespace psim {
 namespace {
