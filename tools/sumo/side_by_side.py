@@ -45,12 +45,10 @@ def run(cmd, log):
 def step_config(cfg, dt, end, out):
     """A copy of the configuration with step-length dt (and end), input paths made absolute."""
     root = ET.parse(cfg).getroot()
-    for sec in ("input",):
-        for e in root.iter(sec):
-            for opt in e:
-                if opt.get("value") is not None:
-                    opt.set("value", ",".join(str((cfg.parent / p.strip()).resolve())
-                                              for p in opt.get("value").split(",") if p.strip()))
+    for opt in root.iterfind("input/*"):
+        if opt.get("value") is not None:
+            opt.set("value", ",".join(str((cfg.parent / p.strip()).resolve())
+                                      for p in opt.get("value").split(",") if p.strip()))
     time_sec = root.find("time")
     if time_sec is None:
         time_sec = ET.SubElement(root, "time")
