@@ -279,8 +279,27 @@ Scenario sumo_scenario(SumoScenario raw, const SumoClasses& opt) {
           break;
         }
     }
+    d.lane_choice = v->lane_choice;
     if (!stops_on_route(s, *v, rt, cfg.dt, sink, d.stops)) continue;
-    d.v = v->depart_speed >= 0.0 ? v->depart_speed : -1.0;
+    d.pos = v->pos_mode;
+    d.x = v->depart_pos;
+    if (d.pos == DepartPos::kGiven && std::abs(d.x) > net.lane(first.lanes.front()).length) {
+      // SUMO inserts such a vehicle at the lane end, with a warning
+      raw.warnings.warn("departPos beyond",
+                        {v->file, v->line, 0,
+                         fmt::format("vehicle '{}': departPos {} is beyond edge '{}' ({:.2f} m); it enters at the "
+                                     "edge's end",
+                                     v->id, d.x, first.id, net.lane(first.lanes.front()).length),
+                         ""});
+      d.x = net.lane(first.lanes.front()).length;
+    }
+    if (v->depart_at_stop && !d.stops.empty() && d.stops.front().route_pos == 0) {
+      d.pos = DepartPos::kGiven;  // departPos="stop": at the end of a stop on the first edge
+      d.x = d.stops.front().pos;
+    }
+    d.speed = v->speed_mode;
+    d.v = v->depart_speed;
+    d.draw_key = sumo_seed(s).stream("depart", v->order).next_u64();
     d.speed_factor = speed_factor(vt, sumo_seed(s).stream("speedFactor", v->order));
     ScenarioVehicle sv;
     sv.id = v->id;

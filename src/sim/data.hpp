@@ -9,6 +9,7 @@
 #include "core/time.hpp"
 #include "model/cf/situation.hpp"
 #include "sim/accel_batch.hpp"
+#include "sim/departure.hpp"
 #include "sim/platoons.hpp"
 #include "sim/vehicle_table.hpp"
 
@@ -46,19 +47,6 @@ struct Crossing {
 struct DetectorLog {
   std::vector<double> last_crossing_t;  // per detector, s (NaN: none yet)
   std::vector<Crossing> crossings;
-};
-
-// A vehicle that waits to enter the network at its departure step.
-struct Departure {
-  Step step;
-  ClassId cls;
-  LaneId lane;                // invalid: the best lane of the route's first link
-  double x = -1.0;            // m, front position; < 0: the vehicle's length (tail at the lane start)
-  double v = -1.0;            // m/s; < 0: the fastest safe speed up to the speed limit
-  RouteId route = RouteId();  // invalid: no route (follow first connections)
-  std::int32_t trip = -1;     // demand index, kept in the trip record
-  double speed_factor = 1.0;  // desired speed = this times the speed limit (SUMO's speedFactor)
-  std::vector<VehicleStop> stops;  // in route order
 };
 
 struct InsertionQueue {

@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -26,9 +27,19 @@ inline std::string slurp(const fs::path& p) {
   return ss.str();
 }
 
+// This process's temp folder, removed when the test program ends (set PSIM_KEEP_SCRATCH to keep it).
+struct ScratchRoot {
+  fs::path path = fs::temp_directory_path() / ("psim_test_" + std::to_string(::getpid()));
+  ~ScratchRoot() {
+    std::error_code ec;
+    if (!std::getenv("PSIM_KEEP_SCRATCH")) fs::remove_all(path, ec);
+  }
+};
+inline const ScratchRoot scratch_root;
+
 // A fresh, empty scratch path (not created) under this process's temp folder.
 inline fs::path scratch(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("psim_test_" + std::to_string(::getpid())) / name;
+  const fs::path d = scratch_root.path / name;
   fs::remove_all(d);
   fs::create_directories(d.parent_path());
   return d;

@@ -109,31 +109,47 @@ void add_vtype(SumoDemand& d, SumoVType t, const XmlFile& f, pugi::xml_node n, D
   d.types.push_back(std::move(t));
 }
 
-// departLane / departSpeed as SUMO writes them.
+// departLane / departPos / departSpeed as SUMO writes them (docs/sumo.md, "Departures").
 void read_depart(const XmlFile& f, pugi::xml_node n, SumoVehicle& v, DiagnosticSink& sink, WarningLog& warnings) {
   XmlAttrs a(f, n, sink);
   const std::string lane = a.str_or("departLane", "best");
-  if (lane == "best" || lane == "free" || lane == "allowed" || lane == "random") {
-    v.depart_lane = -1;
-    if (lane != "best")
-      warnings.warn("departLane " + lane, f.at(n, fmt::format("departLane=\"{}\" is taken as \"best\"", lane)));
-  } else if (lane == "first") {
-    v.depart_lane = -2;
-  } else {
-    v.depart_lane = a.integer_or("departLane", -1);
+  if (lane == "best") v.lane_choice = DepartLane::kBest;
+  else if (lane == "free" || lane == "allowed") v.lane_choice = DepartLane::kFree;
+  else if (lane == "random") v.lane_choice = DepartLane::kRandom;
+  else if (lane == "first") v.depart_lane = -2;
+  else {
+    v.depart_lane = a.integer_or("departLane", 0);
+    if (v.depart_lane < 0) sink.error(f.at(n, fmt::format("departLane={} is negative", v.depart_lane)));
   }
-  const std::string speed = a.str_or("departSpeed", "0");
-  if (speed == "max") v.depart_speed = -1.0;
-  else if (speed == "desired" || speed == "speedLimit") v.depart_speed = -2.0;
-  else if (speed == "random") {
-    v.depart_speed = -1.0;
-    warnings.warn("departSpeed random", f.at(n, "departSpeed=\"random\" is taken as \"max\""));
-  } else v.depart_speed = a.num_or("departSpeed", 0.0);
+
   const std::string pos = a.str_or("departPos", "base");
-  if (pos != "base" && pos != "0")
-    warnings.warn("departPos", f.at(n, fmt::format("departPos=\"{}\" is not simulated: vehicles enter with their "
-                                                   "tail at the lane start (\"base\")",
-                                                   pos)));
+  if (pos == "base") v.pos_mode = DepartPos::kBase;
+  else if (pos == "random") v.pos_mode = DepartPos::kRandom;
+  else if (pos == "free") v.pos_mode = DepartPos::kFree;
+  else if (pos == "random_free") v.pos_mode = DepartPos::kRandomFree;
+  else if (pos == "last") v.pos_mode = DepartPos::kLast;
+  else if (pos == "stop") v.depart_at_stop = true;
+  else if (pos == "splitFront") {
+    warnings.warn("departPos splitFront", f.at(n, "departPos=\"splitFront\" is taken as \"base\""));
+  } else {
+    v.pos_mode = DepartPos::kGiven;
+    v.depart_pos = a.num_or("departPos", 0.0);
+  }
+
+  const std::string speed = a.str_or("departSpeed", "0");
+  if (speed == "max") v.speed_mode = DepartSpeed::kMax;
+  else if (speed == "desired") v.speed_mode = DepartSpeed::kDesired;
+  else if (speed == "speedLimit") v.speed_mode = DepartSpeed::kSpeedLimit;
+  else if (speed == "random") v.speed_mode = DepartSpeed::kRandom;
+  else if (speed == "last" || speed == "avg") {
+    v.speed_mode = DepartSpeed::kMax;
+    warnings.warn("departSpeed " + speed,
+                  f.at(n, fmt::format("departSpeed=\"{}\" is taken as \"max\" (the fastest safe speed)", speed)));
+  } else {
+    v.depart_speed = a.num_or("departSpeed", 0.0);
+    if (v.depart_speed < 0.0)
+      sink.error(f.at(n, fmt::format("departSpeed={} is negative", v.depart_speed)));
+  }
   const std::string arrival = a.str_or("arrivalPos", "max");
   if (arrival != "max" && arrival != "-1")
     warnings.warn("arrivalPos", f.at(n, fmt::format("arrivalPos=\"{}\" is not simulated: vehicles leave at the end "

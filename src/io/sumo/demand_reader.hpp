@@ -12,6 +12,7 @@
 #include "io/xml_file.hpp"
 #include "model/cf/registry.hpp"
 #include "net/network.hpp"
+#include "sim/departure.hpp"
 
 namespace psim {
 
@@ -52,8 +53,13 @@ struct SumoVehicle {
   double depart = 0.0;              // s
   std::string edges;                // the route's edge ids as written (space-separated); "" for a trip
   std::string from, to;
-  int depart_lane = -1;             // lane index; -1: "best" (SUMO's default here), -2 "first"
-  double depart_speed = 0.0;        // m/s; -1: "max", -2: "desired"/"speedLimit"
+  int depart_lane = -1;             // lane index; -1: chosen as lane_choice says; -2: "first"
+  DepartLane lane_choice = DepartLane::kBest;  // "best" is SUMO's default here
+  DepartPos pos_mode = DepartPos::kBase;
+  double depart_pos = 0.0;          // m, with DepartPos::kGiven
+  bool depart_at_stop = false;      // departPos="stop": at the first stop if it is on the first edge
+  DepartSpeed speed_mode = DepartSpeed::kGiven;
+  double depart_speed = 0.0;        // m/s, with DepartSpeed::kGiven
   std::uint64_t order = 0;          // position in the input (ties of depart keep it)
   std::vector<SumoStop> stops;      // in route order
   std::string file;

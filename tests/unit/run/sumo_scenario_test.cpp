@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "../../cli/cli_util.hpp"
 #include "run/from_sumo.hpp"
 #include "run/observers.hpp"
 #include "run/pipeline.hpp"
@@ -26,8 +27,7 @@ std::string slurp(const fs::path& p) {
 
 // A copy of the tiny scenario in a scratch folder, with `edit` applied to one of its files.
 fs::path edited_copy(const std::string& name, const std::string& file, const std::string& from, const std::string& to) {
-  const fs::path dir = fs::temp_directory_path() / ("psim_sumo_" + std::to_string(::getpid())) / name;
-  fs::remove_all(dir);
+  const fs::path dir = test::scratch(name);
   fs::create_directories(dir);
   for (const char* f : {"tiny.net.xml", "tiny.rou.xml", "tiny.sumocfg"}) {
     std::string text = slurp(kData / f);

@@ -156,7 +156,13 @@ TEST(Engine, DelayedInsertionWhenTheEntryIsOccupied) {
   OneLane w("iidm-paper", {}, 500.0);
   Engine world(w.net, w.classes, SimConfig::with_dt(0.05));
   world.add_vehicle(ClassId(0), w.lane, 6.0, 0.0);  // standing near the entry
-  world.schedule({0, ClassId(0), w.lane, 0.0, 0.0, RouteId(), -1, 1.0, {}});
+  Departure d;
+  d.step = 0;
+  d.cls = ClassId(0);
+  d.lane = w.lane;
+  d.pos = DepartPos::kGiven;  // the front at 0, at rest
+  d.speed = DepartSpeed::kGiven;
+  world.schedule(d);
   world.step();
   EXPECT_EQ(world.waiting(), 1u);
   EXPECT_EQ(world.delayed_insertions(), 1);
