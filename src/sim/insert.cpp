@@ -145,25 +145,25 @@ double entry_speed(const SimModel& m, const VehicleTable& veh, const LaneState& 
                                       ? v
                                       : -1.0;
   // no vehicle behind on the lane: the nearest one on each way into it, on the junction lane
-  // before it or on the lane before that if it takes this way
+  // before it or, when that is empty, on the lane before that if it takes this way
   const double tail = x - length;
-  for (ConnectionId ci : m.net.lane(lane).in) {
-    const Connection& c = m.net.connection(ci);
-    double before = tail;  // m from the lane start back to the new tail
-    if (c.via.valid()) {
-      const auto& on_via = lanes.of(c.via);
-      before += m.net.lane(c.via).length;
-      if (!on_via.empty()) {
-        if (!keeps_secure_gap(m, veh, on_via.front(), before - veh.x[on_via.front().index()], v, k)) return -1.0;
-        continue;
-      }
-    }
-    const auto& on_from = lanes.of(c.from);
-    if (on_from.empty()) continue;
-    const VehicleId j = on_from.front();
+  auto clear_behind = [&](LaneId from, ConnectionId into, double before) {
+    const auto& on = lanes.of(from);
+    if (on.empty()) return true;
+    const VehicleId j = on.front();
     bool leaves = false;
-    if (next_connection(m, veh, j, c.from, veh.route_pos[j.index()], &leaves) != ci) continue;
-    if (!keeps_secure_gap(m, veh, j, before + m.net.lane(c.from).length - veh.x[j.index()], v, k)) return -1.0;
+    // a junction lane has one way out
+    if (!m.net.link(m.net.lane(from).link).internal &&
+        next_connection(m, veh, j, from, veh.route_pos[j.index()], &leaves) != into)
+      return true;
+    return keeps_secure_gap(m, veh, j, before + m.net.lane(from).length - veh.x[j.index()], v, k);
+  };
+  for (ConnectionId ci : m.net.lane(lane).in) {
+    const LaneId from = m.net.connection(ci).from;
+    if (!clear_behind(from, ci, tail)) return -1.0;
+    if (!lanes.of(from).empty() || !m.net.link(m.net.lane(from).link).internal) continue;
+    for (ConnectionId outer : m.net.lane(from).in)
+      if (!clear_behind(m.net.connection(outer).from, outer, tail + m.net.lane(from).length)) return -1.0;
   }
   return v;
 }

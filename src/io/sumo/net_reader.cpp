@@ -67,6 +67,25 @@ void check_link_indices(const XmlFile& f, pugi::xml_node where, const SumoNetwor
                                        p.id, width, top)));
 }
 
+// A network written without internal lanes (netconvert --no-internal-links) crosses each
+// junction from the end of one lane to the start of the next. The engine's junction rules
+// (merges, foes in the junction, keeping it clear) work on junction lanes, so each such
+// connection gets one, as short as the engine allows (SUMO's vehicles skip the junction
+// area): kJunctionLane, straight from the one lane's end to the other's start.
+LaneId junction_lane(Network& net, LaneId from, LaneId to) {
+  constexpr double kJunctionLane = 0.1;  // m
+  const Lane& f = net.lane(from);
+  const Lane& t = net.lane(to);
+  const Link& at = net.link(f.link);
+  const LinkId link = net.add_link(fmt::format(":{}_{}", f.id, t.id), at.to, at.to, true);
+  const LaneId lane = net.add_lane(link, kJunctionLane, t.speed_limit);
+  Lane& l = net.lane(lane);
+  l.id = fmt::format(":{}_{}_0", f.id, t.id);
+  l.allow = f.allow & t.allow;
+  if (!f.shape.empty() && !t.shape.empty()) l.shape = {f.shape.back(), t.shape.front()};
+  return lane;
+}
+
 }  // namespace
 
 void read_sumo_tl_logic(const XmlFile& file, pugi::xml_node tl, SumoNetwork& sn, DiagnosticSink& sink,
@@ -92,6 +111,7 @@ SumoNetwork read_sumo_net(const XmlFile& f, WarningLog& warnings) {
 
   // Junctions become nodes.
   std::unordered_map<std::string, NodeId> nodes;
+  std::vector<std::uint8_t> without_internal;  // per node: 1 if written without internal lanes
   for (pugi::xml_node j : root.children("junction")) {
     XmlAttrs a(f, j, sink);
     const std::string type = a.str_or("type", "priority");
@@ -99,6 +119,8 @@ SumoNetwork read_sumo_net(const XmlFile& f, WarningLog& warnings) {
     const std::string id = a.str("id");
     const NodeId n = net.add_node(id, a.num_or("x", 0.0), a.num_or("y", 0.0));
     nodes[id] = n;
+    without_internal.resize(static_cast<std::size_t>(n.index()) + 1, 0);
+    without_internal[n.index()] = std::string(j.attribute("intLanes").value()).empty();
     if (type.rfind("traffic_light", 0) == 0) net.nodes[n.index()].kind = NodeKind::kTrafficLight;
     if (type == "rail_crossing" || type == "rail_signal" || type == "zipper" || type == "traffic_light_unregulated")
       warnings.warn("junction type " + type,
@@ -218,6 +240,8 @@ SumoNetwork read_sumo_net(const XmlFile& f, WarningLog& warnings) {
         net.lane(via).length += internal_length[nx->second];
       }
     }
+    if (via_id.empty() && fl_link.to.valid() && without_internal[fl_link.to.index()])
+      via = junction_lane(net, fl_link.lanes[static_cast<std::size_t>(fl)], tl_link.lanes[static_cast<std::size_t>(tl)]);
     std::optional<StopLine> stop;
     const std::string tl_id = a.str_or("tl", "");
     if (!tl_id.empty()) {
@@ -248,28 +272,39 @@ SumoNetwork read_sumo_net(const XmlFile& f, WarningLog& warnings) {
   for (const auto& [id, s] : sn.signals) check_link_indices(f, root, sn, s, sink);
 
   // Right of way: request k of a junction is the connection through its k-th internal lane
-  // (for a connection over an internal junction, its second internal lane);
-  // response bit j (written from the last link to the first) says it yields to link j.
+  // (for a connection over an internal junction, its second internal lane); in a network
+  // without internal lanes, the k-th connection leaving its incoming lanes, in the order of
+  // `incLanes` and, per lane, of the file. Response bit j (written from the last link to the
+  // first) says it yields to link j.
   for (pugi::xml_node j : root.children("junction")) {
     if (std::string(j.attribute("type").value()) == "internal") continue;
+    std::vector<ConnectionId> links;
     const std::vector<std::string> internal = split_words(j.attribute("intLanes").value());
+    for (const std::string& v : internal) {
+      const auto it = by_via.find(v);
+      links.push_back(it == by_via.end() ? ConnectionId() : it->second);
+    }
+    const char* what = "internal lanes";
+    if (internal.empty()) {
+      what = "connections from its incoming lanes";
+      for (const std::string& in : split_words(j.attribute("incLanes").value()))
+        if (const auto it = sn.lanes.find(in); it != sn.lanes.end())
+          for (ConnectionId c : net.lane(it->second).out) links.push_back(c);
+    }
     for (pugi::xml_node r : j.children("request")) {
       XmlAttrs a(f, r, sink);
       const int k = a.integer_or("index", -1);
       const std::string response = a.str("response");
-      if (k < 0 || k >= static_cast<int>(internal.size()) || response.size() != internal.size()) {
-        sink.error(f.at(r, fmt::format("junction '{}': request {} does not match its {} internal lanes",
-                                       j.attribute("id").value(), k, internal.size())));
+      if (k < 0 || k >= static_cast<int>(links.size()) || response.size() != links.size()) {
+        sink.error(f.at(r, fmt::format("junction '{}': request {} does not match its {} {}", j.attribute("id").value(),
+                                       k, links.size(), what)));
         continue;
       }
-      const auto me = by_via.find(internal[static_cast<std::size_t>(k)]);
-      if (me == by_via.end()) continue;
+      const ConnectionId me = links[static_cast<std::size_t>(k)];
+      if (!me.valid()) continue;
       const std::size_t n = response.size();
-      for (std::size_t q = 0; q < n; ++q) {
-        if (response[n - 1 - q] != '1') continue;
-        const auto foe = by_via.find(internal[q]);
-        if (foe != by_via.end()) net.connections[me->second.index()].foes.push_back(foe->second);
-      }
+      for (std::size_t q = 0; q < n; ++q)
+        if (response[n - 1 - q] == '1' && links[q].valid()) net.connections[me.index()].foes.push_back(links[q]);
     }
   }
   sink.throw_if_any();
