@@ -1,5 +1,5 @@
 // The road network as index tables (docs/engine.md): nodes, links made of lanes,
-// lane-to-lane connections through junctions, fixed-time signal programs, standing
+// lane-to-lane connections through junctions, signal programs (fixed time or actuated), standing
 // obstacles and point detectors. Positions are lane-local: 0 at the lane start, `length`
 // at its end (where the stop line of a controlled connection is).
 //
@@ -20,12 +20,31 @@ namespace psim {
 struct SignalPhase {
   double duration;    // s
   std::string state;  // one character per link index, as in SUMO's tlLogic
+  double min_dur = -1.0, max_dur = -1.0;  // s, of an actuated program (< 0: the duration)
+
+  double min() const { return min_dur >= 0.0 ? min_dur : duration; }
+  double max() const { return max_dur >= 0.0 ? max_dur : duration; }
+  bool actuated() const { return min() < max(); }
+  // SUMO's green phase: some green, no yellow.
+  bool green() const {
+    return state.find_first_of("gG") != std::string::npos && state.find_first_of("yY") == std::string::npos;
+  }
+};
+
+// Gap control, SUMO's "actuated" tlLogic (docs/sumo.md, "Actuated signals"): a green phase
+// lasts its minimum, then as long as a vehicle passes one of its detectors within max_gap
+// seconds of the last, up to its maximum; other phases last their minimum.
+struct Actuation {
+  double max_gap = 3.0;       // s
+  double detector_gap = 2.0;  // s of travel at the speed limit from the detector to the stop line
+  double passing_time = 1.9;  // s a queued vehicle needs to pass (bounds the detector distance)
 };
 
 struct SignalProgram {
   std::string id;
   double offset = 0.0;  // s, phase 0 begins at t = offset (mod the cycle), as SUMO's offset
   std::vector<SignalPhase> phases;
+  std::optional<Actuation> actuated;  // none: fixed time
 
   double cycle() const;
   // The phase in force at time t (s).
@@ -115,6 +134,8 @@ struct Detector {
   std::string id;
   LaneId lane;
   double pos = 0.0;  // m, in [0, length)
+  SignalId signal;   // valid: an actuated signal's own detector (its crossings are not written)
+  LaneId serves;     // of a signal's detector: the lane before the stop line it watches
 };
 
 struct Network {

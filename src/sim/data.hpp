@@ -25,9 +25,12 @@ struct LaneState {
   const std::vector<VehicleId>& of(LaneId l) const { return order[l.index()]; }
 };
 
-// Per signal: its phase state string at t, one character per link index.
+// Per signal: its phase state string at t, one character per link index; of an actuated
+// program also its phase, when that began and when gap control looks again (sim/signals.cpp).
 struct SignalState {
   std::vector<const char*> state;
+  std::vector<std::int32_t> phase;
+  std::vector<Step> since, next_check;
   char at(SignalId s, int link_index) const { return state[s.index()][link_index]; }
 };
 
@@ -46,7 +49,8 @@ struct Crossing {
 
 struct DetectorLog {
   std::vector<double> last_crossing_t;  // per detector, s (NaN: none yet)
-  std::vector<Crossing> crossings;
+  std::vector<double> last_clear_t;     // per detector, s: when the last crossing vehicle's tail passed
+  std::vector<Crossing> crossings;      // of the detectors that are written (not a signal's own)
 };
 
 struct InsertionQueue {

@@ -22,6 +22,10 @@ void record_crossings(const SimModel& m, const StepContext& ctx, const VehicleTa
     double& last = log.last_crossing_t[d.index()];
     const double headway = std::isnan(last) ? std::numeric_limits<double>::quiet_NaN() : t - last;
     last = t;
+    // the tail passes one length later at the crossing speed (standing on it: sim/signals.cpp)
+    constexpr double kCreep = 0.1;  // m/s
+    log.last_clear_t[d.index()] = t + veh.length[n] / std::max(speed, kCreep);
+    if (m.net.detectors[d.index()].signal.valid()) continue;
     log.crossings.push_back({d, i, veh.cls[n], ctx.step, t, headway, veh.gap[n], std::max(0.0, speed), a});
   }
 }

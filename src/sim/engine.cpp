@@ -18,10 +18,10 @@ Engine::Engine(const Network& net, const ClassTable& classes, SimConfig cfg) : m
   d.lanes.yield_pos.assign(lanes, 0.0);
   d.lanes.yield_until.assign(lanes, 0);
   d.detectors.last_crossing_t.assign(net.detectors.size(), std::numeric_limits<double>::quiet_NaN());
-  d.signals.state.resize(net.signals.size());
+  d.detectors.last_clear_t.assign(net.detectors.size(), -std::numeric_limits<double>::infinity());
+  start_signals(model_, d.ctx, d.signals);
   d.scratch.batches.resize(classes.size());
   d.veh.info_ring = static_cast<std::size_t>(model_.info_steps + 1);
-  update_signals(net, d.ctx, d.signals);
 }
 
 RouteId Engine::add_route(Route route) {

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "core/diag.hpp"
+#include "net/actuation.hpp"
 
 namespace psim {
 
@@ -61,6 +62,8 @@ SimModel::SimModel(const Network& network, const ClassTable& class_table, SimCon
     detectors[net.detectors[k].lane.index()].push_back(DetectorId(static_cast<int>(k)));
   for (std::size_t l = 0; l < detectors.size(); ++l)
     if (!detectors[l].empty()) detector_lanes.push_back(LaneId(static_cast<int>(l)));
+  for (std::size_t s = 0; s < net.signals.size(); ++s)
+    phase_detectors.push_back(psim::phase_detectors(net, SignalId(static_cast<int>(s))));
 }
 
 }  // namespace psim

@@ -42,6 +42,9 @@ struct SimModel {
   std::vector<std::uint8_t> merging;     // 1: a junction lane into a lane with other feeders
   std::vector<std::uint8_t> stop_signs;  // 1: a connection at its end is a stop sign or all-way stop
 
+  // Per signal, per phase: the detectors that extend it (actuated programs; net/actuation.hpp).
+  std::vector<std::vector<std::vector<DetectorId>>> phase_detectors;
+
   std::vector<Route> routes;
   std::vector<RoutePlan> plans;  // per route
 

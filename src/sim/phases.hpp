@@ -16,8 +16,11 @@ void insert_departures(const SimModel& m, const StepContext& ctx, InsertionQueue
 // 1b. teleporting vehicles (teleport.cpp) that find room ahead on their route re-enter, or arrive.
 void continue_teleports(const SimModel& m, const StepContext& ctx, TeleportData& teleports, VehicleTable& veh,
                         LaneState& lanes, PlatoonData& platoons, std::vector<VehicleId>& arrivals);
-// 2. signals (step.cpp): every program's state at t.
-void update_signals(const Network& net, const StepContext& ctx, SignalState& signals);
+// 2. signals (signals.cpp): every program's state at t; actuated programs switch by gap
+// control on their detectors. start_signals sets the state at step 0.
+void start_signals(const SimModel& m, const StepContext& ctx, SignalState& signals);
+void update_signals(const SimModel& m, const StepContext& ctx, const LaneState& lanes, const VehicleTable& veh,
+                    const DetectorLog& detectors, SignalState& signals);
 // 3. lane changes (lane_change.cpp): mandatory and MOBIL, one at a time in lane order.
 void change_lanes(const SimModel& m, const StepContext& ctx, const SignalState& signals, const PlatoonData& platoons,
                   VehicleTable& veh, LaneState& lanes, Counters& counters, Scratch& scratch);

@@ -1,7 +1,7 @@
 // One simulation step: the only place the update order lives (docs/engine.md, "One step").
 //   1. insert       vehicles whose departure step has come, if their entry point is free;
 //                   teleporting vehicles (SUMO runs) that find room ahead on their route
-//   2. signals      every signal program's state at t
+//   2. signals      every signal program's state at t (actuated ones by gap control)
 //   3. lane change  each vehicle every lc_every steps (staggered): mandatory or MOBIL, applied
 //                   one at a time in lane order so that no two vehicles take the same gap;
 //                   platoon members that left the network split off, leaders broadcast
@@ -24,18 +24,13 @@
 
 namespace psim {
 
-void update_signals(const Network& net, const StepContext& ctx, SignalState& signals) {
-  const double t = ctx.t();
-  for (std::size_t s = 0; s < net.signals.size(); ++s) signals.state[s] = net.signals[s].phase_at(t).state.c_str();
-}
-
 void Engine::step() {
   const SimModel& m = model_;
   SimData& d = data_;
   const StepContext& ctx = d.ctx;
   insert_departures(m, ctx, d.queue, d.veh, d.lanes, d.platoons, d.stopping, d.counters);
   if (!d.teleports.under_way.empty()) continue_teleports(m, ctx, d.teleports, d.veh, d.lanes, d.platoons, d.arrivals);
-  update_signals(m.net, ctx, d.signals);
+  update_signals(m, ctx, d.lanes, d.veh, d.detectors, d.signals);
   change_lanes(m, ctx, d.signals, d.platoons, d.veh, d.lanes, d.counters, d.scratch);
   if (m.cfg.platoons.enabled) manage_platoons(m, ctx, d.veh, d.platoons);
   find_leaders(m, ctx, d.lanes, d.signals, d.veh, d.platoons, d.counters, d.scratch);

@@ -33,11 +33,33 @@ SignalProgram parse_program(const XmlFile& f, pugi::xml_node tl, DiagnosticSink&
   p.id = a.str("id");
   p.offset = a.num_or("offset", 0.0);
   const std::string type = a.str_or("type", "static");
-  if (type != "static")
+  if (type == "actuated") {
+    // SUMO's gap control and its parameters (<param key="max-gap" value="3"/>, ...)
+    Actuation act;
+    for (pugi::xml_node prm : tl.children("param")) {
+      XmlAttrs pa(f, prm, sink);
+      const std::string key = pa.str("key");
+      double* field = key == "max-gap" ? &act.max_gap
+                      : key == "detector-gap" ? &act.detector_gap
+                      : key == "passing-time" ? &act.passing_time
+                                              : nullptr;
+      if (field) {
+        *field = pa.num("value");
+        if (!(*field > 0.0)) sink.error(f.at(prm, fmt::format("tlLogic '{}': {} must be > 0", p.id, key)));
+      } else if (key != "show-detectors" && key != "file" && key != "freq") {
+        warnings.warn("tlLogic param " + key,
+                      f.at(prm, fmt::format("tlLogic '{}': parameter '{}' of actuated signals is not followed (the "
+                                            "defaults of docs/sumo.md are)",
+                                            p.id, key)));
+      }
+    }
+    p.actuated = act;
+  } else if (type != "static") {
     warnings.warn("tlLogic type " + type,
                   f.at(tl, fmt::format("tlLogic '{}' is of type '{}', which is not simulated: it runs as a fixed-time "
                                        "program with the phases' durations",
                                        p.id, type)));
+  }
   for (pugi::xml_node ph : tl.children("phase")) {
     XmlAttrs pa(f, ph, sink);
     SignalPhase phase{pa.num("duration"), pa.str("state")};
@@ -47,6 +69,17 @@ SignalProgram parse_program(const XmlFile& f, pugi::xml_node tl, DiagnosticSink&
                                       phase.state.size(), p.phases.front().state.size())));
     if (phase.state.find_first_not_of("rRyYgGuoOs") != std::string::npos)
       sink.error(f.at(ph, fmt::format("phase state '{}' has a character that is not a SUMO signal state", phase.state)));
+    if (p.actuated) {
+      phase.min_dur = pa.num_or("minDur", phase.duration);
+      phase.max_dur = pa.num_or("maxDur", phase.duration);
+      if (!(phase.min_dur > 0.0) || phase.max_dur < phase.min_dur)
+        sink.error(f.at(ph, fmt::format("phase minDur {} and maxDur {}: they must satisfy 0 < minDur <= maxDur",
+                                        phase.min_dur, phase.max_dur)));
+      if (!pa.str_or("next", "").empty())
+        warnings.warn("phase next", f.at(ph, fmt::format("tlLogic '{}': phase attribute 'next' is not followed: "
+                                                         "phases run in order",
+                                                         p.id)));
+    }
     p.phases.push_back(std::move(phase));
   }
   if (p.phases.empty()) sink.error(f.at(tl, fmt::format("tlLogic '{}' has no phase", p.id)));

@@ -1,7 +1,7 @@
 // SUMO networks (.net.xml) read into the engine's network tables (docs/sumo.md): normal edges and
 // their lanes (length, speed, allow/disallow, shape), junctions, connections with their
 // junction lanes, signal and link index, the right of way of each junction (<request>), and
-// static tlLogic programs, which an additional file's tlLogic of the same id replaces.
+// static and actuated tlLogic programs, which an additional file's tlLogic of the same id replaces.
 //
 // A connection that crosses a junction through two internal lanes (SUMO's internal
 // junction, where left turns wait) is one junction lane of their joint length here.

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <fmt/format.h>
 
+#include "net/actuation.hpp"
+
 namespace psim {
 
 namespace {
@@ -90,6 +92,7 @@ SumoScenario read_sumo_scenario(const std::string& sumocfg, const SumoReadOption
                         f.at(n, fmt::format("<{}> in a route file is not simulated", n.name())));
   }
   sink.throw_if_any();
+  place_signal_detectors(s.net.net);
   validate(s.net.net);
   return s;
 }

@@ -1,0 +1,96 @@
+// Phase 2, signals (docs/sumo.md, "Actuated signals"). A fixed-time program's state is a
+// function of t (its cycle from its offset). An actuated program (SUMO's gap control) runs
+// its phases in order: each lasts its minDur; then, while it is a green phase short of its
+// maxDur, it is extended whenever one of its detectors was passed less than max-gap seconds
+// ago (or is occupied), to max(detector-gap - that gap, one step) more, the phase's total
+// rounded up to whole seconds; otherwise the next phase begins.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "sim/phases.hpp"
+
+namespace psim {
+
+namespace {
+
+// Steps that cover `seconds` (at least one).
+Step steps(double seconds, double dt) {
+  return std::max<Step>(1, static_cast<Step>(std::ceil(seconds / dt - 1e-9)));
+}
+
+// Seconds since a vehicle last was on detector d at t: 0 while one stands on it.
+double since_detection(const SimModel& m, const StepContext& ctx, const LaneState& lanes, const VehicleTable& veh,
+                       const DetectorLog& log, DetectorId d) {
+  const Detector& det = m.net.detectors[d.index()];
+  for (VehicleId i : lanes.of(det.lane)) {
+    const std::size_t n = i.index();
+    if (veh.x[n] < det.pos) break;  // front first: the rest are behind it
+    if (veh.x[n] - veh.length[n] <= det.pos) return 0.0;
+  }
+  return std::max(0.0, ctx.t() - log.last_clear_t[d.index()]);
+}
+
+}  // namespace
+
+void start_signals(const SimModel& m, const StepContext& ctx, SignalState& signals) {
+  const std::size_t n = m.net.signals.size();
+  signals.state.resize(n);
+  signals.phase.assign(n, 0);
+  signals.since.assign(n, 0);
+  signals.next_check.assign(n, 0);
+  for (std::size_t s = 0; s < n; ++s) {
+    const SignalProgram& p = m.net.signals[s];
+    if (!p.actuated) continue;
+    // where a fixed-time run of its durations from its offset would be at t = 0
+    double tc = std::fmod(-p.offset, p.cycle());
+    if (tc < 0.0) tc += p.cycle();
+    std::size_t k = 0;
+    while (k + 1 < p.phases.size() && tc >= p.phases[k].duration) tc -= p.phases[k++].duration;
+    signals.phase[s] = static_cast<std::int32_t>(k);
+    signals.since[s] = -static_cast<Step>(std::llround(tc / ctx.dt));
+    signals.next_check[s] = signals.since[s] + steps(p.phases[k].min(), ctx.dt);
+  }
+  for (std::size_t s = 0; s < n; ++s) {
+    const SignalProgram& p = m.net.signals[s];
+    signals.state[s] = p.actuated ? p.phases[static_cast<std::size_t>(signals.phase[s])].state.c_str()
+                                  : p.phase_at(ctx.t()).state.c_str();
+  }
+}
+
+void update_signals(const SimModel& m, const StepContext& ctx, const LaneState& lanes, const VehicleTable& veh,
+                    const DetectorLog& log, SignalState& signals) {
+  const double t = ctx.t();
+  for (std::size_t s = 0; s < m.net.signals.size(); ++s) {
+    const SignalProgram& p = m.net.signals[s];
+    if (!p.actuated) {
+      signals.state[s] = p.phase_at(t).state.c_str();
+      continue;
+    }
+    while (ctx.step >= signals.next_check[s]) {
+      const std::size_t k = static_cast<std::size_t>(signals.phase[s]);
+      const SignalPhase& ph = p.phases[k];
+      const double elapsed = static_cast<double>(ctx.step - signals.since[s]) * ctx.dt;
+      double gap = std::numeric_limits<double>::infinity();
+      if (ph.green() && ph.actuated() && elapsed < ph.max() - 1e-9)
+        for (DetectorId d : m.phase_detectors[s][k]) {
+          const double g = since_detection(m, ctx, lanes, veh, log, d);
+          if (g < p.actuated->max_gap) gap = std::min(gap, g);
+        }
+      if (gap < std::numeric_limits<double>::infinity()) {
+        // extend: let the last detected vehicle reach the stop line
+        double more = std::max({ph.min() - elapsed, p.actuated->detector_gap - gap, ctx.dt});
+        more = std::ceil(elapsed + more - 1e-9) - elapsed;
+        more = std::min(more, ph.max() - elapsed);
+        signals.next_check[s] = ctx.step + steps(more, ctx.dt);
+        break;
+      }
+      signals.phase[s] = static_cast<std::int32_t>((k + 1) % p.phases.size());
+      signals.since[s] = ctx.step;
+      signals.next_check[s] = ctx.step + steps(p.phases[static_cast<std::size_t>(signals.phase[s])].min(), ctx.dt);
+    }
+    signals.state[s] = p.phases[static_cast<std::size_t>(signals.phase[s])].state.c_str();
+  }
+}
+
+}  // namespace psim
