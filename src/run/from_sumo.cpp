@@ -78,7 +78,7 @@ bool stops_on_route(const SumoScenario& s, const SumoVehicle& v, const Route& rt
     }
     const double len = net.lane(lit->second).length;
     stops.push_back({static_cast<std::int32_t>(p), end < 0.0 ? len : std::min(end, len),
-                     static_cast<Step>(std::llround(st.duration / dt))});
+                     static_cast<Step>(std::llround(st.duration / dt)), net.lane(lit->second).index});
     from_pos = p;
   }
   return ok;

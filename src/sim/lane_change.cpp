@@ -58,6 +58,17 @@ class LaneChanger {
     lanes_.yield_until[to.index()] = ctx_.step + m_.lc_every + 1;  // renewed at the next consideration
   }
   void update_wall(VehicleId i) { veh_.wall[i.index()] = road_.wall_on(i, veh_.lane[i.index()]); }
+  // The vehicle's next stop if it is ahead on its current link and in a given lane.
+  const VehicleStop* stop_on_link(VehicleId i) const {
+    const std::size_t n = i.index();
+    if (veh_.next_stop[n] < 0 || veh_.stop_until[n] >= 0) return nullptr;
+    const VehicleStop& st = veh_.stop_list[n][static_cast<std::size_t>(veh_.next_stop[n])];
+    return st.route_pos == veh_.route_pos[n] && st.lane >= 0 && st.pos >= veh_.x[n] ? &st : nullptr;
+  }
+  bool wrong_lane_for_stop(VehicleId i) const {
+    const VehicleStop* st = stop_on_link(i);
+    return st && st->lane != m_.net.lane(veh_.lane[i.index()]).index;
+  }
   double accel_behind(VehicleId i, const Road::Ahead& a, double v_limit) const {
     return psim::accel_behind(road_, platoons_, i, a, v_limit);
   }
@@ -92,6 +103,10 @@ LaneNeed LaneChanger::lane_need(VehicleId i) const {
   } else {
     std::fill(need.rem.begin(), need.rem.begin() + lanes, std::numeric_limits<double>::infinity());
   }
+  // a stop ahead on this link: the other lanes end, for this vehicle, at the stop
+  if (const VehicleStop* st = stop_on_link(i); st && st->lane < lanes)
+    for (int q = 0; q < lanes; ++q)
+      if (q != st->lane) need.rem[static_cast<std::size_t>(q)] = std::min(need.rem[static_cast<std::size_t>(q)], st->pos - veh_.x[n]);
   const double best = *std::max_element(need.rem.begin(), need.rem.begin() + lanes);
   need.enough = std::min(best, m_.cfg.lane_change.mandatory_distance);
   if (need.rem[static_cast<std::size_t>(lane.index)] >= need.enough) return need;
@@ -108,13 +123,14 @@ LaneNeed LaneChanger::lane_need(VehicleId i) const {
 void LaneChanger::consider(VehicleId i, std::size_t k_hint) {
   const std::size_t n = i.index();
   if (veh_.x[n] < veh_.length[n]) return;  // its tail is still on the lane behind
+  if (veh_.stop_until[n] >= 0) return;      // standing at a stop
   const Lane& lane = m_.net.lane(veh_.lane[n]);
   // discretionary changes at every lc_discretionary_every-th consideration (staggered by id)
   const bool discretionary = m_.lc_discretionary_every <= 1 ||
                              (ctx_.step / m_.lc_every + static_cast<Step>(i.value)) % m_.lc_discretionary_every == 0;
   // without a discretionary turn, only a lane that leaves the route soon, while another lane
   // goes on farther, needs a look (lane_need's mandatory rule, on the plan's best run)
-  if (!discretionary && veh_.route[n].valid()) {
+  if (!discretionary && veh_.route[n].valid() && !wrong_lane_for_stop(i)) {
     const RoutePlan& plan = m_.plans[veh_.route[n].index()];
     const std::size_t p = static_cast<std::size_t>(veh_.route_pos[n]);
     const double own = plan.at[p][static_cast<std::size_t>(lane.index)].run;

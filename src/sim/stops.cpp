@@ -1,6 +1,7 @@
 // Stops on a vehicle's route (SUMO's <stop>: the buses at their bus stops). The next stop of
 // a vehicle is an obstacle for it alone, like a red stop line: its front comes to stand at
-// the stop's position, in whatever lane it is. Standing there (within 1 m, below 0.1 m/s)
+// the stop's position, in the stop's lane if it got there (lane changes lead it there, sim/
+// lane_change.cpp), else in the lane it is in. Standing there (within 1 m, below 0.1 m/s)
 // starts the dwell; after `duration` it drives on to the next stop. A stop it drives past
 // (more than 1 m) or whose link it leaves is missed and skipped.
 #include <algorithm>

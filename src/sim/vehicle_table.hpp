@@ -15,12 +15,13 @@
 namespace psim {
 
 // A stop on a vehicle's route (SUMO's <stop>, a bus at its bus stop): on the link at route
-// position `route_pos`, in whatever lane the vehicle is, its front stands at `pos` for
-// `duration` steps, then it drives on.
+// position `route_pos` its front stands at `pos` for `duration` steps, then it drives on. It
+// changes to the stop's lane on the way (if it cannot, it stops in the lane it is in).
 struct VehicleStop {
   std::int32_t route_pos = 0;
   double pos = 0.0;   // m, lane-local
   Step duration = 0;
+  std::int32_t lane = -1;  // the stop's lane index on its link; -1: any
 };
 
 struct VehicleTable {

@@ -58,6 +58,10 @@ SumoConfig read_sumo_config(const std::string& path, WarningLog& warnings) {
       else if (key == "step-length") c.step_length = a.num("value");
       else if (key == "seed") c.seed = static_cast<std::uint64_t>(a.integer_or("value", 0));
       else if (key == "time-to-teleport") c.time_to_teleport = a.num("value");
+      else if (key == "step-method.ballistic" && (value == "true" || value == "1" || value == "on" || value == "yes"))
+        warnings.warn("option " + key,
+                      f.at(o, "option 'step-method.ballistic' is not followed: Krauss vehicles move by SUMO's default "
+                              "Euler update (x += v(t+dt) dt), the other models by the ballistic one"));
       else if (std::find(not_simulated.begin(), not_simulated.end(), key) != not_simulated.end())
         warnings.warn("option " + key, f.at(o, fmt::format("option '{}' is not simulated", key)));
     }

@@ -219,5 +219,46 @@ TEST(SumoScenario, FcdRecordsPositionsOnTheLaneShapes) {
   EXPECT_NE(x.rfind("</fcd-export>"), std::string::npos);
 }
 
+TEST(SumoScenario, BallisticStepMethodIsAWarning) {
+  const auto cfg = edited_copy("ballistic", "tiny.sumocfg", "<time>",
+                               "<processing><step-method.ballistic value=\"true\"/></processing><time>");
+  const SumoScenario s = read_sumo_scenario(cfg.string());
+  EXPECT_NE(s.warnings.format().find("tiny.sumocfg:7: warning: option 'step-method.ballistic' is not followed"),
+            std::string::npos)
+      << s.warnings.format();
+}
+
+TEST(SumoScenario, ABusChangesToItsStopsLane) {
+  // the bus enters on its bus lane a_0 and stops at 150 m of a_1 (where the cars drive): it
+  // changes and stands there in a_1
+  const auto cfg = edited_copy("stoplane", "tiny.rou.xml", R"(<vehicle id="bus1" type="coach" depart="5">
+        <route edges="a b"/>
+        <stop lane="b_0" endPos="100" duration="20"/>)",
+                               R"(<vehicle id="bus1" type="coach" depart="5" departLane="0">
+        <route edges="a b"/>
+        <stop lane="a_1" endPos="150" duration="20"/>)");
+  struct Watch : Observer {
+    std::string stand_lane;
+    double stood = 0.0;
+    void after_step(const Engine& e) override {
+      const VehicleTable& v = e.vehicles();
+      for (std::size_t n = 0; n < v.size(); ++n) {
+        if (!v.active[n] || e.classes().all()[v.cls[n].index()].name != "coach") continue;
+        const std::string lane = e.network().lane(v.lane[n]).id;
+        if (v.stop_until[n] >= 0) {
+          stand_lane = lane;
+          stood = v.x[n];
+        }
+      }
+    }
+  } watch;
+  const RunResult r = run_scenario(sumo_scenario(read_sumo_scenario(cfg.string())), {}, {&watch});
+  for (const TripRecord& t : r.trips)
+    if (t.name == "bus1") EXPECT_EQ(t.depart_lane, "a_0");
+  EXPECT_EQ(watch.stand_lane, "a_1");
+  EXPECT_NEAR(watch.stood, 150.0, 1.0);
+  EXPECT_EQ(r.collisions, 0);
+}
+
 }  // namespace
 }  // namespace psim
