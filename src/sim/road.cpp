@@ -85,6 +85,8 @@ double Road::obstacle_gap(std::size_t lane, double x) const {
   return gap;
 }
 
+constexpr double kAtWaitPoint = 0.5;  // m, how far past its wait point a vehicle still waits there
+
 // Merging inside a junction, first come first served: where several junction lanes lead into
 // one lane, the vehicle nearer to the merge point goes first, and the one behind follows it
 // as if it were ahead on the same lane; side by side, it waits before the merge point.
@@ -102,7 +104,13 @@ void Road::merge_leader(LaneId via, VehicleId i, double offset, double& best, Ve
     double theirs = 0.0;  // from the front of j to the merge point
     if (!order.empty()) {
       j = order.front();
-      theirs = m.net.lane(f).length - veh.x[j.index()];
+      // one that has not passed the point inside the junction where it waits for its foes
+      // (SUMO's internal junction) yields there; waiting for it would wait for each other
+      const Lane& fl = m.net.lane(f);
+      if (!fl.in.empty() && m.net.connection(fl.in.front()).wait >= 0.0 &&
+          veh.x[j.index()] <= m.net.connection(fl.in.front()).wait + kAtWaitPoint)
+        continue;
+      theirs = fl.length - veh.x[j.index()];
     } else {
       // nobody on that junction lane: the first vehicle on its way to it, unless a stop line
       // holds it (with long steps a vehicle crosses a short junction lane in one step)
