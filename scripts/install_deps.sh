@@ -9,7 +9,7 @@ packages=(
   libcli11-dev libtomlplusplus-dev nlohmann-json3-dev libfmt-dev libpugixml-dev
   libopenmpi-dev openmpi-bin
   python3-matplotlib python3-numpy
-  sumo
+  sumo sumo-tools
 )
 
 # one dpkg-query for all: "name status" per installed package
