@@ -44,7 +44,7 @@ struct SignalProgram {
   std::string id;
   double offset = 0.0;  // s, phase 0 begins at t = offset (mod the cycle), as SUMO's offset
   std::vector<SignalPhase> phases;
-  std::optional<Actuation> actuated;  // none: fixed time
+  std::optional<Actuation> actuated = std::nullopt;  // none: fixed time
 
   double cycle() const;
   // The phase in force at time t (s).
@@ -113,8 +113,8 @@ struct Connection {
   // 'o'). foe_always[k] (when given; else 1) tells whether it yields to foes[k] also when that one
   // is minor itself (0: only while foes[k] has priority, as a green 'G' at a signal).
   char state = 'M';
-  std::vector<ConnectionId> foes;
-  std::vector<std::uint8_t> foe_always;
+  std::vector<ConnectionId> foes = {};
+  std::vector<std::uint8_t> foe_always = {};
   // m along the junction lane where a minor vehicle waits for its foes (SUMO's internal
   // junction, where left turners wait inside the junction); < 0: it waits at the stop line.
   double wait = -1.0;
@@ -134,8 +134,8 @@ struct Detector {
   std::string id;
   LaneId lane;
   double pos = 0.0;  // m, in [0, length)
-  SignalId signal;   // valid: an actuated signal's own detector (its crossings are not written)
-  LaneId serves;     // of a signal's detector: the lane before the stop line it watches
+  SignalId signal = SignalId();  // valid: an actuated signal's own detector (its crossings are not written)
+  LaneId serves = LaneId();      // of a signal's detector: the lane before the stop line it watches
 };
 
 struct Network {

@@ -253,8 +253,11 @@ TEST(SumoScenario, ABusChangesToItsStopsLane) {
     }
   } watch;
   const RunResult r = run_scenario(sumo_scenario(read_sumo_scenario(cfg.string())), {}, {&watch});
-  for (const TripRecord& t : r.trips)
-    if (t.name == "bus1") EXPECT_EQ(t.depart_lane, "a_0");
+  for (const TripRecord& t : r.trips) {
+    if (t.name == "bus1") {
+      EXPECT_EQ(t.depart_lane, "a_0");
+    }
+  }
   EXPECT_EQ(watch.stand_lane, "a_1");
   EXPECT_NEAR(watch.stood, 150.0, 1.0);
   EXPECT_EQ(r.collisions, 0);
