@@ -6,8 +6,8 @@
 //   place  the tail at the lane start, a given or random position, the first free gap, or
 //          behind the last vehicle;
 //   speed  a given one, kept, or the fastest up to the desired speed that the vehicle ahead
-//          allows (entry_speed); the vehicle behind keeps its secure gap.
-// Only vehicles on the entry lane are considered.
+//          allows (entry_speed); the vehicle behind, on the entry lane or on a way into it,
+//          keeps its secure gap. The vehicle ahead is looked for on the entry lane only.
 #include <algorithm>
 #include <cmath>
 
