@@ -118,6 +118,7 @@ void Road::merge_leader(LaneId via, VehicleId i, double offset, double& best, Ve
       if (fl.in.empty()) continue;
       const ConnectionId outer = fl.in.front();
       const Connection& oc = m.net.connection(outer);
+      if (oc.wait >= 0.0) continue;  // it will wait at its wait point inside the junction first
       const auto& approach = lanes.order[oc.from.index()];
       if (approach.empty()) continue;
       j = approach.front();

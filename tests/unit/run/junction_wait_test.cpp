@@ -1,11 +1,11 @@
-// A vehicle waiting at its wait point inside a junction (SUMO's internal junction, here a
-// U-turn at a priority junction) yields there: the major vehicle that merges into the same
-// lane does not wait for it (docs/engine.md, "Junctions"). On a netgenerate spider with
-// randomTrips demand (tests/data/sumo/spider.*; the files say how they were made) the two
-// waited for each other: mean waiting time 104 s, against SUMO 1.15's 4.14 s (mean duration
-// 49.50 s); platoonsim now 1.36 s (42.51 s), measured 2026-12-16. At 0.5 s steps another
-// standstill inside junction B4 remains (23.8 s mean waiting, SUMO 2.78 s; docs/sumo.md,
-// "Generated networks"), so this test holds 1 s and 0.1 s.
+// A vehicle that will wait at its wait point inside a junction (SUMO's internal junction,
+// here U-turns and left turns at priority junctions) yields there: the major vehicle that
+// merges into the same lane does not wait for it, whether it is already on its junction lane
+// or still on the lane before (docs/engine.md, "Junctions"). On a netgenerate spider with
+// randomTrips demand (tests/data/sumo/spider.*; the files say how they were made) they waited
+// for each other: mean waiting time 104 s at 1 s steps (the first case) and 23.8 s at 0.5 s
+// (the second), against SUMO 1.15's 4.14 s and 2.78 s; platoonsim now 1.1 / 0.7 / 0.5 s at
+// 1 / 0.5 / 0.1 s (SUMO 4.1 / 2.8 / 3.5 s), measured 2026-12-16.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -23,7 +23,7 @@ namespace fs = std::filesystem;
 const fs::path kData = fs::path(PSIM_SOURCE_DIR) / "tests/data/sumo";
 
 TEST(JunctionWaitPoint, AWaitingUTurnDoesNotHoldTheMajorStream) {
-  for (double step : {1.0, 0.1}) {
+  for (double step : {1.0, 0.5, 0.1}) {
     const fs::path dir = test::scratch("spider" + std::to_string(step));
     fs::create_directories(dir);
     std::ofstream(dir / "run.sumocfg") << "<configuration><input><net-file value=\"" << (kData / "spider.net.xml").string()
