@@ -12,13 +12,17 @@ namespace {
 
 constexpr double kLengthWithGap = 7.5;  // m per queued vehicle (SUMO's default)
 
-// Per link index of signal s: the connections that use it.
-std::vector<std::vector<ConnectionId>> links_of(const Network& net, SignalId s) {
-  std::vector<std::vector<ConnectionId>> links(net.signals[s.index()].phases.front().state.size());
+// Per signal, per link index: the connections that use it (one pass over the connections).
+std::vector<std::vector<std::vector<ConnectionId>>> signal_links(const Network& net) {
+  std::vector<std::vector<std::vector<ConnectionId>>> links(net.signals.size());
+  for (std::size_t s = 0; s < net.signals.size(); ++s)
+    if (!net.signals[s].phases.empty()) links[s].resize(net.signals[s].phases.front().state.size());
   for (std::size_t c = 0; c < net.connections.size(); ++c) {
     const auto& stop = net.connections[c].stop;
-    if (stop && stop->signal == s && static_cast<std::size_t>(stop->link_index) < links.size())
-      links[static_cast<std::size_t>(stop->link_index)].push_back(ConnectionId(static_cast<int>(c)));
+    if (!stop) continue;
+    auto& of = links[stop->signal.index()];
+    if (static_cast<std::size_t>(stop->link_index) < of.size())
+      of[static_cast<std::size_t>(stop->link_index)].push_back(ConnectionId(static_cast<int>(c)));
   }
   return links;
 }
@@ -28,11 +32,12 @@ bool is_green(char c) { return c == 'G' || c == 'g'; }
 }  // namespace
 
 void place_signal_detectors(Network& net) {
+  const auto all_links = signal_links(net);
   for (std::size_t si = 0; si < net.signals.size(); ++si) {
     const SignalProgram& p = net.signals[si];
     if (!p.actuated || p.phases.empty()) continue;
     const SignalId s(static_cast<int>(si));
-    const auto links = links_of(net, s);
+    const auto& links = all_links[si];
     // per lane, the least minDur of the actuated phases that give one of its links green
     std::vector<LaneId> lanes;
     std::vector<double> min_dur;
@@ -70,50 +75,49 @@ void place_signal_detectors(Network& net) {
   }
 }
 
-std::vector<std::vector<DetectorId>> phase_detectors(const Network& net, SignalId s) {
-  const SignalProgram& p = net.signals[s.index()];
-  std::vector<std::vector<DetectorId>> out(p.phases.size());
-  if (!p.actuated || p.phases.empty()) return out;
-  const auto links = links_of(net, s);
-  const std::size_t n = links.size();
-  // per link: never 'G' in any phase; a turnaround; from an edge of one lane
-  std::vector<char> never_major(n, 1), turnaround(n, 1), one_lane(n, 0);
-  for (const SignalPhase& ph : p.phases)
+std::vector<std::vector<std::vector<DetectorId>>> phase_detectors(const Network& net) {
+  const auto all_links = signal_links(net);
+  std::vector<std::vector<DetectorId>> own(net.signals.size());  // per signal, its detectors
+  for (std::size_t d = 0; d < net.detectors.size(); ++d)
+    if (net.detectors[d].signal.valid()) own[net.detectors[d].signal.index()].push_back(DetectorId(static_cast<int>(d)));
+  std::vector<std::vector<std::vector<DetectorId>>> out(net.signals.size());
+  for (std::size_t si = 0; si < net.signals.size(); ++si) {
+    const SignalProgram& p = net.signals[si];
+    out[si].resize(p.phases.size());
+    if (!p.actuated || p.phases.empty()) continue;
+    const auto& links = all_links[si];
+    const std::size_t n = links.size();
+    // per link: never 'G' in any phase; a turnaround; from an edge of one lane
+    std::vector<char> never_major(n, 1), turnaround(n, 1), one_lane(n, 0);
+    for (const SignalPhase& ph : p.phases)
+      for (std::size_t i = 0; i < n; ++i)
+        if (ph.state[i] == 'G') never_major[i] = 0;
     for (std::size_t i = 0; i < n; ++i)
-      if (ph.state[i] == 'G') never_major[i] = 0;
-  for (std::size_t i = 0; i < n; ++i)
-    for (ConnectionId c : links[i]) {
-      const Connection& cn = net.connection(c);
-      if (cn.dir != 't') turnaround[i] = 0;
-      if (net.link(net.lane(cn.from).link).lanes.size() == 1) one_lane[i] = 1;
-    }
-  // the links that leave `lane`
-  auto links_from = [&](LaneId lane) {
-    std::vector<std::size_t> out_links;
-    for (std::size_t i = 0; i < n; ++i)
-      for (ConnectionId c : links[i])
-        if (net.connection(c).from == lane) {
-          out_links.push_back(i);
-          break;
-        }
-    return out_links;
-  };
-  for (std::size_t q = 0; q < p.phases.size(); ++q) {
-    const SignalPhase& ph = p.phases[q];
-    if (!ph.actuated()) continue;
-    for (std::size_t d = 0; d < net.detectors.size(); ++d) {
-      const Detector& det = net.detectors[d];
-      if (det.signal != s) continue;
-      const auto from = links_from(det.serves);
-      bool has_major = false;
-      for (std::size_t i : from) has_major = has_major || ph.state[i] == 'G';
-      bool usable = !from.empty();
-      for (std::size_t i : from) {
-        const char c = ph.state[i];
-        const bool counts = c == 'G' || (c == 'g' && (((never_major[i] || turnaround[i]) && has_major) || one_lane[i]));
-        usable = usable && counts;
+      for (ConnectionId c : links[i]) {
+        const Connection& cn = net.connection(c);
+        if (cn.dir != 't') turnaround[i] = 0;
+        if (net.link(net.lane(cn.from).link).lanes.size() == 1) one_lane[i] = 1;
       }
-      if (usable) out[q].push_back(DetectorId(static_cast<int>(d)));
+    for (DetectorId d : own[si]) {
+      // the links that leave the lane the detector watches
+      std::vector<std::size_t> from;
+      for (std::size_t i = 0; i < n; ++i)
+        if (std::any_of(links[i].begin(), links[i].end(),
+                        [&](ConnectionId c) { return net.connection(c).from == net.detectors[d.index()].serves; }))
+          from.push_back(i);
+      for (std::size_t q = 0; q < p.phases.size(); ++q) {
+        const SignalPhase& ph = p.phases[q];
+        if (!ph.actuated() || from.empty()) continue;
+        bool has_major = false;
+        for (std::size_t i : from) has_major = has_major || ph.state[i] == 'G';
+        bool usable = true;
+        for (std::size_t i : from) {
+          const char c = ph.state[i];
+          usable = usable &&
+                   (c == 'G' || (c == 'g' && (((never_major[i] || turnaround[i]) && has_major) || one_lane[i])));
+        }
+        if (usable) out[si][q].push_back(d);
+      }
     }
   }
   return out;

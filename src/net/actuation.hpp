@@ -13,10 +13,10 @@ namespace psim {
 // before it while the lane is shorter and has one uncontrolled way in.
 void place_signal_detectors(Network& net);
 
-// Per phase of signal s, the detectors that extend it: those of lanes whose links all have
+// Per signal, per phase: the detectors that extend it, those of lanes whose links all have
 // green in it ('G'; a minor 'g' when the lane's edge has one lane, or when the link never
 // has 'G' or turns around and another link of its lane has 'G'). Empty for phases that are
-// not actuated.
-std::vector<std::vector<DetectorId>> phase_detectors(const Network& net, SignalId s);
+// not actuated and for fixed-time signals.
+std::vector<std::vector<std::vector<DetectorId>>> phase_detectors(const Network& net);
 
 }  // namespace psim

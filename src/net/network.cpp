@@ -14,15 +14,14 @@ double SignalProgram::cycle() const {
   return c;
 }
 
-const SignalPhase& SignalProgram::phase_at(double t) const {
+std::size_t SignalProgram::phase_index_at(double t, double* elapsed) const {
   const double c = cycle();
   double tc = std::fmod(t - offset, c);
   if (tc < 0.0) tc += c;
-  for (const auto& p : phases) {
-    if (tc < p.duration) return p;
-    tc -= p.duration;
-  }
-  return phases.back();
+  std::size_t k = 0;
+  while (k + 1 < phases.size() && tc >= phases[k].duration) tc -= phases[k++].duration;
+  if (elapsed) *elapsed = tc;
+  return k;
 }
 
 NodeId Network::add_node(std::string id, double x, double y) {

@@ -47,8 +47,10 @@ struct SignalProgram {
   std::optional<Actuation> actuated = std::nullopt;  // none: fixed time
 
   double cycle() const;
-  // The phase in force at time t (s).
-  const SignalPhase& phase_at(double t) const;
+  // The phase in force at time t (s) of the fixed-time schedule from the offset, and the
+  // seconds since it began.
+  std::size_t phase_index_at(double t, double* elapsed = nullptr) const;
+  const SignalPhase& phase_at(double t) const { return phases[phase_index_at(t)]; }
   // State character of link_index at time t (s).
   char state_at(double t, int link_index) const { return phase_at(t).state[static_cast<std::size_t>(link_index)]; }
 };

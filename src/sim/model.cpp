@@ -62,8 +62,7 @@ SimModel::SimModel(const Network& network, const ClassTable& class_table, SimCon
     detectors[net.detectors[k].lane.index()].push_back(DetectorId(static_cast<int>(k)));
   for (std::size_t l = 0; l < detectors.size(); ++l)
     if (!detectors[l].empty()) detector_lanes.push_back(LaneId(static_cast<int>(l)));
-  for (std::size_t s = 0; s < net.signals.size(); ++s)
-    phase_detectors.push_back(psim::phase_detectors(net, SignalId(static_cast<int>(s))));
+  phase_detectors = psim::phase_detectors(net);
 }
 
 }  // namespace psim

@@ -102,23 +102,23 @@ void Road::merge_leader(LaneId via, VehicleId i, double offset, double& best, Ve
     const auto& order = lanes.order[f.index()];
     VehicleId j;
     double theirs = 0.0;  // from the front of j to the merge point
+    // the way onto that junction lane; one with a wait point inside the junction (SUMO's
+    // internal junction) holds its vehicles there for their foes first
+    const Lane& fl = m.net.lane(f);
+    const ConnectionId outer = fl.in.empty() ? ConnectionId() : fl.in.front();
+    const double wait = outer.valid() ? m.net.connection(outer).wait : -1.0;
     if (!order.empty()) {
       j = order.front();
-      // one that has not passed the point inside the junction where it waits for its foes
-      // (SUMO's internal junction) yields there; waiting for it would wait for each other
-      const Lane& fl = m.net.lane(f);
-      if (!fl.in.empty() && m.net.connection(fl.in.front()).wait >= 0.0 &&
-          veh.x[j.index()] <= m.net.connection(fl.in.front()).wait + kAtWaitPoint)
-        continue;
+      // one that has not passed its wait point yields there; waiting for it would wait for
+      // each other
+      if (wait >= 0.0 && veh.x[j.index()] <= wait + kAtWaitPoint) continue;
       theirs = fl.length - veh.x[j.index()];
     } else {
       // nobody on that junction lane: the first vehicle on its way to it, unless a stop line
-      // holds it (with long steps a vehicle crosses a short junction lane in one step)
-      const Lane& fl = m.net.lane(f);
-      if (fl.in.empty()) continue;
-      const ConnectionId outer = fl.in.front();
+      // holds it (with long steps a vehicle crosses a short junction lane in one step) or it
+      // will wait at its wait point first
+      if (!outer.valid() || wait >= 0.0) continue;
       const Connection& oc = m.net.connection(outer);
-      if (oc.wait >= 0.0) continue;  // it will wait at its wait point inside the junction first
       const auto& approach = lanes.order[oc.from.index()];
       if (approach.empty()) continue;
       j = approach.front();

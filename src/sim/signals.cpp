@@ -43,10 +43,8 @@ void start_signals(const SimModel& m, const StepContext& ctx, SignalState& signa
     const SignalProgram& p = m.net.signals[s];
     if (!p.actuated) continue;
     // where a fixed-time run of its durations from its offset would be at t = 0
-    double tc = std::fmod(-p.offset, p.cycle());
-    if (tc < 0.0) tc += p.cycle();
-    std::size_t k = 0;
-    while (k + 1 < p.phases.size() && tc >= p.phases[k].duration) tc -= p.phases[k++].duration;
+    double tc = 0.0;
+    const std::size_t k = p.phase_index_at(0.0, &tc);
     signals.phase[s] = static_cast<std::int32_t>(k);
     signals.since[s] = -static_cast<Step>(std::llround(tc / ctx.dt));
     signals.next_check[s] = signals.since[s] + steps(p.phases[k].min(), ctx.dt);

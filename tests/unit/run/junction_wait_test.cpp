@@ -9,28 +9,21 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <fstream>
 
-#include "../../cli/cli_util.hpp"
 #include "io/sumo/scenario_reader.hpp"
 #include "run/from_sumo.hpp"
 #include "run/pipeline.hpp"
+#include "sumo_config.hpp"
 
 namespace psim {
 namespace {
 
 namespace fs = std::filesystem;
-const fs::path kData = fs::path(PSIM_SOURCE_DIR) / "tests/data/sumo";
 
 TEST(JunctionWaitPoint, AWaitingUTurnDoesNotHoldTheMajorStream) {
   for (double step : {1.0, 0.5, 0.1}) {
-    const fs::path dir = test::scratch("spider" + std::to_string(step));
-    fs::create_directories(dir);
-    std::ofstream(dir / "run.sumocfg") << "<configuration><input><net-file value=\"" << (kData / "spider.net.xml").string()
-                                       << "\"/><route-files value=\"" << (kData / "spider.rou.xml").string()
-                                       << "\"/></input><time><step-length value=\"" << step
-                                       << "\"/></time></configuration>\n";
-    const RunResult r = run_scenario(sumo_scenario(read_sumo_scenario((dir / "run.sumocfg").string())), {});
+    const fs::path cfg = test::sumo_config("spider" + std::to_string(step), "spider.net.xml", "spider.rou.xml", step);
+    const RunResult r = run_scenario(sumo_scenario(read_sumo_scenario(cfg.string())), {});
     ASSERT_EQ(r.arrived, 267u) << step;
     EXPECT_EQ(r.collisions, 0) << step;
     double waiting = 0.0;

@@ -5,37 +5,29 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <fstream>
 #include <pugixml.hpp>
 #include <set>
 #include <vector>
 
-#include "../../cli/cli_util.hpp"
 #include "io/sumo/scenario_reader.hpp"
 #include "run/from_sumo.hpp"
 #include "run/pipeline.hpp"
+#include "sumo_config.hpp"
 
 namespace psim {
 namespace {
 
 namespace fs = std::filesystem;
-const fs::path kData = fs::path(PSIM_SOURCE_DIR) / "tests/data/sumo";
 
 // A configuration of `net` with the grid's flows.
 fs::path config(const std::string& net, double step) {
-  const fs::path dir = test::scratch(net + std::to_string(step));
-  fs::create_directories(dir);
-  std::ofstream(dir / "run.sumocfg") << "<configuration><input><net-file value=\"" << (kData / net).string()
-                                     << "\"/><route-files value=\"" << (kData / "grid3.rou.xml").string()
-                                     << "\"/></input><time><step-length value=\"" << step
-                                     << "\"/></time></configuration>\n";
-  return dir / "run.sumocfg";
+  return test::sumo_config(net + std::to_string(step), net, "grid3.rou.xml", step);
 }
 
 // The response rows of junction B1 (the traffic light) as the file writes them.
 std::vector<std::string> responses(const std::string& net) {
   pugi::xml_document doc;
-  EXPECT_TRUE(doc.load_file((kData / net).c_str()));
+  EXPECT_TRUE(doc.load_file((test::kSumoData / net).c_str()));
   std::vector<std::string> rows;
   for (pugi::xml_node r : doc.child("net").find_child_by_attribute("junction", "id", "B1").children("request"))
     rows.push_back(r.attribute("response").value());

@@ -1,0 +1,25 @@
+// A SUMO configuration for a test: a scratch folder's run.sumocfg that names a network and a
+// route file of tests/data/sumo where they are, at a step length.
+#pragma once
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "../../cli/cli_util.hpp"
+
+namespace psim::test {
+
+inline const std::filesystem::path kSumoData = std::filesystem::path(PSIM_SOURCE_DIR) / "tests/data/sumo";
+
+inline std::filesystem::path sumo_config(const std::string& name, const std::string& net, const std::string& routes,
+                                         double step) {
+  const std::filesystem::path dir = scratch(name);
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "run.sumocfg") << "<configuration><input><net-file value=\"" << (kSumoData / net).string()
+                                     << "\"/><route-files value=\"" << (kSumoData / routes).string()
+                                     << "\"/></input><time><step-length value=\"" << step
+                                     << "\"/></time></configuration>\n";
+  return dir / "run.sumocfg";
+}
+
+}  // namespace psim::test
