@@ -184,6 +184,7 @@ Scenario sumo_scenario(SumoScenario raw, const SumoClasses& opt) {
   SimConfig& cfg = out.config;
   cfg.dt = s.config.step_length;
   cfg.seed = sumo_seed(s).engine_key();
+  cfg.yellow_min_decel = s.config.yellow_min_decel;
   cfg.teleport = s.config.time_to_teleport > 0.0;
   cfg.gridlock_time = cfg.teleport ? s.config.time_to_teleport : 1e9;
   cfg.on_collision = SimConfig::OnCollision::kCount;  // as SUMO, which warns and goes on

@@ -54,6 +54,9 @@ struct SimConfig {
   // A vehicle that can stop does not enter a junction lane while the lane after it has no
   // room for it (SUMO's junction blocking rule).
   bool keep_clear = true;
+  // m/s^2: at yellow and red a vehicle stops if it can at max(min(this, b_max), b), else it
+  // goes on (SUMO's --tls.yellow.min-decel, default 3).
+  double yellow_min_decel = 3.0;
 
   static SimConfig with_dt(double dt) {
     SimConfig c;

@@ -17,10 +17,21 @@ namespace psim {
 
 // Per lane: the vehicles on it, front first (x descending), and a request to make room for
 // a vehicle stuck at the end of a neighbour lane (sim/lane_change.cpp).
+// The nearest vehicle on its way to an empty junction lane that merges into another, over
+// empty lanes: it is `rest` m from the end of lane `from` (where it is the front vehicle) to
+// that junction lane's end (sim/approaches.cpp).
+struct Approach {
+  VehicleId vehicle;
+  LaneId from;
+  double rest = 0.0;  // m
+};
+
 struct LaneState {
   std::vector<std::vector<VehicleId>> order;
   std::vector<double> yield_pos;  // m, where vehicles stop to let a merger in
   std::vector<Step> yield_until;  // the request holds while step < this
+  std::vector<Approach> approach;  // per lane (merging junction lanes only)
+  std::vector<LaneId> approached;  // the lanes with an approach entry
 
   const std::vector<VehicleId>& of(LaneId l) const { return order[l.index()]; }
 };

@@ -17,6 +17,7 @@ Engine::Engine(const Network& net, const ClassTable& classes, SimConfig cfg) : m
   d.lanes.order.resize(lanes);
   d.lanes.yield_pos.assign(lanes, 0.0);
   d.lanes.yield_until.assign(lanes, 0);
+  d.lanes.approach.resize(lanes);
   d.detectors.last_crossing_t.assign(net.detectors.size(), std::numeric_limits<double>::quiet_NaN());
   d.detectors.last_clear_t.assign(net.detectors.size(), -std::numeric_limits<double>::infinity());
   start_signals(model_, d.ctx, d.signals);
@@ -73,6 +74,7 @@ void Engine::run(Step n) {
 }
 
 void Engine::check_final_state() {
+  register_approaches(model_, data_.ctx, data_.signals, data_.veh, data_.lanes);
   store_leaders(model_, data_.ctx, data_.lanes, data_.signals, data_.veh, data_.counters);
 }
 

@@ -40,6 +40,7 @@ VehicleId place_vehicle(const SimModel& m, const StepContext& ctx, VehicleTable&
                         PlatoonData& platoons, ClassId cls, LaneId lane, double x, double v, RouteId route) {
   const VehicleId id = veh.push(cls, lane, x, v, m.classes[cls].length, ctx.step);
   veh.route[id.index()] = route;
+  veh.update[id.index()] = m.profile[cls.index()].update;  // until its first leaders phase says which model it uses
   lead_own_platoon(m, ctx, veh, platoons, id);
   veh.next_lane_change_check[id.index()] = ctx.step + id.value % m.lc_every;
   veh.wall[id.index()] = wall_on(m, veh, id, lane);
@@ -113,7 +114,10 @@ bool keeps_secure_gap(const SimModel& m, const VehicleTable& veh, VehicleId j, d
   return gap >= kj.g_min + secure_gap(kj, veh.v[j.index()], v, k.b_max);
 }
 
-// The speed at which the vehicle may enter `lane` with its front at x, or < 0 when it may not:
+}  // namespace
+
+// The speed at which the vehicle may enter `lane` with its front at x, or < 0 when it may not
+// (also for a teleported vehicle's re-entry, sim/teleport.cpp):
 //   ahead   adapted (`adapt`): the fastest up to `want` from which braking at b stops g_min
 //           behind the vehicle ahead, v = sqrt(v_l^2 + 2 b (g - g_min)); else `want` if the gap
 //           is at least g_min + want tau;
@@ -167,6 +171,8 @@ double entry_speed(const SimModel& m, const VehicleTable& veh, const LaneState& 
   }
   return v;
 }
+
+namespace {
 
 // Places the vehicle as `d` says on `lane` if it may enter there now; false if not.
 bool try_position(const SimModel& m, const StepContext& ctx, const Departure& d, VehicleTable& veh, LaneState& lanes,

@@ -270,8 +270,9 @@ bool LaneChanger::try_change(VehicleId i, std::size_t k, int target, bool mandat
   const ClassProfile& mine = m_.profile[veh_.cls[n].index()];
   const double v_lead = lead_after.leader.valid() ? veh_.v[lead_after.leader.index()] : 0.0;
   if (lead_after.gap != Road::kNoGap && !can_stop_behind(i, v_lead, lead_after.gap, mine.b)) return false;
-  if (follower.valid() &&
-      !can_stop_behind(follower, veh_.v[n], follower_gap, m_.profile[veh_.cls[follower.index()].index()].b_max)) {
+  const ClassProfile& theirs = follower.valid() ? m_.profile[veh_.cls[follower.index()].index()] : mine;
+  if (follower.valid() && !can_stop_behind(follower, veh_.v[n], follower_gap,
+                                           theirs.update == Update::kSpeed ? theirs.b : theirs.b_max)) {
     if (forced) request_room(to, x_t - len);
     return false;
   }

@@ -21,6 +21,10 @@ void continue_teleports(const SimModel& m, const StepContext& ctx, TeleportData&
 void start_signals(const SimModel& m, const StepContext& ctx, SignalState& signals);
 void update_signals(const SimModel& m, const StepContext& ctx, const LaneState& lanes, const VehicleTable& veh,
                     const DetectorLog& detectors, SignalState& signals);
+// 2b. approaches (approaches.cpp): the nearest vehicle on its way to each empty junction lane
+// that merges, for the merge rule (Road::merge_leader).
+void register_approaches(const SimModel& m, const StepContext& ctx, const SignalState& signals,
+                         const VehicleTable& veh, LaneState& lanes);
 // 3. lane changes (lane_change.cpp): mandatory and MOBIL, one at a time in lane order.
 void change_lanes(const SimModel& m, const StepContext& ctx, const SignalState& signals, const PlatoonData& platoons,
                   VehicleTable& veh, LaneState& lanes, Counters& counters, Scratch& scratch);
@@ -59,6 +63,10 @@ void lead_own_platoon(const SimModel& m, const StepContext& ctx, VehicleTable& v
 // leader of a platoon of one when it is cooperative and platoons are on.
 VehicleId place_vehicle(const SimModel& m, const StepContext& ctx, VehicleTable& veh, LaneState& lanes,
                         PlatoonData& platoons, ClassId c, LaneId lane, double x, double v, RouteId route);
+// The speed at which a vehicle of class cls may enter `lane` with its front at x, or < 0 when
+// the vehicles ahead or behind (on the lane or on a way into it) leave no room (insert.cpp).
+double entry_speed(const SimModel& m, const VehicleTable& veh, const LaneState& lanes, ClassId cls, LaneId lane,
+                   double x, double want, bool adapt, bool inside);
 // Inserts i into its lane's order at its place (front first).
 void insert_sorted(LaneState& lanes, const VehicleTable& veh, LaneId lane, VehicleId i);
 // The detector crossings of i's front moving over [from, to) on `lane` (detectors.cpp).

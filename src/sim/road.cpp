@@ -46,14 +46,18 @@ bool Road::stop_line_blocks(const Connection& c, VehicleId i, double dist_to_lin
   const bool can_stop = brake_distance(i) <= dist_to_line;
   if (c.stop) {
     const char s = signals.at(c.stop->signal, c.stop->link_index);
-    // yellow: stop if the line can be reached at the comfortable deceleration b, else go;
-    // red: stop unless not even the emergency deceleration b_max can, allowing for what one
-    // discrete step of braking misses (b_max dt^2; the line is then held, sim/integrate.cpp):
-    // past that point of no return it goes on rather than stop inside the junction
-    if (s == 'y') return can_stop;
-    if (is_stop_state(s)) {
-      const double b_max = m.profile[veh.cls[i.index()].index()].b_max;
-      return can_stop || brake_distance(i, b_max) <= dist_to_line + b_max * ctx.dt * ctx.dt;
+    // yellow and red: stop if the line can be reached at max(min(yellow_min_decel, b_max), b),
+    // else go on rather than stop inside the junction (SUMO's rule). A vehicle that the line
+    // already held in the last step keeps stopping while its emergency deceleration b_max
+    // still can, allowing for what one discrete step of braking misses (b_max dt^2; the line
+    // is then held, sim/integrate.cpp): a model's braking towards the line may exceed b.
+    if (s == 'y' || is_stop_state(s)) {
+      const std::size_t n = i.index();
+      const ClassProfile& p = m.profile[veh.cls[n].index()];
+      if (brake_distance(i, std::max(std::min(m.cfg.yellow_min_decel, p.b_max), p.b)) <= dist_to_line) return true;
+      constexpr double kSameLine = 1e-6;  // m
+      if (!(std::abs(veh.hold[n] - (veh.x[n] + dist_to_line)) < kSameLine)) return false;
+      return brake_distance(i, p.b_max) <= dist_to_line + p.b_max * ctx.dt * ctx.dt;
     }
   }
   if (!can_stop) return false;
@@ -76,6 +80,38 @@ bool Road::held_by_signal(VehicleId i) const {
   return c.valid() && stop_line_blocks(m.net.connection(c), i, m.net.lane(lane).length - veh.x[n]);
 }
 
+void Road::beyond_diverging(std::size_t l, VehicleId i, VehicleId j, Ahead& a) const {
+  const std::size_t n = i.index();
+  const LaneId lane(static_cast<int>(l));
+  const double v = veh.v[n], to_end = m.net.lanes[l].length - veh.x[n];
+  if (to_end > v * v / (2.0 * m.profile[veh.cls[n].index()].b) + 2.0 * v * ctx.dt) return;
+  bool leaves = false;
+  const ConnectionId mine = next_connection(i, lane, veh.route_pos[n], &leaves);
+  if (!mine.valid() || next_connection(j, lane, veh.route_pos[j.index()], &leaves) == mine) return;
+  const Ahead b = leader_beyond(lane, i, to_end);
+  if (room(i, b.leader, b.gap) < room(i, a.leader, a.gap)) a = {b.leader, b.gap, a.line};
+}
+
+double Road::speed_ahead(VehicleId i, LaneId lane_id, double dist_to_end) const {
+  const std::size_t n = i.index();
+  const double b = m.profile[veh.cls[n].index()].b, v = veh.v[n], factor = veh.speed_factor[n];
+  const double horizon = v * v / (2.0 * b) + v * ctx.dt;  // farther on, nothing binds yet
+  std::int32_t pos = veh.route_pos[n];
+  double allowed = kNoGap, offset = dist_to_end;
+  for (int hops = 0; hops < 16 && offset < horizon; ++hops) {
+    bool leaves = false;
+    const ConnectionId cid = next_connection(i, lane_id, pos, &leaves);
+    if (!cid.valid()) break;
+    lane_id = m.net.connection(cid).next();
+    const Lane& next = m.net.lane(lane_id);
+    if (!m.net.link(next.link).internal) ++pos;
+    const double u = next.speed_limit * factor;
+    if (u < v) allowed = std::min(allowed, std::sqrt(u * u + 2.0 * b * offset));
+    offset += next.length;
+  }
+  return allowed;
+}
+
 double Road::obstacle_gap(std::size_t lane, double x) const {
   double gap = kNoGap;
   for (std::size_t q : m.obstacles[lane]) {
@@ -91,10 +127,9 @@ constexpr double kAtWaitPoint = 0.5;  // m, how far past its wait point a vehicl
 // one lane, the vehicle nearer to the merge point goes first, and the one behind follows it
 // as if it were ahead on the same lane; side by side, it waits before the merge point.
 void Road::merge_leader(LaneId via, VehicleId i, double offset, double& best, VehicleId& who) const {
+  if (!m.merging[via.index()]) return;
   const Lane& v = m.net.lane(via);
-  if (v.out.empty()) return;
   const Lane& to = m.net.lane(m.net.connection(v.out.front()).to);
-  if (to.in.size() < 2) return;
   const double mine = offset + v.length;  // from the front of i to the merge point
   for (ConnectionId cid : to.in) {
     const LaneId f = m.net.connection(cid).from;
@@ -102,52 +137,54 @@ void Road::merge_leader(LaneId via, VehicleId i, double offset, double& best, Ve
     const auto& order = lanes.order[f.index()];
     VehicleId j;
     double theirs = 0.0;  // from the front of j to the merge point
-    // the way onto that junction lane; one with a wait point inside the junction (SUMO's
-    // internal junction) holds its vehicles there for their foes first
-    const Lane& fl = m.net.lane(f);
-    const ConnectionId outer = fl.in.empty() ? ConnectionId() : fl.in.front();
-    const double wait = outer.valid() ? m.net.connection(outer).wait : -1.0;
     if (!order.empty()) {
+      // the way onto that junction lane; one with a wait point inside the junction (SUMO's
+      // internal junction) holds its vehicles there for their foes first: one that has not
+      // passed its wait point yields there, and waiting for it would wait for each other
+      const Lane& fl = m.net.lane(f);
+      const double wait = fl.in.empty() ? -1.0 : m.net.connection(fl.in.front()).wait;
       j = order.front();
-      // one that has not passed its wait point yields there; waiting for it would wait for
-      // each other
       if (wait >= 0.0 && veh.x[j.index()] <= wait + kAtWaitPoint) continue;
       theirs = fl.length - veh.x[j.index()];
     } else {
-      // nobody on that junction lane: the first vehicle on its way to it, unless a stop line
-      // holds it (with long steps a vehicle crosses a short junction lane in one step) or it
-      // will wait at its wait point first
-      if (!outer.valid() || wait >= 0.0) continue;
-      const Connection& oc = m.net.connection(outer);
-      const auto& approach = lanes.order[oc.from.index()];
-      if (approach.empty()) continue;
-      j = approach.front();
-      const double d = m.net.lane(oc.from).length - veh.x[j.index()];
-      theirs = d + fl.length;
-      if (j == i || theirs > mine) continue;  // (the cheap test first)
-      bool leaves = false;
-      if (next_connection(j, oc.from, veh.route_pos[j.index()], &leaves) != outer || stop_line_blocks(oc, j, d))
+      // nobody on that junction lane: the nearest vehicle on its way to it (sim/approaches.cpp;
+      // with long steps a vehicle crosses short lanes in one step), if it is still the front
+      // vehicle of the lane it was found on (a lane change this step may have moved it)
+      const Approach& a = lanes.approach[f.index()];
+      if (!a.vehicle.valid() || veh.lane[a.vehicle.index()] != a.from || lanes.order[a.from.index()].empty() ||
+          lanes.order[a.from.index()].front() != a.vehicle)
         continue;
+      j = a.vehicle;
+      theirs = m.net.lane(a.from).length - veh.x[j.index()] + a.rest;
     }
     if (j == i || theirs > mine || (theirs == mine && j.value > i.value)) continue;
     const double g = mine - theirs - veh.length[j.index()];
     if (g >= 0.0) {
-      if (g < best) best = g, who = j;
+      if (room(i, j, g) < room(i, who, best)) best = g, who = j;
       continue;
     }
     // side by side: its tail has not cleared the merge point, so i stops before that point,
     // as at a stop line (a standing obstacle: the CAH must not count on the other's speed)
     const double stop = std::max(0.0, mine - m.profile[veh.cls[i.index()].index()].g_min);
-    if (stop < best) best = stop, who = VehicleId();
+    if (stop < room(i, who, best)) best = stop, who = VehicleId();
   }
 }
 
-void Road::tail_beyond(const Connection& c, VehicleId i, double offset, Ahead& a) const {
-  const auto& order = lanes.order[c.next().index()];
+void Road::tail_beyond(const Connection& c, VehicleId i, double offset, Ahead& a, bool past_junction_lane) const {
+  // on c's junction lane, or, when that is empty, on the lane after it if only that junction
+  // lane leads there (a junction lane may be shorter than the vehicle that has just crossed it)
+  LaneId next = c.next();
+  if (past_junction_lane && c.via.valid() && lanes.order[next.index()].empty() && m.net.lane(c.to).in.size() == 1) {
+    offset += m.net.lane(next).length;
+    next = c.to;
+  }
+  const auto& order = lanes.order[next.index()];
   if (order.empty() || order.back() == i) return;
   const VehicleId j = order.back();
-  // taken as standing (a stays an obstacle): never less cautious than either alone
-  a.gap = std::min(a.gap, offset + veh.x[j.index()] - veh.length[j.index()]);
+  // it becomes the leader if it leaves i less room (it drives on: taken as standing, a
+  // vehicle turning off ahead would make i brake as for a wall)
+  const double g = offset + veh.x[j.index()] - veh.length[j.index()];
+  if (room(i, j, g) < room(i, a.leader, a.gap)) a = {j, g, a.line};
 }
 
 Road::Ahead Road::leader_beyond(LaneId lane_id, VehicleId i, double dist_to_end) const {
@@ -175,33 +212,42 @@ Road::Ahead Road::leader_beyond(LaneId lane_id, VehicleId i, double dist_to_end)
     if (a.gap < 0.0 && merge_at >= 0.0) a = {VehicleId(), merge_at, a.line};
     return a;
   };
+  // the tail of a vehicle that left a lane of the way by another connection and still
+  // reaches back over its end, the one that leaves i least room; it counts beside what is
+  // found further on
+  Ahead diverging{VehicleId(), kNoGap};
+  auto nearest = [&](Ahead a) {
+    if (room(i, diverging.leader, diverging.gap) < room(i, a.leader, a.gap)) a = {diverging.leader, diverging.gap, a.line};
+    return a;
+  };
   for (int hops = 0; hops < 64; ++hops) {
     if (merge_at < 0.0 && m.merging[lane_id.index()]) merge_at = offset;
     bool leaves = false;
     const ConnectionId cid = next_connection(i, lane_id, pos, &leaves);
     if (!cid.valid()) {
-      if (leaves) return {};
+      if (leaves) return diverging;
       // the lane ends for this route: stop at its end, behind whoever is still crossing it
       Ahead a{VehicleId(), offset + g_min};
-      for (ConnectionId other : m.net.lane(lane_id).out) tail_beyond(m.net.connection(other), i, offset, a);
-      return before_merge(a);
+      for (ConnectionId other : m.net.lane(lane_id).out) tail_beyond(m.net.connection(other), i, offset, a, false);
+      return nearest(before_merge(a));
     }
     const Connection& c = m.net.connection(cid);
     // vehicles that left this lane by another connection may still reach back over its end
-    // (on the lanes ahead too: a lane may be shorter than a vehicle)
-    Ahead diverging{VehicleId(), kNoGap};
+    // (on the lanes ahead too: a lane may be shorter than a vehicle); one whose tail has
+    // passed that end is on its own way
+    Ahead here_diverging{VehicleId(), kNoGap};
     for (ConnectionId other : m.net.lane(lane_id).out)
-      if (other != cid) tail_beyond(m.net.connection(other), i, offset, diverging);
-    diverging = before_merge(diverging);
+      if (other != cid) tail_beyond(m.net.connection(other), i, offset, here_diverging, false);
+    if (here_diverging.gap < offset) diverging = nearest(before_merge(here_diverging));
     if (stop_line_blocks(c, i, offset)) {
-      Ahead a{VehicleId(), std::min(offset + g_min, diverging.gap), offset};
-      tail_beyond(c, i, offset, a);
-      return before_merge(a);
+      Ahead a{VehicleId(), offset + g_min, offset};
+      tail_beyond(c, i, offset, a, true);
+      return nearest(before_merge(a));
     }
     if (c.wait >= 0.0 && wait_point_blocks(c, i, offset + c.wait)) {
-      Ahead a{VehicleId(), std::min(offset + c.wait + g_min, diverging.gap), offset + c.wait};
-      tail_beyond(c, i, offset, a);
-      return before_merge(a);
+      Ahead a{VehicleId(), offset + c.wait + g_min, offset + c.wait};
+      tail_beyond(c, i, offset, a, true);
+      return nearest(before_merge(a));
     }
     if (offset > m.cfg.lookahead) return diverging;
     const LaneId next_id = c.next();
@@ -220,7 +266,7 @@ Road::Ahead Road::leader_beyond(LaneId lane_id, VehicleId i, double dist_to_end)
     if (!obs.empty()) {
       const Obstacle& o = m.net.obstacles[obs.back()];
       const double g = offset + o.pos - o.length;
-      if (g < best) {
+      if (g < room(i, who, best)) {
         best = g;
         who = VehicleId();
       }
@@ -231,12 +277,11 @@ Road::Ahead Road::leader_beyond(LaneId lane_id, VehicleId i, double dist_to_end)
       stop_ahead(i, next_id, pos, offset, s);
       best = s.gap, who = s.leader;
     }
-    if (diverging.gap < best) return diverging;
-    if (std::isfinite(best)) return {who, best};
+    if (std::isfinite(best)) return nearest({who, best});
     offset += next.length;
     lane_id = next_id;
   }
-  return {};
+  return diverging;
 }
 
 void Road::yield_to_merger(std::size_t l, VehicleId i, Ahead& a) const {
@@ -244,7 +289,7 @@ void Road::yield_to_merger(std::size_t l, VehicleId i, Ahead& a) const {
   const ClassProfile& p = m.profile[veh.cls[n].index()];
   // it stops g_min behind the merger's tail; who is already nearer goes on
   const double d = lanes.yield_pos[l] - p.g_min - veh.x[n];
-  if (!(d > 0.0) || !(d < a.gap)) return;
+  if (!(d > 0.0) || !(d < room(i, a.leader, a.gap))) return;
   // only who can stop there at its comfortable deceleration makes room
   if (veh.v[n] * veh.v[n] > 2.0 * p.b * d) return;
   a = {VehicleId(), d, a.line};

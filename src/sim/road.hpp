@@ -45,12 +45,7 @@ struct Road {
   void apply_wall(Ahead& a, VehicleId i, double dist_to_wall) const {
     const ClassProfile& p = m.profile[veh.cls[i.index()].index()];
     const double g = dist_to_wall + p.g_min;
-    if (!(g < a.gap)) return;
-    if (a.leader.valid()) {
-      const double v_l = veh.v[a.leader.index()];
-      if (g > a.gap + v_l * v_l / (2.0 * p.b)) return;
-    }
-    a = {VehicleId(), g, a.line};
+    if (g < room(i, a.leader, a.gap)) a = {VehicleId(), g, a.line};
   }
   double wall_on(VehicleId i, LaneId l) const { return psim::wall_on(m, veh, i, l); }
   ConnectionId next_connection(VehicleId i, LaneId lane, std::int32_t pos, bool* leaves) const {
@@ -59,6 +54,15 @@ struct Road {
   // Whether the stop line of c holds i, `dist_to_line` before it: a stop state of its
   // signal, the keep-clear rule, or a minor movement that waits at the line for its foes.
   bool stop_line_blocks(const Connection& c, VehicleId i, double dist_to_line) const;
+  // For i behind j on lane l: when j leaves l by another connection than i and i may reach
+  // l's end within its braking distance and two steps, the nearest thing beyond the end on
+  // i's way replaces j in `a` if it leaves i less room.
+  void beyond_diverging(std::size_t l, VehicleId i, VehicleId j, Ahead& a) const;
+  // The highest speed from which i, `dist_to_end` before the end of `lane`, reaches every
+  // lower speed limit on its way within its braking distance by braking at its b, each at the
+  // start of its lane (a turn's junction lane): sqrt(u^2 + 2 b d), with u the limit times i's
+  // speed factor; kNoGap if none binds. SUMO's vehicles slow down for a turn before it.
+  double speed_ahead(VehicleId i, LaneId lane, double dist_to_end) const;
   // Whether a stop line that holds i is the nearest thing ahead of it on its way.
   bool held_by_signal(VehicleId i) const;
   // How far i travels braking at `decel` from now (the Euler sum for speed models); by
@@ -84,10 +88,21 @@ struct Road {
   // connections i's route takes, up to the look-ahead.
   Ahead leader_beyond(LaneId lane, VehicleId i, double dist_to_end) const;
   // The gap of the stop ahead `a` shrinks to the tail of the rearmost vehicle past connection
-  // c when that is nearer (a vehicle still crossing the end of a lane where i must stop).
-  void tail_beyond(const Connection& c, VehicleId i, double offset, Ahead& a) const;
+  // c when that is nearer (a vehicle still crossing the end of a lane where i must stop): on
+  // c's junction lane, or, with `past_junction_lane`, when that is empty, on the lane after it.
+  void tail_beyond(const Connection& c, VehicleId i, double offset, Ahead& a, bool past_junction_lane) const;
+  // How far ahead of i a leader `gap` ahead could come to a stop at i's comfortable
+  // deceleration (an invalid leader stands): of two things ahead, the one with less room
+  // limits i more (Krauss' safe speed and the safety bound grow with it, docs/engine.md).
+  // A leader it touches or overlaps always counts (the no-collision check sees it).
+  double room(VehicleId i, VehicleId leader, double gap) const {
+    if (!leader.valid() || !(gap > 0.0)) return gap;
+    const double v = veh.v[leader.index()];
+    return gap + v * v / (2.0 * m.profile[veh.cls[i.index()].index()].b);
+  }
   // A vehicle on another junction lane into the same lane, nearer to the merge point than i
-  // (which is `offset` from the start of junction lane `via`), becomes i's leader if nearer.
+  // (which is `offset` from the start of junction lane `via`), becomes i's leader if it
+  // leaves i less room.
   void merge_leader(LaneId via, VehicleId i, double offset, double& best, VehicleId& who) const;
   // The next scheduled stop of i as an obstacle when it is nearer than `a` (`offset`: the
   // distance from i's front to the start of `lane`, which is at route position `pos`).
@@ -111,10 +126,13 @@ inline Road::Ahead Road::nearest_ahead(std::size_t l, std::size_t k) const {
   if (k > 0) {
     const VehicleId j = order[k - 1];
     const double g = vt.x[j.index()] - vt.length[j.index()] - x;
-    if (g <= a.gap) a = {j, g};
+    if (room(i, j, g) <= a.gap) a = {j, g};
     if (vt.wall[n] != kNoGap) apply_wall(a, i, vt.wall[n] - x);
     // on a junction lane that merges into another: the vehicles merging from the others too
     if (mo.merging[l]) merge_leader(LaneId(static_cast<int>(l)), i, -x, a.gap, a.leader);
+    // the vehicle ahead leaves the lane by another connection: what is beyond the lane end on
+    // i's way counts too once i may get there
+    if (a.leader == j) beyond_diverging(l, i, j, a);
   } else if (a.gap == kNoGap) {
     a = leader_beyond(LaneId(static_cast<int>(l)), i, mo.net.lanes[l].length - x);
   } else if (vt.wall[n] != kNoGap) {
@@ -132,7 +150,7 @@ inline Road::Ahead Road::ahead_at(LaneId l, double x, VehicleId i, std::size_t f
   if (first_ahead > 0) {
     const VehicleId j = lanes.order[l.index()][first_ahead - 1];
     const double g = vt.x[j.index()] - vt.length[j.index()] - x;
-    if (g <= a.gap) a = {j, g};
+    if (room(i, j, g) <= a.gap) a = {j, g};
     if (wall != kNoGap) apply_wall(a, i, wall - x);
   } else if (a.gap == kNoGap) {
     a = leader_beyond(l, i, mo.net.lane(l).length - x);

@@ -2,6 +2,7 @@
 //   1. insert       vehicles whose departure step has come, if their entry point is free;
 //                   teleporting vehicles (SUMO runs) that find room ahead on their route
 //   2. signals      every signal program's state at t (actuated ones by gap control)
+//   2b approaches  the nearest vehicle on its way to each empty junction lane that merges
 //   3. lane change  each vehicle every lc_every steps (staggered): mandatory or MOBIL, applied
 //                   one at a time in lane order so that no two vehicles take the same gap;
 //                   platoon members that left the network split off, leaders broadcast
@@ -31,6 +32,7 @@ void Engine::step() {
   insert_departures(m, ctx, d.queue, d.veh, d.lanes, d.platoons, d.stopping, d.counters);
   if (!d.teleports.under_way.empty()) continue_teleports(m, ctx, d.teleports, d.veh, d.lanes, d.platoons, d.arrivals);
   update_signals(m, ctx, d.lanes, d.veh, d.detectors, d.signals);
+  register_approaches(m, ctx, d.signals, d.veh, d.lanes);
   change_lanes(m, ctx, d.signals, d.platoons, d.veh, d.lanes, d.counters, d.scratch);
   if (m.cfg.platoons.enabled) manage_platoons(m, ctx, d.veh, d.platoons);
   find_leaders(m, ctx, d.lanes, d.signals, d.veh, d.platoons, d.counters, d.scratch);

@@ -24,7 +24,7 @@ void Road::stop_ahead(VehicleId i, LaneId lane, std::int32_t pos, double offset,
   if (to_stop < -kAtStop) return;  // driven past: update_stops skips it
   // a virtual standing vehicle whose tail is g_min beyond the stop point (as a stop line)
   const double g = std::max(0.0, to_stop + m.profile[veh.cls[n].index()].g_min);
-  if (g < a.gap) a = {VehicleId(), g, a.line};
+  if (g < room(i, a.leader, a.gap)) a = {VehicleId(), g, a.line};
 }
 
 void update_stops(const SimModel& m, const StepContext& ctx, VehicleTable& veh, std::vector<VehicleId>& stopping) {

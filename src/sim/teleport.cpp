@@ -59,17 +59,16 @@ void continue_teleports(const SimModel& m, const StepContext& ctx, TeleportData&
       arrivals.push_back(t.vehicle);
       continue;
     }
-    // room at the start of a lane of this link that continues on the route
+    // room at the start of a lane of this link that continues on the route: its minimal gap
+    // ahead, and the vehicle behind (on a way into the lane) keeps its secure gap
     const Link& link = m.net.link(route.links[static_cast<std::size_t>(t.pos)]);
     const auto& plan = m.plans[r.index()].at[static_cast<std::size_t>(t.pos)];
-    const double g_min = m.profile[veh.cls[n].index()].g_min;
     LaneId best;
     double best_run = 0.0;
     for (std::size_t q = 0; q < link.lanes.size(); ++q) {
       const LaneId l = link.lanes[q];
       const double x = std::min(veh.length[n], m.net.lane(l).length);
-      const auto& order = lanes.order[l.index()];
-      const bool room = order.empty() || veh.x[order.back().index()] - veh.length[order.back().index()] >= x + g_min;
+      const bool room = entry_speed(m, veh, lanes, veh.cls[n], l, x, 0.0, false, false) >= 0.0;
       if (room && plan[q].run > best_run) best = l, best_run = plan[q].run;
     }
     if (best.valid()) {

@@ -85,6 +85,27 @@ TEST(SumoCli, PasubioWithCaccPlatoonsAndAClassMix) {
   EXPECT_NEAR(mj["classes"]["acc"].get<double>(), mj["classes"]["cacc"].get<double>(), 0.1 * cars);
 }
 
+// Bologna without a collision, one hour at the configuration's 1 s step, at the default seed
+// and seeds 1 to 3 (docs/sumo.md, "Bologna"): the two scenarios counted 53 collisions over
+// these eight runs before merges saw vehicles coming over short lanes, a vehicle turning off
+// ahead was followed rather than taken as a wall, a yellow or red line stopped only who could
+// stop at the yellow deceleration, and a teleported vehicle re-entered only where the one
+// behind keeps its secure gap.
+TEST(SumoCli, BolognaWithoutCollisions) {
+  fs::path data;
+  for (const fs::path& p : {fs::path(PSIM_SOURCE_DIR) / "../shared/data/bologna", fs::path("/work/shared/data/bologna")})
+    if (fs::exists(p / "acosta/run.sumocfg")) data = p;
+  if (data.empty()) GTEST_SKIP() << "the Bologna scenarios (shared/data/bologna) are not on this machine";
+  for (const std::string s : {"acosta", "pasubio"})
+    for (const std::string seed : {"", " --seed 1", " --seed 2", " --seed 3"}) {
+      const CmdResult r = run_cli("run " + (data / s / "run.sumocfg").string() + " --end 3600 --json" + seed);
+      ASSERT_EQ(r.status, 0) << r.err;
+      const auto j = nlohmann::json::parse(r.out);
+      EXPECT_EQ(j["collisions"].get<int>(), 0) << s << seed;
+      EXPECT_GT(j["arrived"].get<int>(), 6000) << s << seed;
+    }
+}
+
 // SUMO's own statistics line "Name: value" after "Statistics" (and the vehicle counts).
 double sumo_figure(const std::string& out, const std::string& name, bool after_statistics) {
   std::size_t from = after_statistics ? out.find("Statistics") : 0;

@@ -58,6 +58,11 @@ SumoConfig read_sumo_config(const std::string& path, WarningLog& warnings) {
       else if (key == "step-length") c.step_length = a.num("value");
       else if (key == "seed") c.seed = static_cast<std::uint64_t>(a.integer_or("value", 0));
       else if (key == "time-to-teleport") c.time_to_teleport = a.num("value");
+      else if (key == "tls.yellow.min-decel") {
+        c.yellow_min_decel = a.num("value");
+        if (!(c.yellow_min_decel >= 0.0))
+          sink.error(f.at(o, fmt::format("tls.yellow.min-decel {} must be >= 0", c.yellow_min_decel)));
+      }
       else if (key == "step-method.ballistic" && (value == "true" || value == "1" || value == "on" || value == "yes"))
         warnings.warn("option " + key,
                       f.at(o, "option 'step-method.ballistic' is not followed: Krauss vehicles move by SUMO's default "

@@ -18,6 +18,7 @@ struct SumoConfig {
   double step_length = 1.0;              // s
   std::uint64_t seed = 23423;            // SUMO's default seed
   double time_to_teleport = 300.0;       // s
+  double yellow_min_decel = 3.0;         // m/s^2, tls.yellow.min-decel
 };
 
 // Throws InputError (file:line) for malformed XML, a missing net-file, bad numbers, and

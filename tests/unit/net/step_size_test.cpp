@@ -61,6 +61,46 @@ TEST(StepSize, ARedLineIsNeverPassed) {
     }
 }
 
+// The light turns yellow, or red without a yellow, as a vehicle at 15 m/s is d m before the
+// line: it stops if braking at max(min(3 m/s^2, b_max), b) stops it there (d_stop = 15^2 / 2
+// that; with the paper's b = 2, 37.5 m), else it goes on at speed rather than stop inside the
+// junction (SUMO's rule, with SUMO's --tls.yellow.min-decel 3). Before, 1.2 d_stop = 45 m at
+// yellow went on (b alone asks 56 m) and 0.6 d_stop = 22.5 m at red stopped by emergency
+// braking (9 m/s^2), which rear-ended whoever followed. (Krauss brakes in Euler steps, which
+// at 1 s stop in less: 18 m from 15 m/s at its b = 4.5; the cases keep clear of that.)
+TEST(StepSize, YellowAndRedStopWhoCanStopAtTheYellowDeceleration) {
+  struct Case {
+    const char* state;
+    double of_stop;  // d / d_stop
+    bool stops;
+  };
+  for (const Case c : {Case{"y", 1.2, true}, Case{"y", 0.6, false}, Case{"r", 1.6, true}, Case{"r", 0.6, false}})
+    for (const char* model : kModels)
+      for (const double dt : kSteps) {
+        const ClassTable classes = classes_with(model);
+        const double b = kinematics(classes.all()[0].model).b;
+        const double b_max = std::visit([](const auto& k) { return k.b_max; }, classes.all()[0].model);
+        const double decel = std::max(std::min(3.0, b_max), b);
+        const double dist = c.of_stop * 15.0 * 15.0 / (2.0 * decel);
+        Network net;
+        const LaneId in = net.add_lane(net.add_link("in"), 400.0, 15.0);
+        const LaneId out = net.add_lane(net.add_link("out"), 1000.0, 15.0);
+        const SignalId s = net.add_signal({"tl", 0.0, {{30.0, c.state}, {100.0, "r"}}});
+        net.connect(in, out, 's', StopLine{s, 0});
+        Engine w(net, classes, SimConfig::with_dt(dt));
+        w.add_vehicle(ClassId(0), in, 400.0 - dist, 15.0);
+        w.run(static_cast<Step>(std::llround(60.0 / dt)));
+        const std::string what = fmt::format("{} at {:.1f} m, dt {} {}", c.state, dist, dt, model);
+        if (c.stops) {
+          EXPECT_EQ(w.vehicles().lane[0], in) << what;
+          EXPECT_NEAR(w.vehicles().x[0], 400.0, 0.5) << what;
+        } else {
+          EXPECT_EQ(w.vehicles().lane[0], out) << what;
+          EXPECT_GT(w.vehicles().v[0], 14.0) << what << ": it went on at speed";
+        }
+      }
+}
+
 // A corridor of three signalized junctions (12 m radius) with two lanes per link; the
 // signals give every link's through movement a green longer than the run, or there are no
 // signals at all (`type` priority). A detector 1 m after each junction.

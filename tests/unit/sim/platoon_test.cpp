@@ -63,19 +63,24 @@ TEST(Platoon, JoinRefusedAtMaximumSize) {
   for (const Platoon& p : w.platoons()) EXPECT_LE(p.members.size(), 2u);
 }
 
-// The light turns red between the two members: the one held splits off ("signal"), gets its
-// ACC parameters back while leaving, and is standalone after leaving_time.
+// The light turns yellow between the two members: the one held splits off ("signal"), gets
+// its ACC parameters back while leaving, and is standalone after leaving_time.
 TEST(Platoon, SplitAtASignalRestoresParameters) {
-  Road r(10.0);  // at the limit the two keep 10 m/s: the red at 14.6 s falls between them
-  const LaneId after = r.net.add_lane(r.net.add_link("after"), 1000.0, 10.0);
-  const SignalId s = r.net.add_signal({"tl", 0.0, {{14.6, "G"}, {100.0, "r"}}});
+  // At the limit the two keep 8 m/s, the follower at the CACC spacing g_min + tau v + length
+  // = 14.4 m. At 16.5 s the leader is 8 m before the line and cannot stop at 3 m/s^2
+  // (10.7 m): it goes on, crossing at 17.5 s; the follower, then 14.4 m before the line, can
+  // and is held from then on (only a lane's front vehicle meets a line).
+  Road r(8.0);
+  const LaneId after = r.net.add_lane(r.net.add_link("after"), 1000.0, 8.0);
+  const SignalId s = r.net.add_signal({"tl", 0.0, {{16.5, "G"}, {3.0, "y"}, {100.0, "r"}}});
   r.net.connect(r.lane, after, 's', StopLine{s, 0});
   Engine w(r.net, r.classes, platoon_config());
-  const VehicleId a = w.add_vehicle(r.cacc, r.lane, 2860.0, 10.0);
-  const VehicleId b = w.add_vehicle(r.cacc, r.lane, 2843.0, 10.0);
+  const VehicleId a = w.add_vehicle(r.cacc, r.lane, 2860.0, 8.0);
+  const VehicleId b = w.add_vehicle(r.cacc, r.lane, 2843.0, 8.0);
   w.run(20 * 10);
   ASSERT_EQ(w.platoon_state(b), PlatoonState::kFollower);
-  w.run(20 * 11 / 2);  // a crosses at about 14 s, b is held by the red from 14.6 s
+  w.run(20 * 9);  // to 19 s
+  EXPECT_EQ(w.vehicles().lane[a.index()], after);
   EXPECT_EQ(count_events(w, "split", "signal"), 1);
   EXPECT_EQ(w.platoon_state(b), PlatoonState::kLeaving);
   EXPECT_FALSE(w.uses_cooperative_model(b));

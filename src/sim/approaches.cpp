@@ -1,0 +1,60 @@
+// Phase 2b, approaches (docs/engine.md): for every junction lane that merges into a lane with
+// other feeders and has no vehicle on it, the nearest vehicle on its way there. Each lane's
+// front vehicle follows its route over empty lanes, as far as it may drive in this step plus
+// its braking distance, until a stop line or a wait point inside a junction holds it. A vehicle on a junction lane that
+// merges looks these up (Road::merge_leader): with long steps a vehicle crosses several
+// short lanes in one step, and one that is still two lanes before the merge may reach it
+// first.
+#include <algorithm>
+
+#include "sim/phases.hpp"
+#include "sim/road.hpp"
+
+namespace psim {
+
+void register_approaches(const SimModel& m, const StepContext& ctx, const SignalState& signals,
+                         const VehicleTable& veh, LaneState& lanes) {
+  for (const LaneId l : lanes.approached) lanes.approach[l.index()] = {};
+  lanes.approached.clear();
+  const Road road{m, ctx, veh, lanes, signals};
+  for (std::size_t l = 0; l < lanes.order.size(); ++l) {
+    if (lanes.order[l].empty()) continue;
+    const VehicleId j = lanes.order[l].front();
+    const LaneId from(static_cast<int>(l));
+    LaneId lane = from;
+    std::int32_t pos = veh.route_pos[j.index()];
+    double offset = m.net.lanes[l].length - veh.x[j.index()];  // from j's front to the end of `lane`
+    double rest = 0.0;                                           // from the end of `from` to that of `lane`
+    // as far as it may get in this step, plus what it needs to stop at its b: farther on, it
+    // can still yield, and the vehicles merging see it when it is nearer
+    const ClassProfile& p = m.profile[veh.cls[j.index()].index()];
+    const double reach = std::min(m.cfg.lookahead, (veh.v[j.index()] + p.a_max * ctx.dt) * ctx.dt + road.brake_distance(j));
+    for (int hops = 0; hops < 64 && offset <= reach; ++hops) {
+      bool leaves = false;
+      const ConnectionId cid = road.next_connection(j, lane, pos, &leaves);
+      if (!cid.valid()) break;
+      const Connection& c = m.net.connection(cid);
+      // it waits at a wait point inside the junction first, or a stop line holds it
+      if (c.wait >= 0.0 || road.stop_line_blocks(c, j, offset)) break;
+      const LaneId next = c.next();
+      const Lane& nl = m.net.lane(next);
+      if (!lanes.order[next.index()].empty()) break;  // the vehicles there come first
+      if (!m.net.link(nl.link).internal) ++pos;
+      offset += nl.length;
+      rest += nl.length;
+      if (m.merging[next.index()]) {
+        // the nearest of those on their way keeps the entry
+        Approach& a = lanes.approach[next.index()];
+        if (!a.vehicle.valid()) {
+          lanes.approached.push_back(next);
+          a = {j, from, rest};
+        } else if (m.net.lane(a.from).length - veh.x[a.vehicle.index()] + a.rest > offset) {
+          a = {j, from, rest};
+        }
+      }
+      lane = next;
+    }
+  }
+}
+
+}  // namespace psim
