@@ -19,9 +19,9 @@ set_tests_properties(SumoRoundTrip.Arterial PROPERTIES LABELS slow SKIP_RETURN_C
 
 # Generated networks (docs/sumo.md, "Generated networks"): netgenerate grid, spider and random
 # networks with randomTrips demand, SUMO and platoonsim at 1, 0.5 and 0.1 s steps; mean
-# durations within 10 % of SUMO's and no collision. About a minute: "slow".
+# durations within 5 % of SUMO's and no collision. About a minute: "slow".
 add_test(NAME SumoGenerated.Networks
          COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/sumo/generated_networks.py --out ${CMAKE_BINARY_DIR}/generated
-                 --platoonsim $<TARGET_FILE:platoonsim> --tolerance 0.10)
+                 --platoonsim $<TARGET_FILE:platoonsim> --tolerance 0.05)
 set_tests_properties(SumoGenerated.Networks PROPERTIES LABELS slow SKIP_RETURN_CODE 77
                      ENVIRONMENT SUMO_HOME=/usr/share/sumo)

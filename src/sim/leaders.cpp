@@ -46,8 +46,9 @@ CollisionEvent collision_event(const StepContext& ctx, const VehicleTable& veh, 
 
 // Records the leader columns; a negative gap is a collision (InvariantViolation, or counted
 // and clamped to 0 under OnCollision::kCount: the kernel then sees a touching leader and stops).
-void store_leader(const SimModel& m, const StepContext& ctx, VehicleTable& veh, Counters& counters, VehicleId i,
-                  Road::Ahead& a) {
+// Inlined: it runs for every vehicle in every step.
+[[gnu::always_inline]] inline void store_leader(const SimModel& m, const StepContext& ctx, VehicleTable& veh,
+                                                Counters& counters, VehicleId i, Road::Ahead& a) {
   constexpr double kTolerance = 1e-9;  // m, rounding allowance of the no-collision check
   const std::size_t n = i.index();
   veh.leader[n] = a.leader;

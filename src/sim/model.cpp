@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
+#include <limits>
 
 #include "core/diag.hpp"
 #include "net/actuation.hpp"
@@ -54,6 +55,19 @@ SimModel::SimModel(const Network& network, const ClassTable& class_table, SimCon
       const Connection& cc = net.connection(c);
       if (!cc.stop && (cc.state == 's' || cc.state == 'w')) stop_signs[l] = 1;
     }
+  }
+  // The distance from each lane's end to the start of the nearest merging junction lane, by
+  // relaxation over the connections up to the look-ahead (the approaches phase skips a lane
+  // whose front vehicle cannot get that far).
+  to_merging.assign(net.lanes.size(), std::numeric_limits<double>::infinity());
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (std::size_t l = 0; l < net.lanes.size(); ++l)
+      for (const ConnectionId c : net.lanes[l].out) {
+        const LaneId next = net.connection(c).next();
+        const double d = merging[next.index()] ? 0.0 : net.lane(next).length + to_merging[next.index()];
+        if (d < to_merging[l] && d <= cfg.lookahead) to_merging[l] = d, changed = true;
+      }
   }
   for (std::size_t k = 0; k < net.obstacles.size(); ++k) obstacles[net.obstacles[k].lane.index()].push_back(k);
   for (auto& list : obstacles)

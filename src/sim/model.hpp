@@ -40,6 +40,8 @@ struct SimModel {
   std::vector<std::vector<DetectorId>> detectors;
   std::vector<LaneId> detector_lanes;  // the lanes with a detector, ascending
   std::vector<std::uint8_t> merging;     // 1: a junction lane into a lane with other feeders
+  std::vector<double> to_merging;        // m from the lane's end to the nearest merging junction lane
+                                         // on any way (inf: none within the look-ahead)
   std::vector<std::uint8_t> stop_signs;  // 1: a connection at its end is a stop sign or all-way stop
 
   // Per signal, per phase: the detectors that extend it (actuated programs; net/actuation.hpp).

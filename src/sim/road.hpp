@@ -114,7 +114,7 @@ struct Road {
 
 // Inline: the common case (a vehicle ahead on the same lane, no obstacle) is a subtraction.
 // The view's references are read into locals once per call (not once per column access).
-inline Road::Ahead Road::nearest_ahead(std::size_t l, std::size_t k) const {
+[[gnu::always_inline]] inline Road::Ahead Road::nearest_ahead(std::size_t l, std::size_t k) const {
   const SimModel& mo = m;
   const VehicleTable& vt = veh;
   const auto& order = lanes.order[l];
@@ -126,13 +126,13 @@ inline Road::Ahead Road::nearest_ahead(std::size_t l, std::size_t k) const {
   if (k > 0) {
     const VehicleId j = order[k - 1];
     const double g = vt.x[j.index()] - vt.length[j.index()] - x;
-    if (room(i, j, g) <= a.gap) a = {j, g};
+    if (a.gap == kNoGap || room(i, j, g) <= a.gap) a = {j, g};
     if (vt.wall[n] != kNoGap) apply_wall(a, i, vt.wall[n] - x);
     // on a junction lane that merges into another: the vehicles merging from the others too
     if (mo.merging[l]) merge_leader(LaneId(static_cast<int>(l)), i, -x, a.gap, a.leader);
     // the vehicle ahead leaves the lane by another connection: what is beyond the lane end on
     // i's way counts too once i may get there
-    if (a.leader == j) beyond_diverging(l, i, j, a);
+    if (a.leader == j && mo.net.lanes[l].out.size() > 1) beyond_diverging(l, i, j, a);
   } else if (a.gap == kNoGap) {
     a = leader_beyond(LaneId(static_cast<int>(l)), i, mo.net.lanes[l].length - x);
   } else if (vt.wall[n] != kNoGap) {
@@ -150,7 +150,7 @@ inline Road::Ahead Road::ahead_at(LaneId l, double x, VehicleId i, std::size_t f
   if (first_ahead > 0) {
     const VehicleId j = lanes.order[l.index()][first_ahead - 1];
     const double g = vt.x[j.index()] - vt.length[j.index()] - x;
-    if (room(i, j, g) <= a.gap) a = {j, g};
+    if (a.gap == kNoGap || room(i, j, g) <= a.gap) a = {j, g};
     if (wall != kNoGap) apply_wall(a, i, wall - x);
   } else if (a.gap == kNoGap) {
     a = leader_beyond(l, i, mo.net.lane(l).length - x);

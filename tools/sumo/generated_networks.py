@@ -3,7 +3,7 @@
 randomTrips.py demand, each run by SUMO and platoonsim at several step sizes (side_by_side.py).
 
     tools/sumo/generated_networks.py --out DIR [--steps 1,0.5,0.1] [--platoonsim BIN]
-                                     [--only grid,spider,random] [--tolerance F]
+                                     [--only grid,spider,random,grid40] [--tolerance F]
 
 Every network and its demand are made from fixed seeds into DIR/<name>/ (the commands are in
 NETWORKS below and in DIR/<name>/make.log), then DIR/<name>/side_by_side/ holds both
@@ -35,7 +35,14 @@ NETWORKS = {
     "random": (["--rand", "--rand.iterations", "150", "--default.lanenumber", "1", "--tls.guess", "true",
                 "--seed", "3"],
                ["--period", "2", "--seed", "13"]),
+    # the city-scale collision check: 40x40 blocks, 50 000 vehicles (not in the default list:
+    # SUMO takes several minutes per step size)
+    "grid40": (["--grid", "--grid.number", "40", "--grid.length", "100", "--default.lanenumber", "1",
+                "--tls.guess", "true", "--seed", "4"],
+               ["--period", "0.072", "--seed", "14"]),
 }
+DEFAULT = ["grid", "spider", "random"]
+END = {"grid40": 3600}  # s, where a run stops instead of when every vehicle has arrived
 
 
 def fail(msg):
@@ -67,7 +74,8 @@ def main():
     ap.add_argument("--out", required=True, type=Path)
     ap.add_argument("--steps", default="1,0.5,0.1")
     ap.add_argument("--platoonsim", default="build/platoonsim")
-    ap.add_argument("--only", default=",".join(NETWORKS), help="networks to run, comma-separated")
+    ap.add_argument("--only", default=",".join(DEFAULT),
+                    help=f"networks to run, comma-separated (default {','.join(DEFAULT)}; also: grid40)")
     ap.add_argument("--tolerance", type=float, default=None)
     a = ap.parse_args()
     missing = [b for b in ("sumo", "netgenerate") if shutil.which(b) is None]
@@ -86,8 +94,9 @@ def main():
         d = a.out / name
         cfg = make(name, d, d / "make.log")
         sbs = d / "side_by_side"
+        end = ["--end", str(END[name])] if name in END else []
         r = subprocess.run([sys.executable, str(HERE / "side_by_side.py"), str(cfg), "--out", str(sbs),
-                            "--steps", a.steps, "--platoonsim", a.platoonsim, "--movements", "0"],
+                            "--steps", a.steps, "--platoonsim", a.platoonsim, "--movements", "0", *end],
                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
         if r.returncode != 0:
             fail(f"side_by_side.py on {name} failed:\n{r.stdout}")
