@@ -273,7 +273,7 @@ void read_sumo_demand(const XmlFile& f, SumoDemand& d, DiagnosticSink& sink, War
       v.depart = a.num("depart");
       v.file = f.path();
       v.line = f.line_of(n);
-      v.order = d.vehicles.size();
+      v.order = d.read++;  // a window that drops earlier vehicles does not change this one's draws
       route_of(n, v);
       read_depart(f, n, v, sink, warnings);
       v.stops = read_children(f, n, sink, warnings);
@@ -318,11 +318,12 @@ void read_sumo_demand(const XmlFile& f, SumoDemand& d, DiagnosticSink& sink, War
       }
       if (number >= 0 && static_cast<int>(departs.size()) > number) departs.resize(static_cast<std::size_t>(number));
       for (std::size_t k = 0; k < departs.size(); ++k) {
+        const std::uint64_t order = d.read++;
         if (!in_window(departs[k])) continue;
         SumoVehicle v = proto;
         v.id = fmt::format("{}.{}", id, k);
         v.depart = departs[k];
-        v.order = d.vehicles.size();
+        v.order = order;
         d.vehicles.push_back(std::move(v));
       }
     } else if (name == "person" || name == "personFlow" || name == "container" || name == "routeDistribution" ||

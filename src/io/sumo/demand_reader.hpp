@@ -60,7 +60,8 @@ struct SumoVehicle {
   bool depart_at_stop = false;      // departPos="stop": at the first stop if it is on the first edge
   DepartSpeed speed_mode = DepartSpeed::kGiven;
   double depart_speed = 0.0;        // m/s, with DepartSpeed::kGiven
-  std::uint64_t order = 0;          // position in the input (ties of depart keep it)
+  std::uint64_t order = 0;          // position in the input, counting the vehicles outside the
+                                    // window too (ties of depart keep it; the key of its draws)
   std::vector<SumoStop> stops;      // in route order
   std::string file;
   int line = 0;
@@ -75,6 +76,7 @@ struct SumoDemand {
   std::vector<SumoVehicle> vehicles;
   double begin = 0.0, end = -1.0;  // s, the simulation window flows are cut to (end < 0: none)
   std::uint64_t seed = 0;          // stream key of flows with a probability
+  std::uint64_t read = 0;          // vehicles read so far, in the window or not
 };
 
 // Reads every demand element of `file` (a route or an additional file) into `demand`;

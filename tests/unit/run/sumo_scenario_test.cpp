@@ -219,6 +219,43 @@ TEST(SumoScenario, FcdRecordsPositionsOnTheLaneShapes) {
   EXPECT_NE(x.rfind("</fcd-export>"), std::string::npos);
 }
 
+// A configuration's end that drops a vehicle read early (it departs after the end) does not
+// change the draws of the vehicles read after it: the run equals the one without that end in
+// the file and with --end. The draws were keyed by the position among the vehicles kept, so the
+// speed factor of every car after the dropped one changed (Bologna's pasubio: 261.4 s mean
+// duration with <end value="3600"/>, 263.7 s with --end 3600).
+TEST(SumoScenario, AConfigurationEndDoesNotChangeTheDraws) {
+  auto copy = [](const std::string& name, const std::string& time) {
+    const fs::path dir = test::scratch(name);
+    fs::create_directories(dir);
+    std::string rou = slurp(kData / "tiny.rou.xml");
+    rou.replace(rou.find("speedDev=\"0\""), 12, "speedDev=\"0.1\"");
+    rou.replace(rou.find("<flow"), 5,
+                "<vehicle id=\"late\" type=\"car\" depart=\"200\"><route edges=\"a b\"/></vehicle>\n    <flow");
+    std::string cfg = slurp(kData / "tiny.sumocfg");
+    cfg.replace(cfg.find("<time>"), 6, "<time>" + time);
+    std::ofstream(dir / "tiny.rou.xml") << rou;
+    std::ofstream(dir / "tiny.sumocfg") << cfg;
+    fs::copy_file(kData / "tiny.net.xml", dir / "tiny.net.xml");
+    return dir / "tiny.sumocfg";
+  };
+  const fs::path with_end = copy("end_file", "<end value=\"150\"/>");
+  const RunResult in_file = run_scenario(sumo_scenario(read_sumo_scenario(with_end.string())), {});
+  RunOptions opt;
+  opt.end = 150.0;
+  const RunResult given = run_scenario(sumo_scenario(read_sumo_scenario(copy("end_given", "").string())), opt);
+  ASSERT_GT(in_file.trips.size(), 5u);
+  ASSERT_EQ(in_file.trips.size(), given.trips.size());
+  bool factors_differ = false;
+  for (std::size_t k = 0; k < in_file.trips.size(); ++k) {
+    EXPECT_EQ(in_file.trips[k].name, given.trips[k].name);
+    EXPECT_EQ(in_file.trips[k].speed_factor, given.trips[k].speed_factor) << in_file.trips[k].name;
+    EXPECT_EQ(in_file.trips[k].arrival, given.trips[k].arrival) << in_file.trips[k].name;
+    factors_differ |= in_file.trips[k].speed_factor != in_file.trips[0].speed_factor;
+  }
+  EXPECT_TRUE(factors_differ) << "the cars' speed factors are drawn (speedDev 0.1)";
+}
+
 TEST(SumoScenario, BallisticStepMethodIsAWarning) {
   const auto cfg = edited_copy("ballistic", "tiny.sumocfg", "<time>",
                                "<processing><step-method.ballistic value=\"true\"/></processing><time>");
