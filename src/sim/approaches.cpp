@@ -1,10 +1,10 @@
 // Phase 2b, approaches (docs/engine.md): for every junction lane that merges into a lane with
 // other feeders and has no vehicle on it, the nearest vehicle on its way there. Each lane's
 // front vehicle follows its route over empty lanes, as far as it may drive in this step plus
-// its braking distance, until a stop line or a wait point inside a junction holds it. A vehicle on a junction lane that
-// merges looks these up (Road::merge_leader): with long steps a vehicle crosses several
-// short lanes in one step, and one that is still two lanes before the merge may reach it
-// first.
+// its braking distance, until a stop line or a wait point inside a junction holds it. A
+// vehicle on a junction lane that merges looks these up (Road::merge_leader): with long steps
+// a vehicle crosses several short lanes in one step, and one that is still two lanes before
+// the merge may reach it first.
 #include <algorithm>
 
 #include "sim/phases.hpp"
@@ -28,7 +28,8 @@ void register_approaches(const SimModel& m, const StepContext& ctx, const Signal
     // as far as it may get in this step, plus what it needs to stop at its b: farther on, it
     // can still yield, and the vehicles merging see it when it is nearer
     const ClassProfile& p = m.profile[veh.cls[j.index()].index()];
-    const double reach = std::min(m.cfg.lookahead, (veh.v[j.index()] + p.a_max * ctx.dt) * ctx.dt + road.brake_distance(j));
+    const double reach =
+        std::min(m.cfg.lookahead, (veh.v[j.index()] + p.a_max * ctx.dt) * ctx.dt + road.brake_distance(j));
     if (offset + m.to_merging[l] > reach) continue;  // no merge within its reach on any way
     for (int hops = 0; hops < 64 && offset <= reach; ++hops) {
       bool leaves = false;

@@ -103,8 +103,10 @@ void find_leaders(const SimModel& m, const StepContext& ctx, const LaneState& la
       if (with_platoons && veh.plat_id[n] >= 0) platoon_step(road, veh, platoons, i, ahead);
       // the lane's front vehicle slows down for a lower limit ahead (a turn) before it
       double limit = v_limit;
-      if (k == 0) limit = std::min(limit, road.speed_ahead(i, LaneId(static_cast<int>(l)), m.net.lanes[l].length - veh.x[n]) /
-                                              veh.speed_factor[n]);
+      if (k == 0) {
+        const double allowed = road.speed_ahead(i, LaneId(static_cast<int>(l)), m.net.lanes[l].length - veh.x[n]);
+        limit = std::min(limit, allowed / veh.speed_factor[n]);
+      }
       ClassId owner;
       const Situation s = situation_for(m, ctx, veh, platoons, i, ahead, limit, &owner);
       scratch.batches[owner.index()].push(i, s);

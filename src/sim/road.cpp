@@ -217,7 +217,8 @@ Road::Ahead Road::leader_beyond(LaneId lane_id, VehicleId i, double dist_to_end)
   // found further on
   Ahead diverging{VehicleId(), kNoGap};
   auto nearest = [&](Ahead a) {
-    if (room(i, diverging.leader, diverging.gap) < room(i, a.leader, a.gap)) a = {diverging.leader, diverging.gap, a.line};
+    if (room(i, diverging.leader, diverging.gap) < room(i, a.leader, a.gap))
+      a = {diverging.leader, diverging.gap, a.line};
     return a;
   };
   for (int hops = 0; hops < 64; ++hops) {
