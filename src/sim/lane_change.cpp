@@ -261,7 +261,9 @@ bool LaneChanger::try_change(VehicleId i, std::size_t k, int target, bool mandat
   // leader to keep going): the changer can stop behind its new leader at its comfortable
   // deceleration b if that one brakes as hard (a changer that needed more would brake
   // harder than its new follower counts on: Krauss's safe speed assumes a leader braking at
-  // most b), and its new follower can stop behind it at its emergency deceleration.
+  // most b), and its new follower can stop behind it at its emergency deceleration (a Krauss
+  // follower at its b: its safe speed counts on no more, and one that had to brake at b_max
+  // was rear-ended in turn on Bologna's pasubio).
   constexpr double kSafetyMargin = 0.5;  // m
   auto can_stop_behind = [&](VehicleId back, double v_front, double gap, double decel) {
     const double v = veh_.v[back.index()];
