@@ -15,8 +15,6 @@
 
 namespace psim {
 
-// Per lane: the vehicles on it, front first (x descending), and a request to make room for
-// a vehicle stuck at the end of a neighbour lane (sim/lane_change.cpp).
 // The nearest vehicle on its way to an empty junction lane that merges into another, over
 // empty lanes: it is `rest` m from the end of lane `from` (where it is the front vehicle) to
 // that junction lane's end (sim/approaches.cpp).
@@ -26,6 +24,9 @@ struct Approach {
   double rest = 0.0;  // m
 };
 
+// Per lane: the vehicles on it, front first (x descending), a request to make room for a
+// vehicle stuck at the end of a neighbour lane (sim/lane_change.cpp), and, for a merging
+// junction lane, the vehicle approaching it.
 struct LaneState {
   std::vector<std::vector<VehicleId>> order;
   std::vector<double> yield_pos;  // m, where vehicles stop to let a merger in
