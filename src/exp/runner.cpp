@@ -114,8 +114,9 @@ std::vector<std::vector<double>> metrics_of(const Plan& plan, const std::map<std
 class PartialWriter {
  public:
   PartialWriter(const fs::path& path, const std::string& header) {
-    fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+    fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_APPEND, 0644);
     if (fd_ < 0) throw std::runtime_error("cannot write " + path.string());
+    drop_torn_row(path);
     if (::lseek(fd_, 0, SEEK_END) == 0) append(header);
   }
   ~PartialWriter() {
@@ -133,6 +134,15 @@ class PartialWriter {
   }
 
  private:
+  // A kill in the middle of a write leaves a last row without its newline; the next row would
+  // be appended to it. Cut the file back to its last complete line.
+  void drop_torn_row(const fs::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (text.empty() || text.back() == '\n') return;
+    const std::size_t keep = text.rfind('\n') == std::string::npos ? 0 : text.rfind('\n') + 1;
+    if (::ftruncate(fd_, static_cast<off_t>(keep)) != 0) throw std::runtime_error("cannot repair " + path.string());
+  }
   int fd_ = -1;
   std::mutex mu_;
 };
@@ -208,6 +218,20 @@ std::vector<CaseSummary> write_results(const Plan& plan, const fs::path& dir, co
 
 }  // namespace
 
+bool is_run_file(const std::string& name) {
+  // NNNNNN.<output name>, as the worker below writes them
+  const std::size_t dot = name.find('.');
+  return dot >= 6 && name.find_first_not_of("0123456789") == dot && dot + 1 < name.size();
+}
+
+void remove_partials(const fs::path& partial) {
+  clear_own_files(
+      partial, [](const std::string& n) { return n.rfind("rank", 0) == 0 && fs::path(n).extension() == ".csv"; },
+      "an unfinished sweep's rows");
+  std::error_code ec;
+  fs::remove(partial, ec);
+}
+
 std::vector<CaseSummary> summarize_cases(const Plan& plan, const std::vector<double>& metric_by_run) {
   std::vector<CaseSummary> out;
   for (const auto& c : plan.cases) {
@@ -225,6 +249,7 @@ SweepOutcome run_sweep(const Plan& plan, const std::string& out_dir, const Runne
 
   // Directories: rank 0 prepares, everyone learns whether that worked.
   std::string problem;
+  std::vector<Diagnostic> refused;  // a file there that is not ours
   if (comm.rank() == 0) {
     std::error_code ec;
     fs::create_directories(dir, ec);
@@ -232,13 +257,20 @@ SweepOutcome run_sweep(const Plan& plan, const std::string& out_dir, const Runne
     else if (fs::exists(partial) && !opt.resume)
       problem = "holds an unfinished sweep; rerun with --resume to finish it, or remove " + partial.string();
     if (problem.empty()) {
-      if (!opt.resume) fs::remove_all(runs_dir);
-      fs::create_directories(partial);
-      if (saves_files) fs::create_directories(runs_dir);
+      try {
+        if (!opt.resume) clear_own_files(runs_dir, is_run_file, "each run's files");
+        fs::create_directories(partial);
+        if (saves_files) fs::create_directories(runs_dir);
+      } catch (const InputError& e) {
+        refused = e.diagnostics();
+        problem = "refused";
+      }
     }
   }
-  if (!comm.all(problem.empty()))
+  if (!comm.all(problem.empty())) {
+    if (!refused.empty()) throw InputError(refused);
     throw InputError(Diagnostic{dir.string(), 0, 0, problem.empty() ? "rank 0 could not prepare it" : problem, ""});
+  }
 
   // What is already done (any rank's rows), and this rank's share of the rest.
   const std::map<std::size_t, std::string> before = read_partials(partial, plan);
@@ -297,7 +329,7 @@ SweepOutcome run_sweep(const Plan& plan, const std::string& out_dir, const Runne
       merge_problem = fmt::format("{} of {} runs are missing after the sweep", plan.runs.size() - rows.size(), plan.runs.size());
     else {
       o.cases = write_results(plan, dir, rows);
-      fs::remove_all(partial);
+      remove_partials(partial);
     }
   }
   if (!comm.all(merge_problem.empty())) throw std::runtime_error(merge_problem.empty() ? "merge failed on rank 0" : merge_problem);

@@ -8,6 +8,7 @@
 // Results do not depend on the number of threads or ranks: each run's random stream is
 // keyed by (sweep name, run index) and the final files are sorted by run index.
 #pragma once
+#include <filesystem>
 #include <string>
 
 #include "exp/comm.hpp"
@@ -40,5 +41,10 @@ struct SweepOutcome {
 SweepOutcome run_sweep(const Plan& plan, const std::string& out_dir, const RunnerOptions& opt, Communicator& comm);
 
 std::vector<CaseSummary> summarize_cases(const Plan& plan, const std::vector<double>& metric_by_run);
+
+// A per-run file name in DIR/runs/ ("000012.trips.csv").
+bool is_run_file(const std::string& name);
+// Removes an unfinished sweep's DIR/.partial (its rank<R>.csv files and nothing else).
+void remove_partials(const std::filesystem::path& partial);
 
 }  // namespace psim

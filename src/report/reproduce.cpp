@@ -61,8 +61,13 @@ ReproduceTiming reproduce(const ReproduceOptions& opt, Communicator& comm) {
   std::map<std::string, SweepResult> results;
   for (auto& plan : plans) {
     const fs::path dir = fs::path(opt.out) / plan.spec.name;
-    if (comm.rank() == 0) fs::remove_all(dir / ".partial");
-    comm.barrier();
+    std::vector<Diagnostic> refused;
+    if (comm.rank() == 0) try {
+        remove_partials(dir / ".partial");
+      } catch (const InputError& e) {
+        refused = e.diagnostics();
+      }
+    if (!comm.all(refused.empty())) throw refused.empty() ? InputError("rank 0 could not prepare " + dir.string()) : InputError(refused);
     RunnerOptions ro;
     ro.threads = opt.threads;
     ro.progress = opt.progress;

@@ -1,7 +1,7 @@
 // platoonsim sweep end to end, for queue-discharge and network runs: the same bytes on 1, 2
 // and 7 threads and on 2 MPI ranks (with and without platoon management); a sweep killed with
 // SIGKILL part-way and resumed gives the files of an uninterrupted one; bad sweep files get
-// exit status 2 and no output.
+// exit status 2 and no output; files in the output folder that platoonsim did not write are kept.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <spawn.h>
@@ -91,8 +91,8 @@ TEST(SweepCli, NetworkSweepByteIdenticalForAnyThreadCountAndMpiRanks) {
                          "runs/000021.trips.csv", "runs/000021.platoon_events.csv"});
 }
 
-// Kills the sweep `text` with SIGKILL once `kill_after` rows are written, resumes it, and
-// compares with an uninterrupted run of `total` runs.
+// Kills the sweep `text` with SIGKILL once `kill_after` rows are written, tears its last row,
+// resumes it, and compares with an uninterrupted run of `total` runs.
 void expect_resume(const std::string& tag, const std::string& text, std::size_t kill_after, std::size_t total) {
   const fs::path file = scratch(tag) / (tag + ".toml");
   write_text(file, text);
@@ -123,6 +123,13 @@ void expect_resume(const std::string& tag, const std::string& text, std::size_t 
   ASSERT_TRUE(WIFSIGNALED(status)) << "the sweep finished before it could be killed";
   EXPECT_FALSE(fs::exists(cut / "runs.csv"));
   EXPECT_GT(rows, kill_after);
+  // A kill inside a write leaves a torn last row; make sure there is one. The resumed sweep
+  // must not fuse the next row to it.
+  {
+    const std::string text = slurp(partial);
+    const std::size_t first_row = text.find('\n') + 1;
+    if (!text.empty() && text.back() == '\n') std::ofstream(partial, std::ios::app) << text.substr(first_row, 7);
+  }
 
   // Without --resume the unfinished sweep is refused; with it, the rest is run.
   const CmdResult refused = run_cli("sweep " + file.string() + " --quiet --out " + cut.string());
@@ -184,6 +191,28 @@ TEST(SweepCli, BadSweepFilesWriteNothing) {
   expect_bad_input("sweep " + (dir / "typo.toml").string() + " --out " + out.string(), "did you mean 'duration'");
   expect_bad_input("sweep " + (dir / "none.toml").string() + " --out " + out.string(), "cannot read file");
   EXPECT_FALSE(fs::exists(out));
+}
+
+// A new sweep into the folder of an earlier one replaces that sweep's per-run files; a file
+// there that platoonsim did not write is never deleted: the sweep is refused and names it.
+TEST(SweepCli, NeverDeletesAFileItDidNotWrite) {
+  const fs::path dir = scratch("foreign");
+  write_text(dir / "s.toml", "[experiment]\nname = \"s\"\nkind = \"discharge\"\n[base]\nduration = 10\n"
+                             "vehicles = 10\n[sweep]\npenetration = [0, 50]\n[output]\ndetector = true\n");
+  const fs::path out = dir / "out";
+  ASSERT_EQ(run_cli("sweep " + (dir / "s.toml").string() + " --quiet --out " + out.string()).status, 0);
+  EXPECT_TRUE(fs::exists(out / "runs" / "000001.detector.csv"));
+  write_text(out / "runs" / "notes.txt", "mine");
+  expect_bad_input("sweep " + (dir / "s.toml").string() + " --quiet --out " + out.string(),
+                   "runs/notes.txt: error: was not written by platoonsim");
+  EXPECT_EQ(slurp(out / "runs" / "notes.txt"), "mine");
+  EXPECT_TRUE(fs::exists(out / "runs" / "000001.detector.csv"));
+
+  fs::remove(out / "runs" / "notes.txt");
+  write_text(out / "runs" / "000007.detector.csv", "an earlier sweep's run 7");
+  ASSERT_EQ(run_cli("sweep " + (dir / "s.toml").string() + " --quiet --out " + out.string()).status, 0);
+  EXPECT_FALSE(fs::exists(out / "runs" / "000007.detector.csv")) << "a file of the earlier sweep was kept";
+  EXPECT_TRUE(fs::exists(out / "runs" / "000001.detector.csv"));
 }
 
 }  // namespace
