@@ -11,7 +11,8 @@ void ClassOptions::add_to(CLI::App& sub, bool with_amax) {
   if (with_amax)
     sub.add_option_function<double>(
         "--amax", [this](double v) { a_max = v, a_max_given = true; },
-        "maximal acceleration a_max of every class, m/s^2 (default 1.5)");
+        "maximal acceleration a_max of every class, m/s^2 (default 1.5)")
+        ->check(finite_in(0.0, 10.0, true));
 }
 
 ClassSource ClassOptions::source() const {

@@ -7,6 +7,7 @@
 
 #include "command.hpp"
 #include "core/diag.hpp"
+#include "core/limits.hpp"
 #include "core/strings.hpp"
 #include "exp/discharge_outputs.hpp"
 #include "exp/queue_discharge.hpp"
@@ -92,10 +93,11 @@ Handler setup_discharge(CLI::App& sub) {
   sub.add_option("--equipped", o->cfg.equipped, "class mixed in at --penetration: acc | cacc");
   sub.add_option("--penetration", o->cfg.penetration, "percent of equipped vehicles, 0-100, random order");
   sub.add_option("--pattern", o->pattern, "explicit queue order, repeated: e.g. O,C or O,A,C");
+  // ranges checked, with their units, by validate(DischargeConfig)
   sub.add_option("--duration", o->cfg.duration, "s, counting window (60)");
   sub.add_option("--dt", o->cfg.dt, "s, time step (0.05)");
   sub.add_option("--vehicles", o->cfg.vehicles, "queue length (60)");
-  sub.add_option("--seed", o->cfg.seed, "random queue order seed (1)");
+  sub.add_option("--seed", o->cfg.seed, "random queue order seed (1)")->check(whole_in(0, kMaxSeed));
   sub.add_option("--out", o->out, "directory for detector.csv, trajectories.csv, summary.json");
   sub.add_flag("--json", o->json, "print one JSON object instead of the table");
   return [o] { return run(*o); };

@@ -20,9 +20,6 @@ struct EquilibriumOptions {
 };
 
 int run(const EquilibriumOptions& o) {
-  if (!(o.distance > 0.0 && o.distance <= 1e5)) throw InputError(fmt::format("--distance {} must be in (0, 1e5] m", o.distance));
-  if (o.lanes < 1 || o.lanes > 10) throw InputError(fmt::format("--lanes {} must be in [1, 10]", o.lanes));
-  if (!(o.step > 0.0 && o.step <= 1.0)) throw InputError(fmt::format("--step {} must be in (0, 1]", o.step));
   const ClassTable classes = o.classes.build();
   const EquilibriumTable t = equilibrium_table(classes, o.distance, o.lanes, o.step);
   if (o.json) {
@@ -49,9 +46,9 @@ int run(const EquilibriumOptions& o) {
 Handler setup_equilibrium(CLI::App& sub) {
   auto o = std::make_shared<EquilibriumOptions>();
   o->classes.add_to(sub, false);
-  sub.add_option("--distance", o->distance, "m, link length Delta of eq. 16 (300)");
-  sub.add_option("--lanes", o->lanes, "lanes k of eq. 16 (1)");
-  sub.add_option("--step", o->step, "lambda step of the curves (0.1)");
+  sub.add_option("--distance", o->distance, "m, link length Delta of eq. 16 (300)")->check(finite_in(0.0, 1e5, true));
+  sub.add_option("--lanes", o->lanes, "lanes k of eq. 16 (1)")->check(whole_in(1, 10));
+  sub.add_option("--step", o->step, "lambda step of the curves (0.1)")->check(finite_in(0.001, 1.0));
   sub.add_flag("--json", o->json, "print one JSON object");
   return [o] { return run(*o); };
 }

@@ -39,8 +39,9 @@ Handler setup_reproduce(CLI::App& sub) {
   auto quiet = std::make_shared<bool>(false);
   o->plot_script = std::string(PSIM_SOURCE_DIR) + "/tools/plot/all.py";
   sub.add_option("--out", o->out, "output directory (results)");
-  sub.add_option("--threads", o->threads, "worker threads (default: all cores)");
-  sub.add_option("--arterial-replicates", o->arterial_replicates, "demand seeds per Table 4 case, pooled (default 1)");
+  sub.add_option("--threads", o->threads, "worker threads (default: all cores)")->check(whole_in(1, 1024));
+  sub.add_option("--arterial-replicates", o->arterial_replicates, "demand seeds per Table 4 case, pooled (default 1)")
+      ->check(whole_in(1, 1000));
   sub.add_option("--scenarios", o->scenarios, "directory of sweep files instead of the embedded scenarios/paper");
   sub.add_option("--plot-script", o->plot_script, "figure script (default: tools/plot/all.py of the source tree)");
   sub.add_option("--python", o->python, "Python with matplotlib (default /usr/bin/python3)");

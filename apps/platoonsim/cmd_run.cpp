@@ -108,9 +108,9 @@ Handler setup_run(CLI::App& sub) {
   sub.add_flag("--json", o->json, "print one JSON summary object");
   o->fcd_option = sub.add_flag("--fcd", o->fcd, "SUMO runs: also write SUMO's FCD output, DIR/fcd.xml");
   sub.add_option("--fcd-period", o->fcd_every, "SUMO runs: s between two FCD records (default 1)")
-      ->check(CLI::PositiveNumber);
+      ->check(finite_in(0.0, 86400.0, true));
   sub.add_option("--end", o->end, "end of the run, s (default: the scenario's or configuration's end)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(finite_in(0.0, 1e9));
   return [o] { return run(*o); };
 }
 

@@ -47,7 +47,8 @@ Handler setup_sweep(CLI::App& sub) {
   auto o = std::make_shared<SweepCmdOptions>();
   sub.add_option("file", o->file, "sweep file (TOML, docs/sweeps.md)")->required();
   sub.add_option("--out", o->out, "output directory")->required();
-  sub.add_option("--threads", o->threads, "worker threads (default: all cores; 1 per rank under MPI)");
+  sub.add_option("--threads", o->threads, "worker threads (default: all cores; 1 per rank under MPI)")
+      ->check(whole_in(1, 1024));
   sub.add_flag("--resume", o->resume, "finish an interrupted sweep in --out without repeating a run");
   sub.add_flag("--quiet", o->quiet, "no progress on stderr");
   return [o] { return run(*o); };

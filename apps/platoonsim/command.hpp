@@ -32,6 +32,11 @@ Handler setup_run(CLI::App& sub);
 Handler setup_sweep(CLI::App& sub);
 Handler setup_export_sumo(CLI::App& sub);
 
+// Numeric flags: a finite number in [lo, hi] (or (lo, hi]); a whole number in [lo, hi],
+// checked before it is narrowed (flag_checks.cpp).
+CLI::Validator finite_in(double lo, double hi, bool lo_open = false);
+CLI::Validator whole_in(std::int64_t lo, std::int64_t hi);
+
 // Flags shared by the commands that simulate: the class file, overrides and the preset.
 struct ClassOptions {
   std::string class_file;

@@ -2,6 +2,7 @@
 
 #include "command.hpp"
 #include "core/diag.hpp"
+#include "core/limits.hpp"
 
 namespace psim::app {
 
@@ -9,13 +10,13 @@ void ScenarioOptions::add_to(CLI::App& sub, bool with_platoons) {
   classes.add_to(sub, false);
   preset = sub.get_option("--preset");
   sub.add_option("--share", share, "percent of equipped vehicles, 0-100 (default: the scenario's)")
-      ->check(CLI::Range(0.0, 100.0));
+      ->check(finite_in(0.0, 100.0));
   sub.add_option("--equipped", equipped,
                  "equipped class, or a mix of classes with weights: acc | cacc | acc=1,cacc=1 (default: the scenario's)");
   if (with_platoons)
     sub.add_option("--platoons", platoons, "platoon management: on | off (default: the scenario's [platoons])");
   seed_option = sub.add_option("--seed", seed, "demand seed (default: the scenario's; SUMO: the configuration's)")
-                    ->check(CLI::Range(std::int64_t{0}, std::int64_t{9007199254740992}));
+                    ->check(whole_in(0, kMaxSeed));
 }
 
 Scenario ScenarioOptions::load(const std::string& path_or_name) const {

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "core/diag.hpp"
+#include "core/limits.hpp"
 #include "core/rng.hpp"
 #include "net/network.hpp"
 #include "run/pipeline.hpp"
@@ -24,7 +25,7 @@ void validate(const DischargeConfig& c, const ClassTable& classes) {
   range("--distance", c.distance, 0.0, 1e5, true, "m");
   range("--penetration", c.penetration, 0.0, 100.0, false, "%");
   range("--duration", c.duration, 0.0, 86400.0, true, "s");
-  range("--dt", c.dt, 0.0, 1.0, true, "s");
+  range("--dt", c.dt, kMinDt, 1.0, false, "s");
   if (c.vehicles < 1 || c.vehicles > 1000000)
     sink.error({"", 0, 0, fmt::format("--vehicles {} is out of range; must be in [1, 1000000]", c.vehicles), ""});
   if (std::isfinite(c.dt) && c.dt > 0 && std::isfinite(c.duration) &&

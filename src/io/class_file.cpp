@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "core/diag.hpp"
+#include "io/input_file.hpp"
 #include "io/toml_reader.hpp"
 
 namespace psim {
@@ -108,11 +109,7 @@ std::vector<VehicleClassSpec> parse_class_toml(const std::string& text, const st
 }
 
 std::vector<VehicleClassSpec> read_class_file(const std::string& path, std::vector<VehicleClassSpec> base) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(Diagnostic{path, 0, 0, "cannot read file", ""});
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parse_class_toml(ss.str(), path, std::move(base));
+  return parse_class_toml(read_input_file(path, "class file"), path, std::move(base));
 }
 
 void apply_class_override(std::vector<VehicleClassSpec>& specs, const std::string& assignment,

@@ -7,6 +7,8 @@
 #include <sstream>
 
 #include "core/diag.hpp"
+#include "io/input_file.hpp"
+#include "core/limits.hpp"
 #include "io/toml_reader.hpp"
 
 namespace psim {
@@ -111,14 +113,17 @@ void read_sim(TomlReader& r, const toml::table& root, ScenarioSpec& s) {
     r.text(*t, "name", s.name);
     r.number(*t, "dt", s.dt);
     r.number(*t, "end", s.end);
-    int seed = static_cast<int>(s.seed);
-    r.integer(*t, "seed", seed);
+    std::int64_t seed = static_cast<std::int64_t>(s.seed);
+    r.integer_in(*t, "seed", seed, 0, kMaxSeed);
     s.seed = static_cast<std::uint64_t>(seed);
     r.text(*t, "preset", s.preset);
     r.number(*t, "gridlock_time", s.sim.gridlock_time);
     r.number(*t, "lookahead", s.sim.lookahead);
-    if (!(s.dt > 0.0 && s.dt <= 1.0)) r.error(*t, fmt::format("dt = {} s must be in (0, 1]", s.dt));
-    if (!(s.end > 0.0)) r.error(*t, fmt::format("end = {} s must be > 0", s.end));
+    if (!(s.dt >= kMinDt && s.dt <= 1.0)) r.error(*t, fmt::format("dt = {} s must be in [{}, 1]", s.dt, kMinDt));
+    if (!(s.end > 0.0 && s.end <= 1e7)) r.error(*t, fmt::format("end = {} s must be in (0, 1e7]", s.end));
+    else if (s.dt >= kMinDt && s.end / s.dt > static_cast<double>(kMaxSteps))
+      r.error(*t, fmt::format("end = {} s at dt = {} s is {:.0f} steps; a run may take at most {}", s.end, s.dt,
+                              s.end / s.dt, kMaxSteps));
     if (!(s.sim.gridlock_time > 0.0)) r.error(*t, "gridlock_time must be > 0 s");
   }
   s.sim.dt = s.dt;
@@ -249,11 +254,8 @@ ScenarioSpec parse_scenario_toml(const std::string& text, const std::string& fil
 }
 
 ScenarioSpec read_scenario_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(Diagnostic{path, 0, 0, "cannot open the scenario file", ""});
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parse_scenario_toml(ss.str(), path);
+  const std::string text = read_input_file(path, "scenario file");
+  return parse_scenario_toml(text, path);
 }
 
 }  // namespace psim

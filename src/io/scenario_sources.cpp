@@ -30,7 +30,9 @@ std::vector<SweepSpec> load_paper_scenarios(const std::string& dir) {
 }
 
 ScenarioSpec load_network_scenario(const std::string& path_or_name) {
-  if (std::filesystem::exists(path_or_name)) return read_scenario_file(path_or_name);
+  std::error_code ec;
+  if (std::filesystem::exists(path_or_name, ec) || path_or_name.find('/') != std::string::npos)
+    return read_scenario_file(path_or_name);  // read_scenario_file names what is wrong with a path
   std::vector<std::string> names;
   for (const auto& f : embedded_network_scenarios()) {
     std::string name = f.name;

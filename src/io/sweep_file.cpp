@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/diag.hpp"
+#include "io/input_file.hpp"
 #include "io/toml_reader.hpp"
 
 namespace psim {
@@ -196,11 +197,7 @@ SweepSpec parse_sweep_toml(const std::string& text, const std::string& file) {
 }
 
 SweepSpec read_sweep_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(Diagnostic{path, 0, 0, "cannot read file", ""});
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parse_sweep_toml(ss.str(), path);
+  return parse_sweep_toml(read_input_file(path, "sweep file"), path);
 }
 
 }  // namespace psim

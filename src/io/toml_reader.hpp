@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 #include <fmt/format.h>
+#include <limits>
 #include <string>
 #include <toml++/toml.h>
 #include <vector>
@@ -58,7 +59,21 @@ class TomlReader {
     const toml::node* n = t.get(key);
     if (!n) return;
     if (auto d = n->value<std::int64_t>(); d && n->is_integer()) {
-      out = static_cast<int>(*d);
+      // checked before narrowing: 4294967298 must not pass as 2
+      if (*d < std::numeric_limits<int>::min() || *d > std::numeric_limits<int>::max())
+        error(*n, fmt::format("'{}' = {} is too large for an integer here", key, *d));
+      else out = static_cast<int>(*d);
+    } else {
+      error(*n, fmt::format("'{}' must be an integer", key));
+    }
+  }
+  // A whole number in [lo, hi].
+  void integer_in(const toml::table& t, const std::string& key, std::int64_t& out, std::int64_t lo, std::int64_t hi) {
+    const toml::node* n = t.get(key);
+    if (!n) return;
+    if (auto d = n->value<std::int64_t>(); d && n->is_integer()) {
+      if (*d < lo || *d > hi) error(*n, fmt::format("'{}' = {} is out of range; must be in [{}, {}]", key, *d, lo, hi));
+      else out = *d;
     } else {
       error(*n, fmt::format("'{}' must be an integer", key));
     }

@@ -5,15 +5,14 @@
 #include <cmath>
 #include <fmt/format.h>
 #include <fstream>
+#include <limits>
+
+#include "io/input_file.hpp"
 
 namespace psim {
 
 XmlFile::XmlFile(std::string path) : path_(std::move(path)) {
-  std::ifstream in(path_, std::ios::binary | std::ios::ate);
-  if (!in) throw InputError(Diagnostic{path_, 0, 0, "cannot open the file", ""});
-  text_.resize(static_cast<std::size_t>(in.tellg()));
-  in.seekg(0);
-  in.read(text_.data(), static_cast<std::streamsize>(text_.size()));
+  text_ = read_input_file(path_, "XML file");
   line_starts_.push_back(0);
   for (std::size_t k = 0; k < text_.size(); ++k)
     if (text_[k] == '\n') line_starts_.push_back(k + 1);
@@ -87,6 +86,11 @@ int XmlAttrs::integer_or(const char* name, int fallback) const {
   const double v = num_or(name, fallback);
   if (v != std::floor(v)) {
     sink_.error(file_.at(node_, fmt::format("<{}> attribute {}=\"{}\" is not an integer", node_.name(), name,
+                                            node_.attribute(name).value())));
+    return fallback;
+  }
+  if (v < std::numeric_limits<int>::min() || v > std::numeric_limits<int>::max()) {
+    sink_.error(file_.at(node_, fmt::format("<{}> attribute {}=\"{}\" is too large", node_.name(), name,
                                             node_.attribute(name).value())));
     return fallback;
   }

@@ -6,6 +6,7 @@
 #include <map>
 
 #include "core/diag.hpp"
+#include "core/limits.hpp"
 #include "core/rng.hpp"
 #include "net/build.hpp"
 #include "net/routing.hpp"
@@ -165,6 +166,17 @@ void make_trips(const ScenarioSpec& spec, const TomlOptions& opt, Scenario& s) {
     }
     RandomStream rng = seed.stream("demand", r);
     const double rate = d.flow * opt.demand_scale / 3600.0;
+    const double expected = rate * (d.end - d.begin);
+    if (!(expected <= static_cast<double>(kMaxTripsPerRow))) {
+      sink.error(at(spec, d.line, fmt::format("this demand row expands to about {:.3g} trips ({} veh/h for {} s); one "
+                                              "row may give at most {}", expected, d.flow * opt.demand_scale,
+                                              d.end - d.begin, kMaxTripsPerRow)));
+      continue;
+    }
+    if (all.size() + static_cast<std::size_t>(expected) > static_cast<std::size_t>(kMaxTrips)) {
+      sink.error(at(spec, d.line, fmt::format("with this demand row the scenario has more than {} trips", kMaxTrips)));
+      break;
+    }
     for (double t = d.begin;;) {
       t += -std::log1p(-rng.uniform()) / rate;
       if (t >= d.end) break;

@@ -5,6 +5,8 @@
 #include <fmt/format.h>
 #include <memory>
 
+#include "core/diag.hpp"
+#include "core/limits.hpp"
 #include "run/observers.hpp"
 
 namespace psim {
@@ -54,6 +56,9 @@ RunResult run_scenario(const Scenario& s, const RunOptions& opt, const std::vect
   observers.insert(observers.end(), extra.begin(), extra.end());
 
   // The loop: until every vehicle has arrived, or the end.
+  if (opt.end >= 0.0 && opt.end / engine.context().dt > static_cast<double>(kMaxSteps))
+    throw InputError(fmt::format("--end {} s at a step of {} s is {:.0f} steps; a run may take at most {}", opt.end,
+                                 engine.context().dt, opt.end / engine.context().dt, kMaxSteps));
   const Step last = opt.end >= 0.0 ? engine.context().steps(opt.end) : s.end;
   const auto start = std::chrono::steady_clock::now();
   for (Observer* o : observers) o->start(engine);

@@ -83,7 +83,7 @@ TEST(Cli, BadClassFilesNameFileAndLine) {
   expect_bad_input("discharge --classes " + (dir / "broken.toml").string(), "broken.toml:2");
   expect_bad_input("discharge --classes " + (dir / "typed.toml").string(), "typed.toml:2:9: error: 'g_min' must be a number");
   expect_bad_input("discharge --classes " + (dir / "model.toml").string(), "did you mean 'krauss'");
-  expect_bad_input("discharge --classes " + (dir / "missing.toml").string(), "cannot read file");
+  expect_bad_input("discharge --classes " + (dir / "missing.toml").string(), "cannot read the class file: No such file or directory");
 }
 
 TEST(Cli, NothingHalfWrittenOnBadInput) {

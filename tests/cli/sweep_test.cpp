@@ -189,7 +189,7 @@ TEST(SweepCli, BadSweepFilesWriteNothing) {
   expect_bad_input("sweep " + (dir / "empty.toml").string() + " --out " + out.string(), "empty.toml:5");
   expect_bad_input("sweep " + (dir / "range.toml").string() + " --out " + out.string(), "penetration = 140 is out of range");
   expect_bad_input("sweep " + (dir / "typo.toml").string() + " --out " + out.string(), "did you mean 'duration'");
-  expect_bad_input("sweep " + (dir / "none.toml").string() + " --out " + out.string(), "cannot read file");
+  expect_bad_input("sweep " + (dir / "none.toml").string() + " --out " + out.string(), "cannot read the sweep file: No such file");
   EXPECT_FALSE(fs::exists(out));
 }
 

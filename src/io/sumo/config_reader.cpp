@@ -1,10 +1,12 @@
 #include "io/sumo/config_reader.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fmt/format.h>
 #include <sstream>
 
+#include "core/limits.hpp"
 #include "io/xml_file.hpp"
 
 namespace psim {
@@ -44,7 +46,13 @@ SumoConfig read_sumo_config(const std::string& path, WarningLog& warnings) {
       XmlAttrs a(f, o, sink);
       auto existing = [&](const std::string& p) {
         const std::string r = resolve(p);
-        if (!std::filesystem::exists(r)) sink.error(f.at(o, fmt::format("{}: file '{}' does not exist", key, r)));
+        std::error_code ec;
+        const auto type = std::filesystem::status(r, ec).type();
+        if (type != std::filesystem::file_type::regular)
+          sink.error(f.at(o, fmt::format("{}: file '{}' {}", key, r,
+                                         type == std::filesystem::file_type::not_found ? "does not exist"
+                                         : ec                                          ? ec.message()
+                                                                                       : "is not a regular file")));
         return r;
       };
       auto files = [&](std::vector<std::string>& into) {
@@ -56,7 +64,12 @@ SumoConfig read_sumo_config(const std::string& path, WarningLog& warnings) {
       else if (key == "begin") c.begin = a.num("value");
       else if (key == "end") c.end = a.num("value");
       else if (key == "step-length") c.step_length = a.num("value");
-      else if (key == "seed") c.seed = static_cast<std::uint64_t>(a.integer_or("value", 0));
+      else if (key == "seed") {
+        const double seed = a.num("value");
+        if (!(seed >= 0.0 && seed <= static_cast<double>(kMaxSeed) && seed == std::floor(seed)))
+          sink.error(f.at(o, fmt::format("seed {} must be a whole number in [0, {}]", value, kMaxSeed)));
+        else c.seed = static_cast<std::uint64_t>(seed);
+      }
       else if (key == "time-to-teleport") c.time_to_teleport = a.num("value");
       else if (key == "tls.yellow.min-decel") {
         c.yellow_min_decel = a.num("value");
@@ -72,7 +85,12 @@ SumoConfig read_sumo_config(const std::string& path, WarningLog& warnings) {
     }
   }
   if (c.net.empty()) sink.error(f.at(f.root(), "the configuration names no net-file"));
-  if (!(c.step_length > 0.0)) sink.error(f.at(f.root(), fmt::format("step-length {} must be > 0", c.step_length)));
+  if (!(c.step_length >= kMinDt && c.step_length <= 10.0))
+    sink.error(f.at(f.root(), fmt::format("step-length {} s must be in [{}, 10]", c.step_length, kMinDt)));
+  else if (c.end >= 0.0 && (c.end - c.begin) / c.step_length > static_cast<double>(kMaxSteps))
+    sink.error(f.at(f.root(), fmt::format("begin {} s to end {} s at step-length {} s is {:.0f} steps; a run may take "
+                                          "at most {}", c.begin, c.end, c.step_length,
+                                          (c.end - c.begin) / c.step_length, kMaxSteps)));
   if (c.end >= 0.0 && !(c.end > c.begin))
     sink.error(f.at(f.root(), fmt::format("end {} must be after begin {}", c.end, c.begin)));
   sink.throw_if_any();

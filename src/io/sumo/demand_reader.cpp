@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <fmt/format.h>
+#include "core/limits.hpp"
 #include "core/rng.hpp"
 #include "core/strings.hpp"
 #include "io/sumo/vclass.hpp"
@@ -299,12 +300,25 @@ void read_sumo_demand(const XmlFile& f, SumoDemand& d, DiagnosticSink& sink, War
         continue;
       }
       const int number = a.integer_or("number", -1);
+      if (!(end > begin)) {
+        sink.error(f.at(n, fmt::format("flow '{}': end {} s must be after begin {} s", id, end, begin)));
+        continue;
+      }
+      // How many departures the row gives, checked before any is made (docs/reliability.md, "Limits").
+      auto too_many = [&](double count) {
+        if (count <= static_cast<double>(kMaxTripsPerRow)) return false;
+        sink.error(f.at(n, fmt::format("flow '{}' expands to {:.3g} vehicles; one flow may give at most {}", id, count,
+                                       kMaxTripsPerRow)));
+        return true;
+      };
       if (a.has("probability")) {
         const double p = a.num("probability");
         if (!(p > 0.0 && p <= 1.0)) sink.error(f.at(n, fmt::format("flow '{}': probability {} must be in (0, 1]", id, p)));
+        if (too_many(number >= 0 ? std::min<double>(number, end - begin) : p * (end - begin))) continue;
         RandomStream rng = RunSeed{"sumo", d.seed}.stream("flow " + id, 0);
-        for (double t = begin; t < end; t += 1.0)
-          if (rng.uniform() < p) departs.push_back(t);
+        const auto seconds = static_cast<std::int64_t>(std::ceil(end - begin));
+        for (std::int64_t k = 0; k < seconds; ++k)
+          if (rng.uniform() < p) departs.push_back(begin + static_cast<double>(k));
       } else {
         double period = 1.0;
         if (a.has("vehsPerHour")) period = 3600.0 / a.num("vehsPerHour");
@@ -314,9 +328,18 @@ void read_sumo_demand(const XmlFile& f, SumoDemand& d, DiagnosticSink& sink, War
           sink.error(f.at(n, fmt::format("flow '{}': its period {} s must be > 0", id, period)));
           continue;
         }
-        for (double t = begin; t < end; t += period) departs.push_back(t);
+        const double count = std::ceil((end - begin) / period);
+        if (too_many(number >= 0 ? std::min<double>(number, count) : count)) continue;
+        for (std::int64_t k = 0; k < static_cast<std::int64_t>(count); ++k) {
+          const double t = begin + static_cast<double>(k) * period;
+          if (t < end) departs.push_back(t);
+        }
       }
       if (number >= 0 && static_cast<int>(departs.size()) > number) departs.resize(static_cast<std::size_t>(number));
+      if (d.read + departs.size() > static_cast<std::uint64_t>(kMaxTrips)) {
+        sink.error(f.at(n, fmt::format("with flow '{}' the demand has more than {} vehicles", id, kMaxTrips)));
+        break;
+      }
       for (std::size_t k = 0; k < departs.size(); ++k) {
         const std::uint64_t order = d.read++;
         if (!in_window(departs[k])) continue;

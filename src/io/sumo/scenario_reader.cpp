@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <fmt/format.h>
 
+#include "core/limits.hpp"
 #include "net/actuation.hpp"
 
 namespace psim {
@@ -68,8 +69,8 @@ SumoScenario read_sumo_scenario(const std::string& sumocfg, const SumoReadOption
   if (opt.seed) s.config.seed = *opt.seed;
   s.config.seed += opt.seed_offset;
   if (opt.step_length) {
-    if (!(*opt.step_length > 0.0 && *opt.step_length <= 10.0))
-      throw InputError(fmt::format("step length {} s must be in (0, 10]", *opt.step_length));
+    if (!(*opt.step_length >= kMinDt && *opt.step_length <= 10.0))
+      throw InputError(fmt::format("step length {} s must be in [{}, 10]", *opt.step_length, kMinDt));
     s.config.step_length = *opt.step_length;
   }
   s.net = read_sumo_net(XmlFile(s.config.net), s.warnings);
