@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <iostream>
 #include <memory>
+#include <set>
 
 #include "command.hpp"
 #include "core/diag.hpp"
@@ -35,6 +36,32 @@ void print_counts(const RunResult& r) {
                            r.lane_changes, r.peak_vehicles, r.collisions, r.teleports);
 }
 
+// A SUMO run's vehicles follow their vTypes; --classes and --set change the platoonsim classes,
+// which only vehicles equipped by --share or vTypes naming a platoonsim class use. Say so when
+// the flags change no vehicle of this run, instead of ignoring them silently.
+std::string unused_class_flags(const Scenario& s, const RunOptions& opt, const ClassOptions& flags) {
+  if (flags.class_file.empty() && flags.overrides.empty()) return "";
+  std::set<std::string> used;
+  for (const ClassChoice& c : vehicle_classes(s, opt.equipment)) used.insert(s.classes[c.cls].name);
+  std::string out;
+  for (const std::string& o : flags.overrides) {
+    const std::string cls = o.substr(0, o.find('.'));
+    if (!used.count(cls))
+      out += fmt::format("warning: --set {}: no vehicle of this SUMO run is of class '{}', so it changes nothing "
+                         "(vehicles follow their vTypes unless equipped by --share; docs/sumo.md)\n",
+                         o, cls);
+  }
+  if (!flags.class_file.empty()) {
+    bool any = false;
+    for (const VehicleClassSpec& c : class_specs(flags.source())) any = any || used.count(c.name) > 0;
+    if (!any)
+      out += fmt::format("warning: --classes {}: no vehicle of this SUMO run is of a platoonsim class, so it changes "
+                         "nothing (vehicles follow their vTypes unless equipped by --share; docs/sumo.md)\n",
+                         flags.class_file);
+  }
+  return out;
+}
+
 int run(RunCommand& o) {
   const bool sumo = is_sumo_config(o.scenario);
   if (sumo && o.no_trajectories_option->count() > 0)
@@ -46,6 +73,8 @@ int run(RunCommand& o) {
   RunOptions opt = o.scenario_options.run_options(s);
   opt.record_path = !o.no_trajectories;
   opt.end = o.end;
+  const std::string class_warnings = sumo ? unused_class_flags(s, opt, o.scenario_options.classes) : "";
+  std::cerr << class_warnings;
   std::unique_ptr<OutputDir> out;
   if (!o.out.empty()) out = std::make_unique<OutputDir>(o.out);
   std::unique_ptr<FcdObserver> fcd;
@@ -58,7 +87,7 @@ int run(RunCommand& o) {
   const RunResult r = run_scenario(s, opt, extra);
   if (out) {
     write_network_outputs(*out, r, s.reports);
-    if (sumo) out->write("warnings.txt", s.warnings.format());
+    if (sumo) out->write("warnings.txt", s.warnings.format() + class_warnings);
     out->commit();
   }
   if (o.json) {

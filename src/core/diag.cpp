@@ -30,6 +30,25 @@ static std::string join_messages(const std::vector<Diagnostic>& diags) {
 InputError::InputError(std::vector<Diagnostic> diags)
     : std::runtime_error(join_messages(diags)), diags_(std::move(diags)) {}
 
+void DiagnosticSink::collapse_repeats() {
+  std::vector<Diagnostic> kept;
+  std::vector<std::size_t> more;
+  for (auto& d : diags_) {
+    const auto same = std::find_if(kept.begin(), kept.end(), [&](const Diagnostic& k) {
+      return d.line > 0 && k.file == d.file && k.line == d.line;
+    });
+    if (same == kept.end()) {
+      kept.push_back(std::move(d));
+      more.push_back(0);
+    } else {
+      ++more[static_cast<std::size_t>(same - kept.begin())];
+    }
+  }
+  for (std::size_t k = 0; k < kept.size(); ++k)
+    if (more[k] > 0) kept[k].message += " (and " + std::to_string(more[k]) + " more errors at this line)";
+  diags_ = std::move(kept);
+}
+
 void assert_fail(const char* expr, const char* file, int line, const std::string& msg) {
   std::ostringstream out;
   out << file << ':' << line << ": internal error: assertion '" << expr << "' failed: " << msg;

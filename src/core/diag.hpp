@@ -38,6 +38,9 @@ class DiagnosticSink {
   void throw_if_any() const {
     if (!diags_.empty()) throw InputError(diags_);
   }
+  // One diagnostic per place (file and line): the first, with how many more there were. An
+  // element read many times (a flow's vehicles) gives one line, not one per vehicle.
+  void collapse_repeats();
 
  private:
   std::vector<Diagnostic> diags_;

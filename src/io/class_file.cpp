@@ -1,5 +1,6 @@
 #include "io/class_file.hpp"
 
+#include <algorithm>
 #include <fmt/format.h>
 #include <fstream>
 #include <sstream>
@@ -29,6 +30,7 @@ std::vector<VehicleClassSpec> parse_class_toml(const std::string& text, const st
                                                std::vector<VehicleClassSpec> specs) {
   const toml::table root = parse_toml(text, file);
   DiagnosticSink sink;
+  std::vector<std::pair<std::string, toml::source_region>> standalone_at;  // checked once every class is read
   for (const auto& [key, node] : root) {
     if (key.str() != "class") {
       sink.error(diagnostic_at(file, node.source(), fmt::format("unknown top-level key '{}'; expected [class.NAME] tables",
@@ -78,6 +80,7 @@ std::vector<VehicleClassSpec> parse_class_toml(const std::string& text, const st
         if (key == "letter" || key == "standalone") {
           if (auto s = v.value<std::string>()) (key == "letter" ? spec.letter : spec.standalone) = *s;
           else sink.error(diagnostic_at(file, where, fmt::format("'{}' must be a string", key)));
+          if (key == "standalone") standalone_at.emplace_back(spec.name, where);
         } else if (key == "cooperative" || key == "equipped") {
           if (auto b = v.value<bool>()) (key == "cooperative" ? spec.cooperative : spec.equipped) = *b;
           else sink.error(diagnostic_at(file, where, fmt::format("'{}' must be true or false", key)));
@@ -103,6 +106,14 @@ std::vector<VehicleClassSpec> parse_class_toml(const std::string& text, const st
         }
       }
     }
+  }
+  std::vector<std::string> names;
+  for (const auto& c : specs) names.push_back(c.name);
+  for (const auto& [name, where] : standalone_at) {
+    const std::string& alone = find_or_add(specs, name).standalone;
+    if (alone.empty() || std::find(names.begin(), names.end(), alone) != names.end()) continue;
+    const Diagnostic d = unknown_name("standalone class", alone, names);
+    sink.error(diagnostic_at(file, where, fmt::format("class '{}': {}", name, d.message), d.hint));
   }
   sink.throw_if_any();
   return specs;

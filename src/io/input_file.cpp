@@ -2,6 +2,7 @@
 
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <fmt/format.h>
@@ -26,6 +27,13 @@ std::string read_input_file(const std::string& path, const std::string& what) {
   std::string text(static_cast<std::size_t>(size), '\0');
   in.read(text.data(), static_cast<std::streamsize>(size));
   if (static_cast<std::uintmax_t>(in.gcount()) != size) throw refuse("it could not be read whole");
+  // text files only: a NUL byte is named where it is (parsers would stop there and blame the end)
+  if (const std::size_t nul = text.find('\0'); nul != std::string::npos) {
+    const std::size_t line_start = text.rfind('\n', nul) == std::string::npos ? 0 : text.rfind('\n', nul) + 1;
+    const auto line = 1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(nul), '\n');
+    throw InputError(Diagnostic{path, static_cast<int>(line), static_cast<int>(nul - line_start + 1),
+                                "the file holds a NUL byte: the " + what + " must be text", ""});
+  }
   return text;
 }
 

@@ -77,13 +77,19 @@ double XmlAttrs::num_or(const char* name, double fallback) const {
   const auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
   if (ec != std::errc() || p != s.data() + s.size() || !std::isfinite(v)) {
     sink_.error(file_.at(node_, fmt::format("<{}> attribute {}=\"{}\" is not a number", node_.name(), name, s)));
+    failed_.emplace_back(name);
     return fallback;
   }
   return v;
 }
 
+bool XmlAttrs::failed(const char* name) const {
+  return std::find(failed_.begin(), failed_.end(), name) != failed_.end();
+}
+
 int XmlAttrs::integer_or(const char* name, int fallback) const {
   const double v = num_or(name, fallback);
+  if (failed(name)) return fallback;
   if (v != std::floor(v)) {
     sink_.error(file_.at(node_, fmt::format("<{}> attribute {}=\"{}\" is not an integer", node_.name(), name,
                                             node_.attribute(name).value())));

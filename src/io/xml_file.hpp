@@ -47,11 +47,14 @@ class XmlAttrs {
   double num(const char* name) const;
   double num_or(const char* name, double fallback) const;
   int integer_or(const char* name, int fallback) const;
+  // The attribute was present but not read (its error is recorded): checks of its value are moot.
+  bool failed(const char* name) const;
 
  private:
   const XmlFile& file_;
   pugi::xml_node node_;
   DiagnosticSink& sink_;
+  mutable std::vector<std::string> failed_;
 };
 
 }  // namespace psim

@@ -6,6 +6,7 @@
 #include <limits>
 #include <map>
 
+#include "core/limits.hpp"
 #include "core/rng.hpp"
 #include "core/strings.hpp"
 #include "net/routing.hpp"
@@ -261,6 +262,11 @@ Scenario sumo_scenario(SumoScenario raw, const SumoClasses& opt) {
     }
     const Route& rt = out.routes[route.index()];
     Departure d;
+    if (!(v->depart >= 0.0 && v->depart / cfg.dt <= static_cast<double>(kMaxSteps))) {
+      error(fmt::format("vehicle '{}': depart {} s is before 0 or past the last step a run may take ({} steps of {} s)",
+                        v->id, v->depart, kMaxSteps, cfg.dt));
+      continue;
+    }
     d.step = static_cast<Step>(std::llround(v->depart / cfg.dt));
     d.cls = class_of[type];
     d.route = route;
@@ -312,6 +318,7 @@ Scenario sumo_scenario(SumoScenario raw, const SumoClasses& opt) {
     sv.departure = std::move(d);
     out.vehicles.push_back(std::move(sv));
   }
+  sink.collapse_repeats();
   sink.throw_if_any();
   out.end = s.config.end >= 0.0 ? static_cast<Step>(std::llround(s.config.end / cfg.dt)) : std::numeric_limits<Step>::max();
   out.warnings = std::move(raw.warnings);

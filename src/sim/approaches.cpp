@@ -29,7 +29,7 @@ void register_approaches(const SimModel& m, const StepContext& ctx, const Signal
     // can still yield, and the vehicles merging see it when it is nearer
     const ClassProfile& p = m.profile[veh.cls[j.index()].index()];
     const double reach =
-        std::min(m.cfg.lookahead, (veh.v[j.index()] + p.a_max * ctx.dt) * ctx.dt + road.brake_distance(j));
+        std::min(m.sight, (veh.v[j.index()] + p.a_max * ctx.dt) * ctx.dt + road.brake_distance(j));
     if (offset + m.to_merging[l] > reach) continue;  // no merge within its reach on any way
     for (int hops = 0; hops < 64 && offset <= reach; ++hops) {
       bool leaves = false;

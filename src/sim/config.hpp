@@ -38,7 +38,8 @@ struct PlatoonConfig {
 
 struct SimConfig {
   double dt = kDefaultDt;     // s, step length
-  double lookahead = 1000.0;  // m, how far ahead leaders are searched across lanes
+  double lookahead = 1000.0;  // m, how far ahead leaders are searched across lanes (at least each
+                              // class's stopping distance: SimModel::sight)
   std::uint64_t seed = 0;     // key of the per-step draws of stochastic models (Krauss dawdling)
   LaneChangeConfig lane_change;
   PlatoonConfig platoons;

@@ -29,6 +29,14 @@ SimModel::SimModel(const Network& network, const ClassTable& class_table, SimCon
     max_a_max = std::max(max_a_max, p.a_max);
     profile.push_back(p);
   }
+  // The look-ahead never cuts below what a vehicle at its top speed covers in a step and then
+  // needs to stop at its comfortable deceleration (plus a step for the speed update's lag):
+  // a shorter one would hide what it must stop for (docs/engine.md).
+  if (!(cfg.lookahead >= 0.0)) throw InputError(fmt::format("lookahead = {} m must be >= 0", cfg.lookahead));
+  sight = cfg.lookahead;
+  for (const ClassProfile& p : profile)
+    if (p.b > 0.0)
+      sight = std::max(sight, (p.v_max + p.a_max * cfg.dt) * cfg.dt + p.v_max * p.v_max / (2.0 * p.b) + p.v_max * cfg.dt);
   if (!(cfg.gridlock_time > 0.0)) throw InputError(fmt::format("gridlock time = {} must be > 0", cfg.gridlock_time));
   const LaneChangeConfig& lc = cfg.lane_change;
   if (const std::string e = check_config(lc); !e.empty()) throw InputError(e);
@@ -66,7 +74,7 @@ SimModel::SimModel(const Network& network, const ClassTable& class_table, SimCon
       for (const ConnectionId c : net.lanes[l].out) {
         const LaneId next = net.connection(c).next();
         const double d = merging[next.index()] ? 0.0 : net.lane(next).length + to_merging[next.index()];
-        if (d < to_merging[l] && d <= cfg.lookahead) to_merging[l] = d, changed = true;
+        if (d < to_merging[l] && d <= sight) to_merging[l] = d, changed = true;
       }
   }
   for (std::size_t k = 0; k < net.obstacles.size(); ++k) obstacles[net.obstacles[k].lane.index()].push_back(k);

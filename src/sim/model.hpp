@@ -34,6 +34,8 @@ struct SimModel {
 
   std::vector<ClassProfile> profile;  // per class
   double max_a_max = 0.0;             // m/s^2, the largest a_max of any class
+  double sight = 0.0;                 // m, how far leaders are searched: the look-ahead, at least
+                                      // the longest stopping distance of any class
 
   // Per lane.
   std::vector<std::vector<std::size_t>> obstacles;  // obstacle indices, pos descending
@@ -41,7 +43,7 @@ struct SimModel {
   std::vector<LaneId> detector_lanes;  // the lanes with a detector, ascending
   std::vector<std::uint8_t> merging;     // 1: a junction lane into a lane with other feeders
   std::vector<double> to_merging;        // m from the lane's end to the nearest merging junction lane
-                                         // on any way (inf: none within the look-ahead)
+                                         // on any way (inf: none within `sight`)
   std::vector<std::uint8_t> stop_signs;  // 1: a connection at its end is a stop sign or all-way stop
 
   // Per signal, per phase: the detectors that extend it (actuated programs; net/actuation.hpp).

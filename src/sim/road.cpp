@@ -250,7 +250,7 @@ Road::Ahead Road::leader_beyond(LaneId lane_id, VehicleId i, double dist_to_end)
       tail_beyond(c, i, offset, a, true);
       return nearest(before_merge(a));
     }
-    if (offset > m.cfg.lookahead) return diverging;
+    if (offset > m.sight) return diverging;
     const LaneId next_id = c.next();
     const Lane& next = m.net.lane(next_id);
     if (!m.net.link(next.link).internal) ++pos;

@@ -3,6 +3,8 @@
 // into a crash, a hang, unbounded memory or an exit-0 result that was not computed.
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include "cli_util.hpp"
 
 namespace {
@@ -100,6 +102,58 @@ TEST(BadInput, FilesThatAreNotRegularFiles) {
   expect_bad_input("run " + cfg.string(), "tiny.sumocfg:4: error: net-file: file '" + dir.string() + "' is not a regular file");
   const std::string long_name = std::string(300, 'a') + ".sumocfg";
   expect_bad_input("run " + (dir / long_name).string(), "cannot read the XML file: File name too long");
+}
+
+TEST(BadInput, MessagesNameThePlaceOnce) {
+  // a class file's unknown standalone class had no file:line
+  const fs::path dir = scratch("messages");
+  write_text(dir / "classes.toml", "[class.cacc]\nstandalone = \"acx\"\n");
+  expect_bad_input("discharge --classes " + (dir / "classes.toml").string(),
+                   "classes.toml:2:14: error: class 'cacc': unknown standalone class 'acx'");
+  // an unreachable flow gave one error per vehicle of the flow
+  const fs::path cfg = tiny_with("unreachable", "end=\"100\" vehsPerHour=\"360\"");
+  std::string rou = slurp(cfg.parent_path() / "tiny.rou.xml");
+  const std::string od = "from=\"a\" to=\"b\"";
+  rou.replace(rou.find(od), od.size(), "from=\"b\" to=\"a\"");
+  write_text(cfg.parent_path() / "tiny.rou.xml", rou);
+  const CmdResult flow = run_cli("run " + cfg.string());
+  EXPECT_EQ(flow.status, 2);
+  EXPECT_NE(flow.err.find("tiny.rou.xml:5: error: trip 'f.0': edge 'a' cannot be reached from 'b' (and 9 more errors "
+                          "at this line)"),
+            std::string::npos)
+      << flow.err;
+  EXPECT_EQ(std::count(flow.err.begin(), flow.err.end(), '\n'), 1) << flow.err;
+}
+
+// --classes and --set change the platoonsim classes; on a SUMO run whose vehicles all follow
+// their vTypes they change nothing, which is said (they were ignored silently).
+TEST(BadInput, ClassFlagsThatChangeNothingInASumoRunAreNamed) {
+  const std::string cfg = kTinyDir + "tiny.sumocfg";
+  const CmdResult r = run_cli("run " + cfg + " --set cacc.tau=1");
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("warning: --set cacc.tau=1: no vehicle of this SUMO run is of class 'cacc'"), std::string::npos)
+      << r.err;
+  const CmdResult used = run_cli("run " + cfg + " --set cacc.tau=1 --share 50 --equipped cacc");
+  EXPECT_EQ(used.status, 0) << used.err;
+  EXPECT_EQ(used.err.find("--set cacc.tau=1"), std::string::npos) << used.err;
+}
+
+// Values inside the documented ranges run without a collision (a collision stops these runs
+// with exit 1): a zero minimal gap behind a red light, and a zero look-ahead, which the engine
+// widens to each class's stopping distance (docs/engine.md).
+TEST(BadInput, DocumentedEdgeValuesRunWithoutCollisions) {
+  for (const char* dt : {"0.05", "0.5", "1"}) {
+    const CmdResult r = run_cli(std::string("discharge --set ordinary.g_min=0 --downstream red --duration 120 --dt ") + dt);
+    EXPECT_EQ(r.status, 0) << dt << "\n" << r.err;
+  }
+  const CmdResult wide = run_cli("run " + junction_with("lookahead_1000", "end = 900", "end = 900\nlookahead = 1000").string() + " --json");
+  const CmdResult none = run_cli("run " + junction_with("lookahead_0", "end = 900", "end = 900\nlookahead = 0").string() + " --json");
+  ASSERT_EQ(none.status, 0) << none.err;
+  ASSERT_EQ(wide.status, 0) << wide.err;
+  const auto a = nlohmann::json::parse(none.out), b = nlohmann::json::parse(wide.out);
+  EXPECT_EQ(a["collisions"], 0);
+  EXPECT_EQ(a["arrived"], b["arrived"]);
+  EXPECT_EQ(a["trip_means"], b["trip_means"]);
 }
 
 }  // namespace

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <fmt/format.h>
-#include <cstdio>
+#include <charconv>
+#include <cmath>
+#include <map>
 #include <unordered_set>
 
 #include "core/strings.hpp"
@@ -12,18 +14,32 @@ namespace psim {
 
 namespace {
 
-std::vector<Point> parse_shape(const std::string& s) {
-  std::vector<Point> pts;
+// "x,y x,y ..." (a third coordinate, z, is read and dropped); "" if every point is two or
+// three finite numbers, else the first word that is not.
+std::string parse_shape(const std::string& s, std::vector<Point>& pts) {
   for (const std::string& w : split_words(s)) {
-    Point p;
-    if (std::sscanf(w.c_str(), "%lf,%lf", &p.x, &p.y) == 2) pts.push_back(p);
+    double c[3] = {0.0, 0.0, 0.0};
+    int n = 0;
+    const char* p = w.data();
+    const char* end = w.data() + w.size();
+    while (n < 3) {
+      const auto [q, ec] = std::from_chars(p, end, c[n]);
+      if (ec != std::errc() || !std::isfinite(c[n])) return w;
+      ++n;
+      p = q;
+      if (p == end) break;
+      if (*p++ != ',') return w;
+    }
+    if (n < 2 || p != end) return w;
+    pts.push_back({c[0], c[1]});
   }
-  return pts;
+  return "";
 }
 
-// SUMO's junction of an internal edge ":J_k" is "J".
+// SUMO's junction of an internal edge ":J_k" is "J" ("" for an id that is not of that form).
 std::string junction_of(const std::string& internal_edge) {
   const auto p = internal_edge.rfind('_');
+  if (internal_edge.size() < 2 || internal_edge[0] != ':' || p == 0) return "";
   return internal_edge.substr(1, p == std::string::npos ? std::string::npos : p - 1);
 }
 
@@ -60,13 +76,24 @@ SignalProgram parse_program(const XmlFile& f, pugi::xml_node tl, DiagnosticSink&
                                        "program with the phases' durations",
                                        p.id, type)));
   }
+  // the state length most phases have is the program's: a phase that differs is the one to blame
+  std::map<std::size_t, int> widths;
+  int phases = 0;
+  for (pugi::xml_node ph : tl.children("phase")) ++widths[std::string(ph.attribute("state").value()).size()], ++phases;
+  std::size_t width = 0;  // on a tie, the earlier phase's
+  int most = 0;
+  for (pugi::xml_node ph : tl.children("phase")) {
+    const std::size_t w = std::string(ph.attribute("state").value()).size();
+    if (widths[w] > most) width = w, most = widths[w];
+  }
   for (pugi::xml_node ph : tl.children("phase")) {
     XmlAttrs pa(f, ph, sink);
     SignalPhase phase{pa.num("duration"), pa.str("state")};
-    if (!(phase.duration > 0.0)) sink.error(f.at(ph, fmt::format("phase duration {} must be > 0", phase.duration)));
-    if (!p.phases.empty() && phase.state.size() != p.phases.front().state.size())
-      sink.error(f.at(ph, fmt::format("phase state '{}' has {} characters, the program's first phase {}", phase.state,
-                                      phase.state.size(), p.phases.front().state.size())));
+    if (!pa.failed("duration") && !(phase.duration > 0.0))
+      sink.error(f.at(ph, fmt::format("phase duration {} must be > 0", phase.duration)));
+    if (phase.state.size() != width)
+      sink.error(f.at(ph, fmt::format("phase state '{}' has {} characters, where {} of the program's {} phases have {}",
+                                      phase.state, phase.state.size(), most, phases, width)));
     if (phase.state.find_first_not_of("rRyYgGuoOs") != std::string::npos)
       sink.error(f.at(ph, fmt::format("phase state '{}' has a character that is not a SUMO signal state", phase.state)));
     if (p.actuated) {
@@ -211,15 +238,18 @@ SumoNetwork read_sumo_net(const XmlFile& f, WarningLog& warnings) {
         sink.error(f.at(l, fmt::format("lane '{}' has index {}, expected {} (lanes are listed from the right)", lid,
                                        l.attribute("index").value(), index)));
       const double length = la.num("length"), speed = la.num("speed");
-      if (!(length > 0.0)) sink.error(f.at(l, fmt::format("lane '{}' has length {}; it must be > 0", lid, length)));
-      if (!(speed > 0.0)) sink.error(f.at(l, fmt::format("lane '{}' has speed {}; it must be > 0", lid, speed)));
+      if (!la.failed("length") && !(length > 0.0))
+        sink.error(f.at(l, fmt::format("lane '{}' has length {}; it must be > 0", lid, length)));
+      if (!la.failed("speed") && !(speed > 0.0))
+        sink.error(f.at(l, fmt::format("lane '{}' has speed {}; it must be > 0", lid, speed)));
       const LaneId lane = net.add_lane(link, std::max(length, 0.01), std::max(speed, 0.01));
       Lane& ln = net.lane(lane);
       ln.id = lid;
       std::string unknown;
       ln.allow = sumo_permissions(la.str_or("allow", ""), la.str_or("disallow", ""), &unknown);
       if (!unknown.empty()) sink.error(f.at(l, fmt::format("lane '{}': unknown vClass '{}'", lid, unknown)));
-      ln.shape = parse_shape(la.str_or("shape", ""));
+      if (const std::string bad = parse_shape(la.str_or("shape", ""), ln.shape); !bad.empty())
+        sink.error(f.at(l, fmt::format("lane '{}': shape point '{}' is not two finite numbers x,y", lid, bad)));
       sn.lanes[lid] = lane;
       ++index;
     }

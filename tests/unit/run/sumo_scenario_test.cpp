@@ -132,6 +132,7 @@ TEST(SumoScenario, BadInputNamesTheFileAndLine) {
     const char* from;
     const char* to;
     const char* expect;
+    const char* absent = "";  // a message that must not be there (a false second error)
   };
   const std::vector<Case> cases = {
       {"tiny.net.xml", "<edge id=\"b\" from=\"J1\"", "<edge id=\"b\" from=\"J1\" <", "tiny.net.xml:15: error: malformed XML"},
@@ -140,7 +141,16 @@ TEST(SumoScenario, BadInputNamesTheFileAndLine) {
       {"tiny.net.xml", "fromLane=\"1\" toLane=\"0\" via", "fromLane=\"1\" toLane=\"3\" via",
        "tiny.net.xml:29: error: connection a_1 -> b_3: that lane does not exist"},
       {"tiny.net.xml", "<phase duration=\"30\" state=\"rr\"/>", "<phase duration=\"30\" state=\"r\"/>",
-       "tiny.net.xml:20: error: phase state 'r' has 1 characters, the program's first phase 2"},
+       "tiny.net.xml:20: error: phase state 'r' has 1 characters, where 1 of the program's 2 phases have 2"},
+      // a wrong first phase is the one blamed, not all the others
+      {"tiny.net.xml", "<phase duration=\"30\" state=\"GG\"/>",
+       "<phase duration=\"30\" state=\"G\"/><phase duration=\"3\" state=\"yy\"/>",
+       "tiny.net.xml:19: error: phase state 'G' has 1 characters, where 2 of the program's 3 phases have 2",
+       "tiny.net.xml:20: error"},
+      {"tiny.net.xml", "allow=\"bus\" speed=\"13.89\"", "allow=\"bus\" speed=\"nan\"",
+       "tiny.net.xml:12: error: <lane> attribute speed=\"nan\" is not a number", "has speed 0"},
+      {"tiny.net.xml", "shape=\"0.00,-4.80 200.00,-4.80\"", "shape=\"0.00,-4.80 nan,-4.80\"",
+       "tiny.net.xml:12: error: lane 'a_0': shape point 'nan,-4.80' is not two finite numbers x,y"},
       {"tiny.rou.xml", "sigma=\"0\" length=\"5\"", "sigma=\"0\" carFollowModel=\"W99\" length=\"5\"",
        "tiny.rou.xml:3: error: vType 'car': car-following model 'W99' is not supported"},
       {"tiny.sumocfg", "tiny.rou.xml", "missing.rou.xml", "tiny.sumocfg:5: error: route-files: file"},
@@ -149,7 +159,13 @@ TEST(SumoScenario, BadInputNamesTheFileAndLine) {
   for (const Case& c : cases) {
     const std::string msg = load_error(edited_copy("case" + std::to_string(k++), c.file, c.from, c.to));
     EXPECT_NE(msg.find(c.expect), std::string::npos) << "expected '" << c.expect << "' in: " << msg;
+    if (*c.absent) {
+      EXPECT_EQ(msg.find(c.absent), std::string::npos) << "did not expect '" << c.absent << "' in: " << msg;
+    }
   }
+  // a NUL byte is reported where it is (pugixml stopped there and blamed the last line)
+  const std::string nul = load_error(edited_copy("nul", "tiny.net.xml", "<edge id=\"b\"", std::string("<edge id=\"\0b\"", 13)));
+  EXPECT_NE(nul.find("tiny.net.xml:15:15: error: the file holds a NUL byte"), std::string::npos) << nul;
 }
 
 // A vType may name a platoonsim class or model; a vType of a model we do not simulate is a
