@@ -13,6 +13,7 @@ option(PSIM_WERROR "Treat warnings as errors" OFF)
 option(PSIM_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(PSIM_BUILD_TESTS "Build the test suite" ON)
 option(PSIM_BUILD_BENCH "Build the benchmarks" ON)
+option(PSIM_FUZZ "Build the fuzz targets with libFuzzer (clang; make fuzz)" OFF)
 
 add_compile_options(-Wall -Wextra)
 # errno is never read: lets sqrt and friends compile to single instructions in the kernels
@@ -22,6 +23,11 @@ if(PSIM_WERROR)
 endif()
 if(PSIM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(PSIM_FUZZ)
+  # everything instrumented for coverage and checked by ASan and UBSan; the targets link libFuzzer
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -60,7 +66,11 @@ target_link_libraries(platoonsim_core PUBLIC fmt::fmt nlohmann_json::nlohmann_js
 # The vectorized kernel loops (src/sim/accel_batch.cpp): the kernels have no branches, and
 # without FP-trap semantics the compiler may evaluate both sides of a selection; the vector
 # exp/log/tanh come from glibc's libmvec.
-set_source_files_properties(src/sim/accel_batch.cpp PROPERTIES COMPILE_OPTIONS "-fno-trapping-math;-fopt-info-vec-missed=${CMAKE_BINARY_DIR}/vectorize.log")
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set_source_files_properties(src/sim/accel_batch.cpp PROPERTIES COMPILE_OPTIONS "-fno-trapping-math;-fopt-info-vec-missed=${CMAKE_BINARY_DIR}/vectorize.log")
+else()
+  set_source_files_properties(src/sim/accel_batch.cpp PROPERTIES COMPILE_OPTIONS "-fno-trapping-math")
+endif()
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64")
   target_link_libraries(platoonsim_core PUBLIC mvec)
 endif()
@@ -88,6 +98,9 @@ endif()
 if(PSIM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(PSIM_BUILD_TESTS OR PSIM_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 if(PSIM_BUILD_BENCH)
   find_package(benchmark REQUIRED)

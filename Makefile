@@ -3,7 +3,7 @@ BUILD ?= build
 JOBS ?= 2
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 
-.PHONY: deps configure build test test-all test-asan reproduce bench clean
+.PHONY: deps configure build test test-all test-asan fuzz reproduce bench clean
 
 deps:
 	@bash scripts/install_deps.sh
@@ -26,6 +26,14 @@ test-all: build
 test-asan: deps
 	@cmake --preset debug-asan > /dev/null && cmake --build --preset debug-asan
 	@ctest --preset debug-asan -j$(JOBS) --output-on-failure
+
+# libFuzzer on every input reader (clang, ASan + UBSan), FUZZ_SECONDS per target, two at a
+# time; corpora and crash inputs in build-fuzz/ (docs/reliability.md).
+FUZZ_SECONDS ?= 60
+fuzz:
+	@bash scripts/install_deps.sh fuzz
+	@cmake --preset fuzz > /dev/null && cmake --build --preset fuzz
+	@bash scripts/fuzz.sh build-fuzz $(FUZZ_SECONDS) $(JOBS)
 
 # The paper's experiments on the embedded default scenarios, into results/.
 reproduce: build

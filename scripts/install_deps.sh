@@ -11,6 +11,10 @@ packages=(
   python3-matplotlib python3-numpy
   sumo sumo-tools
 )
+# `install_deps.sh fuzz` (make fuzz) also installs clang and libFuzzer
+if [ "${1:-}" = "fuzz" ]; then
+  packages+=(clang libclang-rt-14-dev libfuzzer-14-dev)
+fi
 
 # one dpkg-query for all: "name status" per installed package
 installed=$(dpkg-query -W -f='${Package} ${Status}\n' "${packages[@]}" 2>/dev/null | awk '/install ok installed/ {print $1}') || true
