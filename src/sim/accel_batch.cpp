@@ -13,7 +13,9 @@ void SituationBatch::grow() {
 
 namespace {
 
-#if defined(__x86_64__) && defined(__GLIBC__)
+// (GCC only: clang does not clone function templates, and its builds, such as the fuzz
+// targets', run the baseline)
+#if defined(__x86_64__) && defined(__GLIBC__) && !defined(__clang__)
 #define PSIM_CLONES __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
 #else
 #define PSIM_CLONES

@@ -233,10 +233,10 @@ NamedFiles network_files(const RunResult& r, const std::vector<ReportSpec>& repo
     by_route[t.route].push_back(t.travel_time);
     by_class[t.cls].push_back(t.travel_time);
   }
-  for (const auto& [name, groups] : {std::pair{"route_stats.csv", &by_route}, {"class_stats.csv", &by_class}})
-    files.emplace_back(name, csv_text([&](CsvWriter& w) {
-                         w.header({name == std::string("route_stats.csv") ? "route" : "class", "trips", "mtt", "std"});
-                         for (const auto& [k, v] : *groups) {
+  for (const auto& group : {std::pair{"route_stats.csv", &by_route}, {"class_stats.csv", &by_class}})
+    files.emplace_back(group.first, csv_text([&](CsvWriter& w) {
+                         w.header({group.first == std::string("route_stats.csv") ? "route" : "class", "trips", "mtt", "std"});
+                         for (const auto& [k, v] : *group.second) {
                            const TravelStats st = travel_stats(v);
                            w.row(k, st.trips, st.mtt, st.std);
                          }

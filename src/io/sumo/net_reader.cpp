@@ -134,10 +134,11 @@ void check_link_indices(const XmlFile& f, pugi::xml_node where, const SumoNetwor
 // area): kJunctionLane, straight from the one lane's end to the other's start.
 LaneId junction_lane(Network& net, LaneId from, LaneId to) {
   constexpr double kJunctionLane = 0.1;  // m
-  const Lane& f = net.lane(from);
-  const Lane& t = net.lane(to);
-  const Link& at = net.link(f.link);
-  const LinkId link = net.add_link(fmt::format(":{}_{}", f.id, t.id), at.to, at.to, true);
+  // copies: adding a link and a lane may move the network's lanes and links
+  const Lane f = net.lane(from);
+  const Lane t = net.lane(to);
+  const NodeId node = net.link(f.link).to;
+  const LinkId link = net.add_link(fmt::format(":{}_{}", f.id, t.id), node, node, true);
   const LaneId lane = net.add_lane(link, kJunctionLane, t.speed_limit);
   Lane& l = net.lane(lane);
   l.id = fmt::format(":{}_{}_0", f.id, t.id);
@@ -287,6 +288,10 @@ SumoNetwork read_sumo_net(const XmlFile& f, WarningLog& warnings) {
                                      from, fl, to, tl, from, fl_link.lanes.size(), to, tl_link.lanes.size())));
       continue;
     }
+    // by value: junction_lane below adds a link and a lane, which may move the others
+    const LaneId from_lane = fl_link.lanes[static_cast<std::size_t>(fl)];
+    const LaneId to_lane = tl_link.lanes[static_cast<std::size_t>(tl)];
+    const NodeId junction = fl_link.to;
     LaneId via;
     double wait = -1.0;
     const std::string via_id = a.str_or("via", "");
@@ -303,8 +308,8 @@ SumoNetwork read_sumo_net(const XmlFile& f, WarningLog& warnings) {
         net.lane(via).length += internal_length[nx->second];
       }
     }
-    if (via_id.empty() && fl_link.to.valid() && without_internal[fl_link.to.index()])
-      via = junction_lane(net, fl_link.lanes[static_cast<std::size_t>(fl)], tl_link.lanes[static_cast<std::size_t>(tl)]);
+    if (via_id.empty() && junction.valid() && without_internal[junction.index()])
+      via = junction_lane(net, from_lane, to_lane);
     std::optional<StopLine> stop;
     const std::string tl_id = a.str_or("tl", "");
     if (!tl_id.empty()) {
@@ -316,12 +321,10 @@ SumoNetwork read_sumo_net(const XmlFile& f, WarningLog& warnings) {
       const int index = a.integer_or("linkIndex", -1);
       if (index < 0) sink.error(f.at(c, fmt::format("connection with tl '{}' has no linkIndex >= 0", tl_id)));
       stop = StopLine{it->second, std::max(index, 0)};
-      const NodeId j = fl_link.to;
-      if (j.valid()) net.nodes[j.index()].signal = it->second;
+      if (junction.valid()) net.nodes[junction.index()].signal = it->second;
     }
     const std::string dir = a.str_or("dir", "s");
-    const ConnectionId cid = net.connect(fl_link.lanes[static_cast<std::size_t>(fl)],
-                                         tl_link.lanes[static_cast<std::size_t>(tl)], dir.empty() ? 's' : dir[0], stop, via);
+    const ConnectionId cid = net.connect(from_lane, to_lane, dir.empty() ? 's' : dir[0], stop, via);
     const std::string state = a.str_or("state", "M");
     net.connections[cid.index()].state = state.empty() ? 'M' : state[0];
     net.connections[cid.index()].wait = wait;
