@@ -329,7 +329,11 @@ SweepOutcome run_sweep(const Plan& plan, const std::string& out_dir, const Runne
       merge_problem = fmt::format("{} of {} runs are missing after the sweep", plan.runs.size() - rows.size(), plan.runs.size());
     else {
       o.cases = write_results(plan, dir, rows);
-      remove_partials(partial);
+      try {
+        remove_partials(partial);
+      } catch (const InputError& e) {
+        merge_problem = e.what();  // told to every rank, not thrown on this one alone
+      }
     }
   }
   if (!comm.all(merge_problem.empty())) throw std::runtime_error(merge_problem.empty() ? "merge failed on rank 0" : merge_problem);
