@@ -81,7 +81,11 @@ TEST(BadInput, DemandThatWouldExhaustMemoryIsRefusedByRow) {
   expect_bad_input("run " + tiny_with("number_int", "end=\"100\" number=\"100000000000\"").string(),
                    "<flow> attribute number=\"100000000000\" is too large");
   expect_bad_input("run " + tiny_with("probability", "probability=\"0.5\" end=\"1e15\"").string(),
-                   "flow 'f' expands to 5e+14 vehicles");
+                   "flow 'f' spans 1e+15 s; a flow with a probability may span at most 100000000 s");
+  // a flow's number bounds the work too: five vehicles, not 1e15 draws of a 1 s period
+  const CmdResult five = run_cli("run " + tiny_with("number_period", "period=\"1\" number=\"5\" end=\"1e15\"").string() + " --json");
+  ASSERT_EQ(five.status, 0) << five.err;
+  EXPECT_EQ(nlohmann::json::parse(five.out)["demand"], 6);  // the flow's 5 and the bus
 }
 
 TEST(BadInput, FilesThatAreNotRegularFiles) {

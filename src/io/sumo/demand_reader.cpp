@@ -314,10 +314,16 @@ void read_sumo_demand(const XmlFile& f, SumoDemand& d, DiagnosticSink& sink, War
       if (a.has("probability")) {
         const double p = a.num("probability");
         if (!(p > 0.0 && p <= 1.0)) sink.error(f.at(n, fmt::format("flow '{}': probability {} must be in (0, 1]", id, p)));
+        // one draw per second: the span itself is bounded as a run's steps are
+        if (end - begin > static_cast<double>(kMaxSteps)) {
+          sink.error(f.at(n, fmt::format("flow '{}' spans {:.3g} s; a flow with a probability may span at most {} s",
+                                         id, end - begin, kMaxSteps)));
+          continue;
+        }
         if (too_many(number >= 0 ? std::min<double>(number, end - begin) : p * (end - begin))) continue;
         RandomStream rng = RunSeed{"sumo", d.seed}.stream("flow " + id, 0);
         const auto seconds = static_cast<std::int64_t>(std::ceil(end - begin));
-        for (std::int64_t k = 0; k < seconds; ++k)
+        for (std::int64_t k = 0; k < seconds && (number < 0 || static_cast<int>(departs.size()) < number); ++k)
           if (rng.uniform() < p) departs.push_back(begin + static_cast<double>(k));
       } else {
         double period = 1.0;
@@ -328,8 +334,9 @@ void read_sumo_demand(const XmlFile& f, SumoDemand& d, DiagnosticSink& sink, War
           sink.error(f.at(n, fmt::format("flow '{}': its period {} s must be > 0", id, period)));
           continue;
         }
-        const double count = std::ceil((end - begin) / period);
-        if (too_many(number >= 0 ? std::min<double>(number, count) : count)) continue;
+        const double count = number >= 0 ? std::min<double>(number, std::ceil((end - begin) / period))
+                                         : std::ceil((end - begin) / period);
+        if (too_many(count)) continue;
         for (std::int64_t k = 0; k < static_cast<std::int64_t>(count); ++k) {
           const double t = begin + static_cast<double>(k) * period;
           if (t < end) departs.push_back(t);
