@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "core/limits.hpp"
 #include "io/class_file.hpp"
 #include "io/scenario_sources.hpp"
 #include "run/from_sumo.hpp"
@@ -45,7 +46,12 @@ Scenario load_scenario(const std::string& path_or_name, const LoadOptions& opt) 
   if (opt.seed) spec.seed = *opt.seed;
   spec.seed += opt.seed_offset;
   if (opt.dt) {
-    if (!(*opt.dt > 0.0 && *opt.dt <= 1.0)) throw InputError(fmt::format("dt = {} s must be in (0, 1]", *opt.dt));
+    // the scenario file's own checks of dt and of the steps its end takes, for the new dt
+    if (!(*opt.dt >= kMinDt && *opt.dt <= 1.0))
+      throw InputError(fmt::format("dt = {} s must be in [{}, 1]", *opt.dt, kMinDt));
+    if (spec.end / *opt.dt > static_cast<double>(kMaxSteps))
+      throw InputError(fmt::format("end = {} s at dt = {} s is {:.0f} steps; a run may take at most {}", spec.end,
+                                   *opt.dt, spec.end / *opt.dt, kMaxSteps));
     spec.dt = spec.sim.dt = *opt.dt;
   }
   const std::string preset = opt.classes.preset.empty() ? spec.preset : opt.classes.preset;

@@ -47,6 +47,12 @@ TEST(BadInput, StepLengthsAndStepCountsThatCannotRun) {
   expect_bad_input("discharge --dt 1e-9", "--dt 1e-09 is out of range");
   expect_bad_input("equilibrium --step 1e-9", "--step: 1e-9 is out of range; must be a finite number in [0.001, 1]");
   expect_bad_input("run arterial --end 1e9", "is 20000000000 steps; a run may take at most 100000000");
+  // a network sweep's dt replaces the scenario's: the same checks
+  const fs::path sweep = scratch("dt_sweep") / "s.toml";
+  write_text(sweep, "[experiment]\nname = \"s\"\nkind = \"network\"\n[base]\nscenario = \"" + kJunction +
+                        "\"\ndt = 1e-300\n[sweep]\nshare = [0]\n");
+  expect_bad_input("sweep " + sweep.string() + " --quiet --out " + (sweep.parent_path() / "o").string(),
+                   "dt = 1e-300 s must be in [0.001, 1]");
   expect_bad_input("run " + tiny_with("huge_step", "end=\"100\" vehsPerHour=\"360\"", "1e308").string(),
                    "tiny.sumocfg:2: error: step-length 1e+308 s must be in [0.001, 10]");
 }
