@@ -10,7 +10,7 @@ build=${1:-build-fuzz}
 seconds=${2:-60}
 parallel=${3:-2}
 src=$(cd "$(dirname "$0")/.." && pwd)
-targets=(scenario_toml sweep_toml class_toml sumo_net sumo_routes sumo_additional sumocfg)
+targets=(scenario_toml sweep_toml class_toml sumo_net sumo_routes sumo_additional sumocfg cli)
 
 run_one() {
   local t=$1 corpus="$build/fuzz/corpus/$1" crashes="$build/fuzz/crashes/$1" log="$build/fuzz/$1.log"
@@ -21,10 +21,15 @@ run_one() {
     if [ -d "$s" ]; then find "$s" -type f -exec cp -n {} "$corpus/" \; ; else cp -n "$s" "$corpus/"; fi
   done < "$build/fuzz/$t.seeds"
   cp -n "$src/tests/fuzz/regressions/$t/"* "$corpus/" 2> /dev/null || true
+  # the command-line target prints each run's messages: keep them out of the log
+  # and one input may run the embedded arterial (seconds under the sanitizers)
+  local mask=1 timeout=10 dict=()
+  [ "$t" != cli ] || { mask=3; timeout=60; }
+  [ ! -f "$src/tests/fuzz/dict/$t.dict" ] || dict=(-dict="$src/tests/fuzz/dict/$t.dict")
   local bin
   bin=$(find "$build" -name "fuzz_$t" -type f -perm -u+x | head -n 1)
-  "$bin" "$corpus" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=4096 -max_len=65536 -print_final_stats=1 \
-    -close_fd_mask=1 -artifact_prefix="$crashes/" > "$log" 2>&1 || true
+  "$bin" "$corpus" -max_total_time="$seconds" -timeout="$timeout" "${dict[@]}" -rss_limit_mb=4096 -max_len=65536 -print_final_stats=1 \
+    -close_fd_mask="$mask" -artifact_prefix="$crashes/" > "$log" 2>&1 || true
 }
 export -f run_one
 export build seconds src

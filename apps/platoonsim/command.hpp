@@ -24,6 +24,16 @@ struct Command {
 
 const std::vector<Command>& commands();
 
+// The whole command line: parses argv, runs the command and says how it ended. Prints to
+// std::cout and std::cerr. The exit status is 0, 2 for bad input (a flag, a file, a parameter)
+// and 1 for a runtime failure: a broken invariant (gridlock included) or an internal error.
+struct CliResult {
+  enum class Kind { ok, bad_input, invariant, internal };
+  int status = 0;
+  Kind kind = Kind::ok;
+};
+CliResult run_cli(int argc, char** argv);
+
 Handler setup_models(CLI::App& sub);
 Handler setup_discharge(CLI::App& sub);
 Handler setup_equilibrium(CLI::App& sub);

@@ -15,7 +15,7 @@ int main(int argc, char** argv) {
   namespace fs = std::filesystem;
   std::vector<fs::path> inputs;
   for (int k = 1; k < argc; ++k) {
-    const fs::path p(argv[k]);
+    const fs::path p = fs::absolute(argv[k]);  // a target may change the working directory
     if (fs::is_directory(p)) {
       for (const auto& e : fs::recursive_directory_iterator(p))
         if (e.is_regular_file()) inputs.push_back(e.path());
@@ -28,6 +28,10 @@ int main(int argc, char** argv) {
   }
   for (const fs::path& p : inputs) {
     std::ifstream in(p, std::ios::binary);
+    if (!in) {
+      std::fprintf(stderr, "replay: cannot read %s\n", p.c_str());
+      return 2;
+    }
     const std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     LLVMFuzzerTestOneInput(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size());
   }
