@@ -119,11 +119,12 @@ void read_sim(TomlReader& r, const toml::table& root, ScenarioSpec& s) {
     r.text(*t, "preset", s.preset);
     r.number(*t, "gridlock_time", s.sim.gridlock_time);
     r.number(*t, "lookahead", s.sim.lookahead);
-    if (!(s.dt >= kMinDt && s.dt <= 1.0)) r.error(*t, fmt::format("dt = {} s must be in [{}, 1]", s.dt, kMinDt));
+    const std::string bad_dt = step_length_error("dt =", s.dt, 1.0);
+    if (!bad_dt.empty()) r.error(*t, bad_dt);
     if (!(s.end > 0.0 && s.end <= 1e7)) r.error(*t, fmt::format("end = {} s must be in (0, 1e7]", s.end));
-    else if (s.dt >= kMinDt && s.end / s.dt > static_cast<double>(kMaxSteps))
-      r.error(*t, fmt::format("end = {} s at dt = {} s is {:.0f} steps; a run may take at most {}", s.end, s.dt,
-                              s.end / s.dt, kMaxSteps));
+    else if (bad_dt.empty())
+      if (const std::string e = step_count_error(fmt::format("end = {} s", s.end), s.end, s.dt); !e.empty())
+        r.error(*t, e);
     if (!(s.sim.gridlock_time > 0.0)) r.error(*t, "gridlock_time must be > 0 s");
   }
   s.sim.dt = s.dt;

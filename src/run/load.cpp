@@ -47,11 +47,9 @@ Scenario load_scenario(const std::string& path_or_name, const LoadOptions& opt) 
   spec.seed += opt.seed_offset;
   if (opt.dt) {
     // the scenario file's own checks of dt and of the steps its end takes, for the new dt
-    if (!(*opt.dt >= kMinDt && *opt.dt <= 1.0))
-      throw InputError(fmt::format("dt = {} s must be in [{}, 1]", *opt.dt, kMinDt));
-    if (spec.end / *opt.dt > static_cast<double>(kMaxSteps))
-      throw InputError(fmt::format("end = {} s at dt = {} s is {:.0f} steps; a run may take at most {}", spec.end,
-                                   *opt.dt, spec.end / *opt.dt, kMaxSteps));
+    std::string e = step_length_error("dt =", *opt.dt, 1.0);
+    if (e.empty()) e = step_count_error(fmt::format("end = {} s", spec.end), spec.end, *opt.dt);
+    if (!e.empty()) throw InputError(e);
     spec.dt = spec.sim.dt = *opt.dt;
   }
   const std::string preset = opt.classes.preset.empty() ? spec.preset : opt.classes.preset;

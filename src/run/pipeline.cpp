@@ -56,9 +56,10 @@ RunResult run_scenario(const Scenario& s, const RunOptions& opt, const std::vect
   observers.insert(observers.end(), extra.begin(), extra.end());
 
   // The loop: until every vehicle has arrived, or the end.
-  if (opt.end >= 0.0 && opt.end / engine.context().dt > static_cast<double>(kMaxSteps))
-    throw InputError(fmt::format("--end {} s at a step of {} s is {:.0f} steps; a run may take at most {}", opt.end,
-                                 engine.context().dt, opt.end / engine.context().dt, kMaxSteps));
+  if (opt.end >= 0.0)
+    if (const std::string e = step_count_error(fmt::format("--end {} s", opt.end), opt.end, engine.context().dt);
+        !e.empty())
+      throw InputError(e);
   const Step last = opt.end >= 0.0 ? engine.context().steps(opt.end) : s.end;
   const auto start = std::chrono::steady_clock::now();
   for (Observer* o : observers) o->start(engine);

@@ -55,6 +55,16 @@ TEST(BadInput, StepLengthsAndStepCountsThatCannotRun) {
                    "dt = 1e-300 s must be in [0.001, 1]");
   expect_bad_input("run " + tiny_with("huge_step", "end=\"100\" vehsPerHour=\"360\"", "1e308").string(),
                    "tiny.sumocfg:2: error: step-length 1e+308 s must be in [0.001, 10]");
+  // and a sweep's dt replaces a SUMO configuration's step length: 1e6 s at 1 s may run, at 0.001 s not
+  fs::path cfg = tiny_with("long_end", "end=\"100\" vehsPerHour=\"360\"");
+  std::string text = slurp(cfg.string());
+  text.replace(text.find("</time>"), 7, "<end value=\"1e6\"/></time>");
+  write_text(cfg, text);
+  const fs::path sumo_sweep = scratch("dt_sweep") / "sumo.toml";
+  write_text(sumo_sweep, "[experiment]\nname = \"s\"\nkind = \"network\"\n[base]\nscenario = \"" + cfg.string() +
+                             "\"\ndt = 0.001\n[sweep]\nseed = [1]\n");
+  expect_bad_input("sweep " + sumo_sweep.string() + " --quiet --out " + (sumo_sweep.parent_path() / "p").string(),
+                   "begin 0 s to end 1000000 s at a step of 0.001 s is 1000000000 steps; a run may take at most");
 }
 
 TEST(BadInput, NotANumberAndWrappedIntegers) {

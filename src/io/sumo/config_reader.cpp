@@ -85,12 +85,13 @@ SumoConfig read_sumo_config(const std::string& path, WarningLog& warnings) {
     }
   }
   if (c.net.empty()) sink.error(f.at(f.root(), "the configuration names no net-file"));
-  if (!(c.step_length >= kMinDt && c.step_length <= 10.0))
-    sink.error(f.at(f.root(), fmt::format("step-length {} s must be in [{}, 10]", c.step_length, kMinDt)));
-  else if (c.end >= 0.0 && (c.end - c.begin) / c.step_length > static_cast<double>(kMaxSteps))
-    sink.error(f.at(f.root(), fmt::format("begin {} s to end {} s at step-length {} s is {:.0f} steps; a run may take "
-                                          "at most {}", c.begin, c.end, c.step_length,
-                                          (c.end - c.begin) / c.step_length, kMaxSteps)));
+  if (const std::string e = step_length_error("step-length", c.step_length, 10.0); !e.empty())
+    sink.error(f.at(f.root(), e));
+  else if (c.end >= 0.0)
+    if (const std::string e = step_count_error(fmt::format("begin {} s to end {} s", c.begin, c.end), c.end - c.begin,
+                                               c.step_length);
+        !e.empty())
+      sink.error(f.at(f.root(), e));
   if (c.end >= 0.0 && !(c.end > c.begin))
     sink.error(f.at(f.root(), fmt::format("end {} must be after begin {}", c.end, c.begin)));
   sink.throw_if_any();

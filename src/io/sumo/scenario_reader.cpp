@@ -69,8 +69,12 @@ SumoScenario read_sumo_scenario(const std::string& sumocfg, const SumoReadOption
   if (opt.seed) s.config.seed = *opt.seed;
   s.config.seed += opt.seed_offset;
   if (opt.step_length) {
-    if (!(*opt.step_length >= kMinDt && *opt.step_length <= 10.0))
-      throw InputError(fmt::format("step length {} s must be in [{}, 10]", *opt.step_length, kMinDt));
+    // the configuration's own checks (config_reader.cpp), for the new step length
+    std::string e = step_length_error("step length", *opt.step_length, 10.0);
+    if (e.empty() && s.config.end >= 0.0)
+      e = step_count_error(fmt::format("begin {} s to end {} s", s.config.begin, s.config.end),
+                           s.config.end - s.config.begin, *opt.step_length);
+    if (!e.empty()) throw InputError(e);
     s.config.step_length = *opt.step_length;
   }
   s.net = read_sumo_net(XmlFile(s.config.net), s.warnings);
