@@ -28,58 +28,80 @@ void check_conservation(const Engine& e, std::size_t departures) {
                                          due, e.inserted(), e.arrived(), e.in_network(), e.waiting()));
 }
 
-RunResult run_scenario(const Scenario& s, const RunOptions& opt, const std::vector<Observer*>& extra) {
-  // The engine, the routes, the initial vehicles and the demand with its classes.
+namespace {
+
+SimConfig run_config(const Scenario& s, const RunOptions& opt) {
   SimConfig cfg = s.config;
   if (opt.platoons >= 0) cfg.platoons.enabled = opt.platoons == 1;
-  Engine engine(s.net, s.classes, cfg);
-  for (std::size_t r = 0; r < s.routes.size(); ++r) engine.add_route(s.routes[r], s.plans[r]);
-  for (const InitialVehicle& v : s.initial) engine.add_vehicle(v.cls, v.lane, v.x, v.v, v.route);
+  return cfg;
+}
+
+}  // namespace
+
+RunSession::RunSession(const Scenario& s, const RunOptions& opt, const std::vector<Observer*>& extra)
+    : s_(s), opt_(opt), engine_(s.net, s.classes, run_config(s, opt)) {
+  // The routes, the initial vehicles and the demand with its classes.
+  for (std::size_t r = 0; r < s.routes.size(); ++r) engine_.add_route(s.routes[r], s.plans[r]);
+  for (const InitialVehicle& v : s.initial) engine_.add_vehicle(v.cls, v.lane, v.x, v.v, v.route);
   const std::vector<ClassChoice> classes = vehicle_classes(s, opt.equipment);
   std::vector<char> equipped(classes.size(), 0);
   for (std::size_t k = 0; k < s.vehicles.size(); ++k) {
     Departure d = s.vehicles[k].departure;
     d.cls = classes[k].cls;
     equipped[k] = classes[k].equipped ? 1 : 0;
-    engine.schedule(d);
+    engine_.schedule(d);
   }
 
   // The observers: counts and trips always, the time-space record and platoon statistics
   // when there are any, then the caller's.
-  std::vector<std::unique_ptr<Observer>> own;
-  own.push_back(std::make_unique<CountObserver>());
-  own.push_back(std::make_unique<TripObserver>(s, std::move(equipped)));
-  if (opt.record_path && !s.path.lane_offset.empty()) own.push_back(std::make_unique<TimeSpaceObserver>(s.path));
-  if (cfg.platoons.enabled) own.push_back(std::make_unique<PlatoonObserver>(engine));
-  std::vector<Observer*> observers;
-  for (auto& o : own) observers.push_back(o.get());
-  observers.insert(observers.end(), extra.begin(), extra.end());
+  own_.push_back(std::make_unique<CountObserver>());
+  own_.push_back(std::make_unique<TripObserver>(s, std::move(equipped)));
+  if (opt.record_path && !s.path.lane_offset.empty()) own_.push_back(std::make_unique<TimeSpaceObserver>(s.path));
+  if (engine_.config().platoons.enabled) own_.push_back(std::make_unique<PlatoonObserver>(engine_));
+  for (auto& o : own_) observers_.push_back(o.get());
+  observers_.insert(observers_.end(), extra.begin(), extra.end());
 
-  // The loop: until every vehicle has arrived, or the end.
+  // The end: the run's, or the scenario's.
   if (opt.end >= 0.0)
-    if (const std::string e = step_count_error(fmt::format("--end {} s", opt.end), opt.end, engine.context().dt);
+    if (const std::string e = step_count_error(fmt::format("--end {} s", opt.end), opt.end, engine_.context().dt);
         !e.empty())
       throw InputError(e);
-  const Step last = opt.end >= 0.0 ? engine.context().steps(opt.end) : s.end;
-  const auto start = std::chrono::steady_clock::now();
-  for (Observer* o : observers) o->start(engine);
-  while (engine.context().step < last) {
-    for (Observer* o : observers) o->before_step(engine);
-    engine.step();
-    for (Observer* o : observers) o->after_step(engine);
-    if (s.stop_when_done && engine.not_yet_due() == 0 && engine.waiting() == 0 && engine.in_network() == 0) break;
-  }
-  engine.check_final_state();
-  RunResult res;
-  res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if (!s.vehicles.empty()) check_conservation(engine, s.vehicles.size());
+  last_ = opt.end >= 0.0 ? engine_.context().steps(opt.end) : s.end;
+  start_ = std::chrono::steady_clock::now();
+  for (Observer* o : observers_) o->start(engine_);
+}
 
-  res.scenario = s.name;
-  res.equipped_class = opt.equipment.text.empty() ? s.equipped_text : opt.equipment.text;
-  res.share = s.mixes.empty() ? 0.0 : apply(s.mixes.front(), opt.equipment).share;
-  res.demand = s.vehicles.size();
-  for (Observer* o : observers) o->finish(engine, res);
+bool RunSession::done() const {
+  if (engine_.context().step >= last_) return true;
+  // the scenario is over once everything has arrived (after at least one step)
+  return s_.stop_when_done && engine_.context().step > 0 && engine_.not_yet_due() == 0 && engine_.waiting() == 0 &&
+         engine_.in_network() == 0;
+}
+
+void RunSession::step() {
+  for (Observer* o : observers_) o->before_step(engine_);
+  engine_.step();
+  for (Observer* o : observers_) o->after_step(engine_);
+}
+
+RunResult RunSession::finish() {
+  engine_.check_final_state();
+  RunResult res;
+  res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  if (!s_.vehicles.empty()) check_conservation(engine_, s_.vehicles.size());
+
+  res.scenario = s_.name;
+  res.equipped_class = opt_.equipment.text.empty() ? s_.equipped_text : opt_.equipment.text;
+  res.share = s_.mixes.empty() ? 0.0 : apply(s_.mixes.front(), opt_.equipment).share;
+  res.demand = s_.vehicles.size();
+  for (Observer* o : observers_) o->finish(engine_, res);
   return res;
+}
+
+RunResult run_scenario(const Scenario& s, const RunOptions& opt, const std::vector<Observer*>& extra) {
+  RunSession run(s, opt, extra);
+  while (!run.done()) run.step();
+  return run.finish();
 }
 
 }  // namespace psim

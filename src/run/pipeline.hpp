@@ -4,6 +4,8 @@
 // and stepped by one loop until every vehicle has arrived or its end, with observers attached
 // (run/observers.hpp) that make the result.
 #pragma once
+#include <chrono>
+#include <memory>
 #include <vector>
 
 #include "io/results/run_result.hpp"
@@ -23,8 +25,42 @@ struct RunOptions {
 // The class of every vehicle of the demand under the run's equipment (run/classes.hpp).
 std::vector<ClassChoice> vehicle_classes(const Scenario& s, const EquipmentRequest& request);
 
-// Runs s; `extra` observers see the run too (a caller's own records). Throws InvariantViolation
-// (Gridlock) when the run breaks, InputError for options that do not fit the scenario.
+// One run of a scenario, stepped by its caller (run_scenario's loop, or a Python script): the
+// engine set up with the scenario's routes, initial vehicles and demand, the observers that make
+// the result, and the end. `s` and the `extra` observers must outlive the session.
+class RunSession {
+ public:
+  // Throws InputError for options that do not fit the scenario.
+  RunSession(const Scenario& s, const RunOptions& opt, const std::vector<Observer*>& extra = {});
+  RunSession(const RunSession&) = delete;
+  RunSession& operator=(const RunSession&) = delete;
+
+  // Whether the run is over: its last step is done, or (scenarios that stop when done) every
+  // vehicle has arrived and none waits or is due later.
+  bool done() const;
+  // One step with its observers. Throws InvariantViolation (Gridlock) when the run breaks.
+  void step();
+  // The final checks and the observers' records; once, after the last step.
+  RunResult finish();
+
+  Engine& engine() { return engine_; }
+  const Engine& engine() const { return engine_; }
+  const Scenario& scenario() const { return s_; }
+  Step last_step() const { return last_; }
+
+ private:
+  const Scenario& s_;
+  RunOptions opt_;
+  Engine engine_;
+  std::vector<std::unique_ptr<Observer>> own_;
+  std::vector<Observer*> observers_;
+  Step last_ = 0;
+  std::chrono::steady_clock::time_point start_;
+};
+
+// Runs s to its end; `extra` observers see the run too (a caller's own records). Throws
+// InvariantViolation (Gridlock) when the run breaks, InputError for options that do not fit the
+// scenario.
 RunResult run_scenario(const Scenario& s, const RunOptions& opt, const std::vector<Observer*>& extra = {});
 
 // Every inserted vehicle has arrived or is in the network, and every due departure has been
