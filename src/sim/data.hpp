@@ -41,7 +41,7 @@ struct LaneState {
 // program also its phase, when that began and when gap control looks again (sim/signals.cpp).
 struct SignalState {
   std::vector<const char*> state;
-  std::vector<std::int32_t> phase;
+  std::vector<std::int32_t> phase;  // the phase in force (fixed-time and actuated programs)
   std::vector<Step> since, next_check;
   char at(SignalId s, int link_index) const { return state[s.index()][link_index]; }
 };

@@ -51,8 +51,8 @@ void start_signals(const SimModel& m, const StepContext& ctx, SignalState& signa
   }
   for (std::size_t s = 0; s < n; ++s) {
     const SignalProgram& p = m.net.signals[s];
-    signals.state[s] = p.actuated ? p.phases[static_cast<std::size_t>(signals.phase[s])].state.c_str()
-                                  : p.phase_at(ctx.t()).state.c_str();
+    if (!p.actuated) signals.phase[s] = static_cast<std::int32_t>(p.phase_index_at(ctx.t()));
+    signals.state[s] = p.phases[static_cast<std::size_t>(signals.phase[s])].state.c_str();
   }
 }
 
@@ -62,7 +62,9 @@ void update_signals(const SimModel& m, const StepContext& ctx, const LaneState& 
   for (std::size_t s = 0; s < m.net.signals.size(); ++s) {
     const SignalProgram& p = m.net.signals[s];
     if (!p.actuated) {
-      signals.state[s] = p.phase_at(t).state.c_str();
+      const std::size_t k = p.phase_index_at(t);
+      signals.phase[s] = static_cast<std::int32_t>(k);
+      signals.state[s] = p.phases[k].state.c_str();
       continue;
     }
     while (ctx.step >= signals.next_check[s]) {
