@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Runs every libFuzzer target of tests/fuzz for a set time and writes what it did.
-#   scripts/fuzz.sh BUILD_DIR SECONDS_PER_TARGET PARALLEL
+#   scripts/fuzz.sh BUILD_DIR SECONDS_PER_TARGET PARALLEL [TARGET...]
 # Each target's corpus (BUILD_DIR/fuzz/corpus/NAME) starts from its seeds and saved regressions
 # and keeps what libFuzzer adds; a crash, sanitizer report, leak or hang lands in
 # BUILD_DIR/fuzz/crashes/NAME/. The table goes to stdout and BUILD_DIR/fuzz/summary.csv; the exit
@@ -11,6 +11,7 @@ seconds=${2:-60}
 parallel=${3:-2}
 src=$(cd "$(dirname "$0")/.." && pwd)
 targets=(scenario_toml sweep_toml class_toml sumo_net sumo_routes sumo_additional sumocfg cli)
+[ $# -le 3 ] || targets=("${@:4}")
 
 run_one() {
   local t=$1 corpus="$build/fuzz/corpus/$1" crashes="$build/fuzz/crashes/$1" log="$build/fuzz/$1.log"
@@ -35,6 +36,8 @@ export -f run_one
 export build seconds src
 
 mkdir -p "$build/fuzz"
+# absolute paths: the command-line target runs in its own working directory
+build=$(cd "$build" && pwd)
 printf '%s\n' "${targets[@]}" | xargs -P "$parallel" -I{} bash -c 'run_one {}'
 
 found=0
@@ -42,11 +45,15 @@ summary="$build/fuzz/summary.csv"
 echo "target,seconds,executions,executions_per_s,corpus_files,findings" > "$summary"
 for t in "${targets[@]}"; do
   log="$build/fuzz/$t.log"
-  runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' | tail -n 1)
-  rate=$(grep -o 'stat::average_exec_per_sec: *[0-9]*' "$log" | grep -o '[0-9]*$' | tail -n 1)
+  runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' | tail -n 1) || true
+  rate=$(grep -o 'stat::average_exec_per_sec: *[0-9]*' "$log" | grep -o '[0-9]*$' | tail -n 1) || true
   corpus=$(find "$build/fuzz/corpus/$t" -type f | wc -l)
   findings=$(find "$build/fuzz/crashes/$t" -type f | wc -l)
   [ "$findings" -eq 0 ] || found=1
+  if [ "${runs:-0}" -eq 0 ]; then
+    echo "fuzz: $t ran no input (see $log)" >&2
+    found=1
+  fi
   echo "$t,$seconds,${runs:-0},${rate:-0},$corpus,$findings" >> "$summary"
 done
 total=$(awk -F, 'NR > 1 { s += $3 } END { print s }' "$summary")

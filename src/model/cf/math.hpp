@@ -1,13 +1,14 @@
 // Numeric helpers shared by the kernels. The kernels are written without branches (every
 // case is computed, then selected) so that the engine's per-model loops vectorize; the
 // transcendental functions then come from glibc's vector math library (libmvec), declared
-// below the way glibc's own <math.h> declares them under -ffast-math.
+// below the way glibc's own <math.h> declares them under -ffast-math (gcc only: clang has no
+// __simd__ attribute and calls the scalar functions).
 #pragma once
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-#if defined(__GLIBC__) && defined(__x86_64__) && !defined(__FAST_MATH__)
+#if defined(__GLIBC__) && defined(__x86_64__) && !defined(__FAST_MATH__) && !defined(__clang__)
 extern "C" {
 __attribute__((__simd__("notinbranch"))) double tanh(double) noexcept;
 __attribute__((__simd__("notinbranch"))) double exp2(double) noexcept;
