@@ -14,6 +14,7 @@ option(PSIM_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(PSIM_BUILD_TESTS "Build the test suite" ON)
 option(PSIM_BUILD_BENCH "Build the benchmarks" ON)
 option(PSIM_FUZZ "Build the fuzz targets with libFuzzer (clang; make fuzz)" OFF)
+option(PSIM_BUILD_PYTHON "Build the Python package platoonsim (pybind11; docs/python.md)" ON)
 
 add_compile_options(-Wall -Wextra)
 # errno is never read: lets sqrt and friends compile to single instructions in the kernels
@@ -61,6 +62,11 @@ psim_embed(${CMAKE_BINARY_DIR}/generated/embedded_scenarios.cpp embedded_paper_s
 psim_embed(${CMAKE_BINARY_DIR}/generated/embedded_networks.cpp embedded_network_scenarios ${PSIM_NETWORK_SCENARIOS})
 add_library(platoonsim_core STATIC ${PSIM_SOURCES} ${PSIM_EMBEDDED})
 target_include_directories(platoonsim_core PUBLIC src)
+# position-independent, for the Python module; without interposition its calls stay inlined
+set_target_properties(platoonsim_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(platoonsim_core PRIVATE -fno-semantic-interposition)
+endif()
 target_link_libraries(platoonsim_core PUBLIC fmt::fmt nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus
                                              pugixml::pugixml Threads::Threads)
 # The vectorized kernel loops (src/sim/accel_batch.cpp): the kernels have no branches, and
@@ -106,6 +112,9 @@ if(PSIM_BUILD_TESTS)
 endif()
 if(PSIM_BUILD_TESTS OR PSIM_FUZZ)
   add_subdirectory(tests/fuzz)
+endif()
+if(PSIM_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()
 if(PSIM_BUILD_BENCH)
   find_package(benchmark REQUIRED)

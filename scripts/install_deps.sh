@@ -8,7 +8,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libcli11-dev libtomlplusplus-dev nlohmann-json3-dev libfmt-dev libpugixml-dev
   libopenmpi-dev openmpi-bin
-  python3-matplotlib python3-numpy
+  python3-matplotlib python3-numpy python3-pytest pybind11-dev python3-dev
   sumo sumo-tools
 )
 # `install_deps.sh fuzz` (make fuzz) also installs clang and libFuzzer

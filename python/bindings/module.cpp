@@ -1,0 +1,317 @@
+// The compiled part of the Python package platoonsim (docs/python.md): one run of a scenario,
+// stepped from Python, its state as numpy arrays over the engine's own columns, and its result.
+// python/platoonsim/__init__.py wraps it with keyword arguments, docstrings and type hints.
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <cmath>
+#include <fmt/format.h>
+#include <memory>
+#include <optional>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "core/diag.hpp"
+#include "core/limits.hpp"
+#include "io/output_dir.hpp"
+#include "io/results/network_outputs.hpp"
+#include "run/classes.hpp"
+#include "run/load.hpp"
+#include "run/observers.hpp"
+#include "run/pipeline.hpp"
+
+namespace py = pybind11;
+
+namespace psim::python {
+
+// The options of Simulation(...), as `platoonsim run` takes them (docs/usage.md).
+struct Options {
+  std::optional<std::string> classes;  // class file (TOML)
+  std::optional<double> share;         // % equipped
+  std::optional<std::string> equipped; // acc | cacc | acc=1,cacc=1
+  std::optional<bool> platoons;
+  std::optional<std::int64_t> seed;
+  std::optional<double> end;          // s
+  std::optional<double> step_length;  // s
+  std::optional<std::string> out;     // output folder, written by close()
+  bool fcd = false;                   // SUMO runs: out/fcd.xml
+  double fcd_period = 1.0;            // s
+};
+
+void check_range(const char* name, double v, double lo, double hi, bool lo_open = false) {
+  if (!std::isfinite(v) || v > hi || (lo_open ? v <= lo : v < lo))
+    throw InputError(fmt::format("{} = {} is out of range; must be a finite number in {}{}, {}]", name, v,
+                                 lo_open ? "(" : "[", lo, hi));
+}
+
+class Simulation {
+ public:
+  Simulation(const std::string& path, const Options& o) {
+    // The scenario and its classes, as `platoonsim run` loads them.
+    LoadOptions load;
+    if (o.classes) load.classes.class_file = *o.classes;
+    if (o.seed) {
+      if (*o.seed < 0 || *o.seed > kMaxSeed)
+        throw InputError(fmt::format("seed = {} is out of range; must be in [0, {}]", *o.seed, kMaxSeed));
+      load.seed = static_cast<std::uint64_t>(*o.seed);
+    }
+    load.dt = o.step_length;
+    load.classes.flag = "classes";
+    sumo_ = is_sumo_config(path);
+    scenario_ = std::make_unique<Scenario>(load_scenario(path, load));
+
+    // The run's equipment, platoon management and end.
+    RunOptions run;
+    if (o.share) {
+      check_range("share", *o.share, 0.0, 100.0);
+      run.equipment.share = *o.share;
+    }
+    if (o.equipped) {
+      run.equipment.equipped = parse_class_shares(*o.equipped, scenario_->classes, "equipped");
+      run.equipment.text = *o.equipped;
+    }
+    if (o.platoons) run.platoons = *o.platoons ? 1 : 0;
+    if (o.end) {
+      check_range("end", *o.end, 0.0, 1e9);
+      run.end = *o.end;
+    }
+    if (o.fcd && !sumo_) throw InputError("fcd applies to SUMO configurations (.sumocfg); scenario files have no lane shapes");
+    if (o.fcd && !o.out) throw InputError("fcd needs out = DIR");
+    check_range("fcd_period", o.fcd_period, 0.0, 86400.0, true);
+
+    // The outputs, written (atomically) by close().
+    std::vector<Observer*> extra;
+    if (o.out) {
+      out_ = std::make_unique<OutputDir>(*o.out);
+      if (o.fcd) {
+        fcd_ = std::make_unique<FcdObserver>(out_->open("fcd.xml"), *scenario_, o.fcd_period);
+        extra.push_back(fcd_.get());
+      }
+    }
+    session_ = std::make_unique<RunSession>(*scenario_, run, extra);
+  }
+
+  // Steps n times or until the run is over; returns the steps done.
+  std::int64_t step(std::int64_t n) {
+    if (n < 0) throw InputError(fmt::format("step(n = {}): n must be >= 0", n));
+    std::int64_t k = 0;
+    for (; k < n && !live().done(); ++k) session_->step();
+    return k;
+  }
+
+  // Steps until time t (s) or the end.
+  void run_until(std::optional<double> t) {
+    if (t) check_range("until", *t, 0.0, 1e9);
+    const Step last = t ? live().engine().context().steps(*t) : live().last_step();
+    while (!live().done() && live().engine().context().step < last) session_->step();
+  }
+
+  // Finishes the run: the final checks, the result, the output folder. Idempotent.
+  const RunResult& close() {
+    if (!result_) {
+      result_ = live().finish();
+      if (out_) {
+        write_network_outputs(*out_, *result_, scenario_->reports);
+        if (sumo_) out_->write("warnings.txt", scenario_->warnings.format());
+        out_->commit();
+      }
+      session_.reset();
+      fcd_.reset();
+      out_.reset();
+    }
+    return *result_;
+  }
+
+  bool closed() const { return result_.has_value(); }
+  bool done() const { return !session_ || session_->done(); }
+  double time() const { return live().engine().time(); }
+  std::int64_t step_count() const { return live().engine().context().step; }
+  double dt() const { return live().engine().context().dt; }
+  const Engine& engine() const { return live().engine(); }
+  const Scenario& scenario() const { return *scenario_; }
+  bool sumo() const { return sumo_; }
+  std::string warnings() const { return scenario_->warnings.format(); }
+
+  // A vehicle's id as its input names it (SUMO), or its trip index; "initial.K" for the K-th
+  // vehicle placed at t = 0.
+  std::string vehicle_id(std::size_t slot) const {
+    const std::int32_t trip = engine().vehicles().trip[slot];
+    if (trip < 0) return fmt::format("initial.{}", slot);
+    const std::string& id = scenario_->vehicles[static_cast<std::size_t>(trip)].id;
+    return id.empty() ? std::to_string(trip) : id;
+  }
+
+  // The slot of a vehicle by id; -1 if it has not been inserted.
+  std::int64_t slot_of(const std::string& id) {
+    const VehicleTable& veh = engine().vehicles();
+    for (; indexed_ < veh.x.size(); ++indexed_) slots_[vehicle_id(indexed_)] = static_cast<std::int64_t>(indexed_);
+    const auto it = slots_.find(id);
+    return it == slots_.end() ? -1 : it->second;
+  }
+
+ private:
+  const RunSession& live() const {
+    if (!session_) throw InputError("the simulation is closed");
+    return *session_;
+  }
+  RunSession& live() {
+    if (!session_) throw InputError("the simulation is closed");
+    return *session_;
+  }
+
+  bool sumo_ = false;
+  std::unique_ptr<Scenario> scenario_;
+  std::unique_ptr<OutputDir> out_;
+  std::unique_ptr<FcdObserver> fcd_;
+  std::unique_ptr<RunSession> session_;
+  std::optional<RunResult> result_;
+  std::unordered_map<std::string, std::int64_t> slots_;
+  std::size_t indexed_ = 0;
+};
+
+// A read-only numpy view of one column of the vehicle table, kept alive by `owner`.
+template <class T, class Column>
+py::array column_view(const Column& col, py::handle owner) {
+  static_assert(sizeof(typename Column::value_type) == sizeof(T));
+  py::array_t<T> a({static_cast<py::ssize_t>(col.size())}, {static_cast<py::ssize_t>(sizeof(T))},
+                   reinterpret_cast<const T*>(col.data()), owner);
+  a.attr("setflags")(py::arg("write") = false);
+  return a;
+}
+
+py::dict trip_dict(const TripRecord& t) {
+  py::dict d;
+  d["id"] = t.name.empty() ? std::to_string(t.trip) : t.name;
+  d["trip"] = t.trip;
+  d["class"] = t.cls;
+  d["origin"] = t.origin;
+  d["destination"] = t.destination;
+  d["route"] = t.route;
+  d["depart_planned"] = t.depart_planned;
+  d["depart"] = t.depart;
+  d["arrival"] = t.arrival;
+  d["duration"] = t.travel_time;
+  d["route_length"] = t.route_length;
+  d["time_loss"] = t.time_loss;
+  d["waiting"] = t.waiting;
+  d["stops"] = t.stops;
+  d["depart_lane"] = t.depart_lane;
+  d["arrival_lane"] = t.arrival_lane;
+  d["depart_speed"] = t.depart_speed;
+  d["arrival_speed"] = t.arrival_speed;
+  d["equipped"] = t.equipped;
+  return d;
+}
+
+}  // namespace psim::python
+
+PYBIND11_MODULE(_core, m) {
+  using namespace psim;
+  using psim::python::Options;
+  using psim::python::Simulation;
+  m.doc() = "The compiled core of platoonsim (docs/python.md); use the platoonsim package.";
+
+  // Bad input and broken runs: the messages the command line prints, as exceptions.
+  static py::exception<InputError> input_error(m, "InputError", PyExc_ValueError);
+  static py::exception<InvariantViolation> invariant(m, "InvariantViolation", PyExc_RuntimeError);
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const InputError& e) {
+      PyErr_SetString(input_error.ptr(), e.what());
+    } catch (const InvariantViolation& e) {
+      PyErr_SetString(invariant.ptr(), e.what());
+    }
+  });
+
+  py::class_<Options>(m, "Options")
+      .def(py::init<>())
+      .def_readwrite("classes", &Options::classes)
+      .def_readwrite("share", &Options::share)
+      .def_readwrite("equipped", &Options::equipped)
+      .def_readwrite("platoons", &Options::platoons)
+      .def_readwrite("seed", &Options::seed)
+      .def_readwrite("end", &Options::end)
+      .def_readwrite("step_length", &Options::step_length)
+      .def_readwrite("out", &Options::out)
+      .def_readwrite("fcd", &Options::fcd)
+      .def_readwrite("fcd_period", &Options::fcd_period);
+
+  py::class_<Simulation>(m, "Simulation")
+      .def(py::init<const std::string&, const Options&>())
+      .def("step", &Simulation::step)
+      .def("run_until", &Simulation::run_until)
+      .def("close",
+           [](Simulation& s) {
+             const RunResult& r = s.close();
+             py::list trips;
+             for (const TripRecord& t : r.trips) trips.append(python::trip_dict(t));
+             return py::make_tuple(network_summary_json(r).dump(), trips);
+           })
+      .def_property_readonly("closed", &Simulation::closed)
+      .def_property_readonly("done", &Simulation::done)
+      .def_property_readonly("time", &Simulation::time)
+      .def_property_readonly("step_count", &Simulation::step_count)
+      .def_property_readonly("dt", &Simulation::dt)
+      .def_property_readonly("warnings", &Simulation::warnings)
+      .def_property_readonly("counts",
+                             [](const Simulation& s) {
+                               const Engine& e = s.engine();
+                               py::dict d;
+                               d["inserted"] = e.inserted();
+                               d["arrived"] = e.arrived();
+                               d["in_network"] = e.in_network();
+                               d["waiting"] = e.waiting();
+                               d["not_yet_due"] = e.not_yet_due();
+                               d["collisions"] = e.collisions();
+                               d["teleports"] = e.teleports();
+                               return d;
+                             })
+      // The vehicle table's columns, one slot per inserted vehicle (docs/python.md, "State").
+      .def("_column",
+           [](py::object self, const std::string& name) -> py::array {
+             const VehicleTable& v = self.cast<const Simulation&>().engine().vehicles();
+             if (name == "position") return python::column_view<double>(v.x, self);
+             if (name == "speed") return python::column_view<double>(v.v, self);
+             if (name == "acceleration") return python::column_view<double>(v.a, self);
+             if (name == "gap") return python::column_view<double>(v.gap, self);
+             if (name == "length") return python::column_view<double>(v.length, self);
+             if (name == "lane") return python::column_view<std::int32_t>(v.lane, self);
+             if (name == "class") return python::column_view<std::int32_t>(v.cls, self);
+             if (name == "leader") return python::column_view<std::int32_t>(v.leader, self);
+             if (name == "trip") return python::column_view<std::int32_t>(v.trip, self);
+             if (name == "active") return python::column_view<std::uint8_t>(v.active, self);
+             if (name == "platoon") return python::column_view<std::int32_t>(v.plat_id, self);
+             if (name == "role") return python::column_view<std::uint8_t>(v.plat_state, self);
+             throw InputError(fmt::format("no vehicle column '{}'", name));
+           })
+      .def("vehicle_id", [](const Simulation& s, std::size_t slot) {
+        if (slot >= s.engine().vehicles().x.size()) throw InputError(fmt::format("no vehicle slot {}", slot));
+        return s.vehicle_id(slot);
+      })
+      .def("slot_of", &Simulation::slot_of)
+      .def_property_readonly("lane_ids",
+                             [](const Simulation& s) {
+                               std::vector<std::string> ids;
+                               for (const Lane& l : s.engine().network().lanes) ids.push_back(l.id);
+                               return ids;
+                             })
+      .def_property_readonly("class_names",
+                             [](const Simulation& s) {
+                               return s.engine().classes().names();
+                             })
+      // Signals: ids, and each one's phase index and state string now.
+      .def_property_readonly("signal_ids",
+                             [](const Simulation& s) {
+                               std::vector<std::string> ids;
+                               for (const SignalProgram& p : s.engine().network().signals) ids.push_back(p.id);
+                               return ids;
+                             })
+      .def("_signal", [](const Simulation& s, std::size_t k) {
+        const SignalState& st = s.engine().signals();
+        if (k >= st.phase.size()) throw InputError(fmt::format("no signal {}", k));
+        return py::make_tuple(st.phase[k], std::string(st.state[k]));
+      });
+}

@@ -1,0 +1,233 @@
+"""platoonsim from Python: run a scenario step by step and read its state (docs/python.md).
+
+    import platoonsim
+    with platoonsim.Simulation("arterial", share=40, equipped="cacc") as sim:
+        while not sim.done:
+            sim.step()
+            v = sim.vehicles.speed[sim.vehicles.active]   # numpy, no copy
+    print(sim.result.summary["trip_means"]["duration"])
+
+A scenario is a scenario file (TOML), a SUMO configuration (.sumocfg) or an embedded scenario
+("arterial"), with the options of `platoonsim run` (docs/usage.md). Bad input raises
+InputError with the message the command line prints (file:line where there is one); a run that
+breaks an invariant (a gridlock, a collision check) raises InvariantViolation.
+"""
+from __future__ import annotations
+
+import json
+import os
+from dataclasses import dataclass
+from typing import Any, Dict, List, Optional
+
+import numpy as np
+
+from . import _core
+from ._core import InputError, InvariantViolation
+
+__all__ = ["Simulation", "Vehicles", "Result", "InputError", "InvariantViolation", "ROLES"]
+
+#: Platoon roles of the ``role`` column (docs/platoons.md): index -> name.
+ROLES = ("standalone", "joining", "follower", "leaving")
+
+_COLUMNS = ("position", "speed", "acceleration", "gap", "length", "lane", "class", "leader", "trip", "active",
+            "platoon", "role")
+
+
+class Vehicles:
+    """The vehicle table of a running simulation, one slot per inserted vehicle.
+
+    Every attribute is a read-only numpy array over the engine's own memory (no copy), indexed
+    by slot: ``position`` (m from the start of the lane), ``speed`` (m/s), ``acceleration``
+    (m/s^2, applied during the last step), ``gap`` (m to the leader's tail, inf: none),
+    ``length`` (m), ``lane`` (index into Simulation.lane_ids), ``class_`` (index into
+    Simulation.class_names), ``leader`` (slot, -1: none), ``trip`` (demand index, -1: placed at
+    t = 0), ``active`` (bool: in the network now; slots of vehicles that left stay, inactive),
+    ``platoon`` (platoon id, -1: none) and ``role`` (index into ROLES).
+
+    The arrays are valid until the next step: a step may insert vehicles, which can move the
+    columns. Copy what you keep (``np.array(sim.vehicles.speed)``).
+    """
+
+    def __init__(self, sim: "_core.Simulation") -> None:
+        self._sim = sim
+
+    def __len__(self) -> int:
+        return len(self._sim._column("speed"))
+
+    def _get(self, name: str) -> np.ndarray:
+        return self._sim._column(name)
+
+    position = property(lambda self: self._get("position"))
+    speed = property(lambda self: self._get("speed"))
+    acceleration = property(lambda self: self._get("acceleration"))
+    gap = property(lambda self: self._get("gap"))
+    length = property(lambda self: self._get("length"))
+    lane = property(lambda self: self._get("lane"))
+    class_ = property(lambda self: self._get("class"))
+    leader = property(lambda self: self._get("leader"))
+    trip = property(lambda self: self._get("trip"))
+    platoon = property(lambda self: self._get("platoon"))
+    role = property(lambda self: self._get("role"))
+
+    @property
+    def active(self) -> np.ndarray:
+        return self._get("active").view(np.bool_)
+
+    def ids(self) -> List[str]:
+        """The ids of the vehicles in the network now (SUMO: the input's ids; else trip indexes)."""
+        return [self._sim.vehicle_id(int(k)) for k in np.flatnonzero(self.active)]
+
+
+@dataclass
+class Result:
+    """A finished run: ``summary`` is summary.json as a dict (docs/outputs.md); ``trips`` one dict per
+    arrived trip with SUMO's tripinfo meanings (id, class, depart, arrival, duration, route_length,
+    time_loss, waiting, ...)."""
+
+    summary: Dict[str, Any]
+    trips: List[Dict[str, Any]]
+
+
+class Simulation:
+    """One run of a scenario, stepped from Python.
+
+    Args:
+        path: a scenario file (TOML), a SUMO configuration (.sumocfg) or an embedded scenario name.
+        classes: a class file (TOML, docs/classes.md) applied over the defaults and the preset.
+        share: percent of equipped vehicles, 0-100 (default: the scenario's).
+        equipped: the equipped class or mix: "acc", "cacc", "acc=1,cacc=1".
+        platoons: platoon management on or off (default: the scenario's).
+        seed: demand seed, a whole number in [0, 2^53] (default: the scenario's).
+        end: end of the run, s (default: the scenario's or configuration's end).
+        step_length: s; TOML scenarios [0.001, 1], SUMO configurations [0.001, 10].
+        out: folder for the outputs of `platoonsim run` (trips.csv, tripinfo.xml, summary.json,
+            ...), written when the simulation closes.
+        fcd: SUMO configurations: also write out/fcd.xml, every ``fcd_period`` s.
+
+    Raises:
+        InputError: a bad file, name or option, with the command line's message.
+    """
+
+    def __init__(self, path: str | os.PathLike, *, classes: Optional[str | os.PathLike] = None,
+                 share: Optional[float] = None, equipped: Optional[str] = None, platoons: Optional[bool] = None,
+                 seed: Optional[int] = None, end: Optional[float] = None, step_length: Optional[float] = None,
+                 out: Optional[str | os.PathLike] = None, fcd: bool = False, fcd_period: float = 1.0) -> None:
+        o = _core.Options()
+        o.classes = None if classes is None else os.fspath(classes)
+        o.share = share
+        o.equipped = equipped
+        o.platoons = platoons
+        o.seed = seed
+        o.end = end
+        o.step_length = step_length
+        o.out = None if out is None else os.fspath(out)
+        o.fcd = fcd
+        o.fcd_period = fcd_period
+        self._sim = _core.Simulation(os.fspath(path), o)
+        self._result: Optional[Result] = None
+        self.vehicles = Vehicles(self._sim)
+
+    # -- stepping -------------------------------------------------------------------------
+    def step(self, n: int = 1) -> int:
+        """Advance n steps, or fewer if the run ends first; returns the steps done."""
+        return self._sim.step(n)
+
+    def run(self, until: Optional[float] = None) -> "Simulation":
+        """Step until simulated time ``until`` (s), or to the end of the run when None."""
+        self._sim.run_until(until)
+        return self
+
+    @property
+    def time(self) -> float:
+        """Simulated time, s."""
+        return self._sim.time
+
+    @property
+    def step_count(self) -> int:
+        return self._sim.step_count
+
+    @property
+    def step_length(self) -> float:
+        """The step length, s."""
+        return self._sim.dt
+
+    @property
+    def done(self) -> bool:
+        """True once the end is reached, or every vehicle has arrived (scenarios that stop then)."""
+        return self._sim.done
+
+    # -- what is in the network -----------------------------------------------------------
+    @property
+    def counts(self) -> Dict[str, int]:
+        """inserted, arrived, in_network, waiting (due, no room to enter), not_yet_due, collisions, teleports."""
+        return self._sim.counts
+
+    @property
+    def lane_ids(self) -> List[str]:
+        return self._sim.lane_ids
+
+    @property
+    def class_names(self) -> List[str]:
+        return self._sim.class_names
+
+    @property
+    def signal_ids(self) -> List[str]:
+        return self._sim.signal_ids
+
+    def signal(self, signal_id: str) -> Dict[str, Any]:
+        """A signal's phase index and state string now (one SUMO state character per link index)."""
+        ids = self._sim.signal_ids
+        if signal_id not in ids:
+            raise InputError(f"no signal '{signal_id}'; the scenario has {len(ids)}" +
+                             (f", e.g. '{ids[0]}'" if ids else ""))
+        phase, state = self._sim._signal(ids.index(signal_id))
+        return {"phase": phase, "state": state}
+
+    def vehicle(self, vehicle_id: str) -> Dict[str, Any]:
+        """One vehicle's state by id: lane, position, speed, acceleration, gap, leader, class, platoon, role."""
+        k = self._sim.slot_of(str(vehicle_id))
+        if k < 0:
+            raise InputError(f"no vehicle '{vehicle_id}' has entered the network")
+        col = self._sim._column
+        leader = int(col("leader")[k])
+        return {
+            "id": str(vehicle_id),
+            "active": bool(col("active")[k]),
+            "lane": self._sim.lane_ids[int(col("lane")[k])],
+            "position": float(col("position")[k]),
+            "speed": float(col("speed")[k]),
+            "acceleration": float(col("acceleration")[k]),
+            "gap": float(col("gap")[k]),
+            "leader": self._sim.vehicle_id(leader) if leader >= 0 else None,
+            "class": self._sim.class_names[int(col("class")[k])],
+            "platoon": int(col("platoon")[k]),
+            "role": ROLES[int(col("role")[k])],
+        }
+
+    @property
+    def warnings(self) -> str:
+        """What reading the scenario warned about (SUMO: also in out/warnings.txt)."""
+        return self._sim.warnings
+
+    # -- the end --------------------------------------------------------------------------
+    def close(self) -> Result:
+        """Finish the run (final checks, trip statistics, the output folder) and return its result.
+
+        Further calls return the same result; stepping a closed simulation raises InputError.
+        """
+        if self._result is None:
+            summary, trips = self._sim.close()
+            self._result = Result(json.loads(summary), trips)
+        return self._result
+
+    @property
+    def result(self) -> Result:
+        """The result; closes the simulation if it is still open."""
+        return self.close()
+
+    def __enter__(self) -> "Simulation":
+        return self
+
+    def __exit__(self, exc_type, exc, tb) -> None:
+        if exc_type is None:
+            self.close()

@@ -1,0 +1,106 @@
+"""The Python package against the command line and against what the scenarios imply (docs/python.md)."""
+import json
+import os
+import subprocess
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import platoonsim
+
+SRC = Path(os.environ.get("PSIM_SOURCE_DIR", Path(__file__).resolve().parents[2]))
+BINARY = os.environ.get("PSIM_BINARY", "platoonsim")
+JUNCTION = SRC / "tests/data/networks/junction.toml"
+TINY = SRC / "tests/data/sumo/tiny.sumocfg"
+
+
+def cli_summary(*args, out):
+    subprocess.run([BINARY, "run", *map(str, args), "--out", str(out)], check=True, capture_output=True)
+    return json.loads((out / "summary.json").read_text())
+
+
+def test_stepping_from_python_gives_the_command_lines_run(tmp_path):
+    # the same scenario and options, stepped one step at a time: the same trips, the same files
+    with platoonsim.Simulation(JUNCTION, share=40, equipped="cacc", out=tmp_path / "py") as sim:
+        while not sim.done:
+            assert sim.step() == 1
+    cli = cli_summary(JUNCTION, "--share", 40, "--equipped", "cacc", out=tmp_path / "cli")
+    ours = sim.result.summary
+    for key in ("arrived", "inserted", "steps", "collisions", "trip_means", "lane_changes"):
+        assert ours[key] == cli[key], key
+    assert (tmp_path / "py/trips.csv").read_text() == (tmp_path / "cli/trips.csv").read_text()
+    assert len(sim.result.trips) == cli["arrived"]
+
+
+def test_state_arrays_are_views_of_the_engine_and_agree_with_kinematics():
+    sim = platoonsim.Simulation(JUNCTION, end=300)
+    sim.run(until=120.0)
+    assert sim.time == pytest.approx(120.0)
+    v = sim.vehicles
+    speed = v.speed
+    assert speed.base is not None and not speed.flags.writeable  # a view, read-only
+    active = v.active
+    assert active.sum() == sim.counts["in_network"] > 0
+    # one step later, a vehicle that stayed on its lane moved by the ballistic update
+    # x' = x + v dt + a dt^2 / 2 (docs/engine.md), with a speed that stays >= 0
+    x0, v0, a0, lane0 = (np.array(c) for c in (v.position, v.speed, v.acceleration, v.lane))
+    ids0 = [sim.vehicles._sim.vehicle_id(k) for k in range(len(x0))]
+    sim.step()
+    dt = sim.step_length
+    x1, lane1 = np.array(v.position), np.array(v.lane)
+    n = len(x0)
+    stay = active[:n] & v.active[:n] & (lane1[:n] == lane0) & (v0 + a0 * dt > 0)
+    assert stay.sum() > 0
+    expected = x0[stay] + v0[stay] * dt + 0.5 * a0[stay] * dt * dt
+    assert np.allclose(x1[:n][stay], expected, atol=1e-9)
+    # look-up by id gives the same numbers as the arrays
+    k = int(np.flatnonzero(v.active)[0])
+    one = sim.vehicle(ids0[k])
+    assert one["speed"] == v.speed[k] and one["lane"] == sim.lane_ids[v.lane[k]]
+    assert one["class"] in sim.class_names and one["role"] in platoonsim.ROLES
+    sim.close()
+
+
+def test_a_sumo_configuration_by_its_ids_and_signals(tmp_path):
+    with platoonsim.Simulation(TINY, seed=3, out=tmp_path / "o", fcd=True) as sim:
+        sim.run(until=60)
+        ids = sim.vehicles.ids()
+        assert ids and all(sim.vehicle(i)["active"] for i in ids)
+        # the signal steps through its program: every state read is one of its phases' own
+        assert sim.signal_ids == ["J1"]
+        seen = set()
+        while sim.time < 200 and not sim.done:
+            st = sim.signal("J1")
+            assert st["phase"] >= 0 and set(st["state"]) <= set("GgyYrRuOos")
+            seen.add((st["phase"], st["state"]))
+            sim.step()
+        assert len({p for p, _ in seen}) >= 2 and len(seen) == len({p for p, _ in seen})
+        sim.run()
+    assert (tmp_path / "o/fcd.xml").exists() and (tmp_path / "o/tripinfo.xml").exists()
+    assert sim.result.summary["arrived"] == len(sim.result.trips) > 0
+
+
+def test_bad_input_raises_the_command_lines_located_message(tmp_path):
+    bad = tmp_path / "bad.toml"
+    bad.write_text(JUNCTION.read_text().replace("lanes = 2", "lanes = 4294967298", 1))
+    with pytest.raises(platoonsim.InputError, match=r"bad.toml:\d+:\d+: error: 'lanes' = 4294967298"):
+        platoonsim.Simulation(bad)
+    with pytest.raises(platoonsim.InputError, match="neither a scenario file nor an embedded scenario"):
+        platoonsim.Simulation("no-such-scenario")
+    with pytest.raises(platoonsim.InputError, match="share = nan is out of range"):
+        platoonsim.Simulation(JUNCTION, share=float("nan"))
+    with pytest.raises(platoonsim.InputError, match="dt = 1e-09 s must be in"):
+        platoonsim.Simulation(JUNCTION, step_length=1e-9)
+    sim = platoonsim.Simulation(JUNCTION, end=10)
+    with pytest.raises(platoonsim.InputError, match="no vehicle 'nobody'"):
+        sim.vehicle("nobody")
+    sim.close()
+    with pytest.raises(platoonsim.InputError, match="closed"):
+        sim.step()
+
+
+def test_help_describes_the_api():
+    doc = platoonsim.Simulation.__doc__
+    assert "step_length" in doc and "InputError" in doc
+    assert "valid until the next step" in platoonsim.Vehicles.__doc__
