@@ -43,6 +43,7 @@ struct SignalState {
   std::vector<const char*> state;
   std::vector<std::int32_t> phase;  // the phase in force (fixed-time and actuated programs)
   std::vector<Step> since, next_check;
+  std::vector<std::uint8_t> switched;  // 1: a command set its phase (switch_signal); it runs on from there
   char at(SignalId s, int link_index) const { return state[s.index()][link_index]; }
 };
 

@@ -53,6 +53,13 @@ VehicleId Engine::add_vehicle(ClassId cls, LaneId lane, double x, double v, Rout
   return place_vehicle(model_, data_.ctx, data_.veh, data_.lanes, data_.platoons, cls, lane, x, v, route);
 }
 
+void Engine::set_signal_phase(SignalId s, int phase, double duration) {
+  if (duration < 0.0 && s.valid() && s.index() < model_.net.signals.size() && phase >= 0 &&
+      static_cast<std::size_t>(phase) < model_.net.signals[s.index()].phases.size())
+    duration = model_.net.signals[s.index()].phases[static_cast<std::size_t>(phase)].min();
+  switch_signal(model_, data_.ctx, data_.signals, s, phase, duration);
+}
+
 void Engine::schedule(const Departure& d) {
   const Network& net = model_.net;
   if (!d.cls.valid() || d.cls.index() >= model_.classes.size()) throw InputError("schedule: unknown class id");

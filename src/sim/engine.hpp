@@ -30,6 +30,10 @@ class Engine {
   // Insert a vehicle at its departure step, or later if its entry point is occupied.
   void schedule(const Departure& d);
 
+  // Signal s shows `phase` from now for `duration` s (the phase's own duration when < 0), then
+  // runs its phases in order from there (sim/phases.hpp, switch_signal). Throws InputError.
+  void set_signal_phase(SignalId s, int phase, double duration = -1.0);
+
   void step();             // one step of the phase list (step.cpp)
   void run(Step n);        // n steps, then the invariant check on the final state
   void check_final_state();  // the leader table of the current state, with the no-collision check

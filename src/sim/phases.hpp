@@ -21,6 +21,11 @@ void continue_teleports(const SimModel& m, const StepContext& ctx, TeleportData&
 void start_signals(const SimModel& m, const StepContext& ctx, SignalState& signals);
 void update_signals(const SimModel& m, const StepContext& ctx, const LaneState& lanes, const VehicleTable& veh,
                     const DetectorLog& detectors, SignalState& signals);
+// A command between steps (SUMO's setPhase and setPhaseDuration): signal s shows `phase` from
+// now for `duration` s, then runs its phases in order from there (a fixed-time program by
+// their durations, no longer by its cycle from the offset). Throws InputError.
+void switch_signal(const SimModel& m, const StepContext& ctx, SignalState& signals, SignalId s, int phase,
+                   double duration);
 // 2b. approaches (approaches.cpp): the nearest vehicle on its way to each empty junction lane
 // that merges, for the merge rule (Road::merge_leader).
 void register_approaches(const SimModel& m, const StepContext& ctx, const SignalState& signals,

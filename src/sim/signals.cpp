@@ -7,6 +7,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <fmt/format.h>
+
+#include "core/diag.hpp"
 
 #include "sim/phases.hpp"
 
@@ -39,6 +42,7 @@ void start_signals(const SimModel& m, const StepContext& ctx, SignalState& signa
   signals.phase.assign(n, 0);
   signals.since.assign(n, 0);
   signals.next_check.assign(n, 0);
+  signals.switched.assign(n, 0);
   for (std::size_t s = 0; s < n; ++s) {
     const SignalProgram& p = m.net.signals[s];
     if (!p.actuated) continue;
@@ -61,6 +65,17 @@ void update_signals(const SimModel& m, const StepContext& ctx, const LaneState& 
   const double t = ctx.t();
   for (std::size_t s = 0; s < m.net.signals.size(); ++s) {
     const SignalProgram& p = m.net.signals[s];
+    if (!p.actuated && signals.switched[s]) {
+      // switched by a command: its phases in order, each for its duration
+      while (ctx.step >= signals.next_check[s]) {
+        const std::size_t k = (static_cast<std::size_t>(signals.phase[s]) + 1) % p.phases.size();
+        signals.phase[s] = static_cast<std::int32_t>(k);
+        signals.since[s] = signals.next_check[s];
+        signals.next_check[s] = signals.since[s] + steps(p.phases[k].duration, ctx.dt);
+      }
+      signals.state[s] = p.phases[static_cast<std::size_t>(signals.phase[s])].state.c_str();
+      continue;
+    }
     if (!p.actuated) {
       const std::size_t k = p.phase_index_at(t);
       signals.phase[s] = static_cast<std::int32_t>(k);
@@ -91,6 +106,23 @@ void update_signals(const SimModel& m, const StepContext& ctx, const LaneState& 
     }
     signals.state[s] = p.phases[static_cast<std::size_t>(signals.phase[s])].state.c_str();
   }
+}
+
+void switch_signal(const SimModel& m, const StepContext& ctx, SignalState& signals, SignalId s, int phase,
+                   double duration) {
+  if (!s.valid() || s.index() >= m.net.signals.size()) throw InputError(fmt::format("no signal {}", s.value));
+  const SignalProgram& p = m.net.signals[s.index()];
+  if (phase < 0 || static_cast<std::size_t>(phase) >= p.phases.size())
+    throw InputError(fmt::format("signal '{}': phase {} does not exist; its program has phases 0 to {}", p.id, phase,
+                                 p.phases.size() - 1));
+  if (!(std::isfinite(duration) && duration > 0.0 && duration <= 86400.0))
+    throw InputError(fmt::format("signal '{}': phase duration {} s must be in (0, 86400]", p.id, duration));
+  const std::size_t i = s.index();
+  signals.switched[i] = 1;
+  signals.phase[i] = phase;
+  signals.since[i] = ctx.step;
+  signals.next_check[i] = ctx.step + steps(duration, ctx.dt);
+  signals.state[i] = p.phases[static_cast<std::size_t>(phase)].state.c_str();
 }
 
 }  // namespace psim

@@ -134,6 +134,42 @@ TEST(Engine, RingRoadLeadersWrapAround) {
 }
 
 // A red stop line holds the vehicle with its front at the line; green releases it.
+// A command between steps (SUMO's setPhase): the signal shows that phase for the given duration,
+// then runs its phases in order from there by their durations, no longer by its cycle.
+TEST(Engine, SwitchedSignalShowsThePhaseThenRunsItsProgramFromThere) {
+  OneLane w("iidm-paper", {{"delta1", 8.0}, {"delta2", 4.0}}, 200.0);
+  const LaneId after = w.net.add_lane(w.net.add_link("M"), 500.0, 20.0);
+  const SignalId s = w.net.add_signal({"tl", 0.0, {{60.0, "r"}, {60.0, "G"}}});
+  w.net.connect(w.lane, after, 's', StopLine{s, 0});
+  w.net.add_detector("bar", after, 0.0);
+  Engine world(w.net, w.classes, SimConfig::with_dt(0.05));
+  world.add_vehicle(ClassId(0), w.lane, 0.0, 10.0);
+  world.run(20 * 30);  // t = 30 s: red since 0, the vehicle waits at the line
+  EXPECT_TRUE(world.crossings().empty());
+  EXPECT_THROW(world.set_signal_phase(s, 2, 10.0), InputError);
+  EXPECT_THROW(world.set_signal_phase(s, 1, 0.0), InputError);
+  world.set_signal_phase(s, 1, 15.0);  // green from t = 30 s to 45 s
+  EXPECT_EQ(world.signals().phase[0], 1);
+  EXPECT_EQ(world.signals().at(s, 0), 'G');
+  world.run(20 * 14);  // t = 44 s: green, the vehicle has crossed (it would wait to 60 s)
+  EXPECT_EQ(world.signals().at(s, 0), 'G');
+  ASSERT_EQ(world.crossings().size(), 1u);
+  EXPECT_GT(world.crossings()[0].t, 30.0);
+  EXPECT_LT(world.crossings()[0].t, 45.0);
+  world.run(20 * 2);  // t = 46 s: phase 0 (red) for its 60 s, to 105 s, where the cycle had green
+  EXPECT_EQ(world.signals().phase[0], 0);
+  world.run(20 * 58);  // t = 104 s
+  EXPECT_EQ(world.signals().at(s, 0), 'r');
+  world.run(20 * 2);  // t = 106 s: phase 1 again
+  EXPECT_EQ(world.signals().phase[0], 1);
+  // the phase's own duration when none is given
+  world.set_signal_phase(s, 0);
+  world.run(20 * 59);
+  EXPECT_EQ(world.signals().phase[0], 0);
+  world.run(20 * 2);
+  EXPECT_EQ(world.signals().phase[0], 1);
+}
+
 TEST(Engine, RedStopLineHoldsThenGreenReleases) {
   OneLane w("iidm-paper", {{"delta1", 8.0}, {"delta2", 4.0}}, 200.0);
   const LaneId after = w.net.add_lane(w.net.add_link("M"), 500.0, 20.0);
