@@ -130,6 +130,7 @@ class Simulation {
   std::int64_t step_count() const { return live().engine().context().step; }
   double dt() const { return live().engine().context().dt; }
   const Engine& engine() const { return live().engine(); }
+  Engine& engine() { return live().engine(); }
   const Scenario& scenario() const { return *scenario_; }
   bool sumo() const { return sumo_; }
   std::string warnings() const { return scenario_->warnings.format(); }
@@ -309,6 +310,11 @@ PYBIND11_MODULE(_core, m) {
                                for (const SignalProgram& p : s.engine().network().signals) ids.push_back(p.id);
                                return ids;
                              })
+      .def("_set_signal_phase",
+           [](Simulation& s, std::size_t k, int phase, double duration) {
+             if (k >= s.engine().network().signals.size()) throw InputError(fmt::format("no signal {}", k));
+             s.engine().set_signal_phase(SignalId(static_cast<std::int32_t>(k)), phase, duration);
+           })
       .def("_signal", [](const Simulation& s, std::size_t k) {
         const SignalState& st = s.engine().signals();
         if (k >= st.phase.size()) throw InputError(fmt::format("no signal {}", k));

@@ -174,14 +174,24 @@ class Simulation:
     def signal_ids(self) -> List[str]:
         return self._sim.signal_ids
 
-    def signal(self, signal_id: str) -> Dict[str, Any]:
-        """A signal's phase index and state string now (one SUMO state character per link index)."""
+    def _signal_index(self, signal_id: str) -> int:
         ids = self._sim.signal_ids
         if signal_id not in ids:
             raise InputError(f"no signal '{signal_id}'; the scenario has {len(ids)}" +
                              (f", e.g. '{ids[0]}'" if ids else ""))
-        phase, state = self._sim._signal(ids.index(signal_id))
+        return ids.index(signal_id)
+
+    def signal(self, signal_id: str) -> Dict[str, Any]:
+        """A signal's phase index and state string now (one SUMO state character per link index)."""
+        phase, state = self._sim._signal(self._signal_index(signal_id))
         return {"phase": phase, "state": state}
+
+    def set_signal_phase(self, signal_id: str, phase: int, duration: Optional[float] = None) -> None:
+        """Show phase ``phase`` of the signal's program from now, for ``duration`` s (default: the
+        phase's own duration, an actuated phase's minimum), then run its phases in order from
+        there, as SUMO's trafficlight.setPhase and setPhaseDuration do."""
+        self._sim._set_signal_phase(self._signal_index(signal_id), int(phase),
+                                    -1.0 if duration is None else float(duration))
 
     def vehicle(self, vehicle_id: str) -> Dict[str, Any]:
         """One vehicle's state by id: lane, position, speed, acceleration, gap, leader, class, platoon, role."""

@@ -104,3 +104,19 @@ def test_help_describes_the_api():
     doc = platoonsim.Simulation.__doc__
     assert "step_length" in doc and "InputError" in doc
     assert "valid until the next step" in platoonsim.Vehicles.__doc__
+
+
+def test_a_signal_switched_from_python_holds_its_phase_then_runs_on():
+    # tiny.sumocfg: J1 shows GG for 30 s, then rr for 30 s; at t = 10 s switch to red for 40 s
+    sim = platoonsim.Simulation(TINY, seed=3)
+    sim.run(until=10)
+    with pytest.raises(platoonsim.InputError, match="phase 5 does not exist"):
+        sim.set_signal_phase("J1", 5)
+    sim.set_signal_phase("J1", 1, duration=40)
+    states = {}
+    while sim.time < 120 and not sim.done:
+        sim.step()
+        states[round(sim.time)] = sim.signal("J1")["state"]
+    assert all(states[t] == "rr" for t in range(11, 50))  # held red to t = 50 s
+    assert all(states[t] == "GG" for t in range(51, 80) if t in states)  # then GG for its 30 s
+    sim.close()
