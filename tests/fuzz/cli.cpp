@@ -86,7 +86,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   std::vector<std::string> args{"platoonsim"};
   for (std::size_t at = 0; at <= text.size() && args.size() <= 32;) {
     const std::size_t end = std::min(text.find('\n', at), text.size());
-    if (end > at || end < text.size()) args.push_back(text.substr(at, end - at));
+    // what argv holds: a C string ends at its first NUL
+    if (end > at || end < text.size()) args.push_back(text.substr(at, std::min(end, text.find('\0', at)) - at));
     at = end + 1;
   }
   if (!runnable(args)) return 0;
