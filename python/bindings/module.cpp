@@ -111,6 +111,9 @@ class Simulation {
   // Finishes the run: the final checks, the result, the output folder. Idempotent.
   const RunResult& close() {
     if (!result_) {
+      final_time_ = live().engine().time();
+      final_step_ = live().engine().context().step;
+      final_dt_ = live().engine().context().dt;
       result_ = live().finish();
       if (out_) {
         write_network_outputs(*out_, *result_, scenario_->reports);
@@ -126,9 +129,10 @@ class Simulation {
 
   bool closed() const { return result_.has_value(); }
   bool done() const { return !session_ || session_->done(); }
-  double time() const { return live().engine().time(); }
-  std::int64_t step_count() const { return live().engine().context().step; }
-  double dt() const { return live().engine().context().dt; }
+  // where the run is (after close(): where it ended)
+  double time() const { return session_ ? session_->engine().time() : final_time_; }
+  std::int64_t step_count() const { return session_ ? session_->engine().context().step : final_step_; }
+  double dt() const { return session_ ? session_->engine().context().dt : final_dt_; }
   const Engine& engine() const { return live().engine(); }
   Engine& engine() { return live().engine(); }
   const Scenario& scenario() const { return *scenario_; }
@@ -170,6 +174,8 @@ class Simulation {
   std::optional<RunResult> result_;
   std::unordered_map<std::string, std::int64_t> slots_;
   std::size_t indexed_ = 0;
+  double final_time_ = 0.0, final_dt_ = 0.0;
+  std::int64_t final_step_ = 0;
 };
 
 // A read-only numpy view of one column of the vehicle table, kept alive by `owner`.

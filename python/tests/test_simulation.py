@@ -31,6 +31,8 @@ def test_stepping_from_python_gives_the_command_lines_run(tmp_path):
         assert ours[key] == cli[key], key
     assert (tmp_path / "py/trips.csv").read_text() == (tmp_path / "cli/trips.csv").read_text()
     assert len(sim.result.trips) == cli["arrived"]
+    # where the run ended stays readable after it closed
+    assert sim.step_count == cli["steps"] and sim.time == pytest.approx(cli["steps"] * sim.step_length)
 
 
 def test_state_arrays_are_views_of_the_engine_and_agree_with_kinematics():
