@@ -1,0 +1,37 @@
+"""The examples of examples/python, run as a user runs them, with what they must show."""
+import importlib.util
+import math
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+SRC = Path(os.environ.get("PSIM_SOURCE_DIR", Path(__file__).resolve().parents[2]))
+EXAMPLES = SRC / "examples/python"
+JUNCTION = SRC / "tests/data/networks/junction.toml"
+
+
+def load(name):
+    spec = importlib.util.spec_from_file_location(name, EXAMPLES / f"{name}.py")
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod
+
+
+def test_speed_and_gap_records_one_trip_and_plots_it(tmp_path):
+    png = tmp_path / "sg.png"
+    run = subprocess.run([sys.executable, str(EXAMPLES / "speed_and_gap.py"), str(JUNCTION), "--vehicle", "10",
+                          "--png", str(png)], capture_output=True, text=True, env=os.environ)
+    assert run.returncode == 0, run.stderr
+    assert png.stat().st_size > 10_000 and png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    series = load("speed_and_gap").record(str(JUNCTION), "10")
+    t, v, g = series["t"], series["speed"], series["gap"]
+    dt = t[1] - t[0]
+    # one record per step while it is in the network, speeds within the class's limits, and the
+    # speed changes by at most b_max dt and a_max dt a step (the IIDM's bounds, docs/models.md)
+    assert all(abs((b - a) - dt) < 1e-9 for a, b in zip(t, t[1:]))
+    assert all(0.0 <= x <= 20.0 + 1e-9 for x in v)
+    assert all(-9.0 * dt - 1e-9 <= b - a <= 1.5 * dt + 1e-9 for a, b in zip(v, v[1:]))
+    assert all(x > 0.0 for x in g) and any(math.isinf(x) for x in g) and any(math.isfinite(x) for x in g)
+    # the line it prints every 10 s of its trip
+    assert f"wrote {png}" in run.stdout and run.stdout.count("speed") >= len(t) * dt // 10
