@@ -111,16 +111,13 @@ class Simulation {
   // Finishes the run: the final checks, the result, the output folder. Idempotent.
   const RunResult& close() {
     if (!result_) {
-      final_time_ = live().engine().time();
-      final_step_ = live().engine().context().step;
-      final_dt_ = live().engine().context().dt;
       result_ = live().finish();
       if (out_) {
         write_network_outputs(*out_, *result_, scenario_->reports);
         if (sumo_) out_->write("warnings.txt", scenario_->warnings.format());
         out_->commit();
       }
-      session_.reset();
+      // the engine stays until the Simulation goes: numpy views of its columns may outlive close()
       fcd_.reset();
       out_.reset();
     }
@@ -128,11 +125,11 @@ class Simulation {
   }
 
   bool closed() const { return result_.has_value(); }
-  bool done() const { return !session_ || session_->done(); }
+  bool done() const { return closed() || session_->done(); }
   // where the run is (after close(): where it ended)
-  double time() const { return session_ ? session_->engine().time() : final_time_; }
-  std::int64_t step_count() const { return session_ ? session_->engine().context().step : final_step_; }
-  double dt() const { return session_ ? session_->engine().context().dt : final_dt_; }
+  double time() const { return session_->engine().time(); }
+  std::int64_t step_count() const { return session_->engine().context().step; }
+  double dt() const { return session_->engine().context().dt; }
   const Engine& engine() const { return live().engine(); }
   Engine& engine() { return live().engine(); }
   const Scenario& scenario() const { return *scenario_; }
@@ -157,12 +154,13 @@ class Simulation {
   }
 
  private:
+  // the session while the run is open
   const RunSession& live() const {
-    if (!session_) throw InputError("the simulation is closed");
+    if (closed()) throw InputError("the simulation is closed");
     return *session_;
   }
   RunSession& live() {
-    if (!session_) throw InputError("the simulation is closed");
+    if (closed()) throw InputError("the simulation is closed");
     return *session_;
   }
 
@@ -174,8 +172,6 @@ class Simulation {
   std::optional<RunResult> result_;
   std::unordered_map<std::string, std::int64_t> slots_;
   std::size_t indexed_ = 0;
-  double final_time_ = 0.0, final_dt_ = 0.0;
-  std::int64_t final_step_ = 0;
 };
 
 // A read-only numpy view of one column of the vehicle table, kept alive by `owner`.

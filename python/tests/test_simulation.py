@@ -97,9 +97,13 @@ def test_bad_input_raises_the_command_lines_located_message(tmp_path):
     sim = platoonsim.Simulation(JUNCTION, end=10)
     with pytest.raises(platoonsim.InputError, match="no vehicle 'nobody'"):
         sim.vehicle("nobody")
+    sim.run()
+    speed = sim.vehicles.speed
+    assert len(speed) > 0
     sim.close()
     with pytest.raises(platoonsim.InputError, match="closed"):
         sim.step()
+    assert np.isfinite(speed).all()  # a view taken before close() still reads the engine's memory
 
 
 def test_help_describes_the_api():
