@@ -317,6 +317,33 @@ PYBIND11_MODULE(_core, m) {
              if (k >= s.engine().network().signals.size()) throw InputError(fmt::format("no signal {}", k));
              s.engine().set_signal_phase(SignalId(static_cast<std::int32_t>(k)), phase, duration);
            })
+      // Point detectors (not a signal's own): ids, and the fronts that crossed each in the last step.
+      .def_property_readonly("detector_ids",
+                             [](const Simulation& s) {
+                               std::vector<std::string> ids;
+                               for (const Detector& d : s.engine().network().detectors)
+                                 if (!d.signal.valid()) ids.push_back(d.id);
+                               return ids;
+                             })
+      .def("_detector_last_step",
+           [](const Simulation& s, const std::string& id) {
+             const Engine& e = s.engine();
+             const auto& dets = e.network().detectors;
+             std::size_t k = 0;
+             while (k < dets.size() && (dets[k].id != id || dets[k].signal.valid())) ++k;
+             if (k == dets.size()) throw InputError(fmt::format("no detector '{}'", id));
+             // crossings are appended step by step: the last step's are at the back
+             const Step last = e.context().step - 1;
+             std::int64_t n = 0;
+             double speed = 0.0;
+             const std::vector<Crossing>& cr = e.crossings();
+             for (auto it = cr.rbegin(); it != cr.rend() && it->step >= last; ++it)
+               if (it->detector.index() == k && it->step == last) {
+                 ++n;
+                 speed += it->speed;
+               }
+             return py::make_tuple(n, n > 0 ? speed / static_cast<double>(n) : -1.0);
+           })
       .def("_signal", [](const Simulation& s, std::size_t k) {
         const SignalState& st = s.engine().signals();
         if (k >= st.phase.size()) throw InputError(fmt::format("no signal {}", k));

@@ -193,6 +193,18 @@ class Simulation:
         self._sim._set_signal_phase(self._signal_index(signal_id), int(phase),
                                     -1.0 if duration is None else float(duration))
 
+    @property
+    def detector_ids(self) -> List[str]:
+        """The point detectors of the scenario (a signal's own detectors are not listed)."""
+        return self._sim.detector_ids
+
+    def detector(self, detector_id: str) -> Dict[str, Any]:
+        """What a point detector saw in the last step: ``vehicles``, the fronts that crossed it,
+        and their ``mean_speed`` (m/s; -1 when none), as SUMO's inductionloop
+        getLastStepVehicleNumber and getLastStepMeanSpeed count vehicles that reached it."""
+        n, speed = self._sim._detector_last_step(str(detector_id))
+        return {"vehicles": n, "mean_speed": speed}
+
     def vehicle(self, vehicle_id: str) -> Dict[str, Any]:
         """One vehicle's state by id: lane, position, speed, acceleration, gap, leader, class, platoon, role."""
         k = self._sim.slot_of(str(vehicle_id))

@@ -126,3 +126,22 @@ def test_a_signal_switched_from_python_holds_its_phase_then_runs_on():
     assert all(states[t] == "rr" for t in range(11, 50))  # held red to t = 50 s
     assert all(states[t] == "GG" for t in range(51, 80) if t in states)  # then GG for its 30 s
     sim.close()
+
+
+def test_detector_counts_step_by_step_add_up_to_the_runs_detector_file(tmp_path):
+    sim = platoonsim.Simulation(JUNCTION, out=tmp_path / "o")
+    assert sim.detector_ids == ["east_exit"]
+    total, speeds = 0, []
+    while not sim.done:
+        sim.step()
+        d = sim.detector("east_exit")
+        total += d["vehicles"]
+        if d["vehicles"]:
+            speeds.append(d["mean_speed"])
+    sim.close()
+    rows = (tmp_path / "o/detectors.csv").read_text().splitlines()[1:]
+    assert total == len(rows) > 0
+    # one crossing per step at most here (0.05 s steps): each step's mean is one row's speed
+    assert speeds == pytest.approx([float(r.split(",")[3]) for r in rows])
+    with pytest.raises(platoonsim.InputError, match="no detector 'x'"):
+        platoonsim.Simulation(JUNCTION).detector("x")
