@@ -61,6 +61,7 @@ void CountObserver::finish(const Engine& e, RunResult& r) {
   r.inserted = e.inserted();
   r.arrived = e.arrived();
   r.in_network = e.in_network();
+  r.removed = e.removed();
   r.waiting = e.waiting();
   r.not_yet_due = e.not_yet_due();
   const Counters& c = e.counters();

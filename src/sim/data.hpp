@@ -137,8 +137,10 @@ struct SimData {
   InsertionQueue queue;
   PlatoonData platoons;
   std::vector<VehicleId> stopping;  // vehicles with a scheduled stop left
+  std::vector<VehicleId> commanded;  // vehicles under a speed command (sim/commands.cpp)
   TeleportData teleports;
   std::vector<VehicleId> arrivals;  // vehicles that left the network, in the order they left
+  std::vector<VehicleId> removed;   // vehicles taken out by a command, in that order
   Counters counters;
   Scratch scratch;
 };

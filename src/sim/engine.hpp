@@ -34,6 +34,15 @@ class Engine {
   // runs its phases in order from there (sim/phases.hpp, switch_signal). Throws InputError.
   void set_signal_phase(SignalId s, int phase, double duration = -1.0);
 
+  // Commands to a vehicle in the network, between steps (sim/commands.cpp, docs/python.md):
+  // SUMO's setSpeed (v < 0: the model drives again), slowDown, setMaxSpeed, changeLane and
+  // remove. Throw InputError.
+  void set_speed(VehicleId i, double v);
+  void slow_down(VehicleId i, double v, double duration);
+  void set_max_speed(VehicleId i, double v);
+  void change_lane(VehicleId i, int lane_index, double duration);
+  void remove_vehicle(VehicleId i);
+
   void step();             // one step of the phase list (step.cpp)
   void run(Step n);        // n steps, then the invariant check on the final state
   void check_final_state();  // the leader table of the current state, with the no-collision check
@@ -68,7 +77,8 @@ class Engine {
   std::size_t not_yet_due() const { return data_.queue.not_yet_due(); }
   std::size_t inserted() const { return data_.veh.size(); }
   std::size_t arrived() const { return data_.arrivals.size(); }
-  std::size_t in_network() const { return data_.veh.size() - data_.arrivals.size(); }
+  std::size_t removed() const { return data_.removed.size(); }
+  std::size_t in_network() const { return data_.veh.size() - data_.arrivals.size() - data_.removed.size(); }
 
   // Platoon management (platoons.cpp): per vehicle state, the platoons, events, crossings.
   PlatoonState platoon_state(VehicleId i) const { return data_.veh.plat_state[i.index()]; }

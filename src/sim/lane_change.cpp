@@ -130,7 +130,8 @@ void LaneChanger::consider(VehicleId i, std::size_t k_hint) {
                              (ctx_.step / m_.lc_every + static_cast<Step>(i.value)) % m_.lc_discretionary_every == 0;
   // without a discretionary turn, only a lane that leaves the route soon, while another lane
   // goes on farther, needs a look (lane_need's mandatory rule, on the plan's best run)
-  if (!discretionary && veh_.route[n].valid() && !wrong_lane_for_stop(i)) {
+  const bool asked = veh_.lc_want[n] >= 0 && veh_.lc_want_until[n] > ctx_.step;  // a command (change_lane)
+  if (!discretionary && !asked && veh_.route[n].valid() && !wrong_lane_for_stop(i)) {
     const RoutePlan& plan = m_.plans[veh_.route[n].index()];
     const std::size_t p = static_cast<std::size_t>(veh_.route_pos[n]);
     const double own = plan.at[p][static_cast<std::size_t>(lane.index)].run;
@@ -144,6 +145,15 @@ void LaneChanger::consider(VehicleId i, std::size_t k_hint) {
     k = static_cast<std::size_t>(it - order.begin());
   }
   PSIM_ASSERT(k < order.size() && order[k] == i, "lane order out of sync");
+  // a command: one lane towards the lane index asked for, as a mandatory change, and no other
+  if (asked) {
+    const int want = std::min(veh_.lc_want[n], static_cast<int>(m_.net.link(lane.link).lanes.size()) - 1);
+    const int target = lane.index + (want > lane.index ? 1 : -1);
+    const LaneId to = m_.net.link(lane.link).lanes[static_cast<std::size_t>(std::max(target, 0))];
+    const bool allowed = !veh_.route[n].valid() || (m_.net.lane(to).allow & m_.routes[veh_.route[n].index()].vclass);
+    if (want != lane.index && allowed) try_change(i, k, target, true);
+    return;
+  }
   const LaneNeed need = lane_need(i);
   if (need.rem[static_cast<std::size_t>(lane.index)] < need.enough) {
     if (need.mandatory_target >= 0) try_change(i, k, need.mandatory_target, true);

@@ -41,6 +41,10 @@ void find_leaders(const SimModel& m, const StepContext& ctx, const LaneState& la
                   VehicleTable& veh, PlatoonData& platoons, Counters& counters, Scratch& scratch);
 // 5. accelerate (leaders.cpp): each model's kernel over its batch, into veh.a; checks finiteness.
 void accelerate(const SimModel& m, const StepContext& ctx, Scratch& scratch, VehicleTable& veh);
+// 5b. commands (commands.cpp): a vehicle under a speed command gets the acceleration that
+// drives it there (within its limits and the safe bound) instead of its model's.
+void apply_speed_commands(const SimModel& m, const StepContext& ctx, VehicleTable& veh,
+                          std::vector<VehicleId>& commanded);
 // 6. integrate (integrate.cpp): every vehicle moves by the one integrator; its odometer, its
 // trip statistics (time loss, waiting, stops) and the gridlock watch (or teleports due).
 void integrate(const SimModel& m, const StepContext& ctx, const LaneState& lanes, VehicleTable& veh,

@@ -44,7 +44,7 @@ inline Situation situation_for(const SimModel& m, const StepContext& ctx, const 
     s.a_l = intent == Intent::kBrake ? std::min(s.a_l, a_leader) : a_leader;
   }
   s.g = ahead.gap;
-  s.v_limit = v_limit * veh.speed_factor[n];
+  s.v_limit = std::min(v_limit * veh.speed_factor[n], veh.max_speed[n]);
   s.dt = ctx.dt;
   s.has_leader = ahead.gap != Road::kNoGap;
   return s;

@@ -11,6 +11,7 @@
 //   5. accelerate   every kernel from the state at t into `a` (synchronous update: nothing moves
 //                   before every vehicle has its acceleration); each model's kernel runs over
 //                   its vehicles in one vectorized loop (accel_batch.cpp)
+//   5b commands    a vehicle under a speed command (set between steps) is driven to it
 //   6. integrate    all vehicles move at once (the one integrator); in the same pass their
 //                   trip statistics and the gridlock watch (or teleports due)
 //   7. detect       detector crossings on the vehicles' lanes
@@ -37,6 +38,7 @@ void Engine::step() {
   if (m.cfg.platoons.enabled) manage_platoons(m, ctx, d.veh, d.platoons);
   find_leaders(m, ctx, d.lanes, d.signals, d.veh, d.platoons, d.counters, d.scratch);
   accelerate(m, ctx, d.scratch, d.veh);
+  if (!d.commanded.empty()) apply_speed_commands(m, ctx, d.veh, d.commanded);
   integrate(m, ctx, d.lanes, d.veh, d.counters, d.teleports);
   detect(m, ctx, d.lanes, d.veh, d.detectors);
   cross_lane_ends(m, ctx, d.veh, d.lanes, d.platoons, d.detectors, d.arrivals, d.counters, d.scratch);

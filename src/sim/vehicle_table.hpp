@@ -92,6 +92,17 @@ struct VehicleTable {
   std::vector<double> info_a;             // m/s^2
   std::vector<Intent> info_intent;
 
+  // Commands given between steps (sim/commands.cpp; SUMO's TraCI setSpeed, slowDown,
+  // setMaxSpeed, changeLane).
+  std::vector<double> max_speed;     // m/s, its own speed cap (setMaxSpeed), inf: none
+  std::vector<double> cmd_speed;     // m/s, the speed a command drives it to, NaN: none
+  std::vector<double> cmd_from;      // m/s, its speed when a ramp (slowDown) began
+  std::vector<Step> cmd_start;       // the step the ramp began
+  std::vector<Step> cmd_end;         // the step the ramp reaches cmd_speed and ends; -1: holds (setSpeed)
+  std::vector<std::int32_t> lc_want;  // lane index it keeps to on each link (changeLane), -1: none
+  std::vector<Step> lc_want_until;    // the request holds while step < this
+  std::vector<std::uint8_t> removed;  // 1: taken out of the network by a command (no trip record)
+
   std::size_t size() const { return x.size(); }
 
   VehicleId push(ClassId c, LaneId l, double pos, double speed, double len, Step now) {
@@ -141,6 +152,14 @@ struct VehicleTable {
     plat_id.push_back(-1);
     plat_since.push_back(now);
     plat_target.push_back(VehicleId());
+    max_speed.push_back(kInf);
+    cmd_speed.push_back(std::numeric_limits<double>::quiet_NaN());
+    cmd_from.push_back(0.0);
+    cmd_start.push_back(-1);
+    cmd_end.push_back(-1);
+    lc_want.push_back(-1);
+    lc_want_until.push_back(-1);
+    removed.push_back(0);
     info_a.resize(info_a.size() + info_ring, 0.0);
     info_intent.resize(info_intent.size() + info_ring, Intent::kCruise);
     return id;

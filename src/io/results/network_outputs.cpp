@@ -57,7 +57,7 @@ TripMeans trip_means(const RunResult& r) {
 
 nlohmann::json network_summary_json(const RunResult& r) {
   const TripMeans m = trip_means(r);
-  return {{"scenario", r.scenario},
+  nlohmann::json j = {{"scenario", r.scenario},
           {"trip_means", {{"trips", m.trips},
                           {"route_length", m.route_length},
                           {"speed", m.speed},
@@ -90,6 +90,8 @@ nlohmann::json network_summary_json(const RunResult& r) {
           {"vehicle_updates", r.vehicle_updates},
           {"wall_s", r.wall_s},
           {"updates_per_s", r.wall_s > 0.0 ? static_cast<double>(r.vehicle_updates) / r.wall_s : 0.0}};
+  if (r.removed > 0) j["removed"] = r.removed;
+  return j;
 }
 
 std::string trips_csv(const RunResult& r) {

@@ -62,6 +62,7 @@ struct RunResult {
   std::vector<TripRecord> trips;  // arrived trips, by trip id
   std::size_t demand = 0;         // trips in the demand
   std::size_t inserted = 0, arrived = 0, in_network = 0, waiting = 0, not_yet_due = 0;
+  std::size_t removed = 0;  // taken out by a command (Python, TraCI); in summary.json only when > 0
   std::int64_t delayed_insertions = 0, lane_changes = 0, wall_overshoots = 0, collisions = 0, teleports = 0,
                vehicle_updates = 0, steps = 0;
   double sim_time = 0.0, wall_s = 0.0;
