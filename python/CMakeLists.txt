@@ -9,14 +9,14 @@ find_package(Python COMPONENTS Interpreter Development.Module REQUIRED)
 find_package(pybind11 CONFIG REQUIRED)
 
 set(PSIM_PYTHON_DIR ${CMAKE_BINARY_DIR}/python)
-pybind11_add_module(platoonsim_python NO_EXTRAS bindings/module.cpp)
+pybind11_add_module(platoonsim_python NO_EXTRAS bindings/module.cpp bindings/readouts.cpp)
 set_target_properties(platoonsim_python PROPERTIES OUTPUT_NAME _core LIBRARY_OUTPUT_DIRECTORY
                                                    ${PSIM_PYTHON_DIR}/platoonsim)
 target_link_libraries(platoonsim_python PRIVATE platoonsim_core)
-file(GLOB PSIM_PYTHON_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/platoonsim/*.py)
+file(GLOB_RECURSE PSIM_PYTHON_FILES CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}
+     ${CMAKE_CURRENT_SOURCE_DIR}/platoonsim/*.py)
 foreach(f ${PSIM_PYTHON_FILES})
-  get_filename_component(name ${f} NAME)
-  configure_file(${f} ${PSIM_PYTHON_DIR}/platoonsim/${name} COPYONLY)
+  configure_file(${CMAKE_CURRENT_SOURCE_DIR}/${f} ${PSIM_PYTHON_DIR}/${f} COPYONLY)
 endforeach()
 
 # (not under the sanitizers: python3 itself would need the sanitizer runtime preloaded)

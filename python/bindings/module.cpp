@@ -22,6 +22,8 @@
 #include "run/observers.hpp"
 #include "run/pipeline.hpp"
 
+#include "readouts.hpp"
+
 namespace py = pybind11;
 
 namespace psim::python {
@@ -270,6 +272,7 @@ PYBIND11_MODULE(_core, m) {
                                d["not_yet_due"] = e.not_yet_due();
                                d["collisions"] = e.collisions();
                                d["teleports"] = e.teleports();
+                               d["removed"] = e.removed();
                                return d;
                              })
       // The vehicle table's columns, one slot per inserted vehicle (docs/python.md, "State").
@@ -288,6 +291,16 @@ PYBIND11_MODULE(_core, m) {
              if (name == "active") return python::column_view<std::uint8_t>(v.active, self);
              if (name == "platoon") return python::column_view<std::int32_t>(v.plat_id, self);
              if (name == "role") return python::column_view<std::uint8_t>(v.plat_state, self);
+             if (name == "route") return python::column_view<std::int32_t>(v.route, self);
+             if (name == "route_pos") return python::column_view<std::int32_t>(v.route_pos, self);
+             if (name == "distance") return python::column_view<double>(v.distance, self);
+             if (name == "waiting") return python::column_view<double>(v.waiting, self);
+             if (name == "time_loss") return python::column_view<double>(v.time_loss, self);
+             if (name == "max_speed") return python::column_view<double>(v.max_speed, self);
+             if (name == "speed_factor") return python::column_view<double>(v.speed_factor, self);
+             if (name == "depart_step") return python::column_view<std::int64_t>(v.depart_step, self);
+             if (name == "removed") return python::column_view<std::uint8_t>(v.removed, self);
+             if (name == "standing") return python::column_view<std::int32_t>(v.standing, self);
              throw InputError(fmt::format("no vehicle column '{}'", name));
            })
       .def("vehicle_id", [](const Simulation& s, std::size_t slot) {
@@ -332,18 +345,123 @@ PYBIND11_MODULE(_core, m) {
              std::size_t k = 0;
              while (k < dets.size() && (dets[k].id != id || dets[k].signal.valid())) ++k;
              if (k == dets.size()) throw InputError(fmt::format("no detector '{}'", id));
-             // crossings are appended step by step: the last step's are at the back
-             const Step last = e.context().step - 1;
-             std::int64_t n = 0;
-             double speed = 0.0;
-             const std::vector<Crossing>& cr = e.crossings();
-             for (auto it = cr.rbegin(); it != cr.rend() && it->step >= last; ++it)
-               if (it->detector.index() == k && it->step == last) {
-                 ++n;
-                 speed += it->speed;
-               }
-             return py::make_tuple(n, n > 0 ? speed / static_cast<double>(n) : -1.0);
+             const python::DetectorReading r = python::read_detector(e, DetectorId(static_cast<std::int32_t>(k)));
+             return py::make_tuple(r.slots, r.mean_speed, r.occupancy);
            })
+      // Lanes and links: a set of lanes' vehicles now (SUMO's lane and edge last-step values).
+      .def("_lanes_last_step",
+           [](const Simulation& s, const std::vector<std::int32_t>& lanes) {
+             const Engine& e = s.engine();
+             std::vector<LaneId> ids;
+             for (std::int32_t l : lanes) {
+               if (l < 0 || static_cast<std::size_t>(l) >= e.network().lanes.size())
+                 throw InputError(fmt::format("no lane {}", l));
+               ids.push_back(LaneId(l));
+             }
+             const python::OccupancyReading r = python::read_lanes(e, ids);
+             return py::make_tuple(r.vehicles, r.mean_speed, r.halting, r.occupancy, r.slots);
+           })
+      .def_property_readonly("link_ids",
+                             [](const Simulation& s) {
+                               std::vector<std::string> ids;
+                               for (const Link& l : s.engine().network().links) ids.push_back(l.id);
+                               return ids;
+                             })
+      .def_property_readonly("_lane_table",
+                             [](const Simulation& s) {
+                               // per lane: link, index on it, length, speed limit
+                               py::list rows;
+                               for (const Lane& l : s.engine().network().lanes)
+                                 rows.append(py::make_tuple(l.link.value, l.index, l.length, l.speed_limit));
+                               return rows;
+                             })
+      .def_property_readonly("_link_internal",
+                             [](const Simulation& s) {
+                               std::vector<bool> v;
+                               for (const Link& l : s.engine().network().links) v.push_back(l.internal);
+                               return v;
+                             })
+      .def_property_readonly("route_ids",
+                             [](const Simulation& s) {
+                               std::vector<std::string> ids;
+                               for (const Route& r : s.engine().routes()) ids.push_back(r.id);
+                               return ids;
+                             })
+      .def("_route_links",
+           [](const Simulation& s, std::size_t r) {
+             const auto& routes = s.engine().routes();
+             if (r >= routes.size()) throw InputError(fmt::format("no route {}", r));
+             std::vector<std::int32_t> links;
+             for (LinkId l : routes[r].links) links.push_back(l.value);
+             return links;
+           })
+      .def("_arrivals_since",
+           [](const Simulation& s, std::size_t k) {
+             const auto& a = s.engine().arrivals();
+             std::vector<std::int32_t> out;
+             for (std::size_t j = std::min(k, a.size()); j < a.size(); ++j) out.push_back(a[j].value);
+             return out;
+           })
+      .def_property_readonly("_arrived_count", [](const Simulation& s) { return s.engine().arrived(); })
+      .def("_poses",
+           [](const Simulation& s) {
+             const Engine& e = s.engine();
+             py::array_t<double> a({static_cast<py::ssize_t>(e.vehicles().size()), py::ssize_t{3}});
+             python::vehicle_poses(e, a.mutable_data());
+             return a;
+           })
+      .def("_signal_timing",
+           [](const Simulation& s, std::size_t k) {
+             // the signal's program (state, duration, min, max per phase) and its next switch, s
+             const Engine& e = s.engine();
+             if (k >= e.network().signals.size()) throw InputError(fmt::format("no signal {}", k));
+             const SignalProgram& p = e.network().signals[k];
+             const SignalState& st = e.signals();
+             py::list phases;
+             for (const SignalPhase& ph : p.phases) phases.append(py::make_tuple(ph.state, ph.duration, ph.min(), ph.max()));
+             double next;
+             if (p.actuated || st.switched[k]) {
+               next = static_cast<double>(st.next_check[k]) * e.context().dt;
+             } else {
+               double elapsed = 0.0;
+               const std::size_t ph = p.phase_index_at(e.time(), &elapsed);
+               next = e.time() - elapsed + p.phases[ph].duration;
+             }
+             return py::make_tuple(phases, next, p.actuated.has_value());
+           })
+      .def("_signal_links",
+           [](const Simulation& s, std::size_t k) {
+             // the connections signal k controls: (link index, from lane, to lane, via lane or -1)
+             const Network& net = s.engine().network();
+             if (k >= net.signals.size()) throw InputError(fmt::format("no signal {}", k));
+             py::list rows;
+             for (const Connection& c : net.connections)
+               if (c.stop && c.stop->signal.index() == k)
+                 rows.append(py::make_tuple(c.stop->link_index, c.from.value, c.to.value,
+                                            c.via.valid() ? c.via.value : -1));
+             return rows;
+           })
+      .def_property_readonly("_class_table",
+                             [](const Simulation& s) {
+                               // per class: name, length, desired speed, a_max, b, b_max, g_min, tau
+                               const Engine& e = s.engine();
+                               py::list rows;
+                               for (std::size_t c = 0; c < e.classes().size(); ++c) {
+                                 const ClassProfile& p = e.model().profile[c];
+                                 rows.append(py::make_tuple(e.classes().all()[c].name, e.classes().all()[c].length,
+                                                            p.v_max, p.a_max, p.b, p.b_max, p.g_min, p.tau));
+                               }
+                               return rows;
+                             })
+      // Commands to vehicle `slot` (sim/commands.cpp, docs/python.md "Control").
+      .def("_set_speed", [](Simulation& s, std::int32_t k, double v) { s.engine().set_speed(VehicleId(k), v); })
+      .def("_slow_down",
+           [](Simulation& s, std::int32_t k, double v, double d) { s.engine().slow_down(VehicleId(k), v, d); })
+      .def("_set_max_speed",
+           [](Simulation& s, std::int32_t k, double v) { s.engine().set_max_speed(VehicleId(k), v); })
+      .def("_change_lane",
+           [](Simulation& s, std::int32_t k, int lane, double d) { s.engine().change_lane(VehicleId(k), lane, d); })
+      .def("_remove", [](Simulation& s, std::int32_t k) { s.engine().remove_vehicle(VehicleId(k)); })
       .def("_signal", [](const Simulation& s, std::size_t k) {
         const SignalState& st = s.engine().signals();
         if (k >= st.phase.size()) throw InputError(fmt::format("no signal {}", k));

@@ -1,0 +1,159 @@
+"""One running simulation behind platoonsim.traci: the platoonsim.Simulation, the vehicle ids by
+slot, the columns of the current step, and what the last step inserted and ended."""
+from __future__ import annotations
+
+import os
+import shutil
+import tempfile
+from typing import Dict, List, Optional
+
+from .. import InputError, Simulation
+from . import _options
+
+
+class TraCIException(Exception):
+    """An error in a call (SUMO's traci.TraCIException): an unknown id, a bad value, a function or
+    option platoonsim.traci does not support."""
+
+    def __init__(self, desc: str, command=None, errorType=None) -> None:
+        super().__init__(desc)
+        self._desc = desc
+        self._command = command
+        self._type = errorType
+
+    def getCommand(self):
+        return self._command
+
+    def getType(self):
+        return self._type
+
+
+class NotSupported(TraCIException, AttributeError):
+    """A TraCI function or variable platoonsim.traci does not have (also an AttributeError, so
+    that hasattr() answers False)."""
+
+
+class FatalTraCIError(Exception):
+    """The simulation is over or closed (SUMO's traci.FatalTraCIError)."""
+
+    def __init__(self, desc: str) -> None:
+        super().__init__(desc)
+        self._desc = desc
+
+
+class Connection:
+    def __init__(self, cmd: List[str]) -> None:
+        try:
+            self.opts = _options.parse(cmd)
+        except _options.UnsupportedOption as e:
+            raise TraCIException(str(e)) from None
+        self._out = tempfile.mkdtemp(prefix="platoonsim-traci-") if (self.opts.tripinfo or self.opts.fcd) else None
+        try:
+            self.sim = Simulation(self.opts.config, end=self.opts.end, step_length=self.opts.step_length,
+                                  seed=self.opts.seed, out=self._out, fcd=self.opts.fcd is not None,
+                                  fcd_period=self.opts.fcd_period)
+        except InputError as e:
+            self._cleanup()
+            raise TraCIException(str(e)) from None
+        self.core = self.sim._sim
+        # static tables
+        self.lane_ids: List[str] = self.core.lane_ids
+        self.lane_index = {l: k for k, l in enumerate(self.lane_ids)}
+        self.lane_table = self.core._lane_table  # (link, index, length, speed limit) per lane
+        self.link_ids: List[str] = self.core.link_ids
+        self.link_index = {l: k for k, l in enumerate(self.link_ids)}
+        self.link_lanes: List[List[int]] = [[] for _ in self.link_ids]
+        for k, row in enumerate(self.lane_table):
+            self.link_lanes[row[0]].append(k)
+        self.route_ids: List[str] = self.core.route_ids
+        self.route_index = {r: k for k, r in enumerate(self.route_ids)}
+        self.classes = self.core._class_table  # (name, length, v_max, a_max, b, b_max, g_min, tau)
+        self.class_index = {row[0]: k for k, row in enumerate(self.classes)}
+        self.signal_ids: List[str] = self.core.signal_ids
+        self.signal_index = {s: k for k, s in enumerate(self.signal_ids)}
+        self.detector_ids: List[str] = self.core.detector_ids
+        self.detector_set = set(self.detector_ids)
+        # vehicles by id, and the last step's events
+        self.ids: Dict[str, int] = {}
+        self.slot_ids: List[str] = []
+        self.departed: List[str] = []
+        self.arrived: List[str] = []
+        self.collisions_last_step = 0
+        self._arrived_seen = 0
+        self._cols: Dict[str, object] = {}
+        self._poses = None
+        self.subscriptions: Dict[str, Dict[str, tuple]] = {}
+        self.closed = False
+        self._index_new_slots()
+
+    # -- the state of the current step ---------------------------------------------------------
+    def col(self, name: str):
+        c = self._cols.get(name)
+        if c is None:
+            c = self._cols[name] = self.core._column(name)
+        return c
+
+    def poses(self):
+        if self._poses is None:
+            self._poses = self.core._poses()
+        return self._poses
+
+    def slot(self, veh_id: str) -> int:
+        s = self.ids.get(veh_id)
+        if s is None or not self.col("active")[s]:
+            raise TraCIException(f"Vehicle '{veh_id}' is not known")
+        return s
+
+    def _index_new_slots(self) -> List[str]:
+        n = len(self.col("speed"))
+        new = [self.core.vehicle_id(k) for k in range(len(self.slot_ids), n)]
+        for k, name in enumerate(new, start=len(self.slot_ids)):
+            self.ids[name] = k
+        self.slot_ids.extend(new)
+        return new
+
+    def step(self, until: float = 0.0) -> None:
+        if self.closed:
+            raise FatalTraCIError("the simulation is closed")
+        if self.sim.done:
+            raise FatalTraCIError("the simulation has reached its end")
+        departed: List[str] = []
+        collisions = self.sim.counts["collisions"]
+        target = max(until, 0.0)
+        while True:
+            self.core.step(1)
+            self._cols.clear()
+            self._poses = None
+            departed.extend(self._index_new_slots())
+            if self.sim.done or self.core.time >= target - 1e-9:
+                break
+        self.departed = departed
+        arrivals = self.core._arrivals_since(self._arrived_seen)
+        self._arrived_seen += len(arrivals)
+        self.arrived = [self.slot_ids[k] for k in arrivals]
+        self.collisions_last_step = self.sim.counts["collisions"] - collisions
+        for name in self.arrived:
+            self.subscriptions.get("vehicle", {}).pop(name, None)
+
+    def close(self) -> None:
+        if self.closed:
+            return
+        self.closed = True
+        try:
+            self.sim.close()
+            if self._out:
+                if self.opts.tripinfo:
+                    shutil.copyfile(os.path.join(self._out, "tripinfo.xml"), self.opts.tripinfo)
+                if self.opts.fcd:
+                    shutil.copyfile(os.path.join(self._out, "fcd.xml"), self.opts.fcd)
+        finally:
+            self._cleanup()
+
+    def _cleanup(self) -> None:
+        if self._out:
+            shutil.rmtree(self._out, ignore_errors=True)
+        if self.opts.made_config:
+            try:
+                os.unlink(self.opts.made_config)
+            except OSError:
+                pass
