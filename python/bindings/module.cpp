@@ -5,11 +5,13 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
 #include <memory>
 #include <optional>
 #include <string>
+#include <type_traits>
 #include <unordered_map>
 #include <vector>
 
@@ -176,14 +178,26 @@ class Simulation {
   std::size_t indexed_ = 0;
 };
 
-// A read-only numpy view of one column of the vehicle table, kept alive by `owner`.
+// One column of the vehicle table as a read-only buffer (Python's buffer protocol) that keeps
+// `owner`, the Simulation, alive: memoryview(ColumnBuffer) reads the engine's memory without a
+// copy and without numpy; numpy.asarray of it is a numpy view of the same memory.
+struct ColumnBuffer {
+  py::object owner;
+  const void* data;
+  py::ssize_t size, itemsize;
+  const char* format;  // struct-module code: d, i, q, B
+};
+
 template <class T, class Column>
-py::array column_view(const Column& col, py::handle owner) {
+py::memoryview column_view(const Column& col, py::handle owner) {
   static_assert(sizeof(typename Column::value_type) == sizeof(T));
-  py::array_t<T> a({static_cast<py::ssize_t>(col.size())}, {static_cast<py::ssize_t>(sizeof(T))},
-                   reinterpret_cast<const T*>(col.data()), owner);
-  a.attr("setflags")(py::arg("write") = false);
-  return a;
+  const char* format = std::is_same_v<T, double>         ? "d"
+                       : std::is_same_v<T, std::int32_t> ? "i"
+                       : std::is_same_v<T, std::int64_t> ? "q"
+                                                         : "B";
+  ColumnBuffer b{py::reinterpret_borrow<py::object>(owner), col.data(), static_cast<py::ssize_t>(col.size()),
+                 static_cast<py::ssize_t>(sizeof(T)), format};
+  return py::memoryview(py::cast(std::move(b)));
 }
 
 py::dict trip_dict(const TripRecord& t) {
@@ -231,6 +245,12 @@ PYBIND11_MODULE(_core, m) {
     }
   });
 
+  py::class_<python::ColumnBuffer>(m, "_ColumnBuffer", py::buffer_protocol())
+      .def_buffer([](python::ColumnBuffer& c) {
+        return py::buffer_info(const_cast<void*>(c.data), c.itemsize, c.format, 1, {c.size}, {c.itemsize},
+                               /*readonly=*/true);
+      });
+
   py::class_<Options>(m, "Options")
       .def(py::init<>())
       .def_readwrite("classes", &Options::classes)
@@ -250,11 +270,15 @@ PYBIND11_MODULE(_core, m) {
       .def("run_until", &Simulation::run_until)
       .def("close",
            [](Simulation& s) {
-             const RunResult& r = s.close();
-             py::list trips;
-             for (const TripRecord& t : r.trips) trips.append(python::trip_dict(t));
-             return py::make_tuple(network_summary_json(r).dump(), trips);
+             return network_summary_json(s.close()).dump();
            })
+      .def("_trips",
+           [](Simulation& s) {
+             py::list trips;
+             for (const TripRecord& t : s.close().trips) trips.append(python::trip_dict(t));
+             return trips;
+           })
+      .def_property_readonly("slot_count", [](const Simulation& s) { return s.engine().vehicles().size(); })
       .def_property_readonly("closed", &Simulation::closed)
       .def_property_readonly("done", &Simulation::done)
       .def_property_readonly("time", &Simulation::time)
@@ -277,7 +301,7 @@ PYBIND11_MODULE(_core, m) {
                              })
       // The vehicle table's columns, one slot per inserted vehicle (docs/python.md, "State").
       .def("_column",
-           [](py::object self, const std::string& name) -> py::array {
+           [](py::object self, const std::string& name) -> py::memoryview {
              const VehicleTable& v = self.cast<const Simulation&>().engine().vehicles();
              if (name == "position") return python::column_view<double>(v.x, self);
              if (name == "speed") return python::column_view<double>(v.v, self);
@@ -308,6 +332,17 @@ PYBIND11_MODULE(_core, m) {
         return s.vehicle_id(slot);
       })
       .def("slot_of", &Simulation::slot_of)
+      .def("_active_slots",
+           [](const Simulation& s) {
+             // the slots of the vehicles on lanes now, lane by lane, front first
+             const Engine& e = s.engine();
+             std::vector<std::int32_t> out;
+             out.reserve(e.in_network());
+             for (std::size_t l = 0; l < e.network().lanes.size(); ++l)
+               for (VehicleId i : e.lane_order(LaneId(static_cast<std::int32_t>(l)))) out.push_back(i.value);
+             std::sort(out.begin(), out.end());
+             return out;
+           })
       .def_property_readonly("lane_ids",
                              [](const Simulation& s) {
                                std::vector<std::string> ids;
@@ -346,7 +381,7 @@ PYBIND11_MODULE(_core, m) {
              while (k < dets.size() && (dets[k].id != id || dets[k].signal.valid())) ++k;
              if (k == dets.size()) throw InputError(fmt::format("no detector '{}'", id));
              const python::DetectorReading r = python::read_detector(e, DetectorId(static_cast<std::int32_t>(k)));
-             return py::make_tuple(r.slots, r.mean_speed, r.occupancy);
+             return py::make_tuple(r.slots, r.mean_speed, r.occupancy, r.crossed);
            })
       // Lanes and links: a set of lanes' vehicles now (SUMO's lane and edge last-step values).
       .def("_lanes_last_step",

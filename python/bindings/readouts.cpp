@@ -61,7 +61,10 @@ DetectorReading read_detector(const Engine& e, DetectorId d) {
   // fronts that crossed it in the last step and are elsewhere now
   const std::vector<Crossing>& cr = e.crossings();
   for (auto it = cr.rbegin(); it != cr.rend() && it->step >= last; ++it)
-    if (it->detector == d && it->step == last) add(it->vehicle, std::max(0.0, (last + 1) * dt - it->t));
+    if (it->detector == d && it->step == last) {
+      ++r.crossed;
+      add(it->vehicle, std::max(0.0, static_cast<double>(last + 1) * dt - it->t));
+    }
   const std::size_t k = r.slots.size();
   if (k > 0) r.mean_speed = speed / static_cast<double>(k);
   r.occupancy = 100.0 * std::min(1.0, covered / dt);

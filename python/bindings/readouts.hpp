@@ -27,6 +27,7 @@ OccupancyReading read_lanes(const Engine& e, const std::vector<LaneId>& lanes);
 // vehicle moving at constant speed within the step.
 struct DetectorReading {
   std::vector<std::int32_t> slots;
+  std::int64_t crossed = 0;  // fronts that crossed it in the last step (detectors.csv's rows)
   double mean_speed = -1.0;
   double occupancy = 0.0;  // %
 };

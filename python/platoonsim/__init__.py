@@ -16,21 +16,23 @@ from __future__ import annotations
 
 import json
 import os
-from dataclasses import dataclass
-from typing import Any, Dict, List, Optional
+from typing import TYPE_CHECKING, Any, Callable, Dict, List, Optional
 
-import numpy as np
+if TYPE_CHECKING:
+    import numpy as np
 
 from . import _core
 from ._core import InputError, InvariantViolation
 
-__all__ = ["Simulation", "Vehicles", "Result", "InputError", "InvariantViolation", "ROLES"]
+__all__ = ["Simulation", "Vehicles", "Result", "InputError", "InvariantViolation", "ROLES", "COLUMNS"]
 
 #: Platoon roles of the ``role`` column (docs/platoons.md): index -> name.
 ROLES = ("standalone", "joining", "follower", "leaving")
 
-_COLUMNS = ("position", "speed", "acceleration", "gap", "length", "lane", "class", "leader", "trip", "active",
-            "platoon", "role")
+#: The vehicle columns: the attributes of Vehicles, and the names ``Vehicles.buffer`` takes.
+COLUMNS = ("position", "speed", "acceleration", "gap", "length", "lane", "class", "leader", "trip", "active",
+            "platoon", "role", "route", "route_pos", "distance", "waiting", "time_loss", "max_speed", "speed_factor",
+           "depart_step", "removed", "standing")
 
 
 class Vehicles:
@@ -46,16 +48,37 @@ class Vehicles:
 
     The arrays are valid until the next step: a step may insert vehicles, which can move the
     columns. Copy what you keep (``np.array(sim.vehicles.speed)``).
+
+    ``buffer(name)`` gives the same column as a read-only memoryview, without numpy (its import
+    alone takes about 0.2 s): ``buffer("speed")[k]`` is a Python float.
     """
 
     def __init__(self, sim: "_core.Simulation") -> None:
         self._sim = sim
+        self._views: Dict[str, Any] = {}
+        self._slots = -1
 
     def __len__(self) -> int:
-        return len(self._sim._column("speed"))
+        return self._sim.slot_count
 
-    def _get(self, name: str) -> np.ndarray:
+    def buffer(self, name: str) -> memoryview:
+        """Column ``name`` (one of COLUMNS) as a read-only memoryview over the engine's memory."""
         return self._sim._column(name)
+
+    def _get(self, name: str) -> "np.ndarray":
+        # a column moves only when a vehicle is added (the slot count grows): until then the
+        # view made last is still over the engine's memory
+        n = self._sim.slot_count
+        if n != self._slots:
+            self._views.clear()
+            self._slots = n
+        view = self._views.get(name)
+        if view is None:
+            import numpy as np
+            view = self._views[name] = np.asarray(self._sim._column(name))
+            if name == "active":
+                view = self._views[name] = view.view(np.bool_)
+        return view
 
     position = property(lambda self: self._get("position"))
     speed = property(lambda self: self._get("speed"))
@@ -70,22 +93,32 @@ class Vehicles:
     role = property(lambda self: self._get("role"))
 
     @property
-    def active(self) -> np.ndarray:
-        return self._get("active").view(np.bool_)
+    def active(self) -> "np.ndarray":
+        return self._get("active")
 
     def ids(self) -> List[str]:
         """The ids of the vehicles in the network now (SUMO: the input's ids; else trip indexes)."""
-        return [self._sim.vehicle_id(int(k)) for k in np.flatnonzero(self.active)]
+        return [self._sim.vehicle_id(k) for k in self._sim._active_slots()]
 
 
-@dataclass
 class Result:
     """A finished run: ``summary`` is summary.json as a dict (docs/outputs.md); ``trips`` one dict per
     arrived trip with SUMO's tripinfo meanings (id, class, depart, arrival, duration, route_length,
-    time_loss, waiting, ...)."""
+    time_loss, waiting, ...), made when first read."""
 
-    summary: Dict[str, Any]
-    trips: List[Dict[str, Any]]
+    def __init__(self, summary: Dict[str, Any], trips: Callable[[], List[Dict[str, Any]]]) -> None:
+        self.summary = summary
+        self._make_trips = trips
+        self._trips: Optional[List[Dict[str, Any]]] = None
+
+    @property
+    def trips(self) -> List[Dict[str, Any]]:
+        if self._trips is None:
+            self._trips = self._make_trips()
+        return self._trips
+
+    def __repr__(self) -> str:
+        return f"Result(arrived={self.summary.get('arrived')}, trip_means={self.summary.get('trip_means')})"
 
 
 class Simulation:
@@ -199,11 +232,77 @@ class Simulation:
         return self._sim.detector_ids
 
     def detector(self, detector_id: str) -> Dict[str, Any]:
-        """What a point detector saw in the last step: ``vehicles``, the fronts that crossed it,
-        and their ``mean_speed`` (m/s; -1 when none), as SUMO's inductionloop
-        getLastStepVehicleNumber and getLastStepMeanSpeed count vehicles that reached it."""
-        n, speed = self._sim._detector_last_step(str(detector_id))
-        return {"vehicles": n, "mean_speed": speed}
+        """What a point detector saw in the last step, with SUMO's induction-loop meanings:
+        ``vehicles`` (on it at some time during the step: fronts that crossed, bodies over it,
+        tails that left), their ``ids`` and ``mean_speed`` (m/s; -1 when none), ``occupancy`` (%
+        of the step it was covered) and ``crossed`` (fronts that crossed it: summed over a run,
+        the rows of detectors.csv)."""
+        slots, speed, occupancy, crossed = self._sim._detector_last_step(str(detector_id))
+        return {"vehicles": len(slots), "ids": [self._sim.vehicle_id(k) for k in slots], "mean_speed": speed,
+                "occupancy": occupancy, "crossed": crossed}
+
+    def _lanes_reading(self, lanes: List[int]) -> Dict[str, Any]:
+        n, speed, halting, occupancy, slots = self._sim._lanes_last_step(lanes)
+        return {"vehicles": n, "ids": [self._sim.vehicle_id(k) for k in slots], "mean_speed": speed,
+                "halting": halting, "occupancy": occupancy}
+
+    def lane(self, lane_id: str) -> Dict[str, Any]:
+        """A lane now, with SUMO's lane last-step meanings: ``vehicles`` on it and their ``ids``,
+        ``mean_speed`` (m/s; the speed limit when empty), ``halting`` (below 0.1 m/s) and
+        ``occupancy`` (% of its length under vehicle bodies)."""
+        ids = self._sim.lane_ids
+        if lane_id not in ids:
+            raise InputError(f"no lane '{lane_id}'")
+        return self._lanes_reading([ids.index(lane_id)])
+
+    def link(self, link_id: str) -> Dict[str, Any]:
+        """A link (SUMO: an edge) now, over all its lanes, as lane() reads one."""
+        links = self._sim.link_ids
+        if link_id not in links:
+            raise InputError(f"no link '{link_id}'")
+        k = links.index(link_id)
+        return self._lanes_reading([l for l, row in enumerate(self._sim._lane_table) if row[0] == k])
+
+    @property
+    def link_ids(self) -> List[str]:
+        """The links (SUMO: edges, junction-internal ones included)."""
+        return self._sim.link_ids
+
+    def positions(self) -> "np.ndarray":
+        """x, y (m) and angle (degrees clockwise from north, as SUMO's) of every slot, an (n, 3)
+        copy; NaN for vehicles not in the network, and on lanes without a shape (scenario files)."""
+        return self._sim._poses()
+
+    # -- control (docs/python.md, "Control") ------------------------------------------------
+    def _slot(self, vehicle_id: str) -> int:
+        k = self._sim.slot_of(str(vehicle_id))
+        if k < 0:
+            raise InputError(f"no vehicle '{vehicle_id}' has entered the network")
+        return k
+
+    def set_speed(self, vehicle_id: str, speed: float) -> None:
+        """Drive the vehicle at ``speed`` m/s from the next step, within its class's acceleration
+        and comfortable deceleration and the safe bound (SUMO's setSpeed); a negative speed gives
+        it back to its model."""
+        self._sim._set_speed(self._slot(vehicle_id), float(speed))
+
+    def slow_down(self, vehicle_id: str, speed: float, duration: float) -> None:
+        """Change its speed linearly to ``speed`` over ``duration`` s, then its model drives again
+        (SUMO's slowDown)."""
+        self._sim._slow_down(self._slot(vehicle_id), float(speed), float(duration))
+
+    def set_max_speed(self, vehicle_id: str, speed: float) -> None:
+        """Cap its desired speed at ``speed`` m/s (SUMO's setMaxSpeed); its model drives to it."""
+        self._sim._set_max_speed(self._slot(vehicle_id), float(speed))
+
+    def change_lane(self, vehicle_id: str, lane_index: int, duration: float) -> None:
+        """Move to lane ``lane_index`` (0 = rightmost) of each link when it is safe, and keep to it
+        for ``duration`` s (SUMO's changeLane)."""
+        self._sim._change_lane(self._slot(vehicle_id), int(lane_index), float(duration))
+
+    def remove(self, vehicle_id: str) -> None:
+        """Take the vehicle out of the network now; it has no trip record (counts["removed"])."""
+        self._sim._remove(self._slot(vehicle_id))
 
     def vehicle(self, vehicle_id: str) -> Dict[str, Any]:
         """One vehicle's state by id: lane, position, speed, acceleration, gap, leader, class, platoon, role."""
@@ -238,8 +337,7 @@ class Simulation:
         Further calls return the same result; stepping a closed simulation raises InputError.
         """
         if self._result is None:
-            summary, trips = self._sim.close()
-            self._result = Result(json.loads(summary), trips)
+            self._result = Result(json.loads(self._sim.close()), self._sim._trips)
         return self._result
 
     @property

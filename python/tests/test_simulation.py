@@ -131,17 +131,21 @@ def test_a_signal_switched_from_python_holds_its_phase_then_runs_on():
 def test_detector_counts_step_by_step_add_up_to_the_runs_detector_file(tmp_path):
     sim = platoonsim.Simulation(JUNCTION, out=tmp_path / "o")
     assert sim.detector_ids == ["east_exit"]
-    total, speeds = 0, []
+    crossed, on, covered = 0, 0, 0.0
     while not sim.done:
         sim.step()
         d = sim.detector("east_exit")
-        total += d["vehicles"]
-        if d["vehicles"]:
-            speeds.append(d["mean_speed"])
+        crossed += d["crossed"]
+        on += d["vehicles"]
+        covered += d["occupancy"] / 100.0 * sim.step_length
+        assert d["vehicles"] == len(d["ids"]) and (d["mean_speed"] > 0.0 or d["vehicles"] == 0)
     sim.close()
     rows = (tmp_path / "o/detectors.csv").read_text().splitlines()[1:]
-    assert total == len(rows) > 0
-    # one crossing per step at most here (0.05 s steps): each step's mean is one row's speed
-    assert speeds == pytest.approx([float(r.split(",")[3]) for r in rows])
+    assert crossed == len(rows) > 0
+    # each 5 m vehicle is over the point for about 5 m / its speed: that many steps, that much time
+    speeds = [float(r.split(",")[3]) for r in rows]
+    assert covered == pytest.approx(sum(5.0 / v for v in speeds), rel=0.15)
+    # counted in every step it was over the point for some time: about one step more than it covered
+    assert on == pytest.approx(covered / sim.step_length + len(rows), rel=0.05)
     with pytest.raises(platoonsim.InputError, match="no detector 'x'"):
         platoonsim.Simulation(JUNCTION).detector("x")

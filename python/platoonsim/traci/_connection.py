@@ -80,8 +80,9 @@ class Connection:
         self.arrived: List[str] = []
         self.collisions_last_step = 0
         self._arrived_seen = 0
-        self._cols: Dict[str, object] = {}
+        self._cols: Dict[str, memoryview] = {}
         self._poses = None
+        self._active: Optional[List[str]] = None
         self.subscriptions: Dict[str, Dict[str, tuple]] = {}
         self.closed = False
         self._index_new_slots()
@@ -92,6 +93,13 @@ class Connection:
         if c is None:
             c = self._cols[name] = self.core._column(name)
         return c
+
+    def active_ids(self) -> List[str]:
+        """The ids of the vehicles on lanes now (cached for the step)."""
+        if self._active is None:
+            ids = self.slot_ids
+            self._active = [ids[k] for k in self.core._active_slots()]
+        return self._active
 
     def poses(self):
         if self._poses is None:
@@ -124,6 +132,7 @@ class Connection:
             self.core.step(1)
             self._cols.clear()
             self._poses = None
+            self._active = None
             departed.extend(self._index_new_slots())
             if self.sim.done or self.core.time >= target - 1e-9:
                 break

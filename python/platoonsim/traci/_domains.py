@@ -143,10 +143,7 @@ class VehicleDomain(Domain):
     _default_vars = (tc.VAR_ROAD_ID, tc.VAR_LANEPOSITION)
 
     def _ids(self):
-        c = self._conn
-        active = c.col("active")
-        ids = c.slot_ids
-        return [ids[k] for k in active.nonzero()[0]]
+        return self._conn.active_ids()
 
     def _check(self, vehID: str) -> None:
         self._conn.slot(vehID)
@@ -165,7 +162,7 @@ class VehicleDomain(Domain):
     # -- getters -------------------------------------------------------------------------------
     def getSpeed(self, vehID: str) -> float:
         c = self._conn
-        return float(c.col("speed")[c.slot(vehID)])
+        return c.col("speed")[c.slot(vehID)]
 
     def getAcceleration(self, vehID: str) -> float:
         c = self._conn
