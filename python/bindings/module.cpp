@@ -13,6 +13,7 @@
 #include <string>
 #include <type_traits>
 #include <unordered_map>
+#include <unordered_set>
 #include <vector>
 
 #include "core/diag.hpp"
@@ -22,6 +23,7 @@
 #include "run/classes.hpp"
 #include "run/load.hpp"
 #include "run/observers.hpp"
+#include "net/routing.hpp"
 #include "run/pipeline.hpp"
 
 #include "readouts.hpp"
@@ -90,7 +92,9 @@ class Simulation {
     if (o.out) {
       out_ = std::make_unique<OutputDir>(*o.out);
       if (o.fcd) {
-        fcd_ = std::make_unique<FcdObserver>(out_->open("fcd.xml"), *scenario_, o.fcd_period);
+        fcd_ = std::make_unique<FcdObserver>(
+            out_->open("fcd.xml"), [this](std::int32_t trip, std::size_t) { return session_->demand().name(trip); },
+            o.fcd_period);
         extra.push_back(fcd_.get());
       }
     }
@@ -145,8 +149,68 @@ class Simulation {
   std::string vehicle_id(std::size_t slot) const {
     const std::int32_t trip = engine().vehicles().trip[slot];
     if (trip < 0) return fmt::format("initial.{}", slot);
-    const std::string& id = scenario_->vehicles[static_cast<std::size_t>(trip)].id;
-    return id.empty() ? std::to_string(trip) : id;
+    return session_->demand().name(trip);
+  }
+
+  // A vehicle added now (SUMO's vehicle.add): id (new), route and class indexes, departure
+  // time (s; < 0: now), and how its lane, position and speed are chosen (docs/python.md).
+  void add_vehicle(const std::string& id, std::int32_t route, std::int32_t cls, double depart, int lane_mode,
+                   int lane_index, int pos_mode, double pos, int speed_mode, double speed) {
+    if (id.empty()) throw InputError("add: the vehicle id is empty");
+    if (names_.empty())
+      for (std::size_t k = 0; k < session_->demand().size(); ++k)
+        names_.insert(session_->demand().name(static_cast<std::int32_t>(k)));
+    if (names_.count(id)) throw InputError(fmt::format("add: vehicle '{}' exists already", id));
+    Engine& e = engine();
+    if (route < 0 || static_cast<std::size_t>(route) >= e.routes().size())
+      throw InputError(fmt::format("add '{}': no route {}", id, route));
+    if (cls < 0 || static_cast<std::size_t>(cls) >= e.classes().size())
+      throw InputError(fmt::format("add '{}': no class {}", id, cls));
+    const Route& r = e.routes()[static_cast<std::size_t>(route)];
+    const Link& first = e.network().link(r.links.front());
+    ScenarioVehicle v;
+    v.id = id;
+    v.origin = first.id;
+    v.destination = e.network().link(r.links.back()).id;
+    Departure& d = v.departure;
+    if (depart >= 0.0) check_range("depart", depart, e.time(), 1e9);
+    d.step = depart < 0.0 ? e.context().step : e.context().steps(depart);
+    d.route = RouteId(route);
+    if (lane_mode == 0) {  // a lane index of the first link
+      if (lane_index < 0 || static_cast<std::size_t>(lane_index) >= first.lanes.size())
+        throw InputError(fmt::format("add '{}': departLane {} does not exist on '{}' ({} lanes)", id, lane_index,
+                                     first.id, first.lanes.size()));
+      d.lane = first.lanes[static_cast<std::size_t>(lane_index)];
+    } else {
+      d.lane_choice = static_cast<DepartLane>(lane_mode - 1);
+    }
+    d.pos = static_cast<DepartPos>(pos_mode);
+    d.x = pos;
+    d.speed = static_cast<DepartSpeed>(speed_mode);
+    if (d.speed == DepartSpeed::kGiven) check_range("departSpeed", speed, 0.0, 1000.0);
+    d.v = speed;
+    d.draw_key = 0x9e3779b97f4a7c15ULL ^ static_cast<std::uint64_t>(session_->demand().size());
+    session_->add_vehicle(std::move(v), ClassId(cls));
+    names_.insert(id);
+  }
+
+  // The fastest-route search of the network, made at its first use.
+  const Router& router() const {
+    if (!router_) router_ = std::make_unique<Router>(scenario_->net);
+    return *router_;
+  }
+
+  // A route added now (SUMO's route.add) from link indexes; returns its index.
+  std::int32_t add_route(const std::string& id, const std::vector<std::int32_t>& links) {
+    Route r;
+    r.id = id;
+    for (std::int32_t l : links) {
+      if (l < 0 || static_cast<std::size_t>(l) >= engine().network().links.size())
+        throw InputError(fmt::format("route '{}': no link {}", id, l));
+      r.links.push_back(LinkId(l));
+    }
+    if (r.links.empty()) throw InputError(fmt::format("route '{}' has no edges", id));
+    return engine().add_route(std::move(r)).value;
   }
 
   // The slot of a vehicle by id; -1 if it has not been inserted.
@@ -175,6 +239,8 @@ class Simulation {
   std::unique_ptr<RunSession> session_;
   std::optional<RunResult> result_;
   std::unordered_map<std::string, std::int64_t> slots_;
+  std::unordered_set<std::string> names_;
+  mutable std::unique_ptr<Router> router_;  // every vehicle id of the demand (made at the first add)
   std::size_t indexed_ = 0;
 };
 
@@ -332,6 +398,8 @@ PYBIND11_MODULE(_core, m) {
         return s.vehicle_id(slot);
       })
       .def("slot_of", &Simulation::slot_of)
+      .def("_add_vehicle", &Simulation::add_vehicle)
+      .def("_add_route", &Simulation::add_route)
       .def("_active_slots",
            [](const Simulation& s) {
              // the slots of the vehicles on lanes now, lane by lane, front first
@@ -497,6 +565,38 @@ PYBIND11_MODULE(_core, m) {
       .def("_change_lane",
            [](Simulation& s, std::int32_t k, int lane, double d) { s.engine().change_lane(VehicleId(k), lane, d); })
       .def("_remove", [](Simulation& s, std::int32_t k) { s.engine().remove_vehicle(VehicleId(k)); })
+      .def("_set_route",
+           [](Simulation& s, std::int32_t k, std::int32_t r) { s.engine().set_route(VehicleId(k), RouteId(r)); })
+      .def("_set_class",
+           [](Simulation& s, std::int32_t k, std::int32_t c) { s.engine().set_class(VehicleId(k), ClassId(c)); })
+      .def("_platoon_leave",
+           [](Simulation& s, std::int32_t k, double hold) { s.engine().platoon_leave(VehicleId(k), hold); })
+      .def("_platoon_join", [](Simulation& s, std::int32_t k) { s.engine().platoon_join(VehicleId(k)); })
+      .def("_platoons",
+           [](const Simulation& s) {
+             // the platoons with members now: (id, member slots front first)
+             const Engine& e = s.engine();
+             py::list rows;
+             for (std::size_t p = 0; p < e.platoons().size(); ++p) {
+               const auto& m = e.platoons()[p].members;
+               if (m.empty()) continue;
+               std::vector<std::int32_t> slots;
+               for (VehicleId i : m) slots.push_back(i.value);
+               rows.append(py::make_tuple(p, slots));
+             }
+             return rows;
+           })
+      .def("_shortest_links",
+           [](const Simulation& s, std::int32_t from, std::int32_t to) {
+             // the fastest link sequence from the start of `from` to the end of `to` (empty: none)
+             const Network& net = s.engine().network();
+             if (from < 0 || to < 0 || static_cast<std::size_t>(from) >= net.links.size() ||
+                 static_cast<std::size_t>(to) >= net.links.size())
+               throw InputError("no such link");
+             std::vector<std::int32_t> out;
+             for (LinkId l : s.router().shortest(LinkId(from), LinkId(to)).links) out.push_back(l.value);
+             return out;
+           })
       .def("_signal", [](const Simulation& s, std::size_t k) {
         const SignalState& st = s.engine().signals();
         if (k >= st.phase.size()) throw InputError(fmt::format("no signal {}", k));

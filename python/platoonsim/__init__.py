@@ -21,7 +21,7 @@ from typing import TYPE_CHECKING, Any, Callable, Dict, List, Optional
 if TYPE_CHECKING:
     import numpy as np
 
-from . import _core
+from . import _core, _depart
 from ._core import InputError, InvariantViolation
 
 __all__ = ["Simulation", "Vehicles", "Result", "InputError", "InvariantViolation", "ROLES", "COLUMNS"]
@@ -299,6 +299,80 @@ class Simulation:
         """Move to lane ``lane_index`` (0 = rightmost) of each link when it is safe, and keep to it
         for ``duration`` s (SUMO's changeLane)."""
         self._sim._change_lane(self._slot(vehicle_id), int(lane_index), float(duration))
+
+    def add_vehicle(self, vehicle_id: str, route: str, vehicle_class: str, *, depart: Optional[float] = None,
+                    lane: "str | int" = "best", position: "str | float" = "base", speed: "str | float" = "max") -> None:
+        """Add a vehicle of class ``vehicle_class`` on route ``route`` (an id of route_ids) that
+        enters at ``depart`` s (default: now), or later while its entry is occupied, as a demand
+        vehicle does; ``lane``, ``position`` and ``speed`` take SUMO's departLane, departPos and
+        departSpeed values (docs/sumo.md, "Departures"). Its trip is in the result."""
+        routes, classes = self._sim.route_ids, self._sim.class_names
+        if route not in routes:
+            raise InputError(f"add_vehicle '{vehicle_id}': no route '{route}'")
+        if vehicle_class not in classes:
+            raise InputError(f"add_vehicle '{vehicle_id}': no class '{vehicle_class}'; the classes are "
+                             + ", ".join(classes))
+        self._sim._add_vehicle(str(vehicle_id), routes.index(route), classes.index(vehicle_class),
+                               -1.0 if depart is None else float(depart), *_depart.lane(lane),
+                               *_depart.position(position), *_depart.speed(speed))
+
+    def add_route(self, route_id: str, links: List[str]) -> None:
+        """A route over ``links`` (ids of link_ids, not junction-internal ones) for add_vehicle."""
+        if route_id in self._sim.route_ids:
+            raise InputError(f"add_route: route '{route_id}' exists already")
+        ids = self._sim.link_ids
+        missing = [l for l in links if l not in ids]
+        if missing:
+            raise InputError(f"add_route '{route_id}': no link '{missing[0]}'")
+        self._sim._add_route(str(route_id), [ids.index(l) for l in links])
+
+    @property
+    def route_ids(self) -> List[str]:
+        return self._sim.route_ids
+
+    def set_route(self, vehicle_id: str, links: List[str]) -> None:
+        """Give the vehicle a new route over ``links`` (link ids), the first being the link it is
+        on (SUMO's setRoute). Not inside a junction, nor with stops ahead."""
+        k = self._slot(vehicle_id)
+        ids = self._sim.link_ids
+        missing = [l for l in links if l not in ids]
+        if missing or not links:
+            raise InputError(f"set_route '{vehicle_id}': " + (f"no link '{missing[0]}'" if missing else "no links"))
+        name = f"!{vehicle_id}#{len(self._sim.route_ids)}"
+        self._sim._set_route(k, self._sim._add_route(name, [ids.index(l) for l in links]))
+
+    def change_target(self, vehicle_id: str, link: str) -> None:
+        """Route the vehicle by the fastest way from the link it is on to ``link`` (SUMO's changeTarget)."""
+        k = self._slot(vehicle_id)
+        ids = self._sim.link_ids
+        if link not in ids:
+            raise InputError(f"change_target '{vehicle_id}': no link '{link}'")
+        here = self._sim._lane_table[int(self._sim._column("lane")[k])][0]
+        path = self._sim._shortest_links(here, ids.index(link))
+        if not path:
+            raise InputError(f"change_target '{vehicle_id}': '{link}' cannot be reached from '{ids[here]}'")
+        self.set_route(vehicle_id, [ids[l] for l in path])
+
+    def set_class(self, vehicle_id: str, vehicle_class: str) -> None:
+        """Change the vehicle's class (its model, length and platoon role) from the next step (SUMO's setType)."""
+        classes = self._sim.class_names
+        if vehicle_class not in classes:
+            raise InputError(f"set_class '{vehicle_id}': no class '{vehicle_class}'; the classes are "
+                             + ", ".join(classes))
+        self._sim._set_class(self._slot(vehicle_id), classes.index(vehicle_class))
+
+    def platoon_leave(self, vehicle_id: str, hold: float = 0.0) -> None:
+        """The vehicle leaves its platoon now (those behind it form their own) and starts no join
+        for ``hold`` s (docs/platoons.md)."""
+        self._sim._platoon_leave(self._slot(vehicle_id), float(hold))
+
+    def platoon_join(self, vehicle_id: str) -> None:
+        """End a hold of platoon_leave: the vehicle joins the platoon ahead when the join rules allow."""
+        self._sim._platoon_join(self._slot(vehicle_id))
+
+    def platoons(self) -> Dict[int, List[str]]:
+        """The platoons with members now: platoon id -> member ids, the leader first."""
+        return {p: [self._sim.vehicle_id(k) for k in slots] for p, slots in self._sim._platoons()}
 
     def remove(self, vehicle_id: str) -> None:
         """Take the vehicle out of the network now; it has no trip record (counts["removed"])."""

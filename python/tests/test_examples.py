@@ -35,3 +35,19 @@ def test_speed_and_gap_records_one_trip_and_plots_it(tmp_path):
     assert all(x > 0.0 for x in g) and any(math.isinf(x) for x in g) and any(math.isfinite(x) for x in g)
     # the line it prints every 10 s of its trip
     assert f"wrote {png}" in run.stdout and run.stdout.count("speed") >= len(t) * dt // 10
+
+
+def test_max_pressure_beats_the_fixed_time_programs_on_the_grid(tmp_path):
+    # Varaiya's max-pressure rule serves the movements with the longest queues; on this grid at
+    # this demand it must deliver every trip and cut the mean duration of the fixed-time plans
+    run = subprocess.run([sys.executable, str(EXAMPLES / "max_pressure/max_pressure.py"), "--out", str(tmp_path)],
+                         capture_output=True, text=True, env=os.environ)
+    assert run.returncode == 0, run.stderr
+    mod = importlib.util.module_from_spec(
+        spec := importlib.util.spec_from_file_location("mp", EXAMPLES / "max_pressure/max_pressure.py"))
+    spec.loader.exec_module(mod)
+    n_fixed, fixed = mod.mean_duration(tmp_path / "tripinfo_fixed.xml")
+    n_mp, mp = mod.mean_duration(tmp_path / "tripinfo_max_pressure.xml")
+    assert n_fixed == n_mp == 1126
+    assert mp < 0.9 * fixed, (mp, fixed)
+    assert "max pressure switched" in run.stdout

@@ -149,3 +149,22 @@ def test_detector_counts_step_by_step_add_up_to_the_runs_detector_file(tmp_path)
     assert on == pytest.approx(covered / sim.step_length + len(rows), rel=0.05)
     with pytest.raises(platoonsim.InputError, match="no detector 'x'"):
         platoonsim.Simulation(JUNCTION).detector("x")
+
+
+def test_platoon_requests_from_python():
+    # the arterial with every vehicle CACC and platoons on: a follower told to leave is in no
+    # platoon with its former leader while the hold lasts
+    with platoonsim.Simulation("arterial", share=100, equipped="cacc", platoons=True, end=400) as sim:
+        sim.run(until=300)
+        platoons = {p: m for p, m in sim.platoons().items() if len(m) >= 3}
+        assert platoons, "no platoon of three on the arterial at 300 s"
+        members = next(iter(platoons.values()))
+        sim.platoon_leave(members[1], hold=60)
+        after = sim.platoons()
+        assert all(not (members[0] in m and members[1] in m) for m in after.values())
+        assert any(m[0] == members[1] for m in after.values())  # it heads itself (and those behind)
+        sim.step(20)
+        assert sim.vehicle(members[1])["role"] in ("standalone", "leaving")
+        sim.platoon_join(members[1])
+        with pytest.raises(platoonsim.InputError, match="no vehicle"):
+            sim.platoon_leave("nobody")

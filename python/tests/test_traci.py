@@ -181,3 +181,38 @@ def test_net_and_route_files_without_a_configuration(tmp_path):
     finally:
         traci.close()
     assert len(trips(tmp_path / "t.xml")) > 20
+
+
+def test_added_vehicles_enter_route_and_arrive_with_trip_records(tmp_path):
+    out = tmp_path / "t.xml"
+    traci.start(["sumo", "-c", CFG, "--tripinfo-output", str(out)], label="add")
+    try:
+        traci.route.add("SN", ["S2C", "C2N"])
+        traci.vehicle.add("late", "SN", "car", depart=20, departSpeed="max")
+        traci.vehicle.add("now", "SN", "car", departPos=100)
+        with pytest.raises(traci.TraCIException, match="exists already"):
+            traci.vehicle.add("now", "SN", "car")
+        with pytest.raises(traci.TraCIException, match="Invalid type"):
+            traci.vehicle.add("x", "SN", "DEFAULT_VEHTYPE")
+        with pytest.raises(traci.TraCIException, match="arrivalPos"):
+            traci.vehicle.add("y", "SN", "car", arrivalPos="50")
+        traci.simulationStep()
+        assert "now" in traci.simulation.getDepartedIDList()
+        assert traci.vehicle.getLanePosition("now") >= 100.0 and traci.vehicle.getRouteID("now") == "SN"
+        traci.simulationStep(21.0)
+        assert "late" in traci.vehicle.getIDList()
+        # a west-east vehicle turned north by a new target, one made a longer type
+        v = next(i for i in traci.vehicle.getIDList() if i.startswith("WE") and traci.vehicle.getRoadID(i) == "W2C")
+        traci.vehicle.changeTarget(v, "C2N")
+        assert traci.vehicle.getRoute(v) == ("W2C", "C2N")
+        with pytest.raises(traci.TraCIException, match="cannot be reached|not on"):
+            traci.vehicle.setRoute(v, ["E2C", "C2W"])
+        with pytest.raises(traci.TraCIException, match="Vehicle type 'bus'|no class 'bus'"):
+            traci.vehicle.setType(v, "bus")
+        while traci.simulation.getMinExpectedNumber() > 0:
+            traci.simulationStep()
+    finally:
+        traci.close()
+    got = {t.get("id"): t for t in ET.parse(out).getroot().iter("tripinfo")}
+    assert len(got) == 810 and got["late"].get("arrivalLane") == "C2N_0" and float(got["late"].get("depart")) >= 20
+    assert got[v].get("arrivalLane") == "C2N_0"

@@ -12,7 +12,7 @@ void TripObserver::finish(const Engine& e, RunResult& r) {
   auto seconds = [&](Step s) { return std::round(static_cast<double>(s) * dt * 1e6) / 1e6; };
   for (const VehicleId i : e.arrivals()) {
     const std::size_t n = i.index();
-    const ScenarioVehicle& v = s_.vehicles[static_cast<std::size_t>(vt.trip[n])];
+    const ScenarioVehicle& v = demand_[vt.trip[n]];
     TripRecord t;
     t.trip = vt.trip[n];
     t.name = v.id;
@@ -34,7 +34,7 @@ void TripObserver::finish(const Engine& e, RunResult& r) {
     t.depart_speed = vt.depart_speed[n];
     t.arrival_pos = vt.arrive_pos[n];
     t.arrival_speed = vt.arrive_speed[n];
-    t.equipped = equipped_[static_cast<std::size_t>(t.trip)] != 0;
+    t.equipped = demand_.equipped(t.trip);
     t.speed_factor = vt.speed_factor[n];
     t.stop_time = vt.stop_time[n];
     r.trips.push_back(std::move(t));
@@ -44,9 +44,7 @@ void TripObserver::finish(const Engine& e, RunResult& r) {
   auto name = [&](VehicleId i) {
     if (!i.valid()) return std::string();
     const std::int32_t trip = vt.trip[i.index()];
-    if (trip < 0) return std::to_string(i.value);
-    const std::string& id = s_.vehicles[static_cast<std::size_t>(trip)].id;
-    return id.empty() ? std::to_string(trip) : id;
+    return trip < 0 ? std::to_string(i.value) : demand_.name(trip);
   };
   for (const CollisionEvent& c : e.collision_events())
     r.collision_records.push_back({c.t, name(c.vehicle), name(c.leader), net.lane(c.lane).id,
@@ -131,18 +129,12 @@ void PlatoonObserver::finish(const Engine& e, RunResult& r) {
   r.platoon_sizes = std::move(sizes_);
 }
 
-namespace {
+FcdObserver::FcdObserver(std::ostream& os, const Scenario& s, double every)
+    : writer_(os, [&s](std::int32_t trip, std::size_t) {
+        const ScenarioVehicle& v = s.vehicles[static_cast<std::size_t>(trip)];
+        return v.id.empty() ? std::to_string(trip) : v.id;
+      }, every) {}
 
-std::vector<std::string> vehicle_names(const Scenario& s) {
-  std::vector<std::string> names;
-  names.reserve(s.vehicles.size());
-  for (const ScenarioVehicle& v : s.vehicles)
-    names.push_back(v.id.empty() ? std::to_string(v.departure.trip) : v.id);
-  return names;
-}
-
-}  // namespace
-
-FcdObserver::FcdObserver(std::ostream& os, const Scenario& s, double every) : writer_(os, vehicle_names(s), every) {}
+FcdObserver::FcdObserver(std::ostream& os, FcdWriter::NameOf name, double every) : writer_(os, std::move(name), every) {}
 
 }  // namespace psim

@@ -8,21 +8,21 @@
 #include <vector>
 
 #include "io/sumo/fcd_writer.hpp"
+#include "run/demand.hpp"
 #include "run/observer.hpp"
 #include "run/scenario.hpp"
 
 namespace psim {
 
-// The record of every arrived vehicle, with its scenario's origin, destination and id, and
-// whether it was equipped (run/classes.hpp).
+// The record of every arrived vehicle, with its origin, destination and id, and whether it
+// was equipped (run/classes.hpp), from the run's demand.
 class TripObserver : public Observer {
  public:
-  TripObserver(const Scenario& s, std::vector<char> equipped) : s_(s), equipped_(std::move(equipped)) {}
+  explicit TripObserver(const RunDemand& demand) : demand_(demand) {}
   void finish(const Engine& e, RunResult& r) override;
 
  private:
-  const Scenario& s_;
-  std::vector<char> equipped_;  // per trip
+  const RunDemand& demand_;
 };
 
 // The counts of the run: vehicles inserted, arrived, waiting; detector crossings; vehicles per
@@ -66,6 +66,8 @@ class PlatoonObserver : public Observer {
 class FcdObserver : public Observer {
  public:
   FcdObserver(std::ostream& os, const Scenario& s, double every);
+  // Names vehicles as `name` says (a run whose demand grows while it goes).
+  FcdObserver(std::ostream& os, FcdWriter::NameOf name, double every);
   void after_step(const Engine& e) override { writer_.record(e); }
   void finish(const Engine&, RunResult&) override { writer_.finish(); }
 

@@ -39,7 +39,7 @@ SimConfig run_config(const Scenario& s, const RunOptions& opt) {
 }  // namespace
 
 RunSession::RunSession(const Scenario& s, const RunOptions& opt, const std::vector<Observer*>& extra)
-    : s_(s), opt_(opt), engine_(s.net, s.classes, run_config(s, opt)) {
+    : s_(s), opt_(opt), engine_(s.net, s.classes, run_config(s, opt)), demand_(s, {}) {
   // The routes, the initial vehicles and the demand with its classes.
   for (std::size_t r = 0; r < s.routes.size(); ++r) engine_.add_route(s.routes[r], s.plans[r]);
   for (const InitialVehicle& v : s.initial) engine_.add_vehicle(v.cls, v.lane, v.x, v.v, v.route);
@@ -51,11 +51,12 @@ RunSession::RunSession(const Scenario& s, const RunOptions& opt, const std::vect
     equipped[k] = classes[k].equipped ? 1 : 0;
     engine_.schedule(d);
   }
+  demand_ = RunDemand(s, std::move(equipped));
 
   // The observers: counts and trips always, the time-space record and platoon statistics
   // when there are any, then the caller's.
   own_.push_back(std::make_unique<CountObserver>());
-  own_.push_back(std::make_unique<TripObserver>(s, std::move(equipped)));
+  own_.push_back(std::make_unique<TripObserver>(demand_));
   if (opt.record_path && !s.path.lane_offset.empty()) own_.push_back(std::make_unique<TimeSpaceObserver>(s.path));
   if (engine_.config().platoons.enabled) own_.push_back(std::make_unique<PlatoonObserver>(engine_));
   for (auto& o : own_) observers_.push_back(o.get());
@@ -88,14 +89,23 @@ RunResult RunSession::finish() {
   engine_.check_final_state();
   RunResult res;
   res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-  if (!s_.vehicles.empty()) check_conservation(engine_, s_.vehicles.size());
+  if (demand_.size() > 0) check_conservation(engine_, demand_.size());
 
   res.scenario = s_.name;
   res.equipped_class = opt_.equipment.text.empty() ? s_.equipped_text : opt_.equipment.text;
   res.share = s_.mixes.empty() ? 0.0 : apply(s_.mixes.front(), opt_.equipment).share;
-  res.demand = s_.vehicles.size();
+  res.demand = demand_.size();
   for (Observer* o : observers_) o->finish(engine_, res);
   return res;
+}
+
+std::int32_t RunSession::add_vehicle(ScenarioVehicle v, ClassId cls) {
+  if (!cls.valid() || cls.index() >= engine_.classes().size()) throw InputError("add_vehicle: unknown class");
+  Departure& d = v.departure;
+  d.cls = cls;
+  d.trip = static_cast<std::int32_t>(demand_.size());
+  engine_.schedule(d);  // checks the route, the lane and the step
+  return demand_.add(std::move(v), engine_.classes()[cls].equipped);
 }
 
 RunResult run_scenario(const Scenario& s, const RunOptions& opt, const std::vector<Observer*>& extra) {

@@ -10,6 +10,7 @@
 
 #include "io/results/run_result.hpp"
 #include "run/classes.hpp"
+#include "run/demand.hpp"
 #include "run/observer.hpp"
 #include "run/scenario.hpp"
 
@@ -43,6 +44,11 @@ class RunSession {
   // The final checks and the observers' records; once, after the last step.
   RunResult finish();
 
+  // A vehicle added now (from Python or TraCI): it is scheduled as a demand vehicle of class
+  // `cls` and gets the next trip index, which it returns. Throws InputError.
+  std::int32_t add_vehicle(ScenarioVehicle v, ClassId cls);
+  const RunDemand& demand() const { return demand_; }
+
   Engine& engine() { return engine_; }
   const Engine& engine() const { return engine_; }
   const Scenario& scenario() const { return s_; }
@@ -52,6 +58,7 @@ class RunSession {
   const Scenario& s_;
   RunOptions opt_;
   Engine engine_;
+  RunDemand demand_;
   std::vector<std::unique_ptr<Observer>> own_;
   std::vector<Observer*> observers_;
   Step last_ = 0;

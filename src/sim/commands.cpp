@@ -9,7 +9,9 @@
 //   set_max_speed           a cap on the vehicle's desired speed, which the model then drives;
 //   change_lane             the vehicle moves to a lane index of each link when it is safe, as a
 //                           mandatory change, and keeps to it while the request holds;
-//   remove_vehicle          it leaves the network now, without a trip record.
+//   remove_vehicle          it leaves the network now, without a trip record;
+//   set_route, set_class    a new route from where it is, a new class (model, length, platoon);
+//   platoon_leave / _join   it leaves its platoon and holds off joining, or may join again.
 // Phase 5b (apply_speed_commands) runs after the kernels, on the commanded vehicles only.
 #include <algorithm>
 #include <cmath>
@@ -19,6 +21,7 @@
 #include "sim/engine.hpp"
 #include "sim/phases.hpp"
 #include "sim/platoon_steps.hpp"
+#include "sim/road.hpp"
 
 namespace psim {
 
@@ -161,6 +164,66 @@ void Engine::remove_vehicle(VehicleId i) {
   drop(d.stopping);
   drop(d.commanded);
   d.removed.push_back(i);
+}
+
+void Engine::set_route(VehicleId i, RouteId r) {
+  check_in_network(data_, i, "set_route");
+  VehicleTable& veh = data_.veh;
+  const std::size_t n = i.index();
+  if (!r.valid() || r.index() >= model_.routes.size()) throw InputError(fmt::format("set_route: no route {}", r.value));
+  if (!veh.active[n]) throw InputError(fmt::format("set_route: vehicle slot {} is teleporting", i.value));
+  const Lane& lane = model_.net.lane(veh.lane[n]);
+  const Link& link = model_.net.link(lane.link);
+  const Route& route = model_.routes[r.index()];
+  if (link.internal)
+    throw InputError(fmt::format("set_route: vehicle slot {} is inside junction '{}'; a route starts on a link",
+                                 i.value, link.id));
+  if (route.links.front() != lane.link)
+    throw InputError(fmt::format("set_route: route '{}' starts on '{}', not on '{}' where the vehicle is", route.id,
+                                 model_.net.link(route.links.front()).id, link.id));
+  if (veh.next_stop[n] >= 0) throw InputError(fmt::format("set_route: vehicle slot {} has stops ahead", i.value));
+  veh.route[n] = r;
+  veh.route_pos[n] = 0;
+  veh.wall[n] = wall_on(model_, veh, i, veh.lane[n]);
+  veh.next_lane_change_check[n] = std::min(veh.next_lane_change_check[n], data_.ctx.step);
+}
+
+void Engine::set_class(VehicleId i, ClassId c) {
+  check_in_network(data_, i, "set_class");
+  if (!c.valid() || c.index() >= model_.classes.size()) throw InputError(fmt::format("set_class: no class {}", c.value));
+  SimData& d = data_;
+  VehicleTable& veh = d.veh;
+  const std::size_t n = i.index();
+  if (!veh.active[n]) throw InputError(fmt::format("set_class: vehicle slot {} is teleporting", i.value));
+  // a longer body needs that much room to the vehicle behind on its lane
+  const double grow = model_.classes[c].length - veh.length[n];
+  const auto& order = d.lanes.order[veh.lane[n].index()];
+  const auto it = std::find(order.begin(), order.end(), i);
+  if (grow > 0.0 && it + 1 != order.end() && veh.gap[(it + 1)->index()] < grow)
+    throw InputError(fmt::format("set_class: no room behind vehicle slot {} for a body {} m longer", i.value, grow));
+  if (model_.cfg.platoons.enabled) leave_platoon(d.ctx, veh, d.platoons, i, "class");
+  veh.cls[n] = c;
+  veh.length[n] = model_.classes[c].length;
+  if (model_.cfg.platoons.enabled && model_.classes[c].cooperative) lead_own_platoon(model_, d.ctx, veh, d.platoons, i);
+}
+
+void Engine::platoon_leave(VehicleId i, double hold) {
+  check_in_network(data_, i, "platoon_leave");
+  const std::size_t n = i.index();
+  if (!model_.cfg.platoons.enabled || data_.veh.plat_id[n] < 0)
+    throw InputError(fmt::format("platoon_leave: vehicle slot {} is in no platoon (platoon management is {}; "
+                                 "only cooperative classes form platoons)",
+                                 i.value, model_.cfg.platoons.enabled ? "on" : "off"));
+  const Step until = data_.ctx.step + duration_steps(data_.ctx, hold, "platoon_leave");
+  split_off(data_.ctx, data_.veh, data_.platoons, i, "command");
+  data_.veh.plat_hold[n] = until;
+}
+
+void Engine::platoon_join(VehicleId i) {
+  check_in_network(data_, i, "platoon_join");
+  if (!model_.cfg.platoons.enabled || data_.veh.plat_id[i.index()] < 0)
+    throw InputError(fmt::format("platoon_join: vehicle slot {} cannot be in a platoon", i.value));
+  data_.veh.plat_hold[i.index()] = data_.ctx.step;
 }
 
 }  // namespace psim

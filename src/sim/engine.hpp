@@ -42,6 +42,17 @@ class Engine {
   void set_max_speed(VehicleId i, double v);
   void change_lane(VehicleId i, int lane_index, double duration);
   void remove_vehicle(VehicleId i);
+  // A new route from the link it is on (SUMO's setRoute: the route's first link is the
+  // vehicle's current one; not on a junction lane, not with stops ahead).
+  void set_route(VehicleId i, RouteId r);
+  // A new class (SUMO's setType): its model, length and platoon role from the next step; a
+  // longer vehicle needs the room behind it.
+  void set_class(VehicleId i, ClassId c);
+  // Platoon requests (docs/platoons.md): i leaves its platoon now and starts no join for
+  // `hold` s; platoon_join ends such a hold (it joins the platoon ahead when the join rules
+  // allow, as any standalone CACC vehicle does).
+  void platoon_leave(VehicleId i, double hold);
+  void platoon_join(VehicleId i);
 
   void step();             // one step of the phase list (step.cpp)
   void run(Step n);        // n steps, then the invariant check on the final state

@@ -14,6 +14,10 @@ void check_platoons(const SimModel& m, const VehicleTable& veh, const PlatoonDat
 // Vehicle i leaves its platoon (a teleport): the vehicles behind it form a platoon of their
 // own, and i is in none, standalone, until it re-enters (lead_own_platoon).
 void leave_platoon(const StepContext& ctx, VehicleTable& veh, PlatoonData& platoons, VehicleId i, const char* cause);
+// Vehicle i, in the network, leaves its platoon on request (a command): the vehicles ahead go
+// on as they are, those behind form a platoon of their own, and i is alone, "leaving", in a
+// platoon of one.
+void split_off(const StepContext& ctx, VehicleTable& veh, PlatoonData& platoons, VehicleId i, const char* cause);
 void platoon_crossing(const SimModel& m, const StepContext& ctx, const VehicleTable& veh, PlatoonData& platoons,
                       VehicleId i, const Connection& c);
 

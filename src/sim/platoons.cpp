@@ -76,13 +76,21 @@ void record_leader_info(const SimModel& m, const StepContext& ctx, VehicleTable&
 
 }  // namespace
 
-void leave_platoon(const StepContext& ctx, VehicleTable& veh, PlatoonData& pd, VehicleId i, const char* cause) {
+void split_off(const StepContext& ctx, VehicleTable& veh, PlatoonData& pd, VehicleId i, const char* cause) {
   const std::size_t n = i.index();
   if (veh.plat_id[n] < 0) return;
   if (pd.platoons[static_cast<std::size_t>(veh.plat_id[n])].members.front() != i)
     split_platoon(ctx, veh, pd, i, cause);  // i now heads the vehicles behind it
   const auto& members = pd.platoons[static_cast<std::size_t>(veh.plat_id[n])].members;
   if (members.size() > 1) split_platoon(ctx, veh, pd, members[1], cause);  // they go on without it
+  veh.plat_state[n] = PlatoonState::kLeaving;
+  veh.plat_since[n] = ctx.step;
+}
+
+void leave_platoon(const StepContext& ctx, VehicleTable& veh, PlatoonData& pd, VehicleId i, const char* cause) {
+  const std::size_t n = i.index();
+  if (veh.plat_id[n] < 0) return;
+  split_off(ctx, veh, pd, i, cause);
   pd.platoons[static_cast<std::size_t>(veh.plat_id[n])].members.clear();  // and it is in none
   veh.plat_id[n] = -1;
   veh.plat_state[n] = PlatoonState::kStandalone;
@@ -142,7 +150,7 @@ void platoon_step(const Road& road, VehicleTable& veh, PlatoonData& pd, VehicleI
       set_state(PlatoonState::kStandalone);
       [[fallthrough]];
     case PlatoonState::kStandalone:
-      if (mine.members.front() == i && joinable() == nullptr) {
+      if (mine.members.front() == i && veh.plat_hold[n] <= ctx.step && joinable() == nullptr) {
         set_state(PlatoonState::kJoining);
         veh.plat_target[n] = j;
       }

@@ -86,6 +86,7 @@ struct VehicleTable {
   std::vector<std::int32_t> plat_id;      // its platoon; -1: not cooperative (or platoons off)
   std::vector<Step> plat_since;           // step of the last state change
   std::vector<VehicleId> plat_target;     // joining: the vehicle closed in on
+  std::vector<Step> plat_hold;            // it starts no join before this step (a leave command)
   // Leader information (what a platoon leader broadcast, read by its followers info_delay
   // later): a ring of `info_ring` slots per vehicle, vehicle n at [n * info_ring, (n + 1) * info_ring).
   std::size_t info_ring = 1;
@@ -152,6 +153,7 @@ struct VehicleTable {
     plat_id.push_back(-1);
     plat_since.push_back(now);
     plat_target.push_back(VehicleId());
+    plat_hold.push_back(0);
     max_speed.push_back(kInf);
     cmd_speed.push_back(std::numeric_limits<double>::quiet_NaN());
     cmd_from.push_back(0.0);

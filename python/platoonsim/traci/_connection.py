@@ -94,6 +94,14 @@ class Connection:
             c = self._cols[name] = self.core._column(name)
         return c
 
+    def route_id(self, r: int) -> str:
+        """Route r's id (routes added by commands since the last look included)."""
+        if r >= len(self.route_ids):
+            self.route_ids[:] = self.core.route_ids
+            self.route_index.clear()
+            self.route_index.update({name: k for k, name in enumerate(self.route_ids)})
+        return self.route_ids[r]
+
     def active_ids(self) -> List[str]:
         """The ids of the vehicles on lanes now (cached for the step)."""
         if self._active is None:

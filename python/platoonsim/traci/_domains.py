@@ -6,7 +6,7 @@ from __future__ import annotations
 import math
 from typing import Callable, Dict, Optional, Tuple
 
-from .. import InputError
+from .. import InputError, _depart
 from . import constants as tc
 from ._connection import Connection, FatalTraCIError, NotSupported, TraCIException
 
@@ -205,7 +205,7 @@ class VehicleDomain(Domain):
 
     def getRouteID(self, vehID: str) -> str:
         r = self._route(vehID)
-        return self._conn.route_ids[r] if r >= 0 else ""
+        return self._conn.route_id(r) if r >= 0 else ""
 
     def getRoute(self, vehID: str):
         c = self._conn
@@ -290,10 +290,87 @@ class VehicleDomain(Domain):
         c = self._conn
         self._command(c.core._change_lane, c.slot(vehID), int(laneIndex), float(duration))
 
+    def add(self, vehID: str, routeID: str, typeID: str = "DEFAULT_VEHTYPE", depart="now", departLane="first",
+            departPos="base", departSpeed="0", arrivalLane="current", arrivalPos="max", arrivalSpeed="current",
+            fromTaz="", toTaz="", line="", personCapacity=0, personNumber=0) -> None:
+        """Add a vehicle (it enters at ``depart``, or later while its entry is occupied). The
+        arrival, TAZ, line and person arguments are not supported beyond their defaults."""
+        c = self._conn
+        extra = {"arrivalLane": (arrivalLane, "current"), "arrivalPos": (arrivalPos, "max"),
+                 "arrivalSpeed": (arrivalSpeed, "current"), "fromTaz": (fromTaz, ""), "toTaz": (toTaz, ""),
+                 "line": (line, ""), "personCapacity": (personCapacity, 0), "personNumber": (personNumber, 0)}
+        for name, (value, default) in extra.items():
+            if value != default:
+                raise NotSupported(f"traci.vehicle.add: {name}={value!r} is not supported")
+        r = c.route_index.get(routeID)
+        if r is None:
+            raise TraCIException(f"Invalid route '{routeID}' for vehicle '{vehID}'")
+        k = c.class_index.get(typeID)
+        if k is None:
+            raise TraCIException(f"Invalid type '{typeID}' for vehicle '{vehID}'; the types are "
+                                 + ", ".join(row[0] for row in c.classes))
+        when = -1.0 if str(depart) in ("now", "triggered") or depart is None else float(depart)
+        if str(depart) == "triggered":
+            raise NotSupported("traci.vehicle.add: depart='triggered' is not supported")
+        try:
+            c.core._add_vehicle(str(vehID), r, k, when, *_depart.lane(departLane), *_depart.position(departPos),
+                                *_depart.speed(departSpeed))
+        except InputError as e:
+            raise TraCIException(str(e)) from None
+
+    def _api(self):
+        return self._conn.sim
+
+    def setRoute(self, vehID: str, edgeList) -> None:
+        """A new route; its first edge is the one the vehicle is on."""
+        self._conn.slot(vehID)
+        edges = [edgeList] if isinstance(edgeList, str) else list(edgeList)
+        self._command(self._api().set_route, vehID, edges)
+
+    def setRouteID(self, vehID: str, routeID: str) -> None:
+        c = self._conn
+        k = c.route_index.get(routeID)
+        if k is None:
+            raise TraCIException(f"Route '{routeID}' is not known")
+        self.setRoute(vehID, [c.link_ids[l] for l in c.core._route_links(k)])
+
+    def changeTarget(self, vehID: str, edgeID: str) -> None:
+        """The fastest route from the edge it is on to ``edgeID``."""
+        self._conn.slot(vehID)
+        self._command(self._api().change_target, vehID, edgeID)
+
+    def setType(self, vehID: str, typeID: str) -> None:
+        """A new vehicle type (platoonsim class): model, length and platoon role from the next step."""
+        self._conn.slot(vehID)
+        self._command(self._api().set_class, vehID, typeID)
+
     def remove(self, vehID: str, reason: int = tc.REMOVE_VAPORIZED) -> None:
         c = self._conn
         self._command(c.core._remove, c.slot(vehID))
         c.subscriptions.get("vehicle", {}).pop(vehID, None)
+
+
+class Phase:
+    """One phase of a signal program (SUMO's traci.trafficlight.Phase)."""
+
+    def __init__(self, duration: float, state: str, minDur: float = -1.0, maxDur: float = -1.0) -> None:
+        self.duration, self.state, self.minDur, self.maxDur = duration, state, minDur, maxDur
+
+    def __repr__(self) -> str:
+        return f"Phase(duration={self.duration}, state='{self.state}', minDur={self.minDur}, maxDur={self.maxDur})"
+
+
+class Logic:
+    """A signal program (SUMO's traci.trafficlight.Logic): type 0 static, 3 actuated."""
+
+    def __init__(self, programID: str, type: int, currentPhaseIndex: int, phases=()) -> None:
+        self.programID, self.type, self.currentPhaseIndex, self.phases = programID, type, currentPhaseIndex, list(phases)
+
+    def getPhases(self):
+        return self.phases
+
+    def __repr__(self) -> str:
+        return f"Logic(programID='{self.programID}', type={self.type}, phases={self.phases})"
 
 
 class TrafficLightDomain(Domain):
@@ -346,6 +423,15 @@ class TrafficLightDomain(Domain):
         if str(programID) != "0":
             raise TraCIException(f"trafficlight.setProgram('{tlsID}', '{programID}'): platoonsim keeps one "
                                  "program per signal, '0'")
+
+    def getAllProgramLogics(self, tlsID: str):
+        """The signal's one program ("0") with its phases."""
+        k = self._index(tlsID)
+        phases, _, actuated = self._conn.core._signal_timing(k)
+        return (Logic("0", 3 if actuated else 0, self.getPhase(tlsID),
+                      [Phase(d, s, mn, mx) for s, d, mn, mx in phases]),)
+
+    getCompleteRedYellowGreenDefinition = getAllProgramLogics
 
     def getControlledLinks(self, tlsID: str):
         """Per link index, the list of (incoming lane, outgoing lane, junction lane) it controls."""
@@ -498,6 +584,23 @@ class RouteDomain(Domain):
     def _ids(self):
         return self._conn.route_ids
 
+    def add(self, routeID: str, edges) -> None:
+        c = self._conn
+        if routeID in c.route_index:
+            raise TraCIException(f"Could not add route '{routeID}': it exists already")
+        links = []
+        for e in edges:
+            k = c.link_index.get(e)
+            if k is None:
+                raise TraCIException(f"Could not add route '{routeID}': edge '{e}' is not known")
+            links.append(k)
+        try:
+            c.core._add_route(str(routeID), links)
+        except InputError as e:
+            raise TraCIException(str(e)) from None
+        c.route_index[routeID] = len(c.route_ids)
+        c.route_ids.append(routeID)
+
     def getEdges(self, routeID: str):
         c = self._conn
         k = c.route_index.get(routeID)
@@ -539,3 +642,4 @@ class VehicleTypeDomain(Domain):
 
     def getTau(self, typeID: str) -> float:
         return float(self._row(typeID)[7])
+

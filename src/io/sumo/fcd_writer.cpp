@@ -31,8 +31,8 @@ MapPose pose_on(const Lane& lane, double pos) {
   return {};
 }
 
-FcdWriter::FcdWriter(std::ostream& os, std::vector<std::string> names, double every)
-    : os_(os), names_(std::move(names)), every_(every) {
+FcdWriter::FcdWriter(std::ostream& os, NameOf name, double every)
+    : os_(os), name_(std::move(name)), every_(every) {
   os_ << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<fcd-export>\n";
 }
 
@@ -47,8 +47,7 @@ void FcdWriter::record(const Engine& w) {
     if (!vt.active[n]) continue;
     const Lane& lane = net.lane(vt.lane[n]);
     const MapPose p = pose_on(lane, vt.x[n]);
-    const std::size_t trip = static_cast<std::size_t>(vt.trip[n]);
-    const std::string id = trip < names_.size() ? names_[trip] : std::to_string(n);
+    const std::string id = vt.trip[n] >= 0 ? name_(vt.trip[n], n) : std::to_string(n);
     os_ << fmt::format(
         "        <vehicle id=\"{}\" x=\"{:.2f}\" y=\"{:.2f}\" angle=\"{:.2f}\" type=\"{}\" speed=\"{:.2f}\" "
         "pos=\"{:.2f}\" lane=\"{}\" slope=\"0.00\"/>\n",

@@ -3,6 +3,8 @@
 // sumo --fcd-output (<fcd-export><timestep time><vehicle id x y angle type speed pos lane/>),
 // so that the scripts that read SUMO's FCD read it unchanged.
 #pragma once
+#include <cstdint>
+#include <functional>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -13,14 +15,16 @@ namespace psim {
 
 class FcdWriter {
  public:
-  // Records every `every` s (a multiple of the step); `names` are the vehicles' ids by trip.
-  FcdWriter(std::ostream& os, std::vector<std::string> names, double every);
+  // A vehicle's id from its trip index (>= 0) and its slot.
+  using NameOf = std::function<std::string(std::int32_t trip, std::size_t slot)>;
+  // Records every `every` s (a multiple of the step).
+  FcdWriter(std::ostream& os, NameOf name, double every);
   void record(const Engine& world);
   void finish();
 
  private:
   std::ostream& os_;
-  std::vector<std::string> names_;
+  NameOf name_;
   double every_;
   bool finished_ = false;
 };

@@ -132,5 +132,43 @@ TEST(Commands, ARemovedVehicleLeavesWithoutATripAndOthersGoOn) {
   EXPECT_TRUE(e.arrivals().empty());
 }
 
+// A fork: link L, then M1 (lane 1) or M2 (lane 2). A vehicle routed L -> M1 is sent to M2.
+TEST(Commands, SetRouteFromTheCurrentLink) {
+  Road r;
+  const LaneId m1 = r.net.add_lane(r.net.add_link("M1"), 500.0, 20.0);
+  const LaneId m2 = r.net.add_lane(r.net.add_link("M2"), 500.0, 20.0);
+  r.net.connect(r.lanes[0], m1);
+  r.net.connect(r.lanes[0], m2);
+  Engine e(r.net, r.classes, SimConfig::with_dt(0.5));
+  const LinkId l = r.net.lane(r.lanes[0]).link, l1 = r.net.lane(m1).link, l2 = r.net.lane(m2).link;
+  const RouteId to_m1 = e.add_route(Route{"to_m1", {l, l1}});
+  const RouteId to_m2 = e.add_route(Route{"to_m2", {l, l2}});
+  const RouteId from_m1 = e.add_route(Route{"m1", {l1}});
+  const VehicleId i = e.add_vehicle(ClassId(0), r.lanes[0], 1900.0, 15.0, to_m1);
+  EXPECT_THROW(e.set_route(i, from_m1), InputError);  // does not start where it is
+  e.set_route(i, to_m2);
+  e.run(20);
+  EXPECT_EQ(e.vehicles().lane[0], m2);
+  EXPECT_THROW(e.set_route(i, RouteId(9)), InputError);
+}
+
+TEST(Commands, SetClassChangesModelAndLengthWithRoomBehind) {
+  Road r;
+  VehicleClassSpec car{"car", "C", "idm", {{"a_max", 1.5}}, 5.0, false, ""};
+  VehicleClassSpec truck{"truck", "T", "idm", {{"a_max", 0.5}}, 12.0, false, ""};
+  r.classes = build_class_table({car, truck}, "");
+  Engine e(r.net, r.classes, SimConfig::with_dt(0.1));
+  const VehicleId i = e.add_vehicle(ClassId(0), r.lanes[0], 100.0, 0.0);
+  e.add_vehicle(ClassId(0), r.lanes[0], 92.0, 0.0);  // 3 m behind: no room for 7 m more
+  e.step();
+  EXPECT_THROW(e.set_class(i, ClassId(1)), InputError);
+  const VehicleId j = e.add_vehicle(ClassId(0), r.lanes[0], 500.0, 0.0);
+  e.set_class(j, ClassId(1));
+  e.run(100);  // 10 s from rest at the truck's 0.5 m/s^2 at most
+  EXPECT_EQ(e.vehicles().length[j.index()], 12.0);
+  EXPECT_LE(e.vehicles().v[j.index()], 5.0 + 1e-9);
+  EXPECT_GT(e.vehicles().v[i.index()], 5.0);
+}
+
 }  // namespace
 }  // namespace psim

@@ -49,6 +49,32 @@ TEST(Platoon, JoinsTheCaccVehicleAhead) {
   EXPECT_FALSE(w.uses_cooperative_model(a));
 }
 
+// A leave request (a command between steps): the follower leaves, heading the vehicles behind
+// it, and joins no platoon while the hold lasts; platoon_join ends the hold and it joins again.
+TEST(Platoon, LeaveRequestHoldsOffJoiningUntilJoinIsAsked) {
+  Road r(20.0);
+  Engine w(r.net, r.classes, platoon_config());
+  const VehicleId a = w.add_vehicle(r.cacc, r.lane, 400.0, 10.0);
+  const VehicleId b = w.add_vehicle(r.cacc, r.lane, 380.0, 10.0);
+  const VehicleId c = w.add_vehicle(r.cacc, r.lane, 360.0, 10.0);
+  w.run(20 * 30);
+  ASSERT_EQ(w.platoons()[static_cast<std::size_t>(w.platoon_of(a))].members, (std::vector<VehicleId>{a, b, c}));
+  w.platoon_leave(b, 30.0);
+  EXPECT_EQ(w.platoons()[static_cast<std::size_t>(w.platoon_of(a))].members, (std::vector<VehicleId>{a}));
+  EXPECT_EQ(w.platoon_state(b), PlatoonState::kLeaving);
+  w.run(20 * 25);  // held: b stays out, c may join b's platoon of one
+  EXPECT_NE(w.platoon_of(b), w.platoon_of(a));
+  EXPECT_EQ(w.platoon_state(b), PlatoonState::kStandalone);
+  EXPECT_EQ(w.platoon_of(c), w.platoon_of(b));
+  w.platoon_join(b);
+  w.set_max_speed(a, 12.0);  // a slower leader: b can close in (at the speed limit it could not)
+  w.run(20 * 40);
+  EXPECT_EQ(w.platoon_of(b), w.platoon_of(a));
+  EXPECT_EQ(w.platoon_state(b), PlatoonState::kFollower);
+  EXPECT_EQ(count_events(w, "split", "command"), 2);
+  EXPECT_THROW(w.platoon_leave(VehicleId(9), 1.0), InputError);
+}
+
 // With max_size 2 the third vehicle of a column stays alone.
 TEST(Platoon, JoinRefusedAtMaximumSize) {
   Road r(20.0);
