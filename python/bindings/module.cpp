@@ -573,13 +573,13 @@ PYBIND11_MODULE(_core, m) {
            [](Simulation& s, std::int32_t k, double hold) { s.engine().platoon_leave(VehicleId(k), hold); })
       .def("_platoon_join", [](Simulation& s, std::int32_t k) { s.engine().platoon_join(VehicleId(k)); })
       .def("_platoons",
-           [](const Simulation& s) {
-             // the platoons with members now: (id, member slots front first)
+           [](const Simulation& s, std::size_t min_size) {
+             // the platoons of at least min_size (>= 1) members now: (id, member slots front first)
              const Engine& e = s.engine();
              py::list rows;
              for (std::size_t p = 0; p < e.platoons().size(); ++p) {
                const auto& m = e.platoons()[p].members;
-               if (m.empty()) continue;
+               if (m.empty() || m.size() < min_size) continue;
                std::vector<std::int32_t> slots;
                for (VehicleId i : m) slots.push_back(i.value);
                rows.append(py::make_tuple(p, slots));

@@ -53,8 +53,9 @@ class Vehicles:
     alone takes about 0.2 s): ``buffer("speed")[k]`` is a Python float.
     """
 
-    def __init__(self, sim: "_core.Simulation") -> None:
+    def __init__(self, sim: "_core.Simulation", owner: "Simulation") -> None:
         self._sim = sim
+        self._owner = owner
         self._views: Dict[str, Any] = {}
         self._slots = -1
 
@@ -98,7 +99,7 @@ class Vehicles:
 
     def ids(self) -> List[str]:
         """The ids of the vehicles in the network now (SUMO: the input's ids; else trip indexes)."""
-        return [self._sim.vehicle_id(k) for k in self._sim._active_slots()]
+        return self._owner._names(self._sim._active_slots())
 
 
 class Result:
@@ -158,7 +159,14 @@ class Simulation:
         o.fcd_period = fcd_period
         self._sim = _core.Simulation(os.fspath(path), o)
         self._result: Optional[Result] = None
-        self.vehicles = Vehicles(self._sim)
+        self._ids: List[str] = []  # vehicle id by slot, extended as vehicles enter
+        self.vehicles = Vehicles(self._sim, self)
+
+    def _names(self, slots) -> List[str]:
+        ids = self._ids
+        if len(ids) < self._sim.slot_count:
+            ids.extend(self._sim.vehicle_id(k) for k in range(len(ids), self._sim.slot_count))
+        return [ids[k] for k in slots]
 
     # -- stepping -------------------------------------------------------------------------
     def step(self, n: int = 1) -> int:
@@ -238,12 +246,12 @@ class Simulation:
         of the step it was covered) and ``crossed`` (fronts that crossed it: summed over a run,
         the rows of detectors.csv)."""
         slots, speed, occupancy, crossed = self._sim._detector_last_step(str(detector_id))
-        return {"vehicles": len(slots), "ids": [self._sim.vehicle_id(k) for k in slots], "mean_speed": speed,
+        return {"vehicles": len(slots), "ids": self._names(slots), "mean_speed": speed,
                 "occupancy": occupancy, "crossed": crossed}
 
     def _lanes_reading(self, lanes: List[int]) -> Dict[str, Any]:
         n, speed, halting, occupancy, slots = self._sim._lanes_last_step(lanes)
-        return {"vehicles": n, "ids": [self._sim.vehicle_id(k) for k in slots], "mean_speed": speed,
+        return {"vehicles": n, "ids": self._names(slots), "mean_speed": speed,
                 "halting": halting, "occupancy": occupancy}
 
     def lane(self, lane_id: str) -> Dict[str, Any]:
@@ -370,9 +378,16 @@ class Simulation:
         """End a hold of platoon_leave: the vehicle joins the platoon ahead when the join rules allow."""
         self._sim._platoon_join(self._slot(vehicle_id))
 
-    def platoons(self) -> Dict[int, List[str]]:
-        """The platoons with members now: platoon id -> member ids, the leader first."""
-        return {p: [self._sim.vehicle_id(k) for k in slots] for p, slots in self._sim._platoons()}
+    def platoons(self, min_size: int = 1) -> Dict[int, List[str]]:
+        """The platoons of at least ``min_size`` members now (every cooperative vehicle is in one,
+        if only of itself): platoon id -> member ids, the leader first."""
+        self._names(())
+        ids = self._ids
+        return {p: [ids[k] for k in slots] for p, slots in self._sim._platoons(max(1, int(min_size)))}
+
+    def platoon_sizes(self, min_size: int = 1) -> Dict[int, int]:
+        """Platoon id -> members, of the platoons of at least ``min_size`` members."""
+        return {p: len(slots) for p, slots in self._sim._platoons(max(1, int(min_size)))}
 
     def remove(self, vehicle_id: str) -> None:
         """Take the vehicle out of the network now; it has no trip record (counts["removed"])."""
@@ -393,7 +408,7 @@ class Simulation:
             "speed": float(col("speed")[k]),
             "acceleration": float(col("acceleration")[k]),
             "gap": float(col("gap")[k]),
-            "leader": self._sim.vehicle_id(leader) if leader >= 0 else None,
+            "leader": self._names([leader])[0] if leader >= 0 else None,
             "class": self._sim.class_names[int(col("class")[k])],
             "platoon": int(col("platoon")[k]),
             "role": ROLES[int(col("role")[k])],

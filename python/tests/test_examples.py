@@ -51,3 +51,12 @@ def test_max_pressure_beats_the_fixed_time_programs_on_the_grid(tmp_path):
     assert n_fixed == n_mp == 1126
     assert mp < 0.9 * fixed, (mp, fixed)
     assert "max pressure switched" in run.stdout
+
+
+def test_platoon_policy_caps_platoons_on_the_arterial():
+    mod = load("platoon_policy")
+    _, built_in, none = mod.run(60.0, None, end=900)
+    means, largest, requests = mod.run(60.0, 4, end=900)
+    assert none == 0 and built_in > 4  # the built-in rules make platoons longer than the cap here
+    assert largest <= 4 and requests > 0
+    assert set(means) == {"cacc", "ordinary"} and all(100.0 < m < 1000.0 for m in means.values())
