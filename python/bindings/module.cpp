@@ -266,6 +266,15 @@ py::memoryview column_view(const Column& col, py::handle owner) {
   return py::memoryview(py::cast(std::move(b)));
 }
 
+// The ids of a table's rows (lanes, links, signals, routes), in index order.
+template <class Rows>
+std::vector<std::string> ids_of(const Rows& rows) {
+  std::vector<std::string> ids;
+  ids.reserve(rows.size());
+  for (const auto& r : rows) ids.push_back(r.id);
+  return ids;
+}
+
 py::dict trip_dict(const TripRecord& t) {
   py::dict d;
   d["id"] = t.name.empty() ? std::to_string(t.trip) : t.name;
@@ -412,22 +421,14 @@ PYBIND11_MODULE(_core, m) {
              return out;
            })
       .def_property_readonly("lane_ids",
-                             [](const Simulation& s) {
-                               std::vector<std::string> ids;
-                               for (const Lane& l : s.engine().network().lanes) ids.push_back(l.id);
-                               return ids;
-                             })
+                             [](const Simulation& s) { return python::ids_of(s.engine().network().lanes); })
       .def_property_readonly("class_names",
                              [](const Simulation& s) {
                                return s.engine().classes().names();
                              })
       // Signals: ids, and each one's phase index and state string now.
       .def_property_readonly("signal_ids",
-                             [](const Simulation& s) {
-                               std::vector<std::string> ids;
-                               for (const SignalProgram& p : s.engine().network().signals) ids.push_back(p.id);
-                               return ids;
-                             })
+                             [](const Simulation& s) { return python::ids_of(s.engine().network().signals); })
       .def("_set_signal_phase",
            [](Simulation& s, std::size_t k, int phase, double duration) {
              if (k >= s.engine().network().signals.size()) throw InputError(fmt::format("no signal {}", k));
@@ -465,11 +466,7 @@ PYBIND11_MODULE(_core, m) {
              return py::make_tuple(r.vehicles, r.mean_speed, r.halting, r.occupancy, r.slots);
            })
       .def_property_readonly("link_ids",
-                             [](const Simulation& s) {
-                               std::vector<std::string> ids;
-                               for (const Link& l : s.engine().network().links) ids.push_back(l.id);
-                               return ids;
-                             })
+                             [](const Simulation& s) { return python::ids_of(s.engine().network().links); })
       .def_property_readonly("_lane_table",
                              [](const Simulation& s) {
                                // per lane: link, index on it, length, speed limit
@@ -485,11 +482,7 @@ PYBIND11_MODULE(_core, m) {
                                return v;
                              })
       .def_property_readonly("route_ids",
-                             [](const Simulation& s) {
-                               std::vector<std::string> ids;
-                               for (const Route& r : s.engine().routes()) ids.push_back(r.id);
-                               return ids;
-                             })
+                             [](const Simulation& s) { return python::ids_of(s.engine().routes()); })
       .def("_route_links",
            [](const Simulation& s, std::size_t r) {
              const auto& routes = s.engine().routes();
