@@ -96,7 +96,9 @@ def test_getters_agree_with_each_other_and_the_network(cross):
         if leader is not None:
             assert leader[0] in ids and leader[1] > -2.5
     v = next(i for i in ids if i.startswith("WE"))
-    assert cross.route.getEdges(cross.vehicle.getRouteID(v)) == cross.vehicle.getRoute(v) == ("W2C", "C2E")
+    assert cross.vehicle.getRouteID(v) == "WE"  # the route's name in cross.rou.xml
+    assert cross.route.getEdges("WE") == cross.vehicle.getRoute(v) == ("W2C", "C2E")
+    assert set(cross.route.getIDList()) == {"WE", "EW", "NS"}
     assert cross.vehicletype.getMinGap("car") == 2.5
     assert cross.trafficlight.getRedYellowGreenState("C") in ("GGgrrrGGgrrr", "yyyrrryyyrrr", "rrrGGgrrrGGg",
                                                                "rrryyyrrryyy")

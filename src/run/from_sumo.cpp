@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 #include <limits>
 #include <map>
+#include <set>
 
 #include "core/limits.hpp"
 #include "core/rng.hpp"
@@ -206,6 +207,13 @@ Scenario sumo_scenario(SumoScenario raw, const SumoClasses& opt) {
   DiagnosticSink sink;
   const Router router(net);
   std::map<std::pair<std::string, VClassMask>, RouteId> routes;
+  // Route ids as SUMO names them (TraCI's getRouteID): a named route's id (the first in order of
+  // names when two list the same edges), else "!" and the id of the first vehicle that drives it;
+  // a second route of the same edges for another vClass adds "#" and the vClass.
+  std::map<std::string, std::string> route_name;
+  for (const auto& [name, text] : s.demand.routes)
+    if (auto [it, fresh] = route_name.try_emplace(text, name); !fresh && name < it->second) it->second = name;
+  std::set<std::string> route_ids;
   std::map<std::pair<std::string, std::string>, std::string> trip_routes;
   for (std::size_t q = 0; q < order.size(); ++q) {
     const SumoVehicle* v = order[q];
@@ -237,7 +245,12 @@ Scenario sumo_scenario(SumoScenario raw, const SumoClasses& opt) {
       route = it->second;
     } else {
       Route r;
-      r.id = fmt::format("route{}", routes.size());
+      const auto named = route_name.find(*edges);
+      r.id = named != route_name.end() ? named->second : "!" + v->id;
+      if (!route_ids.insert(r.id).second) {
+        r.id += "#" + vt.vclass_name;
+        route_ids.insert(r.id);
+      }
       r.vclass = vt.vclass;
       bool ok = true;
       for (const std::string& e : split_words(*edges)) {

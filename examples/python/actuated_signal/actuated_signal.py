@@ -10,6 +10,9 @@ runs on: side road green (0), yellow (1), and the main road green again, held.
     /usr/bin/python3 actuated_signal.py --sumo          # on SUMO (SUMO_HOME=/usr/share/sumo)
 
 The only difference between the two is which module is imported as ``traci``.
+
+cross.net.xml: netconvert -n cross.nod.xml -e cross.edg.xml -o cross.net.xml --no-turnarounds true
+  --tls.default-type static; cross.rou.xml: make_routes.py.
 """
 import argparse
 import os

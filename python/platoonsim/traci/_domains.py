@@ -131,9 +131,6 @@ class SimulationDomain(Domain):
     def getArrivedNumber(self) -> int:
         return len(self._conn.arrived)
 
-    def getLoadedNumber(self) -> int:
-        return len(self._conn.departed)
-
     def getCollidingVehiclesNumber(self) -> int:
         return self._conn.collisions_last_step
 
