@@ -23,9 +23,9 @@ std::vector<ClassChoice> vehicle_classes(const Scenario& s, const EquipmentReque
 void check_conservation(const Engine& e, std::size_t departures) {
   const std::size_t due = departures - e.not_yet_due();
   if (e.inserted() != e.arrived() + e.removed() + e.in_network() || due != e.inserted() + e.waiting())
-    throw InvariantViolation(fmt::format("conservation broken: {} due, {} inserted, {} arrived, {} in the network, "
-                                         "{} waiting",
-                                         due, e.inserted(), e.arrived(), e.in_network(), e.waiting()));
+    throw InvariantViolation(fmt::format("conservation broken: {} due, {} inserted, {} arrived, {} removed, {} in the "
+                                         "network, {} waiting",
+                                         due, e.inserted(), e.arrived(), e.removed(), e.in_network(), e.waiting()));
 }
 
 namespace {

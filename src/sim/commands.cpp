@@ -134,6 +134,8 @@ void Engine::set_max_speed(VehicleId i, double v) {
 
 void Engine::change_lane(VehicleId i, int lane_index, double duration) {
   check_in_network(data_, i, "change_lane");
+  if (!model_.cfg.lane_change.enabled)
+    throw InputError("change_lane: this scenario has lane changes off (docs/scenarios.md)");
   if (lane_index < 0 || lane_index > 19)
     throw InputError(fmt::format("change_lane: lane index {} must be in [0, 19]", lane_index));
   VehicleTable& veh = data_.veh;

@@ -109,6 +109,11 @@ TEST(Commands, ChangeLaneMovesToTheLaneAndKeepsIt) {
   EXPECT_EQ(e.vehicles().lane[0], r.lanes[2]);
   EXPECT_THROW(e.change_lane(i, -1, 10.0), InputError);
   EXPECT_THROW(e.change_lane(i, 1, -5.0), InputError);
+  SimConfig off = SimConfig::with_dt(0.1);
+  off.lane_change.enabled = false;
+  Engine still(r.net, r.classes, off);
+  const VehicleId j = still.add_vehicle(ClassId(0), r.lanes[0], 50.0, 10.0);
+  EXPECT_THROW(still.change_lane(j, 2, 60.0), InputError);  // it would never happen: said, not ignored
 }
 
 TEST(Commands, ARemovedVehicleLeavesWithoutATripAndOthersGoOn) {
