@@ -12,7 +12,6 @@
 #include <optional>
 #include <string>
 #include <type_traits>
-#include <unordered_map>
 #include <unordered_set>
 #include <vector>
 
@@ -213,13 +212,6 @@ class Simulation {
     return engine().add_route(std::move(r)).value;
   }
 
-  // The slot of a vehicle by id; -1 if it has not been inserted.
-  std::int64_t slot_of(const std::string& id) {
-    const VehicleTable& veh = engine().vehicles();
-    for (; indexed_ < veh.x.size(); ++indexed_) slots_[vehicle_id(indexed_)] = static_cast<std::int64_t>(indexed_);
-    const auto it = slots_.find(id);
-    return it == slots_.end() ? -1 : it->second;
-  }
 
  private:
   // the session while the run is open
@@ -238,10 +230,8 @@ class Simulation {
   std::unique_ptr<FcdObserver> fcd_;
   std::unique_ptr<RunSession> session_;
   std::optional<RunResult> result_;
-  std::unordered_map<std::string, std::int64_t> slots_;
   std::unordered_set<std::string> names_;
   mutable std::unique_ptr<Router> router_;  // every vehicle id of the demand (made at the first add)
-  std::size_t indexed_ = 0;
 };
 
 // One column of the vehicle table as a read-only buffer (Python's buffer protocol) that keeps
@@ -406,7 +396,6 @@ PYBIND11_MODULE(_core, m) {
         if (slot >= s.engine().vehicles().x.size()) throw InputError(fmt::format("no vehicle slot {}", slot));
         return s.vehicle_id(slot);
       })
-      .def("slot_of", &Simulation::slot_of)
       .def("_add_vehicle", &Simulation::add_vehicle)
       .def("_add_route", &Simulation::add_route)
       .def("_active_slots",

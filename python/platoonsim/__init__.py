@@ -99,7 +99,61 @@ class Vehicles:
 
     def ids(self) -> List[str]:
         """The ids of the vehicles in the network now (SUMO: the input's ids; else trip indexes)."""
-        return self._owner._names(self._sim._active_slots())
+        return self._owner._vids.names(self._sim._active_slots())
+
+
+class _Tables:
+    """The scenario's names and their indexes (lanes, links, routes, classes, signals, detectors),
+    read from the core once; routes added while the run goes are appended."""
+
+    def __init__(self, core: "_core.Simulation") -> None:
+        def index(ids):
+            return {name: k for k, name in enumerate(ids)}
+        self.lane_ids: List[str] = core.lane_ids
+        self.lane_index = index(self.lane_ids)
+        self.lane_table = core._lane_table  # per lane: (link, index on it, length, speed limit)
+        self.link_ids: List[str] = core.link_ids
+        self.link_index = index(self.link_ids)
+        self.link_lanes: List[List[int]] = [[] for _ in self.link_ids]
+        for k, row in enumerate(self.lane_table):
+            self.link_lanes[row[0]].append(k)
+        self.route_ids: List[str] = core.route_ids
+        self.route_index = index(self.route_ids)
+        self.class_table = core._class_table  # per class: (name, length, v_max, a_max, b, b_max, g_min, tau)
+        self.class_names: List[str] = [row[0] for row in self.class_table]
+        self.class_index = index(self.class_names)
+        self.signal_ids: List[str] = core.signal_ids
+        self.signal_index = index(self.signal_ids)
+        self.detector_ids: List[str] = core.detector_ids
+        self.detector_set = set(self.detector_ids)
+
+    def add_route(self, route_id: str) -> None:
+        self.route_index[route_id] = len(self.route_ids)
+        self.route_ids.append(route_id)
+
+
+class _VehicleIds:
+    """Vehicle ids by slot and slots by id, extended as vehicles enter (slots are never reused)."""
+
+    def __init__(self, core: "_core.Simulation") -> None:
+        self._core = core
+        self.by_slot: List[str] = []
+        self.slot: Dict[str, int] = {}
+
+    def update(self) -> List[str]:
+        """The ids of the slots added since the last call."""
+        first, n = len(self.by_slot), self._core.slot_count
+        new = [self._core.vehicle_id(k) for k in range(first, n)]
+        for k, name in enumerate(new, start=first):
+            self.slot[name] = k
+        self.by_slot.extend(new)
+        return new
+
+    def names(self, slots) -> List[str]:
+        if len(self.by_slot) < self._core.slot_count:
+            self.update()
+        ids = self.by_slot
+        return [ids[k] for k in slots]
 
 
 class Result:
@@ -159,14 +213,18 @@ class Simulation:
         o.fcd_period = fcd_period
         self._sim = _core.Simulation(os.fspath(path), o)
         self._result: Optional[Result] = None
-        self._ids: List[str] = []  # vehicle id by slot, extended as vehicles enter
+        self._vids = _VehicleIds(self._sim)
+        self._table: Optional[_Tables] = None
         self.vehicles = Vehicles(self._sim, self)
 
+    @property
+    def _tables(self) -> _Tables:
+        if self._table is None:
+            self._table = _Tables(self._sim)
+        return self._table
+
     def _names(self, slots) -> List[str]:
-        ids = self._ids
-        if len(ids) < self._sim.slot_count:
-            ids.extend(self._sim.vehicle_id(k) for k in range(len(ids), self._sim.slot_count))
-        return [ids[k] for k in slots]
+        return self._vids.names(slots)
 
     # -- stepping -------------------------------------------------------------------------
     def step(self, n: int = 1) -> int:
@@ -205,22 +263,24 @@ class Simulation:
 
     @property
     def lane_ids(self) -> List[str]:
-        return self._sim.lane_ids
+        return list(self._tables.lane_ids)
 
     @property
     def class_names(self) -> List[str]:
-        return self._sim.class_names
+        return list(self._tables.class_names)
 
     @property
     def signal_ids(self) -> List[str]:
-        return self._sim.signal_ids
+        return list(self._tables.signal_ids)
 
     def _signal_index(self, signal_id: str) -> int:
-        ids = self._sim.signal_ids
-        if signal_id not in ids:
+        t = self._tables
+        k = t.signal_index.get(signal_id)
+        if k is None:
+            ids = t.signal_ids
             raise InputError(f"no signal '{signal_id}'; the scenario has {len(ids)}" +
                              (f", e.g. '{ids[0]}'" if ids else ""))
-        return ids.index(signal_id)
+        return k
 
     def signal(self, signal_id: str) -> Dict[str, Any]:
         """A signal's phase index and state string now (one SUMO state character per link index)."""
@@ -237,7 +297,7 @@ class Simulation:
     @property
     def detector_ids(self) -> List[str]:
         """The point detectors of the scenario (a signal's own detectors are not listed)."""
-        return self._sim.detector_ids
+        return list(self._tables.detector_ids)
 
     def detector(self, detector_id: str) -> Dict[str, Any]:
         """What a point detector saw in the last step, with SUMO's induction-loop meanings:
@@ -258,23 +318,22 @@ class Simulation:
         """A lane now, with SUMO's lane last-step meanings: ``vehicles`` on it and their ``ids``,
         ``mean_speed`` (m/s; the speed limit when empty), ``halting`` (below 0.1 m/s) and
         ``occupancy`` (% of its length under vehicle bodies)."""
-        ids = self._sim.lane_ids
-        if lane_id not in ids:
+        k = self._tables.lane_index.get(lane_id)
+        if k is None:
             raise InputError(f"no lane '{lane_id}'")
-        return self._lanes_reading([ids.index(lane_id)])
+        return self._lanes_reading([k])
 
     def link(self, link_id: str) -> Dict[str, Any]:
         """A link (SUMO: an edge) now, over all its lanes, as lane() reads one."""
-        links = self._sim.link_ids
-        if link_id not in links:
+        k = self._tables.link_index.get(link_id)
+        if k is None:
             raise InputError(f"no link '{link_id}'")
-        k = links.index(link_id)
-        return self._lanes_reading([l for l, row in enumerate(self._sim._lane_table) if row[0] == k])
+        return self._lanes_reading(self._tables.link_lanes[k])
 
     @property
     def link_ids(self) -> List[str]:
         """The links (SUMO: edges, junction-internal ones included)."""
-        return self._sim.link_ids
+        return list(self._tables.link_ids)
 
     def positions(self) -> "np.ndarray":
         """x, y (m) and angle (degrees clockwise from north, as SUMO's) of every slot, an (n, 3)
@@ -283,9 +342,28 @@ class Simulation:
 
     # -- control (docs/python.md, "Control") ------------------------------------------------
     def _slot(self, vehicle_id: str) -> int:
-        k = self._sim.slot_of(str(vehicle_id))
-        if k < 0:
+        vehicle_id = str(vehicle_id)
+        vids = self._vids
+        k = vids.slot.get(vehicle_id)
+        if k is None and len(vids.by_slot) < self._sim.slot_count:
+            vids.update()
+            k = vids.slot.get(vehicle_id)
+        if k is None:
             raise InputError(f"no vehicle '{vehicle_id}' has entered the network")
+        return k
+
+    def _link_indexes(self, what: str, links: List[str]) -> List[int]:
+        index = self._tables.link_index
+        missing = [l for l in links if l not in index]
+        if missing or not links:
+            raise InputError(f"{what}: " + (f"no link '{missing[0]}'" if missing else "no links"))
+        return [index[l] for l in links]
+
+    def _class_index(self, what: str, vehicle_class: str) -> int:
+        k = self._tables.class_index.get(vehicle_class)
+        if k is None:
+            raise InputError(f"{what}: no class '{vehicle_class}'; the classes are " +
+                             ", ".join(self._tables.class_names))
         return k
 
     def set_speed(self, vehicle_id: str, speed: float) -> None:
@@ -314,60 +392,55 @@ class Simulation:
         enters at ``depart`` s (default: now), or later while its entry is occupied, as a demand
         vehicle does; ``lane``, ``position`` and ``speed`` take SUMO's departLane, departPos and
         departSpeed values (docs/sumo.md, "Departures"). Its trip is in the result."""
-        routes, classes = self._sim.route_ids, self._sim.class_names
-        if route not in routes:
+        r = self._tables.route_index.get(route)
+        if r is None:
             raise InputError(f"add_vehicle '{vehicle_id}': no route '{route}'")
-        if vehicle_class not in classes:
-            raise InputError(f"add_vehicle '{vehicle_id}': no class '{vehicle_class}'; the classes are "
-                             + ", ".join(classes))
-        self._sim._add_vehicle(str(vehicle_id), routes.index(route), classes.index(vehicle_class),
+        cls = self._class_index(f"add_vehicle '{vehicle_id}'", vehicle_class)
+        self._sim._add_vehicle(str(vehicle_id), r, cls,
                                -1.0 if depart is None else float(depart), *_depart.lane(lane),
                                *_depart.position(position), *_depart.speed(speed))
 
     def add_route(self, route_id: str, links: List[str]) -> None:
         """A route over ``links`` (ids of link_ids, not junction-internal ones) for add_vehicle."""
-        if route_id in self._sim.route_ids:
+        if route_id in self._tables.route_index:
             raise InputError(f"add_route: route '{route_id}' exists already")
-        ids = self._sim.link_ids
-        missing = [l for l in links if l not in ids]
-        if missing:
-            raise InputError(f"add_route '{route_id}': no link '{missing[0]}'")
-        self._sim._add_route(str(route_id), [ids.index(l) for l in links])
+        self._add_route(str(route_id), self._link_indexes(f"add_route '{route_id}'", links))
+
+    def _add_route(self, route_id: str, links: List[int]) -> int:
+        r = self._sim._add_route(route_id, links)
+        self._tables.add_route(route_id)
+        return r
 
     @property
     def route_ids(self) -> List[str]:
-        return self._sim.route_ids
+        return list(self._tables.route_ids)
 
     def set_route(self, vehicle_id: str, links: List[str]) -> None:
         """Give the vehicle a new route over ``links`` (link ids), the first being the link it is
         on (SUMO's setRoute). Not inside a junction, nor with stops ahead."""
         k = self._slot(vehicle_id)
-        ids = self._sim.link_ids
-        missing = [l for l in links if l not in ids]
-        if missing or not links:
-            raise InputError(f"set_route '{vehicle_id}': " + (f"no link '{missing[0]}'" if missing else "no links"))
-        name = f"!{vehicle_id}#{len(self._sim.route_ids)}"
-        self._sim._set_route(k, self._sim._add_route(name, [ids.index(l) for l in links]))
+        indexes = self._link_indexes(f"set_route '{vehicle_id}'", links)
+        name = f"!{vehicle_id}#{len(self._tables.route_ids)}"
+        self._sim._set_route(k, self._add_route(name, indexes))
 
     def change_target(self, vehicle_id: str, link: str) -> None:
         """Route the vehicle by the fastest way from the link it is on to ``link`` (SUMO's changeTarget)."""
         k = self._slot(vehicle_id)
-        ids = self._sim.link_ids
-        if link not in ids:
+        t = self._tables
+        target = t.link_index.get(link)
+        if target is None:
             raise InputError(f"change_target '{vehicle_id}': no link '{link}'")
-        here = self._sim._lane_table[int(self._sim._column("lane")[k])][0]
-        path = self._sim._shortest_links(here, ids.index(link))
+        ids = t.link_ids
+        here = t.lane_table[int(self._sim._column("lane")[k])][0]
+        path = self._sim._shortest_links(here, target)
         if not path:
             raise InputError(f"change_target '{vehicle_id}': '{link}' cannot be reached from '{ids[here]}'")
         self.set_route(vehicle_id, [ids[l] for l in path])
 
     def set_class(self, vehicle_id: str, vehicle_class: str) -> None:
         """Change the vehicle's class (its model, length and platoon role) from the next step (SUMO's setType)."""
-        classes = self._sim.class_names
-        if vehicle_class not in classes:
-            raise InputError(f"set_class '{vehicle_id}': no class '{vehicle_class}'; the classes are "
-                             + ", ".join(classes))
-        self._sim._set_class(self._slot(vehicle_id), classes.index(vehicle_class))
+        cls = self._class_index(f"set_class '{vehicle_id}'", vehicle_class)
+        self._sim._set_class(self._slot(vehicle_id), cls)
 
     def platoon_leave(self, vehicle_id: str, hold: float = 0.0) -> None:
         """The vehicle leaves its platoon now (those behind it form their own) and starts no join
@@ -381,9 +454,8 @@ class Simulation:
     def platoons(self, min_size: int = 1) -> Dict[int, List[str]]:
         """The platoons of at least ``min_size`` members now (every cooperative vehicle is in one,
         if only of itself): platoon id -> member ids, the leader first."""
-        self._names(())
-        ids = self._ids
-        return {p: [ids[k] for k in slots] for p, slots in self._sim._platoons(max(1, int(min_size)))}
+        names = self._vids.names
+        return {p: names(slots) for p, slots in self._sim._platoons(max(1, int(min_size)))}
 
     def platoon_sizes(self, min_size: int = 1) -> Dict[int, int]:
         """Platoon id -> members, of the platoons of at least ``min_size`` members."""
@@ -395,21 +467,19 @@ class Simulation:
 
     def vehicle(self, vehicle_id: str) -> Dict[str, Any]:
         """One vehicle's state by id: lane, position, speed, acceleration, gap, leader, class, platoon, role."""
-        k = self._sim.slot_of(str(vehicle_id))
-        if k < 0:
-            raise InputError(f"no vehicle '{vehicle_id}' has entered the network")
+        k = self._slot(str(vehicle_id))
         col = self._sim._column
         leader = int(col("leader")[k])
         return {
             "id": str(vehicle_id),
             "active": bool(col("active")[k]),
-            "lane": self._sim.lane_ids[int(col("lane")[k])],
+            "lane": self._tables.lane_ids[int(col("lane")[k])],
             "position": float(col("position")[k]),
             "speed": float(col("speed")[k]),
             "acceleration": float(col("acceleration")[k]),
             "gap": float(col("gap")[k]),
             "leader": self._names([leader])[0] if leader >= 0 else None,
-            "class": self._sim.class_names[int(col("class")[k])],
+            "class": self._tables.class_names[int(col("class")[k])],
             "platoon": int(col("platoon")[k]),
             "role": ROLES[int(col("role")[k])],
         }

@@ -130,10 +130,7 @@ void PlatoonObserver::finish(const Engine& e, RunResult& r) {
 }
 
 FcdObserver::FcdObserver(std::ostream& os, const Scenario& s, double every)
-    : writer_(os, [&s](std::int32_t trip, std::size_t) {
-        const ScenarioVehicle& v = s.vehicles[static_cast<std::size_t>(trip)];
-        return v.id.empty() ? std::to_string(trip) : v.id;
-      }, every) {}
+    : writer_(os, [demand = RunDemand(s, {})](std::int32_t trip, std::size_t) { return demand.name(trip); }, every) {}
 
 FcdObserver::FcdObserver(std::ostream& os, FcdWriter::NameOf name, double every) : writer_(os, std::move(name), every) {}
 

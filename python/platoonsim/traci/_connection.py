@@ -56,26 +56,17 @@ class Connection:
             self._cleanup()
             raise TraCIException(str(e)) from None
         self.core = self.sim._sim
-        # static tables
-        self.lane_ids: List[str] = self.core.lane_ids
-        self.lane_index = {l: k for k, l in enumerate(self.lane_ids)}
-        self.lane_table = self.core._lane_table  # (link, index, length, speed limit) per lane
-        self.link_ids: List[str] = self.core.link_ids
-        self.link_index = {l: k for k, l in enumerate(self.link_ids)}
-        self.link_lanes: List[List[int]] = [[] for _ in self.link_ids]
-        for k, row in enumerate(self.lane_table):
-            self.link_lanes[row[0]].append(k)
-        self.route_ids: List[str] = self.core.route_ids
-        self.route_index = {r: k for k, r in enumerate(self.route_ids)}
-        self.classes = self.core._class_table  # (name, length, v_max, a_max, b, b_max, g_min, tau)
-        self.class_index = {row[0]: k for k, row in enumerate(self.classes)}
-        self.signal_ids: List[str] = self.core.signal_ids
-        self.signal_index = {s: k for k, s in enumerate(self.signal_ids)}
-        self.detector_ids: List[str] = self.core.detector_ids
-        self.detector_set = set(self.detector_ids)
-        # vehicles by id, and the last step's events
-        self.ids: Dict[str, int] = {}
-        self.slot_ids: List[str] = []
+        # the Simulation's tables and vehicle ids, under the names the domains use
+        t = self.sim._tables
+        self.lane_ids, self.lane_index, self.lane_table = t.lane_ids, t.lane_index, t.lane_table
+        self.link_ids, self.link_index, self.link_lanes = t.link_ids, t.link_index, t.link_lanes
+        self.route_ids, self.route_index = t.route_ids, t.route_index
+        self.classes, self.class_index = t.class_table, t.class_index
+        self.signal_ids, self.signal_index = t.signal_ids, t.signal_index
+        self.detector_ids, self.detector_set = t.detector_ids, t.detector_set
+        self.ids: Dict[str, int] = self.sim._vids.slot
+        self.slot_ids: List[str] = self.sim._vids.by_slot
+        # the last step's events
         self.departed: List[str] = []
         self.arrived: List[str] = []
         self.collisions_last_step = 0
@@ -93,14 +84,6 @@ class Connection:
         if c is None:
             c = self._cols[name] = self.core._column(name)
         return c
-
-    def route_id(self, r: int) -> str:
-        """Route r's id (routes added by commands since the last look included)."""
-        if r >= len(self.route_ids):
-            self.route_ids[:] = self.core.route_ids
-            self.route_index.clear()
-            self.route_index.update({name: k for k, name in enumerate(self.route_ids)})
-        return self.route_ids[r]
 
     def active_ids(self) -> List[str]:
         """The ids of the vehicles on lanes now (cached for the step)."""
@@ -121,12 +104,7 @@ class Connection:
         return s
 
     def _index_new_slots(self) -> List[str]:
-        n = len(self.col("speed"))
-        new = [self.core.vehicle_id(k) for k in range(len(self.slot_ids), n)]
-        for k, name in enumerate(new, start=len(self.slot_ids)):
-            self.ids[name] = k
-        self.slot_ids.extend(new)
-        return new
+        return self.sim._vids.update()
 
     def step(self, until: float = 0.0) -> None:
         if self.closed:

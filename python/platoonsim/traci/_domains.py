@@ -202,7 +202,7 @@ class VehicleDomain(Domain):
 
     def getRouteID(self, vehID: str) -> str:
         r = self._route(vehID)
-        return self._conn.route_id(r) if r >= 0 else ""
+        return self._conn.route_ids[r] if r >= 0 else ""
 
     def getRoute(self, vehID: str):
         c = self._conn
@@ -585,18 +585,13 @@ class RouteDomain(Domain):
         c = self._conn
         if routeID in c.route_index:
             raise TraCIException(f"Could not add route '{routeID}': it exists already")
-        links = []
-        for e in edges:
-            k = c.link_index.get(e)
-            if k is None:
-                raise TraCIException(f"Could not add route '{routeID}': edge '{e}' is not known")
-            links.append(k)
+        unknown = [e for e in edges if e not in c.link_index]
+        if unknown:
+            raise TraCIException(f"Could not add route '{routeID}': edge '{unknown[0]}' is not known")
         try:
-            c.core._add_route(str(routeID), links)
+            c.sim.add_route(str(routeID), list(edges))
         except InputError as e:
             raise TraCIException(str(e)) from None
-        c.route_index[routeID] = len(c.route_ids)
-        c.route_ids.append(routeID)
 
     def getEdges(self, routeID: str):
         c = self._conn
