@@ -27,12 +27,20 @@ struct Road {
   }
 };
 
+// That road with an engine stepping at dt.
+struct Scene {
+  Road r;
+  Engine e;
+  explicit Scene(double dt, int lanes = 1) : r(lanes), e(r.net, r.classes, SimConfig::with_dt(dt)) {}
+};
+
 int steps_of(double seconds, double dt) { return static_cast<int>(std::lround(seconds / dt)); }
 
 TEST(Commands, SetSpeedIsReachedWithinTheClassLimitsAndHeld) {
   for (double dt : kSteps) {
-    Road r;
-    Engine e(r.net, r.classes, SimConfig::with_dt(dt));
+    Scene scene(dt);
+    Engine& e = scene.e;
+    const Road& r = scene.r;
     const VehicleId i = e.add_vehicle(ClassId(0), r.lanes[0], 10.0, 18.0);
     e.set_speed(i, 8.0);
     // 18 -> 8 m/s at the comfortable deceleration 2 m/s^2: 5 s, never faster
@@ -53,8 +61,9 @@ TEST(Commands, SetSpeedIsReachedWithinTheClassLimitsAndHeld) {
 
 TEST(Commands, SlowDownIsALinearRampThenTheModelAgain) {
   for (double dt : kSteps) {
-    Road r;
-    Engine e(r.net, r.classes, SimConfig::with_dt(dt));
+    Scene scene(dt);
+    Engine& e = scene.e;
+    const Road& r = scene.r;
     const VehicleId i = e.add_vehicle(ClassId(0), r.lanes[0], 10.0, 12.0);
     e.set_speed(i, 12.0);
     e.run(steps_of(2.0, dt));
@@ -70,8 +79,9 @@ TEST(Commands, SlowDownIsALinearRampThenTheModelAgain) {
 
 TEST(Commands, ACommandedSpeedStillStopsBehindAStandingVehicle) {
   for (double dt : kSteps) {
-    Road r;
-    Engine e(r.net, r.classes, SimConfig::with_dt(dt));
+    Scene scene(dt);
+    Engine& e = scene.e;
+    const Road& r = scene.r;
     e.add_vehicle(ClassId(0), r.lanes[0], 300.0, 0.0);
     const VehicleId i = e.add_vehicle(ClassId(0), r.lanes[0], 10.0, 15.0);
     e.set_speed(VehicleId(0), 0.0);  // the leader stays where it is
@@ -86,8 +96,9 @@ TEST(Commands, ACommandedSpeedStillStopsBehindAStandingVehicle) {
 
 TEST(Commands, MaxSpeedCapsTheDesiredSpeed) {
   for (double dt : kSteps) {
-    Road r;
-    Engine e(r.net, r.classes, SimConfig::with_dt(dt));
+    Scene scene(dt);
+    Engine& e = scene.e;
+    const Road& r = scene.r;
     const VehicleId i = e.add_vehicle(ClassId(0), r.lanes[0], 10.0, 0.0);
     e.set_max_speed(i, 11.0);
     e.run(steps_of(90.0, dt));

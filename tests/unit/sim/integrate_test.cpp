@@ -133,17 +133,29 @@ TEST(Engine, RingRoadLeadersWrapAround) {
   EXPECT_EQ(world.vehicle_updates(), 10 * 20 * 60 * 5);
 }
 
-// A red stop line holds the vehicle with its front at the line; green releases it.
+// A 200 m lane into a 500 m one through a stop line of signal "tl" (60 s red, then 60 s
+// green), a detector just past the line, and one vehicle at the lane start at 10 m/s.
+struct SignalScene {
+  OneLane w{"iidm-paper", {{"delta1", 8.0}, {"delta2", 4.0}}, 200.0};
+  LaneId after = w.net.add_lane(w.net.add_link("M"), 500.0, 20.0);
+  SignalId s = w.net.add_signal({"tl", 0.0, {{60.0, "r"}, {60.0, "G"}}});
+  SignalScene() {
+    w.net.connect(w.lane, after, 's', StopLine{s, 0});
+    w.net.add_detector("bar", after, 0.0);
+  }
+  Engine start() const {
+    Engine world(w.net, w.classes, SimConfig::with_dt(0.05));
+    world.add_vehicle(ClassId(0), w.lane, 0.0, 10.0);
+    return world;
+  }
+};
+
 // A command between steps (SUMO's setPhase): the signal shows that phase for the given duration,
 // then runs its phases in order from there by their durations, no longer by its cycle.
 TEST(Engine, SwitchedSignalShowsThePhaseThenRunsItsProgramFromThere) {
-  OneLane w("iidm-paper", {{"delta1", 8.0}, {"delta2", 4.0}}, 200.0);
-  const LaneId after = w.net.add_lane(w.net.add_link("M"), 500.0, 20.0);
-  const SignalId s = w.net.add_signal({"tl", 0.0, {{60.0, "r"}, {60.0, "G"}}});
-  w.net.connect(w.lane, after, 's', StopLine{s, 0});
-  w.net.add_detector("bar", after, 0.0);
-  Engine world(w.net, w.classes, SimConfig::with_dt(0.05));
-  world.add_vehicle(ClassId(0), w.lane, 0.0, 10.0);
+  const SignalScene scene;
+  const SignalId s = scene.s;
+  Engine world = scene.start();
   world.run(20 * 30);  // t = 30 s: red since 0, the vehicle waits at the line
   EXPECT_TRUE(world.crossings().empty());
   EXPECT_THROW(world.set_signal_phase(s, 2, 10.0), InputError);
@@ -170,14 +182,10 @@ TEST(Engine, SwitchedSignalShowsThePhaseThenRunsItsProgramFromThere) {
   EXPECT_EQ(world.signals().phase[0], 1);
 }
 
+// A red stop line holds the vehicle with its front at the line; green releases it.
 TEST(Engine, RedStopLineHoldsThenGreenReleases) {
-  OneLane w("iidm-paper", {{"delta1", 8.0}, {"delta2", 4.0}}, 200.0);
-  const LaneId after = w.net.add_lane(w.net.add_link("M"), 500.0, 20.0);
-  const SignalId s = w.net.add_signal({"tl", 0.0, {{60.0, "r"}, {60.0, "G"}}});
-  w.net.connect(w.lane, after, 's', StopLine{s, 0});
-  w.net.add_detector("bar", after, 0.0);
-  Engine world(w.net, w.classes, SimConfig::with_dt(0.05));
-  world.add_vehicle(ClassId(0), w.lane, 0.0, 10.0);
+  const SignalScene scene;
+  Engine world = scene.start();
   world.run(20 * 59);
   EXPECT_TRUE(world.crossings().empty());
   EXPECT_LT(world.vehicles().v[0], 0.05);
