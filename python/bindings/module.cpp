@@ -193,6 +193,17 @@ class Simulation {
     names_.insert(id);
   }
 
+  // The scenario's point detectors: those that are not a signal's own.
+  const std::vector<DetectorId>& point_detectors() const {
+    if (!points_made_) {
+      const auto& dets = scenario_->net.detectors;
+      for (std::size_t k = 0; k < dets.size(); ++k)
+        if (!dets[k].signal.valid()) points_.push_back(DetectorId(static_cast<std::int32_t>(k)));
+      points_made_ = true;
+    }
+    return points_;
+  }
+
   // The fastest-route search of the network, made at its first use.
   const Router& router() const {
     if (!router_) router_ = std::make_unique<Router>(scenario_->net);
@@ -231,7 +242,9 @@ class Simulation {
   std::unique_ptr<RunSession> session_;
   std::optional<RunResult> result_;
   std::unordered_set<std::string> names_;
-  mutable std::unique_ptr<Router> router_;  // every vehicle id of the demand (made at the first add)
+  mutable std::unique_ptr<Router> router_;
+  mutable std::vector<DetectorId> points_;
+  mutable bool points_made_ = false;  // every vehicle id of the demand (made at the first add)
 };
 
 // One column of the vehicle table as a read-only buffer (Python's buffer protocol) that keeps
@@ -427,18 +440,15 @@ PYBIND11_MODULE(_core, m) {
       .def_property_readonly("detector_ids",
                              [](const Simulation& s) {
                                std::vector<std::string> ids;
-                               for (const Detector& d : s.engine().network().detectors)
-                                 if (!d.signal.valid()) ids.push_back(d.id);
+                               for (DetectorId d : s.point_detectors())
+                                 ids.push_back(s.engine().network().detectors[d.index()].id);
                                return ids;
                              })
       .def("_detector_last_step",
-           [](const Simulation& s, const std::string& id) {
-             const Engine& e = s.engine();
-             const auto& dets = e.network().detectors;
-             std::size_t k = 0;
-             while (k < dets.size() && (dets[k].id != id || dets[k].signal.valid())) ++k;
-             if (k == dets.size()) throw InputError(fmt::format("no detector '{}'", id));
-             const python::DetectorReading r = python::read_detector(e, DetectorId(static_cast<std::int32_t>(k)));
+           [](const Simulation& s, std::size_t k) {
+             // k: an index into detector_ids
+             if (k >= s.point_detectors().size()) throw InputError(fmt::format("no detector {}", k));
+             const python::DetectorReading r = python::read_detector(s.engine(), s.point_detectors()[k]);
              return py::make_tuple(r.slots, r.mean_speed, r.occupancy, r.crossed);
            })
       // Lanes and links: a set of lanes' vehicles now (SUMO's lane and edge last-step values).

@@ -125,7 +125,7 @@ class _Tables:
         self.signal_ids: List[str] = core.signal_ids
         self.signal_index = index(self.signal_ids)
         self.detector_ids: List[str] = core.detector_ids
-        self.detector_set = set(self.detector_ids)
+        self.detector_index = index(self.detector_ids)
 
     def add_route(self, route_id: str) -> None:
         self.route_index[route_id] = len(self.route_ids)
@@ -305,7 +305,10 @@ class Simulation:
         tails that left), their ``ids`` and ``mean_speed`` (m/s; -1 when none), ``occupancy`` (%
         of the step it was covered) and ``crossed`` (fronts that crossed it: summed over a run,
         the rows of detectors.csv)."""
-        slots, speed, occupancy, crossed = self._sim._detector_last_step(str(detector_id))
+        k = self._tables.detector_index.get(str(detector_id))
+        if k is None:
+            raise InputError(f"no detector '{detector_id}'")
+        slots, speed, occupancy, crossed = self._sim._detector_last_step(k)
         return {"vehicles": len(slots), "ids": self._names(slots), "mean_speed": speed,
                 "occupancy": occupancy, "crossed": crossed}
 

@@ -63,7 +63,7 @@ class Connection:
         self.route_ids, self.route_index = t.route_ids, t.route_index
         self.classes, self.class_index = t.class_table, t.class_index
         self.signal_ids, self.signal_index = t.signal_ids, t.signal_index
-        self.detector_ids, self.detector_set = t.detector_ids, t.detector_set
+        self.detector_ids, self.detector_index = t.detector_ids, t.detector_index
         self.ids: Dict[str, int] = self.sim._vids.slot
         self.slot_ids: List[str] = self.sim._vids.by_slot
         # the last step's events

@@ -469,9 +469,10 @@ class InductionLoopDomain(Domain):
 
     def _read(self, loopID: str):
         c = self._conn
-        if loopID not in c.detector_set:
+        k = c.detector_index.get(loopID)
+        if k is None:
             raise TraCIException(f"Induction loop '{loopID}' is not known")
-        return c.core._detector_last_step(loopID)
+        return c.core._detector_last_step(k)
 
     _check = _read
 
