@@ -22,6 +22,7 @@ struct DischargeOptions {
   std::string downstream = "free";
   std::string pattern;
   std::string out;
+  bool keep_other_files = false;
   bool json = false;
 };
 
@@ -42,7 +43,7 @@ int run(const DischargeOptions& o) {
   cfg.record = !o.out.empty();
   validate(cfg, classes);
   std::unique_ptr<OutputDir> out;
-  if (!o.out.empty()) out = std::make_unique<OutputDir>(o.out);
+  if (!o.out.empty()) out = std::make_unique<OutputDir>(o.out, run_manifest("discharge", o.keep_other_files));
 
   const auto t0 = std::chrono::steady_clock::now();
   const DischargeResult r = run_discharge(cfg, classes);
@@ -99,6 +100,7 @@ Handler setup_discharge(CLI::App& sub) {
   sub.add_option("--vehicles", o->cfg.vehicles, "queue length (60)");
   sub.add_option("--seed", o->cfg.seed, "random queue order seed (1)")->check(whole_in(0, kMaxSeed));
   sub.add_option("--out", o->out, "directory for detector.csv, trajectories.csv, summary.json");
+  add_keep_other_files(sub, o->keep_other_files);
   sub.add_flag("--json", o->json, "print one JSON object instead of the table");
   return [o] { return run(*o); };
 }

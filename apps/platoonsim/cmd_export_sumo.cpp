@@ -15,6 +15,7 @@ namespace {
 struct ExportOptions {
   ScenarioOptions scenario_options;
   std::string scenario, out;
+  bool keep_other_files = false;
 };
 
 int run(ExportOptions& o) {
@@ -30,7 +31,7 @@ int run(ExportOptions& o) {
     e.vehicles.push_back({std::to_string(d.trip), classes[k].cls, static_cast<double>(d.step) * s.config.dt,
                           s.routes[d.route.index()].links});
   }
-  OutputDir out(o.out);
+  OutputDir out(o.out, run_manifest("export-sumo " + o.scenario, o.keep_other_files));
   const std::vector<std::string> notes = export_sumo(e, out);
   out.commit();
   for (const std::string& n : notes) std::cout << "note: " << n << "\n";
@@ -47,6 +48,7 @@ Handler setup_export_sumo(CLI::App& sub) {
   sub.add_option("scenario", o->scenario, "scenario file (TOML), or an embedded scenario: arterial")->required();
   o->scenario_options.add_to(sub, false);
   sub.add_option("--out", o->out, "directory for the SUMO files")->required();
+  add_keep_other_files(sub, o->keep_other_files);
   return [o] { return run(*o); };
 }
 

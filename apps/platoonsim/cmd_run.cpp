@@ -21,6 +21,7 @@ struct RunCommand {
   bool json = false;
   bool no_trajectories = false;
   bool fcd = false;
+  bool keep_other_files = false;
   double fcd_every = 1.0;
   double end = -1.0;
   const CLI::Option* fcd_option = nullptr;
@@ -73,10 +74,11 @@ int run(RunCommand& o) {
   RunOptions opt = o.scenario_options.run_options(s);
   opt.record_path = !o.no_trajectories;
   opt.end = o.end;
+  opt.keep_partial = true;
   const std::string class_warnings = sumo ? unused_class_flags(s, opt, o.scenario_options.classes) : "";
   std::cerr << class_warnings;
   std::unique_ptr<OutputDir> out;
-  if (!o.out.empty()) out = std::make_unique<OutputDir>(o.out);
+  if (!o.out.empty()) out = std::make_unique<OutputDir>(o.out, run_manifest("run " + o.scenario, o.keep_other_files));
   std::unique_ptr<FcdObserver> fcd;
   if (o.fcd) {
     if (!out) throw InputError("--fcd needs --out DIR");
@@ -88,7 +90,15 @@ int run(RunCommand& o) {
   if (out) {
     write_network_outputs(*out, r, s.reports);
     if (sumo) out->write("warnings.txt", s.warnings.format() + class_warnings);
-    out->commit();
+    out->commit(r.status);
+  }
+  if (r.status != "complete") {
+    std::cerr << fmt::format("platoonsim: the run stopped at t = {} s ({}): {}\n", r.sim_time, r.status, r.stop_message);
+    if (out)
+      std::cerr << fmt::format("platoonsim: {} holds what it recorded up to then; summary.json and manifest.json say "
+                               "\"status\": \"{}\"\n",
+                               o.out, r.status);
+    return 1;
   }
   if (o.json) {
     std::cout << network_summary_json(r).dump(2) << "\n";
@@ -135,6 +145,7 @@ Handler setup_run(CLI::App& sub) {
   sub.add_option("--out", o->out, "directory for trips.csv and the other outputs (docs/outputs.md)");
   o->no_trajectories_option = sub.add_flag("--no-trajectories", o->no_trajectories, "do not record the time-space path");
   sub.add_flag("--json", o->json, "print one JSON summary object");
+  add_keep_other_files(sub, o->keep_other_files);
   o->fcd_option = sub.add_flag("--fcd", o->fcd, "SUMO runs: also write SUMO's FCD output, DIR/fcd.xml");
   sub.add_option("--fcd-period", o->fcd_every, "SUMO runs: s between two FCD records (default 1)")
       ->check(finite_in(0.0, 86400.0, true));

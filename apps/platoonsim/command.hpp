@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "io/class_file.hpp"
+#include "io/output_dir.hpp"
 #include "model/vehicle_class.hpp"
 #include "run/load.hpp"
 #include "run/pipeline.hpp"
@@ -41,6 +42,11 @@ Handler setup_reproduce(CLI::App& sub);
 Handler setup_run(CLI::App& sub);
 Handler setup_sweep(CLI::App& sub);
 Handler setup_export_sumo(CLI::App& sub);
+
+// The manifest of a command's --out folder (docs/outputs.md, "Output folders"), and the flag
+// that lets it write beside files platoonsim did not write.
+ManifestOptions run_manifest(const std::string& command, bool keep_other_files);
+void add_keep_other_files(CLI::App& sub, bool& flag);
 
 // Numeric flags: a finite number in [lo, hi] (or (lo, hi]); a whole number in [lo, hi],
 // checked before it is narrowed (flag_checks.cpp).

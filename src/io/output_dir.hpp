@@ -3,6 +3,12 @@
 // are removed, and so is the directory if this run created it; nothing half-written is left.
 // Temporaries left by a killed process (".NAME.tmp.PID" of a PID no longer running) are
 // removed when the next OutputDir opens the directory. docs/reliability.md.
+//
+// With a manifest (the commands that write one set of files: run, discharge, export-sumo),
+// commit() also writes DIR/manifest.json, the list of the files of this run and its status.
+// A new run into a folder of an earlier one replaces that whole set: files of the earlier set
+// that this run does not write are removed. Files that platoonsim did not write are never
+// removed, and a folder that holds any is refused unless `allow_other_files` is set.
 #pragma once
 #include <filesystem>
 #include <fstream>
@@ -13,9 +19,16 @@
 
 namespace psim {
 
+struct ManifestOptions {
+  bool enabled = false;
+  bool allow_other_files = false;  // write beside files platoonsim did not write (they are kept)
+  std::string command;             // the command line, for the manifest
+  std::string option = "--out";    // the flag that named the folder, for the refusal
+};
+
 class OutputDir {
  public:
-  explicit OutputDir(std::filesystem::path dir);
+  explicit OutputDir(std::filesystem::path dir, ManifestOptions manifest = {});
   ~OutputDir();
   OutputDir(const OutputDir&) = delete;
   OutputDir& operator=(const OutputDir&) = delete;
@@ -23,8 +36,11 @@ class OutputDir {
   // A stream for DIR/name; valid until commit().
   std::ostream& open(const std::string& name);
   void write(const std::string& name, const std::string& content);
-  void commit();
+  // `status`: "complete", or why the run stopped early ("gridlock", "invariant"), in the manifest.
+  void commit(const std::string& status = "complete");
   const std::filesystem::path& path() const { return dir_; }
+  // The files of the earlier run's manifest that this commit replaces or removes.
+  const std::vector<std::string>& earlier_files() const { return earlier_; }
 
  private:
   struct File {
@@ -34,9 +50,17 @@ class OutputDir {
   };
   std::filesystem::path dir_;
   std::vector<File> files_;
+  ManifestOptions manifest_;
+  std::vector<std::string> earlier_;  // the earlier manifest's files
   bool created_ = false;
   bool committed_ = false;
 };
+
+inline constexpr const char* kManifestName = "manifest.json";
+
+// The files listed in DIR/manifest.json (empty if there is none); InputError if it is not a
+// platoonsim manifest.
+std::vector<std::string> manifest_files(const std::filesystem::path& dir);
 
 // Removes DIR's temporaries of processes that no longer run (a kill -9 during a write).
 void remove_stale_temporaries(const std::filesystem::path& dir);

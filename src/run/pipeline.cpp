@@ -87,10 +87,20 @@ void RunSession::step() {
 
 RunResult RunSession::finish() {
   engine_.check_final_state();
+  if (demand_.size() > 0) check_conservation(engine_, demand_.size());
+  return collect();
+}
+
+RunResult RunSession::stopped(const std::string& status, const std::string& message) {
+  RunResult res = collect();
+  res.status = status;
+  res.stop_message = message;
+  return res;
+}
+
+RunResult RunSession::collect() {
   RunResult res;
   res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-  if (demand_.size() > 0) check_conservation(engine_, demand_.size());
-
   res.scenario = s_.name;
   res.equipped_class = opt_.equipment.text.empty() ? s_.equipped_text : opt_.equipment.text;
   res.share = s_.mixes.empty() ? 0.0 : apply(s_.mixes.front(), opt_.equipment).share;
@@ -110,8 +120,18 @@ std::int32_t RunSession::add_vehicle(ScenarioVehicle v, ClassId cls) {
 
 RunResult run_scenario(const Scenario& s, const RunOptions& opt, const std::vector<Observer*>& extra) {
   RunSession run(s, opt, extra);
-  while (!run.done()) run.step();
-  return run.finish();
+  if (!opt.keep_partial) {
+    while (!run.done()) run.step();
+    return run.finish();
+  }
+  try {
+    while (!run.done()) run.step();
+    return run.finish();
+  } catch (const Gridlock& e) {
+    return run.stopped("gridlock", e.what());
+  } catch (const InvariantViolation& e) {
+    return run.stopped("invariant", e.what());
+  }
 }
 
 }  // namespace psim

@@ -21,6 +21,9 @@ struct RunOptions {
   int platoons = -1;           // 1: platoon management on, 0: off, -1: the scenario's
   bool record_path = true;     // the time-space record, when the scenario has a path
   double end = -1.0;           // s; < 0: the scenario's end
+  // A run that breaks (gridlock, an invariant) returns what it recorded up to then, its status
+  // saying why (RunResult::status), instead of throwing.
+  bool keep_partial = false;
 };
 
 // The class of every vehicle of the demand under the run's equipment (run/classes.hpp).
@@ -43,6 +46,9 @@ class RunSession {
   void step();
   // The final checks and the observers' records; once, after the last step.
   RunResult finish();
+  // The observers' records so far, for a run stopped by `status` ("gridlock", "invariant")
+  // with the engine's `message`; no final checks.
+  RunResult stopped(const std::string& status, const std::string& message);
 
   // A vehicle added now (from Python or TraCI): it is scheduled as a demand vehicle of class
   // `cls` and gets the next trip index, which it returns. Throws InputError.
@@ -62,12 +68,13 @@ class RunSession {
   std::vector<std::unique_ptr<Observer>> own_;
   std::vector<Observer*> observers_;
   Step last_ = 0;
+  RunResult collect();
   std::chrono::steady_clock::time_point start_;
 };
 
 // Runs s to its end; `extra` observers see the run too (a caller's own records). Throws
-// InvariantViolation (Gridlock) when the run breaks, InputError for options that do not fit the
-// scenario.
+// InvariantViolation (Gridlock) when the run breaks (unless opt.keep_partial), InputError for
+// options that do not fit the scenario.
 RunResult run_scenario(const Scenario& s, const RunOptions& opt, const std::vector<Observer*>& extra = {});
 
 // Every inserted vehicle has arrived or is in the network, and every due departure has been

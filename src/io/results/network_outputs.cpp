@@ -58,6 +58,7 @@ TripMeans trip_means(const RunResult& r) {
 nlohmann::json network_summary_json(const RunResult& r) {
   const TripMeans m = trip_means(r);
   nlohmann::json j = {{"scenario", r.scenario},
+          {"status", r.status},
           {"trip_means", {{"trips", m.trips},
                           {"route_length", m.route_length},
                           {"speed", m.speed},
@@ -91,6 +92,7 @@ nlohmann::json network_summary_json(const RunResult& r) {
           {"wall_s", r.wall_s},
           {"updates_per_s", r.wall_s > 0.0 ? static_cast<double>(r.vehicle_updates) / r.wall_s : 0.0}};
   if (r.removed > 0) j["removed"] = r.removed;
+  if (!r.stop_message.empty()) j["stop_message"] = r.stop_message;
   return j;
 }
 

@@ -57,6 +57,10 @@ struct SignalSample {
 
 struct RunResult {
   std::string scenario;
+  // "complete", or why the run stopped before its end ("gridlock", "invariant"), with the
+  // engine's message and the time it stopped; the records are then those up to that step.
+  std::string status = "complete";
+  std::string stop_message;
   std::string equipped_class;  // the equipped class or mix, as given
   double share = 0.0;          // % equipped
   std::vector<TripRecord> trips;  // arrived trips, by trip id
