@@ -38,6 +38,7 @@ find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(pugixml REQUIRED)
 find_package(Threads REQUIRED)
+find_package(ZLIB REQUIRED)
 
 # The library: src/{core,model,net,sim,io,exp}; dependencies run one way
 # core <- model <- net <- sim <- io <- run <- exp <- report (docs/engine.md).
@@ -68,7 +69,7 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   target_compile_options(platoonsim_core PRIVATE -fno-semantic-interposition)
 endif()
 target_link_libraries(platoonsim_core PUBLIC fmt::fmt nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus
-                                             pugixml::pugixml Threads::Threads)
+                                             pugixml::pugixml ZLIB::ZLIB Threads::Threads)
 # The vectorized kernel loops (src/sim/accel_batch.cpp): the kernels have no branches, and
 # without FP-trap semantics the compiler may evaluate both sides of a selection; the vector
 # exp/log/tanh come from glibc's libmvec.

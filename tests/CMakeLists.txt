@@ -25,3 +25,11 @@ add_test(NAME SumoGenerated.Networks
                  --platoonsim $<TARGET_FILE:platoonsim> --tolerance 0.05)
 set_tests_properties(SumoGenerated.Networks PROPERTIES LABELS slow SKIP_RETURN_CODE 77
                      ENVIRONMENT SUMO_HOME=/usr/share/sumo)
+
+# SUMO's own tools read the fcd.xml of a scenario-file run (docs/outputs.md, "FCD"): xml2csv.py,
+# validating against SUMO's schema, gives the same records as fcd.npz. A few seconds.
+add_test(NAME Outputs.FcdReadBySumoTools
+         COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/outputs/fcd_sumo_tools.py --platoonsim $<TARGET_FILE:platoonsim>
+                 --scenario ${CMAKE_SOURCE_DIR}/tests/data/networks/junction.toml)
+set_tests_properties(Outputs.FcdReadBySumoTools PROPERTIES LABELS unit SKIP_RETURN_CODE 77
+                     ENVIRONMENT SUMO_HOME=/usr/share/sumo)

@@ -1,5 +1,6 @@
 // platoonsim run SCENARIO --out DIR: one scenario file, embedded scenario or SUMO configuration
 // through the one run pipeline (docs/scenarios.md, docs/sumo.md); its outputs (docs/outputs.md).
+#include <cmath>
 #include <fmt/format.h>
 #include <iostream>
 #include <memory>
@@ -9,6 +10,7 @@
 #include "core/diag.hpp"
 #include "io/results/network_outputs.hpp"
 #include "run/from_sumo.hpp"
+#include "run/fcd.hpp"
 #include "run/observers.hpp"
 
 namespace psim::app {
@@ -22,9 +24,13 @@ struct RunCommand {
   bool no_trajectories = false;
   bool fcd = false;
   bool keep_other_files = false;
-  double fcd_every = 1.0;
+  FcdOptions fcd_options;
+  std::string fcd_format = "both";
   double end = -1.0;
-  const CLI::Option* fcd_option = nullptr;
+  const CLI::Option* fcd_period_option = nullptr;
+  const CLI::Option* fcd_begin_option = nullptr;
+  const CLI::Option* fcd_end_option = nullptr;
+  const CLI::Option* fcd_format_option = nullptr;
   const CLI::Option* no_trajectories_option = nullptr;
 };
 
@@ -67,8 +73,11 @@ int run(RunCommand& o) {
   const bool sumo = is_sumo_config(o.scenario);
   if (sumo && o.no_trajectories_option->count() > 0)
     throw InputError("--no-trajectories applies to TOML scenarios (a SUMO configuration has no time-space path)");
-  if (!sumo && o.fcd_option->count() > 0)
-    throw InputError("--fcd applies to SUMO configurations (.sumocfg); scenario files have no lane shapes");
+  if (!o.fcd && (o.fcd_period_option->count() || o.fcd_begin_option->count() || o.fcd_end_option->count() ||
+                 o.fcd_format_option->count()))
+    throw InputError("--fcd-period, --fcd-begin, --fcd-end and --fcd-format go with --fcd");
+  if (o.fcd_options.end < o.fcd_options.begin)
+    throw InputError(fmt::format("--fcd-end {} is before --fcd-begin {}", o.fcd_options.end, o.fcd_options.begin));
   const Scenario s = o.scenario_options.load(o.scenario);
   if (sumo) std::cerr << s.warnings.format();
   RunOptions opt = o.scenario_options.run_options(s);
@@ -80,9 +89,18 @@ int run(RunCommand& o) {
   std::unique_ptr<OutputDir> out;
   if (!o.out.empty()) out = std::make_unique<OutputDir>(o.out, run_manifest("run " + o.scenario, o.keep_other_files));
   std::unique_ptr<FcdObserver> fcd;
+  const RunDemand names(s, {});
   if (o.fcd) {
     if (!out) throw InputError("--fcd needs --out DIR");
-    fcd = std::make_unique<FcdObserver>(out->open("fcd.xml"), s, o.fcd_every);
+    const double steps = o.fcd_options.period / s.config.dt;
+    if (steps < 1.0 - 1e-9 || std::abs(steps - std::round(steps)) > 1e-6)
+      throw InputError(fmt::format("--fcd-period {} s must be a multiple of the step, {} s", o.fcd_options.period,
+                                   s.config.dt));
+    const bool xml = o.fcd_format != "npz", npz = o.fcd_format != "xml";
+    fcd = std::make_unique<FcdObserver>(
+        xml ? &out->open("fcd.xml") : nullptr, npz ? &out->open("fcd.npz") : nullptr,
+        [&names](std::int32_t trip, std::size_t) { return names.name(trip); }, o.fcd_options);
+    out->write("network.json", network_geometry_json(s.net));
   }
   std::vector<Observer*> extra;
   if (fcd) extra.push_back(fcd.get());
@@ -146,9 +164,18 @@ Handler setup_run(CLI::App& sub) {
   o->no_trajectories_option = sub.add_flag("--no-trajectories", o->no_trajectories, "do not record the time-space path");
   sub.add_flag("--json", o->json, "print one JSON summary object");
   add_keep_other_files(sub, o->keep_other_files);
-  o->fcd_option = sub.add_flag("--fcd", o->fcd, "SUMO runs: also write SUMO's FCD output, DIR/fcd.xml");
-  sub.add_option("--fcd-period", o->fcd_every, "SUMO runs: s between two FCD records (default 1)")
-      ->check(finite_in(0.0, 86400.0, true));
+  sub.add_flag("--fcd", o->fcd,
+               "also write every vehicle at every record: DIR/fcd.xml (SUMO's FCD), DIR/fcd.npz (columns for numpy "
+               "and the viewer) and DIR/network.json (lane shapes); docs/outputs.md");
+  o->fcd_period_option = sub.add_option("--fcd-period", o->fcd_options.period, "s between two FCD records (default 1)")
+                             ->check(finite_in(0.0, 86400.0, true));
+  o->fcd_begin_option = sub.add_option("--fcd-begin", o->fcd_options.begin, "first time recorded, s (default 0)")
+                            ->check(finite_in(0.0, 1e9));
+  o->fcd_end_option = sub.add_option("--fcd-end", o->fcd_options.end, "last time recorded, s (default: the end)")
+                          ->check(finite_in(0.0, 1e9));
+  o->fcd_format_option =
+      sub.add_option("--fcd-format", o->fcd_format, "both (default), npz (fcd.npz only) or xml (SUMO's fcd.xml only)")
+          ->check(CLI::IsMember({"both", "npz", "xml"}));
   sub.add_option("--end", o->end, "end of the run, s (default: the scenario's or configuration's end)")
       ->check(finite_in(0.0, 1e9));
   return [o] { return run(*o); };

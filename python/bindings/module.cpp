@@ -21,6 +21,7 @@
 #include "io/results/network_outputs.hpp"
 #include "run/classes.hpp"
 #include "run/load.hpp"
+#include "run/fcd.hpp"
 #include "run/observers.hpp"
 #include "net/routing.hpp"
 #include "run/pipeline.hpp"
@@ -41,7 +42,8 @@ struct Options {
   std::optional<double> end;          // s
   std::optional<double> step_length;  // s
   std::optional<std::string> out;     // output folder, written by close()
-  bool fcd = false;                   // SUMO runs: out/fcd.xml
+  bool fcd = false;                   // out/fcd.xml, fcd.npz, network.json
+  bool keep_other_files = false;      // write into an out folder that holds files platoonsim did not write
   double fcd_period = 1.0;            // s
 };
 
@@ -82,18 +84,25 @@ class Simulation {
       check_range("end", *o.end, 0.0, 1e9);
       run.end = *o.end;
     }
-    if (o.fcd && !sumo_) throw InputError("fcd applies to SUMO configurations (.sumocfg); scenario files have no lane shapes");
     if (o.fcd && !o.out) throw InputError("fcd needs out = DIR");
     check_range("fcd_period", o.fcd_period, 0.0, 86400.0, true);
 
     // The outputs, written (atomically) by close().
     std::vector<Observer*> extra;
     if (o.out) {
-      out_ = std::make_unique<OutputDir>(*o.out);
+      ManifestOptions manifest;
+      manifest.enabled = true;
+      manifest.allow_other_files = o.keep_other_files;
+      manifest.command = "platoonsim.Simulation(" + path + ")";
+      manifest.option = "out";
+      out_ = std::make_unique<OutputDir>(*o.out, manifest);
       if (o.fcd) {
+        FcdOptions fcd;
+        fcd.period = o.fcd_period;
         fcd_ = std::make_unique<FcdObserver>(
-            out_->open("fcd.xml"), [this](std::int32_t trip, std::size_t) { return session_->demand().name(trip); },
-            o.fcd_period);
+            &out_->open("fcd.xml"), &out_->open("fcd.npz"),
+            [this](std::int32_t trip, std::size_t) { return session_->demand().name(trip); }, fcd);
+        out_->write("network.json", network_geometry_json(scenario_->net));
         extra.push_back(fcd_.get());
       }
     }
@@ -340,7 +349,8 @@ PYBIND11_MODULE(_core, m) {
       .def_readwrite("step_length", &Options::step_length)
       .def_readwrite("out", &Options::out)
       .def_readwrite("fcd", &Options::fcd)
-      .def_readwrite("fcd_period", &Options::fcd_period);
+      .def_readwrite("fcd_period", &Options::fcd_period)
+      .def_readwrite("keep_other_files", &Options::keep_other_files);
 
   py::class_<Simulation>(m, "Simulation")
       .def(py::init<const std::string&, const Options&>())

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include "io/sumo/fcd_writer.hpp"
+#include "net/geometry.hpp"
 
 namespace psim::python {
 

@@ -190,7 +190,10 @@ class Simulation:
         step_length: s; TOML scenarios [0.001, 1], SUMO configurations [0.001, 10].
         out: folder for the outputs of `platoonsim run` (trips.csv, tripinfo.xml, summary.json,
             ...), written when the simulation closes.
-        fcd: SUMO configurations: also write out/fcd.xml, every ``fcd_period`` s.
+        fcd: also write out/fcd.xml (SUMO's FCD), out/fcd.npz (columns: ``read_fcd``) and
+            out/network.json, every ``fcd_period`` s (docs/outputs.md).
+        keep_other_files: write into an ``out`` folder that holds files platoonsim did not
+            write (they are kept); else such a folder is refused.
 
     Raises:
         InputError: a bad file, name or option, with the command line's message.
@@ -199,7 +202,8 @@ class Simulation:
     def __init__(self, path: str | os.PathLike, *, classes: Optional[str | os.PathLike] = None,
                  share: Optional[float] = None, equipped: Optional[str] = None, platoons: Optional[bool] = None,
                  seed: Optional[int] = None, end: Optional[float] = None, step_length: Optional[float] = None,
-                 out: Optional[str | os.PathLike] = None, fcd: bool = False, fcd_period: float = 1.0) -> None:
+                 out: Optional[str | os.PathLike] = None, fcd: bool = False, fcd_period: float = 1.0,
+                 keep_other_files: bool = False) -> None:
         o = _core.Options()
         o.classes = None if classes is None else os.fspath(classes)
         o.share = share
@@ -211,6 +215,7 @@ class Simulation:
         o.out = None if out is None else os.fspath(out)
         o.fcd = fcd
         o.fcd_period = fcd_period
+        o.keep_other_files = keep_other_files
         self._sim = _core.Simulation(os.fspath(path), o)
         self._result: Optional[Result] = None
         self._vids = _VehicleIds(self._sim)

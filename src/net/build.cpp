@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "core/diag.hpp"
+#include "net/geometry.hpp"
 #include "net/junction.hpp"
 
 namespace psim {
@@ -57,6 +58,7 @@ class Builder {
     connections();
     right_of_way();
     sink_.throw_if_any();
+    lay_out_lane_shapes(out_.net, node_radius());
     try {
       validate(out_.net);
     } catch (const InputError& e) {
@@ -164,6 +166,14 @@ class Builder {
       pocket_[l.id] = l.pocket_lanes;
       net.links[seg.first.index()].priority = net.links[seg.last.index()].priority = l.priority;
     }
+  }
+
+  // Each node's radius (m): a described node's own, 0 for the nodes where pockets begin.
+  std::vector<double> node_radius() const {
+    std::vector<double> r(out_.net.nodes.size(), 0.0);
+    for (const NodeSpec& n : spec_.nodes)
+      if (const auto it = node_index_.find(n.id); it != node_index_.end()) r[it->second.index()] = n.radius;
+    return r;
   }
 
   LinkId add_link(const std::string& id, NodeId from, NodeId to, int lanes, double length, double speed) {

@@ -129,9 +129,4 @@ void PlatoonObserver::finish(const Engine& e, RunResult& r) {
   r.platoon_sizes = std::move(sizes_);
 }
 
-FcdObserver::FcdObserver(std::ostream& os, const Scenario& s, double every)
-    : writer_(os, [demand = RunDemand(s, {})](std::int32_t trip, std::size_t) { return demand.name(trip); }, every) {}
-
-FcdObserver::FcdObserver(std::ostream& os, FcdWriter::NameOf name, double every) : writer_(os, std::move(name), every) {}
-
 }  // namespace psim

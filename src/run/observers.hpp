@@ -1,5 +1,5 @@
 // The observers of a run (docs/outputs.md): trip records, detector crossings and counts, the
-// time-space record of a path, platoon statistics, SUMO's FCD output. The pipeline attaches
+// time-space record of a path, platoon statistics (the FCD output: run/fcd.hpp). The pipeline attaches
 // those a run asks for; a caller may attach its own (run/observer.hpp).
 #pragma once
 #include <memory>
@@ -7,7 +7,6 @@
 #include <string>
 #include <vector>
 
-#include "io/sumo/fcd_writer.hpp"
 #include "run/demand.hpp"
 #include "run/observer.hpp"
 #include "run/scenario.hpp"
@@ -60,19 +59,6 @@ class PlatoonObserver : public Observer {
  private:
   Step every_;
   std::vector<std::pair<double, std::vector<std::int32_t>>> sizes_;
-};
-
-// SUMO's FCD output (io/sumo/fcd_writer.hpp) of every vehicle, every `every` s.
-class FcdObserver : public Observer {
- public:
-  FcdObserver(std::ostream& os, const Scenario& s, double every);
-  // Names vehicles as `name` says (a run whose demand grows while it goes).
-  FcdObserver(std::ostream& os, FcdWriter::NameOf name, double every);
-  void after_step(const Engine& e) override { writer_.record(e); }
-  void finish(const Engine&, RunResult&) override { writer_.finish(); }
-
- private:
-  FcdWriter writer_;
 };
 
 }  // namespace psim

@@ -33,9 +33,16 @@ TEST(SumoCli, OptionsThatDoNotApplyAreRefused) {
   const CmdResult r = run_cli("run " + kTiny.string() + " --no-trajectories");
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("--no-trajectories applies to TOML scenarios"), std::string::npos) << r.err;
+  // FCD needs a folder; its options go with --fcd; its period is a multiple of the step
   const CmdResult f = run_cli("run arterial --fcd");
   EXPECT_EQ(f.status, 2);
-  EXPECT_NE(f.err.find("--fcd applies to SUMO configurations"), std::string::npos) << f.err;
+  EXPECT_NE(f.err.find("--fcd needs --out DIR"), std::string::npos) << f.err;
+  const CmdResult p = run_cli("run arterial --fcd-period 2");
+  EXPECT_EQ(p.status, 2);
+  EXPECT_NE(p.err.find("go with --fcd"), std::string::npos) << p.err;
+  const CmdResult m = run_cli("run arterial --fcd --fcd-period 0.07 --out " + scratch("fcd_period").string());
+  EXPECT_EQ(m.status, 2);
+  EXPECT_NE(m.err.find("must be a multiple of the step"), std::string::npos) << m.err;
   const CmdResult e = run_cli("run " + kTiny.string() + " --equipped cacc=1,truck=1");
   EXPECT_EQ(e.status, 2);
   EXPECT_NE(e.err.find("--equipped: unknown vehicle class 'truck'"), std::string::npos) << e.err;

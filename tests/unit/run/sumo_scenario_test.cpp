@@ -9,6 +9,7 @@
 
 #include "../../cli/cli_util.hpp"
 #include "run/from_sumo.hpp"
+#include "run/fcd.hpp"
 #include "run/observers.hpp"
 #include "run/pipeline.hpp"
 
@@ -221,7 +222,8 @@ TEST(SumoScenario, FcdRecordsPositionsOnTheLaneShapes) {
   const SumoScenario s = read_sumo_scenario((kData / "tiny.sumocfg").string());
   std::ostringstream fcd;
   const Scenario scn = sumo_scenario(s);
-  FcdObserver observer(fcd, scn, 1.0);
+  const RunDemand names(scn, {});
+  FcdObserver observer(&fcd, nullptr, [&](std::int32_t trip, std::size_t) { return names.name(trip); }, {});
   RunOptions opt;
   opt.end = 3.0;
   run_scenario(scn, opt, {&observer});

@@ -1,0 +1,298 @@
+#include "run/fcd.hpp"
+
+#include <sys/mman.h>
+
+#include <charconv>
+#include <cstdlib>
+#include <new>
+#include <cmath>
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "io/npz/npz.hpp"
+#include "io/xml_file.hpp"
+#include "net/geometry.hpp"
+
+namespace psim {
+
+namespace {
+
+std::int8_t role_of(const Engine& e, VehicleId i) {
+  const std::int32_t p = e.platoon_of(i);
+  switch (e.platoon_state(i)) {
+    case PlatoonState::kJoining: return 3;
+    case PlatoonState::kLeaving: return 4;
+    case PlatoonState::kFollower: return 2;
+    case PlatoonState::kStandalone: break;
+  }
+  if (p < 0 || static_cast<std::size_t>(p) >= e.platoons().size()) return 0;
+  const auto& m = e.platoons()[static_cast<std::size_t>(p)].members;
+  return m.size() > 1 && m.front() == i ? 1 : 0;
+}
+
+// printf's "%.2f" of a float: its value times 100 is exact in a double (24 + 7 bits), so
+// rounding that product to the nearest integer, ties to even, rounds as printf does.
+void append_fixed2(std::string& out, float f) {
+  const double q = std::nearbyint(static_cast<double>(f) * 100.0);
+  if (!std::isfinite(q) || std::abs(q) > 1e15) {
+    fmt::format_to(std::back_inserter(out), "{:.2f}", f);
+    return;
+  }
+  auto n = static_cast<std::int64_t>(q);
+  if (std::signbit(f)) out += '-';
+  if (n < 0) n = -n;
+  char digits[24];
+  char* end = std::to_chars(digits, digits + sizeof digits, n / 100).ptr;
+  out.append(digits, end);
+  out += '.';
+  out += static_cast<char>('0' + n % 100 / 10);
+  out += static_cast<char>('0' + n % 10);
+}
+
+}  // namespace
+
+FcdObserver::FcdObserver(std::ostream* xml, std::ostream* npz, NameOf name, FcdOptions opt)
+    : xml_(xml), npz_(npz), name_(std::move(name)), opt_(opt) {
+  if (xml_) {
+    *xml_ << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<fcd-export>\n";
+    thread_ = std::thread([this] { write_xml(); });
+  }
+}
+
+FcdObserver::~FcdObserver() {
+  if (!thread_.joinable()) return;
+  {
+    std::lock_guard<std::mutex> lock(mu_);
+    done_ = true;
+  }
+  cv_.notify_all();
+  thread_.join();
+}
+
+void FcdObserver::start(const Engine& e) {
+  for (const Lane& l : e.network().lanes) shape_length_.push_back(shape_length(l));
+  signal_was_.assign(e.signals().state.size(), nullptr);
+  record_signals(e);
+  std::lock_guard<std::mutex> lock(mu_);  // the XML thread reads these once the first frame comes
+  for (const Lane& l : e.network().lanes) xml_lane_.push_back(xml_escape(l.id));
+  for (const VehicleClass& c : e.classes().all()) xml_class_.push_back(xml_escape(c.name));
+}
+
+void FcdObserver::after_step(const Engine& e) {
+  record_signals(e);
+  const double t = e.time();
+  if (t < opt_.begin - 1e-9 || t > opt_.end + 1e-9) return;
+  const double k = std::round((t - opt_.begin) / opt_.period);
+  if (std::abs(t - opt_.begin - k * opt_.period) > 1e-9) return;
+  record(e);
+}
+
+void FcdObserver::record_signals(const Engine& e) {
+  const SignalState& s = e.signals();
+  for (std::size_t k = 0; k < s.state.size(); ++k) {
+    if (s.state[k] == signal_was_[k]) continue;
+    signal_was_[k] = s.state[k];
+    signal_t_.push_back(e.time());
+    signal_id_.push_back(static_cast<std::int32_t>(k));
+    signal_state_.emplace_back(s.state[k]);
+  }
+}
+
+// Blocks on huge pages where the kernel gives them (madvise): hundreds of MB of records then
+// cost a few hundred page faults, not tens of thousands. Not zeroed: rows are written before read.
+constexpr std::size_t kHugePage = std::size_t{2} << 20;
+constexpr std::size_t kBlockBytes = (sizeof(FcdBlock) + kHugePage - 1) / kHugePage * kHugePage;
+
+void FcdObserver::FreeBlock::operator()(FcdBlock* b) const {
+  b->~FcdBlock();
+  std::free(b);
+}
+
+FcdBlock& FcdObserver::row_block(std::size_t row) {
+  std::lock_guard<std::mutex> lock(mu_);
+  if (row / FcdBlock::kRows >= blocks_.size()) {
+    void* mem = std::aligned_alloc(kHugePage, kBlockBytes);
+    if (!mem) throw std::bad_alloc();
+    ::madvise(mem, kBlockBytes, MADV_HUGEPAGE);
+    blocks_.emplace_back(new (mem) FcdBlock);
+  }
+  return *blocks_[row / FcdBlock::kRows];
+}
+
+void FcdObserver::record(const Engine& e) {
+  const VehicleTable& vt = e.vehicles();
+  const Network& net = e.network();
+  Frame frame{e.time(), rows_, rows_, {}};
+  if (named_.size() < vt.size()) named_.resize(vt.size(), 0);
+  FcdBlock* b = &row_block(rows_);
+  for (std::size_t n = 0; n < vt.size(); ++n) {
+    if (!vt.active[n]) continue;
+    if (b->size == FcdBlock::kRows) b = &row_block(rows_);
+    const LaneId l = vt.lane[n];
+    const MapPose p = pose_on(net.lane(l), vt.x[n], shape_length_[l.index()]);
+    const VehicleId i(static_cast<std::int32_t>(n));
+    const std::size_t r = b->size++;
+    b->t[r] = frame.t;
+    b->x[r] = static_cast<float>(p.x);
+    b->y[r] = static_cast<float>(p.y);
+    b->angle[r] = static_cast<float>(p.angle);
+    b->pos[r] = static_cast<float>(vt.x[n]);
+    b->speed[r] = static_cast<float>(vt.v[n]);
+    b->accel[r] = static_cast<float>(vt.a[n]);
+    b->gap[r] = std::isfinite(vt.gap[n]) ? static_cast<float>(vt.gap[n]) : std::nanf("");
+    b->vehicle[r] = i.value;
+    b->lane[r] = l.value;
+    b->leader[r] = vt.leader[n].valid() ? vt.leader[n].value : -1;
+    b->cls[r] = static_cast<std::int16_t>(vt.cls[n].value);
+    b->platoon[r] = vt.plat_id[n];
+    b->role[r] = role_of(e, i);
+    ++rows_;
+    if (xml_ && !named_[n]) {
+      named_[n] = 1;
+      frame.ids.emplace_back(n, xml_escape(vt.trip[n] >= 0 ? name_(vt.trip[n], n) : std::to_string(n)));
+    }
+  }
+  frame.end = rows_;
+  if (!xml_) return;
+  {
+    std::lock_guard<std::mutex> lock(mu_);
+    frames_.push_back(std::move(frame));
+  }
+  cv_.notify_one();
+}
+
+// SUMO's <timestep> and <vehicle> elements, the numbers as printf's %.2f.
+void FcdObserver::write_xml() {
+  std::vector<std::string> ids;
+  std::string buf;
+  auto num = [&](const char* attr, float v) {
+    buf += attr;
+    append_fixed2(buf, v);
+    buf += '"';
+  };
+  try {
+    for (;;) {
+      Frame f;
+      std::vector<const FcdBlock*> blocks;
+      {
+        std::unique_lock<std::mutex> lock(mu_);
+        cv_.wait(lock, [&] { return done_ || !frames_.empty(); });
+        if (frames_.empty()) return;
+        f = std::move(frames_.front());
+        frames_.pop_front();
+        for (std::size_t k = f.begin / FcdBlock::kRows; f.end > f.begin && k <= (f.end - 1) / FcdBlock::kRows; ++k)
+          blocks.push_back(blocks_[k].get());
+      }
+      for (auto& [slot, id] : f.ids) {
+        if (ids.size() <= slot) ids.resize(slot + 1);
+        ids[slot] = std::move(id);
+      }
+      buf.clear();
+      fmt::format_to(std::back_inserter(buf), "    <timestep time=\"{:.2f}\">\n", f.t);
+      for (std::size_t row = f.begin; row < f.end; ++row) {
+        const FcdBlock& b = *blocks[row / FcdBlock::kRows - f.begin / FcdBlock::kRows];
+        const std::size_t r = row % FcdBlock::kRows;
+        const auto slot = static_cast<std::size_t>(b.vehicle[r]);
+        buf += "        <vehicle id=\"";
+        buf += ids[slot];
+        num("\" x=\"", b.x[r]);
+        num(" y=\"", b.y[r]);
+        num(" angle=\"", b.angle[r]);
+        buf += " type=\"";
+        buf += xml_class_[static_cast<std::size_t>(b.cls[r])];
+        num("\" speed=\"", b.speed[r]);
+        num(" pos=\"", b.pos[r]);
+        buf += " lane=\"";
+        buf += xml_lane_[static_cast<std::size_t>(b.lane[r])];
+        buf += "\" slope=\"0.00\"/>\n";
+      }
+      buf += "    </timestep>\n";
+      xml_->write(buf.data(), static_cast<std::streamsize>(buf.size()));
+    }
+  } catch (...) {
+    std::lock_guard<std::mutex> lock(mu_);
+    xml_error_ = std::current_exception();
+  }
+}
+
+void FcdObserver::finish(const Engine& e, RunResult&) {
+  if (finished_) return;
+  finished_ = true;
+  if (thread_.joinable()) {
+    {
+      std::lock_guard<std::mutex> lock(mu_);
+      done_ = true;
+    }
+    cv_.notify_all();
+    thread_.join();
+    if (xml_error_) std::rethrow_exception(xml_error_);
+    *xml_ << "</fcd-export>\n";
+  }
+  if (npz_) write_npz(e);
+}
+
+void FcdObserver::write_npz(const Engine& e) {
+  // the tables the index columns refer to
+  const VehicleTable& vt = e.vehicles();
+  std::vector<std::string> ids, lanes, classes, signals;
+  for (std::size_t n = 0; n < vt.size(); ++n) ids.push_back(vt.trip[n] >= 0 ? name_(vt.trip[n], n) : std::to_string(n));
+  for (const Lane& l : e.network().lanes) lanes.push_back(l.id);
+  for (const VehicleClass& c : e.classes().all()) classes.push_back(c.name);
+  for (const SignalProgram& s : e.network().signals) signals.push_back(s.id);
+  NpzWriter w(*npz_);
+  // one column: its part of every block
+  auto column = [&](const char* name, const char* dtype, auto member) {
+    std::vector<NpzWriter::Part> parts;
+    for (const auto& b : blocks_) {
+      const auto& col = (*b).*member;
+      parts.push_back({col, b->size * sizeof col[0]});
+    }
+    w.add_parts(name, dtype, rows_, parts);
+  };
+  column("t", "<f8", &FcdBlock::t);
+  column("vehicle", "<i4", &FcdBlock::vehicle);
+  column("lane", "<i4", &FcdBlock::lane);
+  column("x", "<f4", &FcdBlock::x);
+  column("y", "<f4", &FcdBlock::y);
+  column("angle", "<f4", &FcdBlock::angle);
+  column("pos", "<f4", &FcdBlock::pos);
+  column("speed", "<f4", &FcdBlock::speed);
+  column("accel", "<f4", &FcdBlock::accel);
+  column("gap", "<f4", &FcdBlock::gap);
+  column("leader", "<i4", &FcdBlock::leader);
+  column("class", "<i2", &FcdBlock::cls);
+  column("platoon", "<i4", &FcdBlock::platoon);
+  column("role", "|i1", &FcdBlock::role);
+  w.add("vehicle_ids", ids);
+  w.add("lane_ids", lanes);
+  w.add("class_names", classes);
+  w.add("role_names", kFcdRoles);
+  w.add("signal_ids", signals);
+  w.add("signal_t", signal_t_);
+  w.add("signal_id", signal_id_);
+  w.add("signal_state", signal_state_);
+  w.add("period", std::vector<double>{opt_.period});
+  w.finish();
+}
+
+std::string network_geometry_json(const Network& net) {
+  nlohmann::json lanes = nlohmann::json::array(), nodes = nlohmann::json::array(), signals = nlohmann::json::array(),
+                 stops = nlohmann::json::array();
+  for (const Lane& l : net.lanes) {
+    nlohmann::json shape = nlohmann::json::array();
+    for (const Point& p : l.shape) shape.push_back({std::round(p.x * 100) / 100, std::round(p.y * 100) / 100});
+    lanes.push_back({{"id", l.id},
+                     {"link", net.link(l.link).id},
+                     {"internal", net.link(l.link).internal},
+                     {"length", l.length},
+                     {"speed", l.speed_limit},
+                     {"shape", std::move(shape)}});
+  }
+  for (const Node& n : net.nodes) nodes.push_back({{"id", n.id}, {"x", n.x}, {"y", n.y}});
+  for (const SignalProgram& s : net.signals) signals.push_back(s.id);
+  for (const Connection& c : net.connections)
+    if (c.stop) stops.push_back({{"lane", c.from.value}, {"signal", c.stop->signal.value}, {"link_index", c.stop->link_index}});
+  return nlohmann::json({{"lanes", lanes}, {"nodes", nodes}, {"signals", signals}, {"stop_lines", stops}}).dump() + "\n";
+}
+
+}  // namespace psim

@@ -1,0 +1,133 @@
+// The FCD output (docs/outputs.md, "FCD") of a scene whose trajectories are known in closed form:
+// two vehicles at the speed limit on a straight one-lane road, 200 m apart. At v = v0 the IIDM's
+// free-road term is 0 and the gap term is too (the gap is far above s* = g_min + v tau), so both
+// keep x(t) = x0 + v t; on the map that is x = r + x(t) (the lane starts the node radius r east
+// of node a), y = 0 (a one-way lane is centred on its nodes' line), heading east (90 degrees).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <fstream>
+
+#include "../../cli/cli_util.hpp"
+#include "io/class_file.hpp"
+#include "io/npz/npz.hpp"
+#include "io/scenario_file.hpp"
+#include "run/fcd.hpp"
+#include "run/from_toml.hpp"
+#include "run/pipeline.hpp"
+
+namespace psim {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr const char* kRoad = R"(
+[scenario]
+name = "road"
+dt = 0.5
+end = 20
+[[node]]
+id = "a"
+x = 0
+y = 0
+radius = 10
+[[node]]
+id = "b"
+x = 1000
+y = 0
+radius = 10
+[[link]]
+id = "ab"
+from = "a"
+to = "b"
+speed = 15
+)";
+
+template <class T>
+std::vector<T> column(const std::map<std::string, NpyArray>& npz, const std::string& name) {
+  const NpyArray& a = npz.at(name);
+  EXPECT_EQ(a.bytes.size(), a.size * sizeof(T)) << name;
+  std::vector<T> v(a.size);
+  std::memcpy(v.data(), a.bytes.data(), a.bytes.size());
+  return v;
+}
+
+TEST(Fcd, TwoVehiclesAtTheSpeedLimitFollowTheirClosedForm) {
+  Scenario s = toml_scenario(parse_scenario_toml(kRoad, "road.toml"),
+                             build_class_table(default_class_specs(), "paper-table"));
+  const LaneId lane = s.net.link(s.find_link("ab")->first).lanes.front();
+  const ClassId ordinary = s.classes.find("ordinary");
+  s.initial.push_back({ordinary, lane, 300.0, 15.0, RouteId()});
+  s.initial.push_back({ordinary, lane, 100.0, 15.0, RouteId()});
+  const double length = s.classes[ordinary].length;
+
+  const fs::path file = test::scratch("fcd_closed_form") / "fcd.npz";
+  fs::create_directories(file.parent_path());
+  {
+    std::ofstream os(file, std::ios::binary);
+    FcdObserver fcd(nullptr, &os, [](std::int32_t trip, std::size_t) { return std::to_string(trip); }, {});
+    run_scenario(s, {}, {&fcd});
+  }
+  const auto npz = read_npz(file);
+  const auto t = column<double>(npz, "t");
+  const auto vehicle = column<std::int32_t>(npz, "vehicle");
+  const auto x = column<float>(npz, "x");
+  const auto y = column<float>(npz, "y");
+  const auto angle = column<float>(npz, "angle");
+  const auto pos = column<float>(npz, "pos");
+  const auto speed = column<float>(npz, "speed");
+  const auto accel = column<float>(npz, "accel");
+  const auto gap = column<float>(npz, "gap");
+  const auto leader = column<std::int32_t>(npz, "leader");
+  const auto platoon = column<std::int32_t>(npz, "platoon");
+  const auto role = column<std::int8_t>(npz, "role");
+  const auto cls = column<std::int16_t>(npz, "class");
+  ASSERT_EQ(t.size(), 2u * 20u);  // both vehicles, every 1 s from 1 to 20 s
+  EXPECT_EQ(npz.at("class_names").strings[static_cast<std::size_t>(cls[0])], "ordinary");
+  EXPECT_EQ(npz.at("role_names").strings[0], "none");
+  EXPECT_EQ(npz.at("lane_ids").strings[static_cast<std::size_t>(column<std::int32_t>(npz, "lane")[0])], "ab_0");
+  for (std::size_t r = 0; r < t.size(); ++r) {
+    const int k = vehicle[r];  // slot 0 starts at 300 m, slot 1 at 100 m
+    const double x0 = k == 0 ? 300.0 : 100.0;
+    EXPECT_NEAR(t[r], std::round(t[r]), 1e-9);
+    EXPECT_NEAR(pos[r], x0 + 15.0 * t[r], 1e-3) << "t = " << t[r];
+    EXPECT_NEAR(x[r], 10.0 + x0 + 15.0 * t[r], 1e-3);
+    EXPECT_NEAR(y[r], 0.0, 1e-6);
+    EXPECT_NEAR(angle[r], 90.0, 1e-4);
+    EXPECT_NEAR(speed[r], 15.0, 1e-6);
+    EXPECT_NEAR(accel[r], 0.0, 1e-6);
+    EXPECT_EQ(platoon[r], -1);
+    EXPECT_EQ(role[r], 0);
+    if (k == 1) {
+      EXPECT_EQ(leader[r], 0);
+      EXPECT_NEAR(gap[r], 200.0 - length, 1e-3);
+    } else {
+      EXPECT_EQ(leader[r], -1);
+    }
+  }
+  EXPECT_EQ(npz.at("signal_t").size, 0u);  // no signal
+}
+
+// Columns written and read back: numbers, strings (UTF-8 through UTF-32), several parts.
+TEST(Fcd, NpzArraysReadBackAsWritten) {
+  const fs::path file = test::scratch("npz_round_trip") / "a.npz";
+  fs::create_directories(file.parent_path());
+  const std::vector<double> d = {1.5, -2.25, 1e300};
+  const std::vector<std::int32_t> first = {1, 2}, second = {3};
+  {
+    std::ofstream os(file, std::ios::binary);
+    NpzWriter w(os);
+    w.add("d", d);
+    w.add("s", std::vector<std::string>{"a", "", "Bologna·Pasubio"});
+    w.add_parts("i", "<i4", 3, {{first.data(), 8}, {second.data(), 4}});
+    w.finish();
+  }
+  const auto npz = read_npz(file);
+  EXPECT_EQ(column<double>(npz, "d"), d);
+  EXPECT_EQ(npz.at("s").strings, (std::vector<std::string>{"a", "", "Bologna·Pasubio"}));
+  EXPECT_EQ(column<std::int32_t>(npz, "i"), (std::vector<std::int32_t>{1, 2, 3}));
+}
+
+}  // namespace
+}  // namespace psim
