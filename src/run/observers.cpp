@@ -50,6 +50,8 @@ void TripObserver::finish(const Engine& e, RunResult& r) {
     r.collision_records.push_back({c.t, name(c.vehicle), name(c.leader), net.lane(c.lane).id,
                                    c.leader_lane.valid() ? net.lane(c.leader_lane).id : std::string(), c.gap, c.v,
                                    c.v_leader, c.cause});
+  for (const TeleportEvent& t : e.teleport_events())
+    r.teleport_records.push_back({t.t, name(t.vehicle), name(t.leader), net.lane(t.lane).id, t.pos, t.gap, t.waited});
 }
 
 void CountObserver::after_step(const Engine& e) { peak_ = std::max(peak_, e.in_network()); }

@@ -111,6 +111,18 @@ struct CollisionEvent {
   const char* cause;
 };
 
+// A vehicle teleported after standing for gridlock_time (SUMO's time-to-teleport): where it
+// stood and what held it.
+struct TeleportEvent {
+  Step step;
+  double t;           // s
+  VehicleId vehicle, leader;  // leader invalid: a stop line, an obstacle, the lane end or nothing
+  LaneId lane;
+  double pos;         // m, its front on the lane
+  double gap;         // m, to what was ahead (inf: nothing)
+  double waited;      // s stood
+};
+
 struct Counters {
   std::int64_t vehicle_updates = 0;
   std::int64_t delayed_insertions = 0;
@@ -119,6 +131,7 @@ struct Counters {
   std::int64_t collisions = 0;       // counted under OnCollision::kCount
   std::int64_t teleports = 0;
   std::vector<CollisionEvent> collision_events;  // each counted collision, in order
+  std::vector<TeleportEvent> teleport_events;    // each teleport, in order
 };
 
 // Buffers a phase reuses from step to step (their content does not outlive the phase).

@@ -82,6 +82,7 @@ class Engine {
   std::int64_t wall_overshoots() const { return data_.counters.wall_overshoots; }
   std::int64_t collisions() const { return data_.counters.collisions; }
   const std::vector<CollisionEvent>& collision_events() const { return data_.counters.collision_events; }
+  const std::vector<TeleportEvent>& teleport_events() const { return data_.counters.teleport_events; }
   std::int64_t teleports() const { return data_.counters.teleports; }
   // Departures that are due but wait for room at their entry, and those not yet due.
   std::size_t waiting() const { return data_.queue.waiting.size(); }

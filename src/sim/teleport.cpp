@@ -24,18 +24,22 @@ void start_teleports(const SimModel& m, const StepContext& ctx, TeleportData& tp
                      PlatoonData& platoons, Counters& counters) {
   for (const VehicleId i : tp.due) {
     const std::size_t n = i.index();
+    counters.teleport_events.push_back({ctx.step, ctx.t(), i, veh.leader[n], veh.lane[n], veh.x[n], veh.gap[n],
+                                        m.cfg.gridlock_time});  // it stood that long (trip_clock.cpp)
     if (m.cfg.platoons.enabled) leave_platoon(ctx, veh, platoons, i, "teleport");
     auto& order = lanes.order[veh.lane[n].index()];
     order.erase(std::find(order.begin(), order.end(), i));
     veh.active[n] = 0;  // off the lanes until it re-enters
     veh.v[n] = 0.0;
     ++counters.teleports;
-    // the next link of its route (on a junction lane, route_pos already names it)
+    // the next link of its route (on a junction lane, route_pos already names it); a vehicle
+    // without a route leaves at the end of its lane
     const bool internal = m.net.link(m.net.lane(veh.lane[n]).link).internal;
     const std::int32_t pos = veh.route_pos[n] + (internal ? 0 : 1);
-    const Route& route = m.routes[veh.route[n].index()];
-    const Step next = static_cast<std::size_t>(pos) < route.links.size()
-                          ? ctx.step + drive_steps(m.net, route.links[static_cast<std::size_t>(pos)], ctx.dt)
+    const bool routed = veh.route[n].valid();
+    const Route* route = routed ? &m.routes[veh.route[n].index()] : nullptr;
+    const Step next = routed && static_cast<std::size_t>(pos) < route->links.size()
+                          ? ctx.step + drive_steps(m.net, route->links[static_cast<std::size_t>(pos)], ctx.dt)
                           : ctx.step;
     tp.under_way.push_back({i, pos, next});
   }
@@ -48,6 +52,14 @@ void continue_teleports(const SimModel& m, const StepContext& ctx, TeleportData&
   for (Teleport t : tp.under_way) {
     const std::size_t n = t.vehicle.index();
     const RouteId r = veh.route[n];
+    if (!r.valid()) {
+      veh.arrive_lane[n] = veh.lane[n];
+      veh.arrive_pos[n] = m.net.lane(veh.lane[n]).length;
+      veh.arrive_speed[n] = 0.0;
+      veh.arrive_step[n] = ctx.step;
+      arrivals.push_back(t.vehicle);
+      continue;
+    }
     const Route& route = m.routes[r.index()];
     if (static_cast<std::size_t>(t.pos) >= route.links.size()) {
       // the route is done: it arrives at the end of its last link

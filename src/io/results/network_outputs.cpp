@@ -269,6 +269,12 @@ NamedFiles network_files(const RunResult& r, const std::vector<ReportSpec>& repo
                        for (const CollisionRecord& c : r.collision_records)
                          w.row(c.t, c.vehicle, c.lane, c.speed, c.leader, c.leader_lane, c.leader_speed, c.gap, c.cause);
                      }));
+  files.emplace_back("teleports.csv", csv_text([&](CsvWriter& w) {
+                       w.header({"t", "vehicle", "lane", "pos", "waited", "leader", "gap"});
+                       for (const TeleportRecord& t : r.teleport_records)
+                         w.row(t.t, t.vehicle, t.lane, t.pos, t.waited, t.leader,
+                               std::isfinite(t.gap) ? t.gap : std::numeric_limits<double>::quiet_NaN());
+                     }));
   files.emplace_back("link_counts.csv", csv_text([&](CsvWriter& w) {
                        w.header({"link", "vehicles"});
                        for (const auto& [k, v] : r.link_counts) w.row(k, v);

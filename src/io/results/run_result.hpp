@@ -22,6 +22,14 @@ struct CollisionRecord {
   std::string cause;                // insertion, lane_change, junction, following
 };
 
+// A teleport as written to teleports.csv (docs/outputs.md).
+struct TeleportRecord {
+  double t;                      // s
+  std::string vehicle, leader;   // leader "": a stop line, an obstacle, the lane end or nothing
+  std::string lane;
+  double pos, gap, waited;       // m, m (inf: nothing ahead), s
+};
+
 struct TripRecord {
   std::int32_t trip;
   std::string name;  // the vehicle's id in the input (SUMO files); "" for generated trips
@@ -75,6 +83,7 @@ struct RunResult {
   std::vector<std::string> detector_ids;
   std::vector<Crossing> crossings;
   std::vector<CollisionRecord> collision_records;  // every counted collision (collisions.csv)
+  std::vector<TeleportRecord> teleport_records;    // every teleport (teleports.csv)
   std::vector<std::pair<std::string, std::int64_t>> link_counts;  // vehicles that entered each link
   std::vector<TrajectoryPoint> trajectories;
   std::vector<SignalSample> signals;

@@ -222,6 +222,32 @@ TEST(Network, GridlockIsReportedWithItsPlace) {
   }
 }
 
+// With teleports on (SUMO's time-to-teleport), the same vehicle is teleported once it has stood
+// for gridlock_time, and the event says where it stood, for how long and what held it: the
+// obstacle, whose tail (150 - 5 = 145 m) is its front plus its gap. Having no route, it leaves
+// at the end of its lane.
+TEST(Network, ATeleportIsRecordedWithItsPlace) {
+  const ClassTable classes = default_classes();
+  Network net;
+  const LaneId lane = net.add_lane(net.add_link("dead_end"), 200.0, 15.0);
+  net.add_obstacle(lane, 150.0, 5.0);
+  SimConfig cfg = SimConfig::with_dt(0.05);
+  cfg.gridlock_time = 20.0;
+  cfg.teleport = true;
+  Engine w(net, classes, cfg);
+  w.add_vehicle(ClassId(0), lane, 10.0, 10.0);
+  w.run(20 * 60);
+  ASSERT_EQ(w.teleport_events().size(), 1u);
+  const TeleportEvent& t = w.teleport_events().front();
+  EXPECT_EQ(t.lane.value, lane.value);
+  EXPECT_NEAR(t.waited, 20.0, 1e-9);
+  EXPECT_FALSE(t.leader.valid());  // held by the obstacle, not a vehicle
+  EXPECT_NEAR(t.pos + t.gap, 145.0, 1e-6);  // its front plus its gap: the obstacle's tail
+  EXPECT_LT(t.gap, 5.0);
+  EXPECT_GT(t.t, 20.0);
+  EXPECT_EQ(w.arrived(), 1u);
+}
+
 // One left-turner enters the junction's west approach (2 lanes) on the rightmost lane: only the
 // leftmost lane widens into the pocket, so it must change lanes once (mandatory), and it does,
 // then turns from the pocket.
