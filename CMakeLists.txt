@@ -41,7 +41,7 @@ find_package(Threads REQUIRED)
 find_package(ZLIB REQUIRED)
 
 # The library: src/{core,model,net,sim,io,exp}; dependencies run one way
-# core <- model <- net <- sim <- io <- run <- exp <- report (docs/engine.md).
+# core <- model <- net <- sim <- io <- run <- exp <- report, view (docs/engine.md).
 file(GLOB_RECURSE PSIM_SOURCES CONFIGURE_DEPENDS src/*.cpp)
 # The paper's sweep files and the network scenarios, embedded so that `platoonsim reproduce`
 # and `platoonsim run NAME` need no files beside the binary.
@@ -58,9 +58,14 @@ function(psim_embed out function)
     VERBATIM)
 endfunction()
 set(PSIM_EMBEDDED ${CMAKE_BINARY_DIR}/generated/embedded_scenarios.cpp
-                  ${CMAKE_BINARY_DIR}/generated/embedded_networks.cpp)
+                  ${CMAKE_BINARY_DIR}/generated/embedded_networks.cpp
+                  ${CMAKE_BINARY_DIR}/generated/embedded_view_assets.cpp)
 psim_embed(${CMAKE_BINARY_DIR}/generated/embedded_scenarios.cpp embedded_paper_scenarios ${PSIM_PAPER_SCENARIOS})
 psim_embed(${CMAKE_BINARY_DIR}/generated/embedded_networks.cpp embedded_network_scenarios ${PSIM_NETWORK_SCENARIOS})
+# The viewer's script and style, for the self-contained page of `platoonsim view` (src/view).
+psim_embed(${CMAKE_BINARY_DIR}/generated/embedded_view_assets.cpp embedded_view_assets
+           ${CMAKE_SOURCE_DIR}/src/view/assets/viewer_core.js ${CMAKE_SOURCE_DIR}/src/view/assets/viewer_ui.js
+           ${CMAKE_SOURCE_DIR}/src/view/assets/viewer.css)
 add_library(platoonsim_core STATIC ${PSIM_SOURCES} ${PSIM_EMBEDDED})
 target_include_directories(platoonsim_core PUBLIC src)
 # position-independent, for the Python module; without interposition its calls stay inlined

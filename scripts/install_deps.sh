@@ -10,6 +10,7 @@ packages=(
   libopenmpi-dev openmpi-bin
   python3-matplotlib python3-numpy python3-pytest pybind11-dev python3-dev
   sumo sumo-tools
+  nodejs chromium
 )
 # `install_deps.sh fuzz` (make fuzz) also installs clang and libFuzzer
 if [ "${1:-}" = "fuzz" ]; then

@@ -33,3 +33,17 @@ add_test(NAME Outputs.FcdReadBySumoTools
                  --scenario ${CMAKE_SOURCE_DIR}/tests/data/networks/junction.toml)
 set_tests_properties(Outputs.FcdReadBySumoTools PROPERTIES LABELS unit SKIP_RETURN_CODE 77
                      ENVIRONMENT SUMO_HOME=/usr/share/sumo)
+
+# The viewer (docs/viewer.md): its logic under node's test runner, and the page in headless
+# Chromium (vehicles drawn at their positions, a stop line changing colour after a seek).
+find_program(PSIM_NODE node)
+if(PSIM_NODE)
+  add_test(NAME View.CoreLogic COMMAND ${PSIM_NODE} --test ${CMAKE_SOURCE_DIR}/tests/view/)
+  set_tests_properties(View.CoreLogic PROPERTIES LABELS unit)
+else()
+  message(WARNING "node not found: the viewer's logic is not tested (scripts/install_deps.sh installs nodejs)")
+endif()
+add_test(NAME View.Chromium
+         COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/view/viewer_screenshot.py --platoonsim $<TARGET_FILE:platoonsim>
+                 --scenario ${CMAKE_SOURCE_DIR}/tests/data/networks/junction.toml)
+set_tests_properties(View.Chromium PROPERTIES LABELS unit SKIP_RETURN_CODE 77)

@@ -19,6 +19,7 @@ const std::vector<Command>& commands() {
       {"export-sumo", "write a network scenario as SUMO plain XML and routes, for netconvert and sumo",
        setup_export_sumo},
       {"sweep", "run a sweep file (TOML) on threads, or on MPI ranks under mpirun", setup_sweep},
+      {"view", "write DIR/view.html: a replay of a run recorded with run --fcd, for a browser", setup_view},
       {"reproduce", "the paper's experiments: Table 2 under both presets, equilibrium table", setup_reproduce},
   };
   return table;

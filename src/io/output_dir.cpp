@@ -76,7 +76,12 @@ OutputDir::OutputDir(fs::path dir, ManifestOptions manifest) : dir_(std::move(di
                                 ""});
   remove_stale_temporaries(dir_);
   if (!manifest_.enabled) return;
-  earlier_ = manifest_files(dir_);
+  earlier_manifest_ = read_manifest(dir_);
+  earlier_ = earlier_manifest_.files;
+  if (manifest_.add_to_earlier && !earlier_manifest_.command.empty()) {
+    manifest_.command = earlier_manifest_.command;  // the run's own, not the command that adds to it
+    keep_status_ = earlier_manifest_.status;
+  }
   if (manifest_.allow_other_files) return;
   const std::vector<std::string> others = other_files(dir_, earlier_);
   if (others.empty()) return;
@@ -114,7 +119,8 @@ std::ostream& OutputDir::open(const std::string& name) {
 
 void OutputDir::write(const std::string& name, const std::string& content) { open(name) << content; }
 
-void OutputDir::commit(const std::string& status) {
+void OutputDir::commit(const std::string& commit_status) {
+  const std::string& status = keep_status_.empty() ? commit_status : keep_status_;
   for (auto& f : files_) {
     f.stream->flush();
     if (!*f.stream) throw std::runtime_error("error writing " + (dir_ / f.name).string());
@@ -127,6 +133,11 @@ void OutputDir::commit(const std::string& status) {
   // At every moment the manifest lists every file of ours in the folder: first the earlier set
   // and the new one together, then (the new files in place, the earlier ones removed) the new.
   std::vector<std::string> stale;
+  if (manifest_.enabled && manifest_.add_to_earlier) {
+    names.insert(names.end(), earlier_.begin(), earlier_.end());
+    std::sort(names.begin(), names.end());
+    names.erase(std::unique(names.begin(), names.end()), names.end());
+  }
   if (manifest_.enabled) {
     for (const std::string& e : earlier_)
       if (!std::binary_search(names.begin(), names.end(), e)) stale.push_back(e);
@@ -145,7 +156,7 @@ void OutputDir::commit(const std::string& status) {
   write_atomically(dir_, kManifestName, manifest_text(names, manifest_, status));
 }
 
-std::vector<std::string> manifest_files(const fs::path& dir) {
+Manifest read_manifest(const fs::path& dir) {
   const fs::path p = dir / kManifestName;
   std::error_code ec;
   if (!fs::exists(p, ec)) return {};
@@ -153,7 +164,8 @@ std::vector<std::string> manifest_files(const fs::path& dir) {
   const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
   const bool ours = j.is_object() && j.contains("written_by") && j["written_by"] == "platoonsim" &&
                     j.contains("files") && j["files"].is_array();
-  std::vector<std::string> out;
+  Manifest out_manifest;
+  std::vector<std::string>& out = out_manifest.files;
   bool names_ok = ours;
   if (ours)
     for (const auto& f : j["files"]) {
@@ -169,7 +181,9 @@ std::vector<std::string> manifest_files(const fs::path& dir) {
                                 "of the folder's file names); platoonsim will not replace files it cannot tell are "
                                 "its own: choose another --out or remove it",
                                 ""});
-  return out;
+  if (j.contains("command") && j["command"].is_string()) out_manifest.command = j["command"].get<std::string>();
+  if (j.contains("status") && j["status"].is_string()) out_manifest.status = j["status"].get<std::string>();
+  return out_manifest;
 }
 
 void remove_stale_temporaries(const fs::path& dir) {

@@ -19,11 +19,23 @@
 
 namespace psim {
 
+// DIR/manifest.json (empty if there is none): the files of the run that wrote it, its command
+// and its status.
+struct Manifest {
+  std::string command, status;
+  std::vector<std::string> files;
+};
+// InputError if DIR/manifest.json is there but is not a platoonsim manifest.
+Manifest read_manifest(const std::filesystem::path& dir);
+
 struct ManifestOptions {
   bool enabled = false;
   bool allow_other_files = false;  // write beside files platoonsim did not write (they are kept)
   std::string command;             // the command line, for the manifest
   std::string option = "--out";    // the flag that named the folder, for the refusal
+  // Add this commit's files to the earlier run's set instead of replacing it (a page or plots
+  // made from a run's outputs, written beside them).
+  bool add_to_earlier = false;
 };
 
 class OutputDir {
@@ -52,15 +64,14 @@ class OutputDir {
   std::vector<File> files_;
   ManifestOptions manifest_;
   std::vector<std::string> earlier_;  // the earlier manifest's files
+  Manifest earlier_manifest_;
+  std::string keep_status_;  // add_to_earlier: the earlier run's status
   bool created_ = false;
   bool committed_ = false;
 };
 
 inline constexpr const char* kManifestName = "manifest.json";
 
-// The files listed in DIR/manifest.json (empty if there is none); InputError if it is not a
-// platoonsim manifest.
-std::vector<std::string> manifest_files(const std::filesystem::path& dir);
 
 // Removes DIR's temporaries of processes that no longer run (a kill -9 during a write).
 void remove_stale_temporaries(const std::filesystem::path& dir);

@@ -16,6 +16,7 @@ struct EmbeddedFile {
 
 const std::vector<EmbeddedFile>& embedded_paper_scenarios();
 const std::vector<EmbeddedFile>& embedded_network_scenarios();  // scenarios/arterial/*.toml
+const std::vector<EmbeddedFile>& embedded_view_assets();        // src/view/assets: the viewer's script and style
 
 // A network scenario by path, or by the name of an embedded one ("arterial").
 ScenarioSpec load_network_scenario(const std::string& path_or_name);

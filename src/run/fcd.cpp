@@ -272,6 +272,9 @@ void FcdObserver::write_npz(const Engine& e) {
   w.add("signal_id", signal_id_);
   w.add("signal_state", signal_state_);
   w.add("period", std::vector<double>{opt_.period});
+  std::vector<float> lengths;
+  for (const VehicleClass& c : e.classes().all()) lengths.push_back(static_cast<float>(c.length));
+  w.add("class_length", lengths);
   w.finish();
 }
 

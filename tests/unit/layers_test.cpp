@@ -13,7 +13,7 @@ namespace {
 namespace fs = std::filesystem;
 
 TEST(Layers, IncludesPointDown) {
-  const std::vector<std::string> order = {"core", "model", "net", "sim", "io", "run", "exp", "report"};
+  const std::vector<std::string> order = {"core", "model", "net", "sim", "io", "run", "exp", "report", "view"};
   std::map<std::string, int> rank;
   for (std::size_t k = 0; k < order.size(); ++k) rank[order[k]] = static_cast<int>(k);
   const fs::path src = fs::path(PSIM_SOURCE_DIR) / "src";
