@@ -47,3 +47,8 @@ add_test(NAME View.Chromium
          COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/view/viewer_screenshot.py --platoonsim $<TARGET_FILE:platoonsim>
                  --scenario ${CMAKE_SOURCE_DIR}/tests/data/networks/junction.toml)
 set_tests_properties(View.Chromium PROPERTIES LABELS unit SKIP_RETURN_CODE 77)
+
+# `platoonsim plot` and its drawing code (docs/plots.md): the time-space record along a path,
+# and the command on a run of the test junction.
+add_test(NAME Plots.RunFigures COMMAND /usr/bin/python3 -m pytest -q ${CMAKE_SOURCE_DIR}/tests/plots)
+set_tests_properties(Plots.RunFigures PROPERTIES LABELS unit ENVIRONMENT PSIM_BINARY=$<TARGET_FILE:platoonsim>)

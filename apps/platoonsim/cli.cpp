@@ -20,6 +20,7 @@ const std::vector<Command>& commands() {
        setup_export_sumo},
       {"sweep", "run a sweep file (TOML) on threads, or on MPI ranks under mpirun", setup_sweep},
       {"view", "write DIR/view.html: a replay of a run recorded with run --fcd, for a browser", setup_view},
+      {"plot", "figures of a run's outputs: time-space diagram, travel times by class and OD, platoon sizes", setup_plot},
       {"reproduce", "the paper's experiments: Table 2 under both presets, equilibrium table", setup_reproduce},
   };
   return table;

@@ -43,6 +43,7 @@ Handler setup_run(CLI::App& sub);
 Handler setup_sweep(CLI::App& sub);
 Handler setup_export_sumo(CLI::App& sub);
 Handler setup_view(CLI::App& sub);
+Handler setup_plot(CLI::App& sub);
 
 // The manifest of a command's --out folder (docs/outputs.md, "Output folders"), and the flag
 // that lets it write beside files platoonsim did not write.

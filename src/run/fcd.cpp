@@ -291,10 +291,18 @@ std::string network_geometry_json(const Network& net) {
                      {"speed", l.speed_limit},
                      {"shape", std::move(shape)}});
   }
+  // a junction lane's ends: the lane it comes from and the lane it leads to
+  for (const Connection& c : net.connections)
+    if (c.via.valid()) {
+      lanes[c.via.index()]["from"] = c.from.value;
+      lanes[c.via.index()]["to"] = c.to.value;
+    }
   for (const Node& n : net.nodes) nodes.push_back({{"id", n.id}, {"x", n.x}, {"y", n.y}});
   for (const SignalProgram& s : net.signals) signals.push_back(s.id);
   for (const Connection& c : net.connections)
-    if (c.stop) stops.push_back({{"lane", c.from.value}, {"signal", c.stop->signal.value}, {"link_index", c.stop->link_index}});
+    if (c.stop)
+      stops.push_back({{"lane", c.from.value}, {"to", c.to.value}, {"signal", c.stop->signal.value},
+                       {"link_index", c.stop->link_index}});
   return nlohmann::json({{"lanes", lanes}, {"nodes", nodes}, {"signals", signals}, {"stop_lines", stops}}).dump() + "\n";
 }
 

@@ -4,6 +4,7 @@ import os
 from collections import Counter
 
 from common import main, num, plt, read_csv, save
+from run_figures import platoon_sizes
 
 
 def draw(results):
@@ -35,17 +36,9 @@ def draw(results):
     ax.set_ylabel("events in the run")
     ax.legend(fontsize=7)
     ax.set_title("arterial: platoon events")
-    # sizes over time
-    sizes = read_csv(os.path.join(results, "arterial_platoon_sizes.csv"))
-    ax = axes[2]
-    cols = [c for c in sizes[0].keys() if c.startswith("size_") and c != "size_1"] if sizes else []
-    t = [num(r["t"]) for r in sizes]
-    for col in cols:
-        ax.plot(t, [num(r[col]) for r in sizes], lw=0.7, label=col.replace("size_", "size "))
-    ax.set_xlabel("time (s)")
-    ax.set_ylabel("platoons")
-    ax.legend(fontsize=7, ncol=2)
-    ax.set_title("arterial at 50 % CACC: platoons by size")
+    # sizes over time (drawn as `platoonsim plot` draws them)
+    platoon_sizes(axes[2], read_csv(os.path.join(results, "arterial_platoon_sizes.csv")),
+                  "arterial at 50 % CACC: platoons by size")
     save(fig, results, "fig10_platoons")
 
 
