@@ -60,7 +60,7 @@ template <class T>
 std::vector<T> numbers(const fs::path& file, const std::map<std::string, NpyArray>& npz, const std::string& name,
                        const char* dtype) {
   const auto it = npz.find(name);
-  if (it == npz.end() || it->second.dtype != dtype || it->second.bytes.size() < it->second.size * sizeof(T))
+  if (it == npz.end() || it->second.dtype != dtype || it->second.bytes.size() / sizeof(T) < it->second.size)
     throw InputError(Diagnostic{file.string(), 0, 0,
                                 fmt::format("has no array '{}' of dtype {}; is it the fcd.npz of `platoonsim run "
                                             "--fcd` (docs/outputs.md)?",
@@ -202,7 +202,7 @@ std::string view_page(const fs::path& dir, const ViewOptions& opt) {
           "</select>x<input id=\"time\" type=\"range\" min=\"0\" max=\"0\" value=\"0\"><span id=\"clock\"></span></div>\n";
   page += "<div id=\"legend\">" + legend + " &nbsp; black core: platoon member, white core: platoon leader</div>\n";
   page += "<div id=\"info\"><div id=\"info-text\"></div><canvas id=\"chart\" width=\"360\" height=\"120\"></canvas></div>\n";
-  page += "<script id=\"psim-data\" type=\"application/json\">" + script_safe(data.dump()) + "</script>\n";
+  page += "<script id=\"psim-data\" type=\"application/json\">" + script_safe(data.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace)) + "</script>\n";
   page += "<script>\n" + script_safe(asset("viewer_core.js")) + "</script>\n<script>\n" + script_safe(asset("viewer_ui.js")) +
           "for (const s of document.querySelectorAll('.swatch')) s.style.background = "
           "PsimView.classColor(Number(s.dataset.class));\n</script>\n</body>\n</html>\n";

@@ -105,5 +105,32 @@ TEST(OutputFolder, AGridlockedRunWritesWhatItHasAndSaysSo) {
   EXPECT_TRUE(fs::exists(d / "trips.csv"));
 }
 
+// `view` and `plot` add their files to the run's set: the run's own command and status stay in
+// the manifest, and a folder without the FCD output is refused, naming the file.
+TEST(OutputFolder, ViewAddsItsPageToTheRunsSet) {
+  const fs::path d = scratch("view_manifest");
+  ASSERT_EQ(run_cli("run " + kJunction + " --end 60 --out " + d.string()).status, 0);
+  const CmdResult no_fcd = run_cli("view " + d.string());
+  EXPECT_EQ(no_fcd.status, 2);
+  EXPECT_NE(no_fcd.err.find("fcd.npz"), std::string::npos) << no_fcd.err;
+  ASSERT_EQ(run_cli("run " + kJunction + " --end 60 --fcd --out " + d.string()).status, 0);
+  const CmdResult r = run_cli("view " + d.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto m = manifest(d);
+  EXPECT_TRUE(manifest_set(d).count("view.html"));
+  EXPECT_TRUE(manifest_set(d).count("fcd.npz"));
+  EXPECT_EQ(m["status"], "complete");
+  EXPECT_NE(m["command"].get<std::string>().find("platoonsim run"), std::string::npos);
+  std::set<std::string> files = manifest_set(d);
+  files.insert("manifest.json");
+  EXPECT_EQ(files, listing(d));
+  // a truncated fcd.npz is bad input, named
+  const std::string npz = slurp(d / "fcd.npz");
+  write_text(d / "fcd.npz", npz.substr(0, npz.size() / 2));
+  const CmdResult bad = run_cli("view " + d.string());
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("fcd.npz: error:"), std::string::npos) << bad.err;
+}
+
 }  // namespace
 }  // namespace psim::test

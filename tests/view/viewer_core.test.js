@@ -78,13 +78,15 @@ test('rowsByVehicle and speedSeries give each vehicle its records in time order'
   assert.deepEqual(P.speedSeries(index, cols, 2), { t: [2], v: [7] });
 });
 
-test('corners lie behind the front along the heading', () => {
-  // heading east (90 degrees): the tail is 5 m west of the front, the width across north-south
-  const q = P.corners(100, 0, 90, 5, 2);
-  const xs = q.map((p) => Math.round(p[0] * 1e9) / 1e9).sort((a, b) => a - b);
-  const ys = q.map((p) => Math.round(p[1] * 1e9) / 1e9).sort((a, b) => a - b);
-  assert.deepEqual(xs, [95, 95, 100, 100]);
-  assert.deepEqual(ys, [-1, -1, 1, 1]);
+test('bodyPath outlines the body behind the front along the heading, on the screen', () => {
+  // heading east (pi / 2): the rear is 5 m west of the front, the width across north-south;
+  // view: 2 px per m, map (0, 0) at screen (100, 100)
+  const points = [];
+  const path = { moveTo: (x, y) => points.push([x, y]), lineTo: (x, y) => points.push([x, y]), closePath: () => points.push('close') };
+  P.bodyPath(path, { scale: 2, ox: 100, oy: 100 }, 100, 0, Math.PI / 2, 5, 2);
+  const r = (p) => [Math.round(p[0] * 1e9) / 1e9, Math.round(p[1] * 1e9) / 1e9];
+  assert.deepEqual(points.slice(0, 4).map(r), [[300, 102], [300, 98], [290, 98], [290, 102]]);
+  assert.equal(points[4], 'close');
 });
 
 test('parseHash reads numbers and ignores the rest', () => {

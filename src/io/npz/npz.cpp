@@ -64,6 +64,7 @@ std::vector<std::uint32_t> code_points(const std::string& s) {
 }
 
 void append_utf8(std::string& out, std::uint32_t cp) {
+  if (cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF)) cp = 0xFFFD;  // not a character: the replacement one
   if (cp < 0x80) {
     out += static_cast<char>(cp);
   } else if (cp < 0x800) {
@@ -234,6 +235,17 @@ std::string dict_value(const std::string& dict, const std::string& key) {
   return end == std::string::npos || end == 0 ? "" : dict.substr(v, end - v);
 }
 
+// Text from the file for a message: bytes outside printable ASCII as \xNN, at most 200.
+std::string printable(const std::string& s) {
+  std::string out;
+  for (std::size_t k = 0; k < s.size() && k < 200; ++k) {
+    const auto c = static_cast<unsigned char>(s[k]);
+    if (c >= 0x20 && c < 0x7F) out += static_cast<char>(c);
+    else out += fmt::format("\\x{:02x}", c);
+  }
+  return s.size() > 200 ? out + "..." : out;
+}
+
 }  // namespace
 
 std::map<std::string, NpyArray> read_npz(const std::filesystem::path& path) {
@@ -254,36 +266,43 @@ std::map<std::string, NpyArray> read_npz(const std::filesystem::path& path) {
   std::uint64_t count = get(s, eocd + 10, 2), cd_off = get(s, eocd + 16, 4);
   if ((count == 0xFFFF || cd_off == k32) && eocd >= 20 && get(s, eocd - 20, 4) == 0x07064b50) {
     const std::uint64_t z = get(s, eocd - 12, 8);
-    if (z + 56 > s.size() || get(s, z, 4) != 0x06064b50) fail("has a broken ZIP64 directory");
+    if (z > s.size() || s.size() - z < 56 || get(s, z, 4) != 0x06064b50) fail("has a broken ZIP64 directory");
     count = get(s, z + 32, 8);
     cd_off = get(s, z + 48, 8);
   }
   std::map<std::string, NpyArray> out;
   std::uint64_t at = cd_off;
   for (std::uint64_t e = 0; e < count; ++e) {
-    if (at + 46 > s.size() || get(s, at, 4) != 0x02014b50) fail("has a broken ZIP directory");
+    if (at > s.size() || s.size() - at < 46 || get(s, at, 4) != 0x02014b50) fail("has a broken ZIP directory");
     const auto method = get(s, at + 10, 2);
     std::uint64_t size = get(s, at + 24, 4), offset = get(s, at + 42, 4);
     const auto name_len = get(s, at + 28, 2), extra_len = get(s, at + 30, 2), comment_len = get(s, at + 32, 2);
-    const std::string name = s.substr(at + 46, name_len);
-    for (std::uint64_t x = at + 46 + name_len; x + 4 <= at + 46 + name_len + extra_len;) {
+    if (at + 46 + name_len + extra_len + comment_len > s.size()) fail("has a broken ZIP directory");
+    const std::string name = printable(s.substr(at + 46, name_len));
+    const std::uint64_t extra_end = at + 46 + name_len + extra_len;
+    for (std::uint64_t x = at + 46 + name_len; x + 4 <= extra_end;) {
       const auto id = get(s, x, 2), len = get(s, x + 2, 2);
+      if (x + 4 + len > extra_end) fail("has a broken ZIP directory");
       std::uint64_t f = x + 4;
       if (id == 0x0001) {
-        if (size == k32) { size = get(s, f + 8, 8); f += 16; }
-        if (offset == k32) offset = get(s, f, 8);
+        if (size == k32 && f + 16 <= x + 4 + len) {
+          size = get(s, f + 8, 8);
+          f += 16;
+        }
+        if (offset == k32 && f + 8 <= x + 4 + len) offset = get(s, f, 8);
       }
       x += 4 + len;
     }
     at += 46 + name_len + extra_len + comment_len;
     if (method != 0) fail(fmt::format("member '{}' is compressed; platoonsim reads the uncompressed .npz it writes", name));
-    if (offset + 30 > s.size()) fail("has a broken ZIP entry");
+    if (offset > s.size() || s.size() - offset < 30) fail("has a broken ZIP entry");
     const std::uint64_t data = offset + 30 + get(s, offset + 26, 2) + get(s, offset + 28, 2);
-    if (data + size > s.size() || size < 10 || s.compare(data, 6, "\x93NUMPY") != 0)
+    if (data > s.size() || size > s.size() - data || size < 12 || s.compare(data, 6, "\x93NUMPY") != 0)
       fail(fmt::format("member '{}' is not a .npy array", name));
     const int version = static_cast<unsigned char>(s[data + 6]);
     const std::uint64_t hlen = version == 1 ? get(s, data + 8, 2) : get(s, data + 8, 4);
     const std::uint64_t body = data + (version == 1 ? 10 : 12) + hlen;
+    if (body > data + size) fail(fmt::format("member '{}' has a header longer than itself", name));
     const std::string dict = s.substr(data + (version == 1 ? 10 : 12), hlen);
     NpyArray a;
     a.dtype = dict_value(dict, "descr");
@@ -291,17 +310,18 @@ std::map<std::string, NpyArray> read_npz(const std::filesystem::path& path) {
     const std::string shape = dict_value(dict, "shape");
     if (dict_value(dict, "fortran_order") != "False" || shape.size() < 3 || shape.find(',') == std::string::npos ||
         shape.find(',') + 2 != shape.size() || a.dtype.empty() || a.dtype[0] == '>')
-      fail(fmt::format("member '{}': platoonsim reads one-dimensional little-endian arrays (it has {})", name, dict));
+      fail(fmt::format("member '{}': platoonsim reads one-dimensional little-endian arrays (it has {})", name,
+                       printable(dict)));
     auto number = [&](const std::string& text) -> std::size_t {
       if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos || text.size() > 15)
-        fail(fmt::format("member '{}' has a bad header: {}", name, dict));
+        fail(fmt::format("member '{}' has a bad header: {}", name, printable(dict)));
       return std::stoull(text);
     };
     a.size = number(shape.substr(1, shape.find(',') - 1));
     a.bytes = s.substr(body, data + size - body);
     if (a.dtype.rfind("<U", 0) == 0) {
       const std::size_t w = number(a.dtype.substr(2));
-      if (w == 0 || a.bytes.size() < a.size * w * 4) fail(fmt::format("member '{}' is shorter than its shape", name));
+      if (w == 0 || a.bytes.size() / 4 / w < a.size) fail(fmt::format("member '{}' is shorter than its shape", name));
       for (std::size_t k = 0; k < a.size; ++k) {
         std::string u;
         for (std::size_t c = 0; c < w; ++c) {

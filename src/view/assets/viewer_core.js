@@ -113,13 +113,19 @@
     return { t, v };
   }
 
-  // The four corners of a vehicle whose front is at (x, y), heading `angle` degrees clockwise
-  // from north, `length` long and `width` wide (map units).
-  function corners(x, y, angle, length, width) {
-    const a = angle * Math.PI / 180, dx = Math.sin(a), dy = Math.cos(a);  // heading
-    const nx = dy, ny = -dx;                                                // to its right
-    const bx = x - dx * length, by = y - dy * length, hw = width / 2;
-    return [[x + nx * hw, y + ny * hw], [x - nx * hw, y - ny * hw], [bx - nx * hw, by - ny * hw], [bx + nx * hw, by + ny * hw]];
+  // The outline of a vehicle whose front is at (x, y), heading `a` radians clockwise from north,
+  // `length` long and `width` wide (map units), added to `path` (a Path2D, or anything with
+  // moveTo, lineTo and closePath) in screen coordinates of view `v`: front right, front left,
+  // rear left, rear right. No allocation: it runs for every vehicle of every frame.
+  function bodyPath(path, v, x, y, a, length, width) {
+    const dx = Math.sin(a), dy = Math.cos(a), hw = width / 2;   // heading
+    const nx = dy * hw, ny = -dx * hw;                            // half its width, to its right
+    const bx = x - dx * length, by = y - dy * length;              // the rear
+    path.moveTo(v.ox + v.scale * (x + nx), v.oy - v.scale * (y + ny));
+    path.lineTo(v.ox + v.scale * (x - nx), v.oy - v.scale * (y - ny));
+    path.lineTo(v.ox + v.scale * (bx - nx), v.oy - v.scale * (by - ny));
+    path.lineTo(v.ox + v.scale * (bx + nx), v.oy - v.scale * (by + ny));
+    path.closePath();
   }
 
   // Options from the page's address: #t=12.5&speed=2&bench=10000.
@@ -133,7 +139,7 @@
   }
 
   const api = { decode, lastAtOrBefore, signalStatesAt, stateColor, classColor, bounds, fitView, toScreen, toMap,
-                zoomAt, hitTest, rowsByVehicle, speedSeries, corners, parseHash };
+                zoomAt, hitTest, rowsByVehicle, speedSeries, bodyPath, parseHash };
   if (typeof module !== 'undefined' && module.exports) module.exports = api;
   else root.PsimView = api;
 })(this);

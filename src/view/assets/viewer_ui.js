@@ -117,28 +117,22 @@
   function drawVehicles(c, begin, end) {
     const minLength = 5 / view.scale, minWidth = 3 / view.scale;
     const classes = Math.max(1, data.class_names.length);
-    const body = (p, q) => {
-      for (let i = 0; i < 4; i++) {
-        const sx = view.ox + view.scale * q[i][0], sy = view.oy - view.scale * q[i][1];
-        if (i === 0) p.moveTo(sx, sy); else p.lineTo(sx, sy);
-      }
-      p.closePath();
-    };
+    const body = (p, x, y, a, length, width) => P.bodyPath(p, view, x, y, a, length, width);
+    const width = Math.max(1.8, minWidth);
+    const lengths = [];
+    for (let k = 0; k < classes; k++) lengths.push(Math.max(data.class_length[k] || 5, minLength));
     for (let from = begin; from < end; from += 256) {
       const to = Math.min(end, from + 256);
       const fills = [], members = new Path2D(), leaders = new Path2D();
       for (let k = 0; k < classes; k++) fills.push(new Path2D());
       for (let r = from; r < to; r++) {
-        const k = c.cls[r] % classes;
-        const length = Math.max(data.class_length[k] || 5, minLength), width = Math.max(1.8, minWidth);
-        body(fills[k], P.corners(c.x[r], c.y[r], c.angle[r], length, width));
+        const k = c.cls[r] % classes, length = lengths[k];
+        const a = c.angle[r] * Math.PI / 180;
+        body(fills[k], c.x[r], c.y[r], a, length, width);
         const role = c.role[r];
-        if (role > 0) {
-          // the core: half the body's length and width, centred in it
-          const a = c.angle[r] * Math.PI / 180;
-          const cx = c.x[r] - Math.sin(a) * length / 4, cy = c.y[r] - Math.cos(a) * length / 4;
-          body(role === 1 ? leaders : members, P.corners(cx, cy, c.angle[r], length / 2, width / 2));
-        }
+        if (role > 0)  // the core: half the body's length and width, centred in it
+          body(role === 1 ? leaders : members, c.x[r] - Math.sin(a) * length / 4, c.y[r] - Math.cos(a) * length / 4, a,
+               length / 2, width / 2);
       }
       for (let k = 0; k < classes; k++) {
         ctx.fillStyle = P.classColor(k);

@@ -201,17 +201,26 @@ TEST(ScenarioFile, BadInputNamesThePlace) {
 namespace psim {
 namespace {
 
+// One vehicle on a 200 m lane blocked by an obstacle (its front at 150 m, 5 m long), with a
+// gridlock time of 20 s.
+struct DeadEnd {
+  ClassTable classes = default_classes();
+  Network net;
+  LaneId lane = net.add_lane(net.add_link("dead_end"), 200.0, 15.0);
+  SimConfig cfg = SimConfig::with_dt(0.05);
+  explicit DeadEnd(bool teleport) {
+    net.add_obstacle(lane, 150.0, 5.0);
+    cfg.gridlock_time = 20.0;
+    cfg.teleport = teleport;
+  }
+};
+
 // A vehicle standing behind a permanent obstacle for longer than gridlock_time stops the
 // run, and the message says where.
 TEST(Network, GridlockIsReportedWithItsPlace) {
-  const ClassTable classes = default_classes();
-  Network net;
-  const LaneId lane = net.add_lane(net.add_link("dead_end"), 200.0, 15.0);
-  net.add_obstacle(lane, 150.0, 5.0);
-  SimConfig cfg = SimConfig::with_dt(0.05);
-  cfg.gridlock_time = 20.0;
-  Engine w(net, classes, cfg);
-  w.add_vehicle(ClassId(0), lane, 10.0, 10.0);
+  DeadEnd d(false);
+  Engine w(d.net, d.classes, d.cfg);
+  w.add_vehicle(ClassId(0), d.lane, 10.0, 10.0);
   try {
     w.run(20 * 120);
     FAIL() << "no gridlock reported";
@@ -227,19 +236,13 @@ TEST(Network, GridlockIsReportedWithItsPlace) {
 // obstacle, whose tail (150 - 5 = 145 m) is its front plus its gap. Having no route, it leaves
 // at the end of its lane.
 TEST(Network, ATeleportIsRecordedWithItsPlace) {
-  const ClassTable classes = default_classes();
-  Network net;
-  const LaneId lane = net.add_lane(net.add_link("dead_end"), 200.0, 15.0);
-  net.add_obstacle(lane, 150.0, 5.0);
-  SimConfig cfg = SimConfig::with_dt(0.05);
-  cfg.gridlock_time = 20.0;
-  cfg.teleport = true;
-  Engine w(net, classes, cfg);
-  w.add_vehicle(ClassId(0), lane, 10.0, 10.0);
+  DeadEnd d(true);
+  Engine w(d.net, d.classes, d.cfg);
+  w.add_vehicle(ClassId(0), d.lane, 10.0, 10.0);
   w.run(20 * 60);
   ASSERT_EQ(w.teleport_events().size(), 1u);
   const TeleportEvent& t = w.teleport_events().front();
-  EXPECT_EQ(t.lane.value, lane.value);
+  EXPECT_EQ(t.lane.value, d.lane.value);
   EXPECT_NEAR(t.waited, 20.0, 1e-9);
   EXPECT_FALSE(t.leader.valid());  // held by the obstacle, not a vehicle
   EXPECT_NEAR(t.pos + t.gap, 145.0, 1e-6);  // its front plus its gap: the obstacle's tail
