@@ -43,7 +43,11 @@ int run(const DischargeOptions& o) {
   cfg.record = !o.out.empty();
   validate(cfg, classes);
   std::unique_ptr<OutputDir> out;
-  if (!o.out.empty()) out = std::make_unique<OutputDir>(o.out, run_manifest("discharge", o.keep_other_files));
+  if (!o.out.empty()) {
+    ManifestOptions m = run_manifest("discharge", o.keep_other_files);
+    m.may_write = {"detector.csv", "trajectories.csv", "summary.json"};
+    out = std::make_unique<OutputDir>(o.out, m);
+  }
 
   const auto t0 = std::chrono::steady_clock::now();
   const DischargeResult r = run_discharge(cfg, classes);

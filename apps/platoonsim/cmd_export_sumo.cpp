@@ -31,7 +31,11 @@ int run(ExportOptions& o) {
     e.vehicles.push_back({std::to_string(d.trip), classes[k].cls, static_cast<double>(d.step) * s.config.dt,
                           s.routes[d.route.index()].links});
   }
-  OutputDir out(o.out, run_manifest("export-sumo " + o.scenario, o.keep_other_files));
+  ManifestOptions m = run_manifest("export-sumo " + o.scenario, o.keep_other_files);
+  for (const char* ext : {".nod.xml", ".edg.xml", ".con.xml", ".tll.xml", ".rou.xml", ".netccfg"})
+    m.may_write.push_back(s.name + ext);
+  m.may_write.emplace_back("run.sumocfg");
+  OutputDir out(o.out, m);
   const std::vector<std::string> notes = export_sumo(e, out);
   out.commit();
   for (const std::string& n : notes) std::cout << "note: " << n << "\n";

@@ -53,6 +53,7 @@ int run(const PlotCommand& o) {
   }
   ManifestOptions m = run_manifest("plot " + o.dir, true);
   m.add_to_earlier = true;
+  for (const fs::path& f : figures) m.may_write.push_back(f.filename().string());
   OutputDir out(o.dir, m);
   for (const fs::path& f : figures) {
     std::ifstream in(f, std::ios::binary);

@@ -87,7 +87,11 @@ int run(RunCommand& o) {
   const std::string class_warnings = sumo ? unused_class_flags(s, opt, o.scenario_options.classes) : "";
   std::cerr << class_warnings;
   std::unique_ptr<OutputDir> out;
-  if (!o.out.empty()) out = std::make_unique<OutputDir>(o.out, run_manifest("run " + o.scenario, o.keep_other_files));
+  if (!o.out.empty()) {
+    ManifestOptions m = run_manifest("run " + o.scenario, o.keep_other_files);
+    m.may_write = network_file_names();
+    out = std::make_unique<OutputDir>(o.out, m);
+  }
   std::unique_ptr<FcdObserver> fcd;
   const RunDemand names(s, {});
   if (o.fcd) {

@@ -24,6 +24,7 @@ int run(const ViewCommand& o) {
   // beside the run's files, added to its manifest (docs/outputs.md, "Output folders")
   ManifestOptions m = run_manifest("view " + o.dir, true);
   m.add_to_earlier = true;
+  m.may_write = {"view.html"};
   OutputDir out(o.dir, m);
   out.write("view.html", page);
   out.commit();

@@ -95,6 +95,7 @@ class Simulation {
       manifest.allow_other_files = o.keep_other_files;
       manifest.command = "platoonsim.Simulation(" + path + ")";
       manifest.option = "out";
+      manifest.may_write = network_file_names();
       out_ = std::make_unique<OutputDir>(*o.out, manifest);
       if (o.fcd) {
         FcdOptions fcd;

@@ -82,8 +82,19 @@ OutputDir::OutputDir(fs::path dir, ManifestOptions manifest) : dir_(std::move(di
     manifest_.command = earlier_manifest_.command;  // the run's own, not the command that adds to it
     keep_status_ = earlier_manifest_.status;
   }
-  if (manifest_.allow_other_files) return;
-  const std::vector<std::string> others = other_files(dir_, earlier_);
+  std::vector<std::string> others = other_files(dir_, earlier_);
+  if (manifest_.allow_other_files) {
+    // kept, unless the run would replace one of them
+    std::erase_if(others, [&](const std::string& n) {
+      return std::find(manifest_.may_write.begin(), manifest_.may_write.end(), n) == manifest_.may_write.end();
+    });
+    if (others.empty()) return;
+    throw InputError(Diagnostic{dir_.string(), 0, 0,
+                                fmt::format("{} holds {}, which platoonsim did not write and this run would replace; "
+                                            "move it away or choose another folder (docs/outputs.md)",
+                                            manifest_.option, others.front()),
+                                ""});
+  }
   if (others.empty()) return;
   std::string list;
   for (std::size_t k = 0; k < others.size() && k < 5; ++k) list += (k ? ", " : "") + others[k];

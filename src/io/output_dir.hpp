@@ -31,6 +31,9 @@ Manifest read_manifest(const std::filesystem::path& dir);
 struct ManifestOptions {
   bool enabled = false;
   bool allow_other_files = false;  // write beside files platoonsim did not write (they are kept)
+  // The names this command may write: with allow_other_files, a file of one of these names that
+  // platoonsim did not write is refused, since the run would replace it.
+  std::vector<std::string> may_write;
   std::string command;             // the command line, for the manifest
   std::string option = "--out";    // the flag that named the folder, for the refusal
   // Add this commit's files to the earlier run's set instead of replacing it (a page or plots

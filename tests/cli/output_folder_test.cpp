@@ -72,6 +72,14 @@ TEST(OutputFolder, FilesPlatoonsimDidNotWriteAreKeptAndTheirFolderRefused) {
   EXPECT_EQ(run_cli("run " + kJunction + " --end 60 --out " + d.string()).status, 2);
   ASSERT_EQ(run_cli("run " + kJunction + " --end 90 --keep-other-files --out " + d.string()).status, 0);
   EXPECT_EQ(slurp(d / "notes.txt"), "mine\n");
+  // a file of a name the run writes is not replaced, even when asked: refused before the run
+  const fs::path e = scratch("foreign_same_name");
+  write_text(e / "trips.csv", "my own trips\n");
+  const CmdResult same = run_cli("run " + kJunction + " --end 60 --keep-other-files --out " + e.string());
+  EXPECT_EQ(same.status, 2);
+  EXPECT_NE(same.err.find("trips.csv, which platoonsim did not write and this run would replace"), std::string::npos)
+      << same.err;
+  EXPECT_EQ(slurp(e / "trips.csv"), "my own trips\n");
 }
 
 TEST(OutputFolder, AManifestThatIsNotOursIsRefused) {

@@ -286,6 +286,18 @@ NamedFiles network_files(const RunResult& r, const std::vector<ReportSpec>& repo
   return files;
 }
 
+std::vector<std::string> network_file_names() {
+  RunResult all;  // a result with every optional record: a time-space point, platoons on
+  all.trajectories.push_back({0.0, 0, "", 0.0, 0.0});
+  all.platoons = true;
+  std::vector<std::string> names;
+  for (const auto& f : network_files(all, {})) names.push_back(f.first);
+  for (const char* n : {"fcd.xml", "fcd.npz", "network.json", "warnings.txt", "view.html"}) names.emplace_back(n);
+  for (const char* figure : {"plot_timespace", "plot_travel_times", "plot_platoon_sizes"})
+    for (const char* ext : {".png", ".svg"}) names.push_back(std::string(figure) + ext);
+  return names;
+}
+
 void write_network_outputs(OutputDir& out, const RunResult& r, const std::vector<ReportSpec>& reports) {
   for (const auto& [name, content] : network_files(r, reports)) out.write(name, content);
 }

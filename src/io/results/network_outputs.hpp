@@ -41,6 +41,9 @@ using NamedFiles = std::vector<std::pair<std::string, std::string>>;
 // platoon files (when platoons were on), summary.json.
 NamedFiles network_files(const RunResult& r, const std::vector<ReportSpec>& reports);
 void write_network_outputs(OutputDir& out, const RunResult& r, const std::vector<ReportSpec>& reports);
+// Every name a run's folder may hold: network_files' (all of them, whatever the run recorded),
+// the FCD output's, warnings.txt, and the files `view` and `plot` add.
+std::vector<std::string> network_file_names();
 // trajectories.csv and signals.csv: the time-space record (none when nothing was recorded).
 NamedFiles time_space_files(const RunResult& r);
 std::string trips_csv(const RunResult& r);
