@@ -5,6 +5,7 @@
 #include <charconv>
 #include <cstdlib>
 #include <new>
+#include <utility>
 #include <cmath>
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -49,23 +50,62 @@ void append_fixed2(std::string& out, float f) {
   out += static_cast<char>('0' + n % 10);
 }
 
+// The columns of fcd.npz, in order: name, dtype, and where a block holds them.
+struct BlockColumn {
+  const char* name;
+  const char* dtype;
+  std::size_t width;
+  const void* (*data)(const FcdBlock&);
+};
+template <auto Member>
+constexpr BlockColumn column(const char* name, const char* dtype) {
+  return {name, dtype, sizeof(std::declval<const FcdBlock&>().*Member) / FcdBlock::kRows,
+          [](const FcdBlock& b) -> const void* { return b.*Member; }};
+}
+const BlockColumn kColumns[] = {
+    column<&FcdBlock::t>("t", "<f8"),           column<&FcdBlock::vehicle>("vehicle", "<i4"),
+    column<&FcdBlock::lane>("lane", "<i4"),     column<&FcdBlock::x>("x", "<f4"),
+    column<&FcdBlock::y>("y", "<f4"),           column<&FcdBlock::angle>("angle", "<f4"),
+    column<&FcdBlock::pos>("pos", "<f4"),       column<&FcdBlock::speed>("speed", "<f4"),
+    column<&FcdBlock::accel>("accel", "<f4"),   column<&FcdBlock::gap>("gap", "<f4"),
+    column<&FcdBlock::leader>("leader", "<i4"), column<&FcdBlock::cls>("class", "<i2"),
+    column<&FcdBlock::platoon>("platoon", "<i4"), column<&FcdBlock::role>("role", "|i1"),
+};
+
+// Blocks on huge pages where the kernel gives them (madvise), not zeroed (rows are written
+// before they are read), and reused once spilled: the record costs a few page faults.
+constexpr std::size_t kHugePage = std::size_t{2} << 20;
+constexpr std::size_t kBlockBytes = (sizeof(FcdBlock) + kHugePage - 1) / kHugePage * kHugePage;
+// Blocks in flight at most (about 30 MB): the run waits for the writer beyond that.
+constexpr std::size_t kMaxLive = 16;
+
 }  // namespace
+
+void FcdObserver::FreeBlock::operator()(FcdBlock* b) const {
+  b->~FcdBlock();
+  std::free(b);
+}
 
 FcdObserver::FcdObserver(std::ostream* xml, std::ostream* npz, NameOf name, FcdOptions opt)
     : xml_(xml), npz_(npz), name_(std::move(name)), opt_(opt) {
-  if (xml_) {
-    *xml_ << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<fcd-export>\n";
-    thread_ = std::thread([this] { write_xml(); });
+  if (npz_) {
+    std::vector<SpilledColumns::Column> cols;
+    for (const BlockColumn& c : kColumns) cols.push_back({c.name, c.dtype, c.width});
+    columns_ = std::make_unique<SpilledColumns>(std::move(cols));
   }
+  if (xml_) *xml_ << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<fcd-export>\n";
+  thread_ = std::thread([this] { writer(); });
 }
 
-FcdObserver::~FcdObserver() {
+FcdObserver::~FcdObserver() { stop_writer(); }
+
+void FcdObserver::stop_writer() {
   if (!thread_.joinable()) return;
   {
     std::lock_guard<std::mutex> lock(mu_);
     done_ = true;
   }
-  cv_.notify_all();
+  work_.notify_all();
   thread_.join();
 }
 
@@ -73,7 +113,7 @@ void FcdObserver::start(const Engine& e) {
   for (const Lane& l : e.network().lanes) shape_length_.push_back(shape_length(l));
   signal_was_.assign(e.signals().state.size(), nullptr);
   record_signals(e);
-  std::lock_guard<std::mutex> lock(mu_);  // the XML thread reads these once the first frame comes
+  std::lock_guard<std::mutex> lock(mu_);  // the writer reads these once the first job comes
   for (const Lane& l : e.network().lanes) xml_lane_.push_back(xml_escape(l.id));
   for (const VehicleClass& c : e.classes().all()) xml_class_.push_back(xml_escape(c.name));
 }
@@ -98,136 +138,173 @@ void FcdObserver::record_signals(const Engine& e) {
   }
 }
 
-// Blocks on huge pages where the kernel gives them (madvise): hundreds of MB of records then
-// cost a few hundred page faults, not tens of thousands. Not zeroed: rows are written before read.
-constexpr std::size_t kHugePage = std::size_t{2} << 20;
-constexpr std::size_t kBlockBytes = (sizeof(FcdBlock) + kHugePage - 1) / kHugePage * kHugePage;
-
-void FcdObserver::FreeBlock::operator()(FcdBlock* b) const {
-  b->~FcdBlock();
-  std::free(b);
-}
-
-FcdBlock& FcdObserver::row_block(std::size_t row) {
-  std::lock_guard<std::mutex> lock(mu_);
-  if (row / FcdBlock::kRows >= blocks_.size()) {
+FcdBlock* FcdObserver::next_block() {
+  std::unique_lock<std::mutex> lock(mu_);
+  room_.wait(lock, [&] { return live_.size() < kMaxLive || error_; });
+  if (error_) std::rethrow_exception(error_);
+  FcdBlock* b = nullptr;
+  if (!free_.empty()) {
+    b = free_.back();
+    free_.pop_back();
+  } else {
     void* mem = std::aligned_alloc(kHugePage, kBlockBytes);
     if (!mem) throw std::bad_alloc();
     ::madvise(mem, kBlockBytes, MADV_HUGEPAGE);
-    blocks_.emplace_back(new (mem) FcdBlock);
+    b = new (mem) FcdBlock;
+    owned_.emplace_back(b);
   }
-  return *blocks_[row / FcdBlock::kRows];
+  b->size = 0;
+  live_.emplace_back(rows_ / FcdBlock::kRows, b);
+  return b;
 }
 
 void FcdObserver::record(const Engine& e) {
   const VehicleTable& vt = e.vehicles();
   const Network& net = e.network();
-  Frame frame{e.time(), rows_, rows_, {}};
+  Job job;
+  job.t = e.time();
+  job.begin = rows_;
   if (named_.size() < vt.size()) named_.resize(vt.size(), 0);
-  FcdBlock* b = &row_block(rows_);
+  if (!current_) current_ = next_block();
   for (std::size_t n = 0; n < vt.size(); ++n) {
     if (!vt.active[n]) continue;
-    if (b->size == FcdBlock::kRows) b = &row_block(rows_);
+    if (current_->size == FcdBlock::kRows) {
+      filled_.push_back(current_);
+      current_ = next_block();
+    }
+    FcdBlock& b = *current_;
     const LaneId l = vt.lane[n];
     const MapPose p = pose_on(net.lane(l), vt.x[n], shape_length_[l.index()]);
     const VehicleId i(static_cast<std::int32_t>(n));
-    const std::size_t r = b->size++;
-    b->t[r] = frame.t;
-    b->x[r] = static_cast<float>(p.x);
-    b->y[r] = static_cast<float>(p.y);
-    b->angle[r] = static_cast<float>(p.angle);
-    b->pos[r] = static_cast<float>(vt.x[n]);
-    b->speed[r] = static_cast<float>(vt.v[n]);
-    b->accel[r] = static_cast<float>(vt.a[n]);
-    b->gap[r] = std::isfinite(vt.gap[n]) ? static_cast<float>(vt.gap[n]) : std::nanf("");
-    b->vehicle[r] = i.value;
-    b->lane[r] = l.value;
-    b->leader[r] = vt.leader[n].valid() ? vt.leader[n].value : -1;
-    b->cls[r] = static_cast<std::int16_t>(vt.cls[n].value);
-    b->platoon[r] = vt.plat_id[n];
-    b->role[r] = role_of(e, i);
+    const std::size_t r = b.size++;
+    b.t[r] = job.t;
+    b.x[r] = static_cast<float>(p.x);
+    b.y[r] = static_cast<float>(p.y);
+    b.angle[r] = static_cast<float>(p.angle);
+    b.pos[r] = static_cast<float>(vt.x[n]);
+    b.speed[r] = static_cast<float>(vt.v[n]);
+    b.accel[r] = static_cast<float>(vt.a[n]);
+    b.gap[r] = std::isfinite(vt.gap[n]) ? static_cast<float>(vt.gap[n]) : std::nanf("");
+    b.vehicle[r] = i.value;
+    b.lane[r] = l.value;
+    b.leader[r] = vt.leader[n].valid() ? vt.leader[n].value : -1;
+    b.cls[r] = static_cast<std::int16_t>(vt.cls[n].value);
+    b.platoon[r] = vt.plat_id[n];
+    b.role[r] = role_of(e, i);
     ++rows_;
     if (xml_ && !named_[n]) {
       named_[n] = 1;
-      frame.ids.emplace_back(n, xml_escape(vt.trip[n] >= 0 ? name_(vt.trip[n], n) : std::to_string(n)));
+      job.ids.emplace_back(n, xml_escape(vt.trip[n] >= 0 ? name_(vt.trip[n], n) : std::to_string(n)));
     }
   }
-  frame.end = rows_;
-  if (!xml_) return;
+  job.end = rows_;
+  // the record's XML first, then the blocks it filled (its XML reads them)
+  if (xml_) push(std::move(job));
+  for (FcdBlock* f : filled_) {
+    Job spill_job;
+    spill_job.block = f;
+    push(std::move(spill_job));
+  }
+  filled_.clear();
+}
+
+void FcdObserver::push(Job job) {
   {
     std::lock_guard<std::mutex> lock(mu_);
-    frames_.push_back(std::move(frame));
+    jobs_.push_back(std::move(job));
   }
-  cv_.notify_one();
+  work_.notify_one();
+}
+
+void FcdObserver::writer() {
+  std::vector<std::string> ids;
+  std::string buf;
+  try {
+    for (;;) {
+      Job job;
+      {
+        std::unique_lock<std::mutex> lock(mu_);
+        work_.wait(lock, [&] { return done_ || !jobs_.empty(); });
+        if (jobs_.empty()) return;
+        job = std::move(jobs_.front());
+        jobs_.pop_front();
+      }
+      if (!job.block) {
+        write_xml(job, ids, buf);
+        continue;
+      }
+      if (columns_) spill(*job.block);
+      {
+        std::lock_guard<std::mutex> lock(mu_);
+        live_.pop_front();  // blocks are spilled in the order they were filled
+        free_.push_back(job.block);
+      }
+      room_.notify_one();
+    }
+  } catch (...) {
+    std::lock_guard<std::mutex> lock(mu_);
+    error_ = std::current_exception();
+    room_.notify_all();
+  }
+}
+
+void FcdObserver::spill(const FcdBlock& b) {
+  for (std::size_t k = 0; k < std::size(kColumns); ++k) columns_->append(k, kColumns[k].data(b), b.size);
 }
 
 // SUMO's <timestep> and <vehicle> elements, the numbers as printf's %.2f.
-void FcdObserver::write_xml() {
-  std::vector<std::string> ids;
-  std::string buf;
+void FcdObserver::write_xml(const Job& job, std::vector<std::string>& ids, std::string& buf) {
+  for (const auto& [slot, id] : job.ids) {
+    if (ids.size() <= slot) ids.resize(slot + 1);
+    ids[slot] = id;
+  }
+  // the blocks of the record's rows: live until their spill job, which comes after this one
+  std::vector<const FcdBlock*> blocks;
+  {
+    std::lock_guard<std::mutex> lock(mu_);
+    const std::size_t first = job.begin / FcdBlock::kRows;
+    for (const auto& [seq, b] : live_)
+      if (seq >= first && job.end > job.begin && seq <= (job.end - 1) / FcdBlock::kRows) blocks.push_back(b);
+  }
   auto num = [&](const char* attr, float v) {
     buf += attr;
     append_fixed2(buf, v);
     buf += '"';
   };
-  try {
-    for (;;) {
-      Frame f;
-      std::vector<const FcdBlock*> blocks;
-      {
-        std::unique_lock<std::mutex> lock(mu_);
-        cv_.wait(lock, [&] { return done_ || !frames_.empty(); });
-        if (frames_.empty()) return;
-        f = std::move(frames_.front());
-        frames_.pop_front();
-        for (std::size_t k = f.begin / FcdBlock::kRows; f.end > f.begin && k <= (f.end - 1) / FcdBlock::kRows; ++k)
-          blocks.push_back(blocks_[k].get());
-      }
-      for (auto& [slot, id] : f.ids) {
-        if (ids.size() <= slot) ids.resize(slot + 1);
-        ids[slot] = std::move(id);
-      }
-      buf.clear();
-      fmt::format_to(std::back_inserter(buf), "    <timestep time=\"{:.2f}\">\n", f.t);
-      for (std::size_t row = f.begin; row < f.end; ++row) {
-        const FcdBlock& b = *blocks[row / FcdBlock::kRows - f.begin / FcdBlock::kRows];
-        const std::size_t r = row % FcdBlock::kRows;
-        const auto slot = static_cast<std::size_t>(b.vehicle[r]);
-        buf += "        <vehicle id=\"";
-        buf += ids[slot];
-        num("\" x=\"", b.x[r]);
-        num(" y=\"", b.y[r]);
-        num(" angle=\"", b.angle[r]);
-        buf += " type=\"";
-        buf += xml_class_[static_cast<std::size_t>(b.cls[r])];
-        num("\" speed=\"", b.speed[r]);
-        num(" pos=\"", b.pos[r]);
-        buf += " lane=\"";
-        buf += xml_lane_[static_cast<std::size_t>(b.lane[r])];
-        buf += "\" slope=\"0.00\"/>\n";
-      }
-      buf += "    </timestep>\n";
-      xml_->write(buf.data(), static_cast<std::streamsize>(buf.size()));
-    }
-  } catch (...) {
-    std::lock_guard<std::mutex> lock(mu_);
-    xml_error_ = std::current_exception();
+  buf.clear();
+  fmt::format_to(std::back_inserter(buf), "    <timestep time=\"{:.2f}\">\n", job.t);
+  for (std::size_t row = job.begin; row < job.end; ++row) {
+    const FcdBlock& b = *blocks[row / FcdBlock::kRows - job.begin / FcdBlock::kRows];
+    const std::size_t r = row % FcdBlock::kRows;
+    buf += "        <vehicle id=\"";
+    buf += ids[static_cast<std::size_t>(b.vehicle[r])];
+    num("\" x=\"", b.x[r]);
+    num(" y=\"", b.y[r]);
+    num(" angle=\"", b.angle[r]);
+    buf += " type=\"";
+    buf += xml_class_[static_cast<std::size_t>(b.cls[r])];
+    num("\" speed=\"", b.speed[r]);
+    num(" pos=\"", b.pos[r]);
+    buf += " lane=\"";
+    buf += xml_lane_[static_cast<std::size_t>(b.lane[r])];
+    buf += "\" slope=\"0.00\"/>\n";
   }
+  buf += "    </timestep>\n";
+  xml_->write(buf.data(), static_cast<std::streamsize>(buf.size()));
 }
 
 void FcdObserver::finish(const Engine& e, RunResult&) {
   if (finished_) return;
   finished_ = true;
-  if (thread_.joinable()) {
-    {
-      std::lock_guard<std::mutex> lock(mu_);
-      done_ = true;
-    }
-    cv_.notify_all();
-    thread_.join();
-    if (xml_error_) std::rethrow_exception(xml_error_);
-    *xml_ << "</fcd-export>\n";
+  if (current_) {  // the last block, partly filled
+    Job last;
+    last.block = current_;
+    push(std::move(last));
+    current_ = nullptr;
   }
+  stop_writer();
+  if (error_) std::rethrow_exception(error_);
+  if (xml_) *xml_ << "</fcd-export>\n";
   if (npz_) write_npz(e);
 }
 
@@ -240,29 +317,7 @@ void FcdObserver::write_npz(const Engine& e) {
   for (const VehicleClass& c : e.classes().all()) classes.push_back(c.name);
   for (const SignalProgram& s : e.network().signals) signals.push_back(s.id);
   NpzWriter w(*npz_);
-  // one column: its part of every block
-  auto column = [&](const char* name, const char* dtype, auto member) {
-    std::vector<NpzWriter::Part> parts;
-    for (const auto& b : blocks_) {
-      const auto& col = (*b).*member;
-      parts.push_back({col, b->size * sizeof col[0]});
-    }
-    w.add_parts(name, dtype, rows_, parts);
-  };
-  column("t", "<f8", &FcdBlock::t);
-  column("vehicle", "<i4", &FcdBlock::vehicle);
-  column("lane", "<i4", &FcdBlock::lane);
-  column("x", "<f4", &FcdBlock::x);
-  column("y", "<f4", &FcdBlock::y);
-  column("angle", "<f4", &FcdBlock::angle);
-  column("pos", "<f4", &FcdBlock::pos);
-  column("speed", "<f4", &FcdBlock::speed);
-  column("accel", "<f4", &FcdBlock::accel);
-  column("gap", "<f4", &FcdBlock::gap);
-  column("leader", "<i4", &FcdBlock::leader);
-  column("class", "<i2", &FcdBlock::cls);
-  column("platoon", "<i4", &FcdBlock::platoon);
-  column("role", "|i1", &FcdBlock::role);
+  columns_->write_to(w);
   w.add("vehicle_ids", ids);
   w.add("lane_ids", lanes);
   w.add("class_names", classes);

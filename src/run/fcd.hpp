@@ -4,8 +4,9 @@
 // platoon and role; plus every change of a signal's state, for time-space diagrams and the
 // viewer. network.json holds the lane shapes and stop lines the positions refer to.
 //
-// The records are kept in blocks of rows that never move; fcd.xml is formatted and written from
-// them on a thread of its own while the run goes on, fcd.npz at the end.
+// The run's thread fills blocks of rows; a writer thread formats fcd.xml from them and appends
+// their columns to temporary files (io/npz/spilled_columns.hpp), then hands them back. Memory
+// stays at a few blocks however long the record; fcd.npz is assembled at the end.
 #pragma once
 #include <condition_variable>
 #include <cstdint>
@@ -19,6 +20,7 @@
 #include <thread>
 #include <vector>
 
+#include "io/npz/spilled_columns.hpp"
 #include "net/geometry.hpp"
 #include "run/observer.hpp"
 
@@ -58,42 +60,55 @@ class FcdObserver : public Observer {
   void finish(const Engine& e, RunResult&) override;
 
  private:
-  struct Frame {
-    double t;
-    std::size_t begin, end;                                // rows
-    std::vector<std::pair<std::size_t, std::string>> ids;  // slots first seen in it, their escaped ids
-  };
-  void record(const Engine& e);
-  void record_signals(const Engine& e);
-  void write_xml();  // the XML thread: frames as they come
-  void write_npz(const Engine& e);
-  FcdBlock& row_block(std::size_t row);
   struct FreeBlock {
     void operator()(FcdBlock* b) const;
   };
+  using BlockPtr = std::unique_ptr<FcdBlock, FreeBlock>;
+  // The writer's work, in order: a record's XML (rows [begin, end), ids of the slots first seen
+  // in it), or a full block to spill and hand back.
+  struct Job {
+    double t = 0.0;
+    std::size_t begin = 0, end = 0;
+    std::vector<std::pair<std::size_t, std::string>> ids;
+    FcdBlock* block = nullptr;  // not null: spill this block
+  };
+  void record(const Engine& e);
+  void record_signals(const Engine& e);
+  FcdBlock* next_block();     // the run's thread: a fresh block for the next rows
+  void writer();              // the writer thread
+  void write_xml(const Job& job, std::vector<std::string>& ids, std::string& buf);
+  void spill(const FcdBlock& b);
+  void push(Job job);
+  void stop_writer();
+  void write_npz(const Engine& e);
 
   std::ostream* xml_;
   std::ostream* npz_;
   NameOf name_;
   FcdOptions opt_;
+  std::unique_ptr<SpilledColumns> columns_;
   std::vector<double> shape_length_;     // per lane, m
   std::vector<const char*> signal_was_;  // per signal, the state last recorded
-  std::vector<std::uint8_t> named_;      // per slot: its id was handed to the XML thread
+  std::vector<std::uint8_t> named_;      // per slot: its id was handed to the writer
   std::vector<std::string> xml_lane_, xml_class_;  // escaped once
-  std::size_t rows_ = 0;
   std::vector<double> signal_t_;
   std::vector<std::int32_t> signal_id_;
   std::vector<std::string> signal_state_;
+  std::size_t rows_ = 0;
+  FcdBlock* current_ = nullptr;         // the block rows go to (the run's thread)
+  std::vector<FcdBlock*> filled_;       // full, to be spilled after the record that ends in them
 
-  // Shared with the XML thread (under mu_): the blocks (their rows below a queued frame's end
-  // are not written again) and the frames to write.
+  // Shared with the writer (under mu_): the blocks by their sequence number (row / kRows),
+  // those handed back, the jobs.
   std::mutex mu_;
-  std::condition_variable cv_;
-  std::vector<std::unique_ptr<FcdBlock, FreeBlock>> blocks_;
-  std::deque<Frame> frames_;
+  std::condition_variable work_, room_;
+  std::vector<BlockPtr> owned_;
+  std::vector<FcdBlock*> free_;
+  std::deque<std::pair<std::size_t, FcdBlock*>> live_;  // (sequence number, block), in order
+  std::deque<Job> jobs_;
   bool done_ = false;
+  std::exception_ptr error_;
   std::thread thread_;
-  std::exception_ptr xml_error_;
   bool finished_ = false;
 };
 

@@ -108,21 +108,42 @@ void NpzWriter::add(const std::string& name, const std::vector<std::string>& v) 
   add_member(name, npy_header(fmt::format("<U{}", width), v.size()), {{data.data(), data.size()}});
 }
 
-void NpzWriter::add_member(const std::string& name, const std::string& header, const std::vector<Part>& parts) {
-  const std::string file = name + ".npy";
-  std::uint64_t bytes = 0;
-  for (const Part& part : parts) bytes += part.bytes;
-  const std::uint64_t size = header.size() + bytes;
-  uLong crc = crc32(0L, Z_NULL, 0);
-  crc = crc32(crc, reinterpret_cast<const Bytef*>(header.data()), static_cast<uInt>(header.size()));
-  for (const Part& part : parts) {
-    const auto* p = static_cast<const Bytef*>(part.data);
-    for (std::uint64_t done = 0; done < part.bytes;) {
-      const auto chunk = static_cast<uInt>(std::min<std::uint64_t>(part.bytes - done, 1u << 30));
-      crc = crc32(crc, p + done, chunk);
-      done += chunk;
-    }
+std::uint32_t npz_crc(std::uint32_t crc, const void* data, std::size_t bytes) {
+  const auto* p = static_cast<const Bytef*>(data);
+  uLong c = crc;
+  for (std::size_t done = 0; done < bytes;) {
+    const auto chunk = static_cast<uInt>(std::min<std::size_t>(bytes - done, 1u << 30));
+    c = crc32(c, p + done, chunk);
+    done += chunk;
   }
+  return static_cast<std::uint32_t>(c);
+}
+
+void NpzWriter::add_member(const std::string& name, const std::string& header, const std::vector<Part>& parts) {
+  std::uint64_t bytes = 0;
+  std::uint32_t crc = 0;
+  for (const Part& part : parts) {
+    bytes += part.bytes;
+    crc = npz_crc(crc, part.data, part.bytes);
+  }
+  begin_member(name, header, bytes, crc);
+  for (const Part& part : parts) os_.write(static_cast<const char*>(part.data), static_cast<std::streamsize>(part.bytes));
+  pos_ += bytes;
+}
+
+void NpzWriter::add_stream(const std::string& name, const std::string& dtype, std::size_t n, std::uint64_t bytes,
+                           std::uint32_t crc, const std::function<void(std::ostream&)>& copy) {
+  begin_member(name, npy_header(dtype, n), bytes, crc);
+  copy(os_);
+  pos_ += bytes;
+}
+
+void NpzWriter::begin_member(const std::string& name, const std::string& header, std::uint64_t bytes,
+                             std::uint32_t data_crc) {
+  const std::string file = name + ".npy";
+  const std::uint64_t size = header.size() + bytes;
+  const auto crc = static_cast<std::uint32_t>(
+      crc32_combine(npz_crc(0, header.data(), header.size()), data_crc, static_cast<z_off_t>(bytes)));
   const bool big = size >= k32;
   std::string h;
   put32(h, 0x04034b50);
@@ -131,7 +152,7 @@ void NpzWriter::add_member(const std::string& name, const std::string& header, c
   put16(h, 0);       // stored
   put16(h, 0);       // time 00:00
   put16(h, 0x0021);  // 1980-01-01: the same bytes for the same run
-  put32(h, static_cast<std::uint32_t>(crc));
+  put32(h, crc);
   put32(h, big ? k32 : static_cast<std::uint32_t>(size));
   put32(h, big ? k32 : static_cast<std::uint32_t>(size));
   put16(h, static_cast<std::uint16_t>(file.size()));
@@ -143,11 +164,10 @@ void NpzWriter::add_member(const std::string& name, const std::string& header, c
     put64(h, size);
     put64(h, size);
   }
-  entries_.push_back({file, pos_, size, static_cast<std::uint32_t>(crc)});
+  entries_.push_back({file, pos_, size, crc});
   os_.write(h.data(), static_cast<std::streamsize>(h.size()));
   os_.write(header.data(), static_cast<std::streamsize>(header.size()));
-  for (const Part& part : parts) os_.write(static_cast<const char*>(part.data), static_cast<std::streamsize>(part.bytes));
-  pos_ += h.size() + size;
+  pos_ += h.size() + header.size();
 }
 
 void NpzWriter::finish() {

@@ -5,6 +5,7 @@
 #pragma once
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <ostream>
 #include <string>
@@ -26,6 +27,10 @@ class NpzWriter {
     std::size_t bytes;
   };
   void add_parts(const std::string& name, const std::string& dtype, std::size_t n, const std::vector<Part>& parts);
+  // An array of n elements of `dtype`, `bytes` long with CRC-32 `crc` (npz_crc), whose bytes
+  // `copy` writes to the stream it is given.
+  void add_stream(const std::string& name, const std::string& dtype, std::size_t n, std::uint64_t bytes,
+                  std::uint32_t crc, const std::function<void(std::ostream&)>& copy);
   void finish();  // the central directory; once, after the last array
 
  private:
@@ -36,11 +41,15 @@ class NpzWriter {
   };
   void add_raw(const std::string& name, const std::string& dtype, const void* data, std::size_t n, std::size_t width);
   void add_member(const std::string& name, const std::string& header, const std::vector<Part>& parts);
+  void begin_member(const std::string& name, const std::string& header, std::uint64_t bytes, std::uint32_t data_crc);
   std::ostream& os_;
   std::uint64_t pos_ = 0;
   std::vector<Entry> entries_;
   bool finished_ = false;
 };
+
+// The CRC-32 of ZIP, continued over `bytes` more bytes (start with 0).
+std::uint32_t npz_crc(std::uint32_t crc, const void* data, std::size_t bytes);
 
 // One array read back: its dtype as NumPy writes it ("<f8", "<f4", "<i4", "|i1", "<U12"), its
 // length, and its bytes (strings: decoded to UTF-8 in `strings`).
