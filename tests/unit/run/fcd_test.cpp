@@ -8,13 +8,16 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <sstream>
 
 #include "../../cli/cli_util.hpp"
 #include "io/class_file.hpp"
 #include "io/npz/npz.hpp"
 #include "io/scenario_file.hpp"
 #include "run/fcd.hpp"
+#include "run/demand.hpp"
 #include "run/from_toml.hpp"
+#include "run/load.hpp"
 #include "run/pipeline.hpp"
 
 namespace psim {
@@ -107,6 +110,47 @@ TEST(Fcd, TwoVehiclesAtTheSpeedLimitFollowTheirClosedForm) {
     }
   }
   EXPECT_EQ(npz.at("signal_t").size, 0u);  // no signal
+}
+
+// The arterial's first 900 s: about 250 000 records, several blocks of rows spilled and reused
+// while the writer thread formats the XML. Both files hold every record, in the same order,
+// with the same values (fcd.xml's to 2 decimals).
+TEST(Fcd, ManyBlocksAgreeBetweenTheTwoFiles) {
+  const Scenario s = load_scenario("arterial", {});
+  RunOptions opt;
+  opt.end = 900.0;
+  std::ostringstream xml;
+  const fs::path file = test::scratch("fcd_blocks") / "fcd.npz";
+  fs::create_directories(file.parent_path());
+  {
+    std::ofstream npz(file, std::ios::binary);
+    const RunDemand names(s, {});
+    FcdObserver fcd(&xml, &npz, [&](std::int32_t trip, std::size_t) { return names.name(trip); }, {});
+    run_scenario(s, opt, {&fcd});
+  }
+  const auto npz = read_npz(file);
+  const auto t = column<double>(npz, "t");
+  const auto speed = column<float>(npz, "speed");
+  const auto vehicle = column<std::int32_t>(npz, "vehicle");
+  ASSERT_GT(t.size(), 4 * FcdBlock::kRows);
+  // every <vehicle> element, its time and its speed, against the columns row by row
+  std::istringstream in(xml.str());
+  std::size_t row = 0, bad = 0;
+  double now = 0.0;
+  for (std::string line; std::getline(in, line);) {
+    if (line.find("<timestep time=\"") != std::string::npos) now = std::stod(line.substr(line.find('"') + 1));
+    const std::size_t v = line.find(" speed=\"");
+    if (v == std::string::npos) continue;
+    const double xml_speed = std::stod(line.substr(v + 8));
+    const std::string id = line.substr(line.find("id=\"") + 4, line.find('"', line.find("id=\"") + 4) - line.find("id=\"") - 4);
+    if (row >= t.size() || std::abs(now - t[row]) > 0.006 || std::abs(xml_speed - speed[row]) > 0.006 ||
+        id != npz.at("vehicle_ids").strings[static_cast<std::size_t>(vehicle[row])])
+      ++bad;
+    ++row;
+  }
+  EXPECT_EQ(row, t.size());
+  EXPECT_EQ(bad, 0u);
+  EXPECT_NE(xml.str().rfind("</fcd-export>"), std::string::npos);
 }
 
 // Columns written and read back: numbers, strings (UTF-8 through UTF-32), several parts.
