@@ -6,7 +6,9 @@ A run of the test junction with platoons and FCD, `platoonsim view`, then Chromi
   2. screenshots at #t=T1 and #t=T2;
   3. every vehicle of the record at T1 is drawn at its position in its class colour (the pixel at
      the middle of its body, from fcd.npz and the transform);
-  4. a stop line whose signal is red at T1 and green at T2 changes colour between the two.
+  4. a stop line whose signal is red at T1 and green at T2 changes colour between the two;
+  5. a selected vehicle's panel (--dump-dom) shows its id, class, speed, acceleration, gap and
+     platoon from fcd.npz.
 With --screenshot FILE it also writes a screenshot of the arterial (docs/viewer.png).
 Exit 77 (skipped) when Chromium is not installed.
 """
@@ -14,6 +16,7 @@ import argparse
 import json
 import math
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -71,8 +74,8 @@ def main():
         return 77
     with tempfile.TemporaryDirectory() as tmp:
         run = os.path.join(tmp, "run")
-        subprocess.run([args.platoonsim, "run", args.scenario, "--end", "180", "--share", "50", "--platoons", "on",
-                        "--fcd", "--out", run], check=True, stdout=subprocess.DEVNULL)
+        subprocess.run([args.platoonsim, "run", args.scenario, "--end", "180", "--equipped", "cacc", "--share", "50",
+                        "--platoons", "on", "--fcd", "--out", run], check=True, stdout=subprocess.DEVNULL)
         subprocess.run([args.platoonsim, "view", run], check=True, stdout=subprocess.DEVNULL)
         page = "file://" + os.path.join(run, "view.html")
         d = np.load(os.path.join(run, "fcd.npz"))
@@ -145,8 +148,27 @@ def main():
         red = near(shots[t1], sx, sy, rgb(STATE_COLORS["r"]), r=2)
         green = near(shots[t2], sx, sy, rgb(STATE_COLORS["G"]), r=2)
         assert red and green, f"stop line at ({sx:.0f}, {sy:.0f}): red at {t1}: {red}, green at {t2}: {green}"
+        # A selected vehicle (a click selects the nearest one; #vehicle=K selects slot K): the
+        # panel shows its id, class, speed, acceleration, gap and platoon of the record shown
+        # (a platoon follower, when the run has one)
+        followers = np.nonzero(d["role"] == 2)[0]
+        r = int(followers[len(followers) // 2]) if followers.size else int(rows[0])
+        t_sel = float(d["t"][r])
+        dom = chromium(browser, profile, f"{page}#t={t_sel}&vehicle={int(d['vehicle'][r])}", "--dump-dom")
+        m = re.search(r'<div id="info-text">([^<]*)</div>', dom)
+        assert m, "no information panel in the page"
+        text = m.group(1).replace("&amp;", "&")
+        want = [str(d["vehicle_ids"][d["vehicle"][r]]), str(d["class_names"][d["class"][r]]),
+                f"{d['speed'][r]:.2f} m/s", f"{d['accel'][r]:.2f} m/s²"]
+        if not np.isnan(d["gap"][r]):
+            want.append(f"gap {d['gap'][r]:.1f} m")
+        if d["platoon"][r] >= 0:
+            want.append(f"platoon {d['platoon'][r]} ({d['role_names'][d['role'][r]]})")
+        missing = [w for w in want if w not in text]
+        assert not missing, f"the panel says {text!r}; missing {missing}"
         print(f"ok: {drawn} of {checked} vehicles drawn at their positions at t = {t1}; the stop line of lane "
-              f"{net['lanes'][stop['lane']]['id']} red at {t1}, green at {t2}")
+              f"{net['lanes'][stop['lane']]['id']} red at {t1}, green at {t2}; the panel of a selected vehicle: "
+              f"{text}")
 
         if args.screenshot:
             art = os.path.join(tmp, "arterial")
