@@ -4,6 +4,8 @@
 // drives mandatory lane changes (sim/lane_change.cpp) and the choice at every lane end.
 #pragma once
 #include <string>
+#include <cstdint>
+#include <span>
 #include <vector>
 
 #include "core/ids.hpp"
@@ -22,10 +24,17 @@ struct LanePlan {
   double run = 0.0;   // m from the lane start to where this lane (and its continuation) leaves the route
 };
 
+// One flat table per route: the lanes of every route position, position after position, so that
+// the per-step look-ups (next_connection, lane changes) read one array, not a vector per link.
 struct RoutePlan {
-  std::vector<std::vector<LanePlan>> at;  // at[route position][lane index within the link]
-  std::vector<double> best_run;           // per route position: the largest run of its lanes
-  double length = 0.0;                    // m along the route's best lanes, junction lanes included
+  std::vector<LanePlan> lanes;       // position p's lanes at [first[p], first[p + 1]), by lane index
+  std::vector<std::uint32_t> first;  // per route position, and one past the last
+  std::vector<double> best_run;      // per route position: the largest run of its lanes
+  double length = 0.0;               // m along the route's best lanes, junction lanes included
+
+  std::size_t size() const { return first.empty() ? 0 : first.size() - 1; }
+  // The lanes of route position p, by lane index within the link.
+  std::span<const LanePlan> at(std::size_t p) const { return {lanes.data() + first[p], first[p + 1] - first[p]}; }
 };
 
 // Throws InputError naming the route and the two links if consecutive links are not connected.

@@ -56,7 +56,7 @@ constexpr double kPositionEps = 0.1;  // m, kept clear between a found gap's end
 // The best lane of the route's first link: the lane that continues farthest on the route,
 // and among those the one with the most room at its start.
 LaneId best_lane(const SimModel& m, const VehicleTable& veh, const LaneState& lanes, const Departure& d) {
-  const auto& first = m.plans[d.route.index()].at.front();
+  const auto first = m.plans[d.route.index()].at(0);
   const Link& link = m.net.link(m.routes[d.route.index()].links.front());
   LaneId lane;
   double best_run = -1.0, best_room = -1.0;

@@ -92,7 +92,7 @@ LaneNeed LaneChanger::lane_need(VehicleId i) const {
   PSIM_ASSERT(lanes <= kMaxLanes, "too many lanes on a link");
   need.lanes = lanes;
   if (veh_.route[n].valid()) {
-    const auto& at = m_.plans[veh_.route[n].index()].at[static_cast<std::size_t>(veh_.route_pos[n])];
+    const auto at = m_.plans[veh_.route[n].index()].at(static_cast<std::size_t>(veh_.route_pos[n]));
     const double x = veh_.x[n];
     for (int q = 0; q < lanes; ++q) {
       // the same relative position on lane q (lanes of a link mostly have one length)
@@ -134,7 +134,7 @@ void LaneChanger::consider(VehicleId i, std::size_t k_hint) {
   if (!discretionary && !asked && veh_.route[n].valid() && !wrong_lane_for_stop(i)) {
     const RoutePlan& plan = m_.plans[veh_.route[n].index()];
     const std::size_t p = static_cast<std::size_t>(veh_.route_pos[n]);
-    const double own = plan.at[p][static_cast<std::size_t>(lane.index)].run;
+    const double own = plan.at(p)[static_cast<std::size_t>(lane.index)].run;
     if (own - veh_.x[n] >= m_.cfg.lane_change.mandatory_distance || own >= plan.best_run[p]) return;
   }
   const auto& order = lanes_.order[veh_.lane[n].index()];

@@ -78,9 +78,9 @@ bool Road::must_yield(const Connection& c, VehicleId i, double dist, double rest
     const RouteId r = veh.route[q];
     ConnectionId takes;
     if (r.valid() && !m.net.link(m.net.lane(lane).link).internal) {
-      const auto& at = m.plans[r.index()].at;
-      if (static_cast<std::size_t>(pos) >= at.size()) return 0;
-      takes = at[static_cast<std::size_t>(pos)][static_cast<std::size_t>(m.net.lane(lane).index)].conn;
+      const RoutePlan& plan = m.plans[r.index()];
+      if (static_cast<std::size_t>(pos) >= plan.size()) return 0;
+      takes = plan.at(static_cast<std::size_t>(pos))[static_cast<std::size_t>(m.net.lane(lane).index)].conn;
     } else {
       bool leaves = false;
       takes = next_connection(j, lane, pos, &leaves);

@@ -21,9 +21,9 @@ ConnectionId next_connection(const SimModel& m, const VehicleTable& veh, Vehicle
     if (lane.out.empty()) *leaves = true;
     return lane.out.empty() ? ConnectionId() : lane.out.front();
   }
-  const auto& at = m.plans[r.index()].at;
-  const ConnectionId c = at[static_cast<std::size_t>(pos)][static_cast<std::size_t>(lane.index)].conn;
-  if (!c.valid() && static_cast<std::size_t>(pos) + 1 == at.size()) *leaves = true;
+  const RoutePlan& plan = m.plans[r.index()];
+  const ConnectionId c = plan.at(static_cast<std::size_t>(pos))[static_cast<std::size_t>(lane.index)].conn;
+  if (!c.valid() && static_cast<std::size_t>(pos) + 1 == plan.size()) *leaves = true;
   return c;
 }
 

@@ -74,7 +74,7 @@ void continue_teleports(const SimModel& m, const StepContext& ctx, TeleportData&
     // room at the start of a lane of this link that continues on the route: its minimal gap
     // ahead, and the vehicle behind (on a way into the lane) keeps its secure gap
     const Link& link = m.net.link(route.links[static_cast<std::size_t>(t.pos)]);
-    const auto& plan = m.plans[r.index()].at[static_cast<std::size_t>(t.pos)];
+    const auto plan = m.plans[r.index()].at(static_cast<std::size_t>(t.pos));
     LaneId best;
     double best_run = 0.0;
     for (std::size_t q = 0; q < link.lanes.size(); ++q) {
