@@ -4,11 +4,12 @@
     tools/sumo/compare.py SCENARIO --out DIR [--classes FILE] [--share PCT] [--platoonsim BIN]
 
 Steps (docs/sumo.md, "Round trip"):
-  1. platoonsim export-sumo SCENARIO --out DIR          plain XML, routes, configurations
-  2. netconvert -c DIR/NAME.netccfg                     DIR/NAME.net.xml
-  3. sumo -c DIR/run.sumocfg                            DIR/sumo/tripinfo.xml
+  1. platoonsim export-sumo SCENARIO --out DIR/export   plain XML, routes, configurations
+  2. netconvert -c DIR/export/NAME.netccfg              DIR/export/NAME.net.xml
+  3. sumo -c DIR/export/run.sumocfg                     DIR/sumo/tripinfo.xml
   4. platoonsim run SCENARIO                            DIR/platoonsim/tripinfo.xml
-  5. platoonsim run DIR/run.sumocfg                     DIR/platoonsim_on_sumo_net/tripinfo.xml
+  5. platoonsim run DIR/export/run.sumocfg              DIR/platoonsim_on_sumo_net/tripinfo.xml
+DIR/export, DIR/platoonsim and DIR/platoonsim_on_sumo_net are this script's own: made anew.
 Writes DIR/comparison.csv (one row per simulator and figure) and prints the table, with
 each simulator's wall time. Needs only the Python standard library, sumo and netconvert.
 """
@@ -56,18 +57,23 @@ def main():
     out.mkdir(parents=True, exist_ok=True)
     cls = ["--classes", a.classes] if a.classes else []
     ps = a.platoonsim
-    run([ps, "export-sumo", a.scenario, "--out", out, "--share", str(a.share)] + cls, out / "export.log")
-    cfg = next(out.glob("*.netccfg"))
-    nc = subprocess.run(["netconvert", "-c", cfg.name], cwd=out, capture_output=True, text=True)
+    # the export, netconvert's network and SUMO's inputs in a folder of this script's own (made anew)
+    exp = out / "export"
+    shutil.rmtree(exp, ignore_errors=True)
+    run([ps, "export-sumo", a.scenario, "--out", exp, "--share", str(a.share)] + cls, out / "export.log")
+    cfg = next(exp.glob("*.netccfg"))
+    nc = subprocess.run(["netconvert", "-c", cfg.name], cwd=exp, capture_output=True, text=True)
     if nc.returncode != 0:
         sys.exit(f"compare.py: netconvert failed:\n{nc.stdout}{nc.stderr}")
     walls = {}
     (out / "sumo").mkdir(exist_ok=True)
-    walls["sumo"] = run(["sumo", "-c", out / "run.sumocfg", "--tripinfo-output", out / "sumo/tripinfo.xml",
+    walls["sumo"] = run(["sumo", "-c", exp / "run.sumocfg", "--tripinfo-output", out / "sumo/tripinfo.xml",
                          "--no-step-log", "--duration-log.statistics"], out / "sumo/log.txt")
+    for own in ("platoonsim", "platoonsim_on_sumo_net"):  # this script's own output folders, from an earlier call
+        shutil.rmtree(out / own, ignore_errors=True)
     walls["platoonsim"] = run([ps, "run", a.scenario, "--share", str(a.share), "--no-trajectories", "--out",
                                out / "platoonsim"] + cls, out / "platoonsim.log")
-    walls["platoonsim_on_sumo_net"] = run([ps, "run", out / "run.sumocfg", "--out", out / "platoonsim_on_sumo_net"]
+    walls["platoonsim_on_sumo_net"] = run([ps, "run", exp / "run.sumocfg", "--out", out / "platoonsim_on_sumo_net"]
                                           + cls, out / "platoonsim_on_sumo_net.log")
     trips = {k: tripinfos(out / k / "tripinfo.xml") for k in walls}
     ref = trips["sumo"]

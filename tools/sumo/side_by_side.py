@@ -154,6 +154,7 @@ def main():
                                  "collisions": coll, "teleports": tele,
                                  "edges": edge_times(d / "sumo" / "fcd.xml")}
         ps_out = d / "platoonsim"
+        shutil.rmtree(ps_out, ignore_errors=True)  # this script's own output folder, from an earlier call
         wall_p = run([a.platoonsim, "run", cfg, "--out", ps_out, "--json", "--fcd", "--fcd-period", a.fcd_period]
                      + (["--classes", a.classes] if a.classes else []),
                      d / "platoonsim.log")
