@@ -76,13 +76,10 @@ OutputDir::OutputDir(fs::path dir, ManifestOptions manifest) : dir_(std::move(di
                                 ""});
   remove_stale_temporaries(dir_);
   if (!manifest_.enabled) return;
-  earlier_manifest_ = read_manifest(dir_);
-  earlier_ = earlier_manifest_.files;
-  if (manifest_.add_to_earlier && !earlier_manifest_.command.empty()) {
-    manifest_.command = earlier_manifest_.command;  // the run's own, not the command that adds to it
-    keep_status_ = earlier_manifest_.status;
-  }
-  std::vector<std::string> others = other_files(dir_, earlier_);
+  earlier_ = read_manifest(dir_);
+  if (manifest_.add_to_earlier && !earlier_.command.empty())
+    manifest_.command = earlier_.command;  // the run's own, not the command that adds to it
+  std::vector<std::string> others = other_files(dir_, earlier_.files);
   if (manifest_.allow_other_files) {
     // kept, unless the run would replace one of them
     std::erase_if(others, [&](const std::string& n) {
@@ -131,7 +128,9 @@ std::ostream& OutputDir::open(const std::string& name) {
 void OutputDir::write(const std::string& name, const std::string& content) { open(name) << content; }
 
 void OutputDir::commit(const std::string& commit_status) {
-  const std::string& status = keep_status_.empty() ? commit_status : keep_status_;
+  // files added to an earlier run's set keep that run's status
+  const bool added = manifest_.add_to_earlier && !earlier_.status.empty();
+  const std::string& status = added ? earlier_.status : commit_status;
   for (auto& f : files_) {
     f.stream->flush();
     if (!*f.stream) throw std::runtime_error("error writing " + (dir_ / f.name).string());
@@ -145,12 +144,12 @@ void OutputDir::commit(const std::string& commit_status) {
   // and the new one together, then (the new files in place, the earlier ones removed) the new.
   std::vector<std::string> stale;
   if (manifest_.enabled && manifest_.add_to_earlier) {
-    names.insert(names.end(), earlier_.begin(), earlier_.end());
+    names.insert(names.end(), earlier_.files.begin(), earlier_.files.end());
     std::sort(names.begin(), names.end());
     names.erase(std::unique(names.begin(), names.end()), names.end());
   }
   if (manifest_.enabled) {
-    for (const std::string& e : earlier_)
+    for (const std::string& e : earlier_.files)
       if (!std::binary_search(names.begin(), names.end(), e)) stale.push_back(e);
     std::vector<std::string> both = names;
     both.insert(both.end(), stale.begin(), stale.end());

@@ -54,8 +54,6 @@ class OutputDir {
   // `status`: "complete", or why the run stopped early ("gridlock", "invariant"), in the manifest.
   void commit(const std::string& status = "complete");
   const std::filesystem::path& path() const { return dir_; }
-  // The files of the earlier run's manifest that this commit replaces or removes.
-  const std::vector<std::string>& earlier_files() const { return earlier_; }
 
  private:
   struct File {
@@ -66,9 +64,7 @@ class OutputDir {
   std::filesystem::path dir_;
   std::vector<File> files_;
   ManifestOptions manifest_;
-  std::vector<std::string> earlier_;  // the earlier manifest's files
-  Manifest earlier_manifest_;
-  std::string keep_status_;  // add_to_earlier: the earlier run's status
+  Manifest earlier_;  // the folder's manifest when this OutputDir opened it
   bool created_ = false;
   bool committed_ = false;
 };
