@@ -86,12 +86,7 @@ void append_utf8(std::string& out, std::uint32_t cp) {
 
 void NpzWriter::add_raw(const std::string& name, const std::string& dtype, const void* data, std::size_t n,
                         std::size_t width) {
-  add_member(name, npy_header(dtype, n), {{data, n * width}});
-}
-
-void NpzWriter::add_parts(const std::string& name, const std::string& dtype, std::size_t n,
-                          const std::vector<Part>& parts) {
-  add_member(name, npy_header(dtype, n), parts);
+  add_member(name, npy_header(dtype, n), data, n * width);
 }
 
 void NpzWriter::add(const std::string& name, const std::vector<std::string>& v) {
@@ -105,7 +100,7 @@ void NpzWriter::add(const std::string& name, const std::vector<std::string>& v) 
   data.reserve(v.size() * width * 4);
   for (const auto& c : cps)
     for (std::size_t k = 0; k < width; ++k) put32(data, k < c.size() ? c[k] : 0);
-  add_member(name, npy_header(fmt::format("<U{}", width), v.size()), {{data.data(), data.size()}});
+  add_member(name, npy_header(fmt::format("<U{}", width), v.size()), data.data(), data.size());
 }
 
 std::uint32_t npz_crc(std::uint32_t crc, const void* data, std::size_t bytes) {
@@ -119,15 +114,9 @@ std::uint32_t npz_crc(std::uint32_t crc, const void* data, std::size_t bytes) {
   return static_cast<std::uint32_t>(c);
 }
 
-void NpzWriter::add_member(const std::string& name, const std::string& header, const std::vector<Part>& parts) {
-  std::uint64_t bytes = 0;
-  std::uint32_t crc = 0;
-  for (const Part& part : parts) {
-    bytes += part.bytes;
-    crc = npz_crc(crc, part.data, part.bytes);
-  }
-  begin_member(name, header, bytes, crc);
-  for (const Part& part : parts) os_.write(static_cast<const char*>(part.data), static_cast<std::streamsize>(part.bytes));
+void NpzWriter::add_member(const std::string& name, const std::string& header, const void* data, std::size_t bytes) {
+  begin_member(name, header, bytes, npz_crc(0, data, bytes));
+  os_.write(static_cast<const char*>(data), static_cast<std::streamsize>(bytes));
   pos_ += bytes;
 }
 

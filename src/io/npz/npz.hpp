@@ -21,12 +21,6 @@ class NpzWriter {
   void add(const std::string& name, const std::vector<std::int32_t>& v) { add_raw(name, "<i4", v.data(), v.size(), 4); }
   void add(const std::string& name, const std::vector<std::int8_t>& v) { add_raw(name, "|i1", v.data(), v.size(), 1); }
   void add(const std::string& name, const std::vector<std::string>& v);  // UTF-8 in, <U (UTF-32) out
-  // An array of n elements of `dtype` whose bytes lie in consecutive parts.
-  struct Part {
-    const void* data;
-    std::size_t bytes;
-  };
-  void add_parts(const std::string& name, const std::string& dtype, std::size_t n, const std::vector<Part>& parts);
   // An array of n elements of `dtype`, `bytes` long with CRC-32 `crc` (npz_crc), whose bytes
   // `copy` writes to the stream it is given.
   void add_stream(const std::string& name, const std::string& dtype, std::size_t n, std::uint64_t bytes,
@@ -40,7 +34,7 @@ class NpzWriter {
     std::uint32_t crc;
   };
   void add_raw(const std::string& name, const std::string& dtype, const void* data, std::size_t n, std::size_t width);
-  void add_member(const std::string& name, const std::string& header, const std::vector<Part>& parts);
+  void add_member(const std::string& name, const std::string& header, const void* data, std::size_t bytes);
   void begin_member(const std::string& name, const std::string& header, std::uint64_t bytes, std::uint32_t data_crc);
   std::ostream& os_;
   std::uint64_t pos_ = 0;

@@ -153,7 +153,7 @@ TEST(Fcd, ManyBlocksAgreeBetweenTheTwoFiles) {
   EXPECT_NE(xml.str().rfind("</fcd-export>"), std::string::npos);
 }
 
-// Columns written and read back: numbers, strings (UTF-8 through UTF-32), several parts.
+// Columns written and read back: numbers, strings (UTF-8 through UTF-32), a streamed array.
 TEST(Fcd, NpzArraysReadBackAsWritten) {
   const fs::path file = test::scratch("npz_round_trip") / "a.npz";
   fs::create_directories(file.parent_path());
@@ -164,7 +164,11 @@ TEST(Fcd, NpzArraysReadBackAsWritten) {
     NpzWriter w(os);
     w.add("d", d);
     w.add("s", std::vector<std::string>{"a", "", "Bologna·Pasubio"});
-    w.add_parts("i", "<i4", 3, {{first.data(), 8}, {second.data(), 4}});
+    // an array streamed in two pieces, as the FCD columns are from their temporary files
+    w.add_stream("i", "<i4", 3, 12, npz_crc(npz_crc(0, first.data(), 8), second.data(), 4), [&](std::ostream& os) {
+      os.write(reinterpret_cast<const char*>(first.data()), 8);
+      os.write(reinterpret_cast<const char*>(second.data()), 4);
+    });
     w.finish();
   }
   const auto npz = read_npz(file);
