@@ -56,18 +56,25 @@ std::string html_escape(const std::string& s) {
   return out;
 }
 
-template <class T>
-std::vector<T> numbers(const fs::path& file, const std::map<std::string, NpyArray>& npz, const std::string& name,
-                       const char* dtype) {
+// Array `name` of `dtype` (elements of `width` bytes), checked, not copied.
+const NpyArray& array_of(const fs::path& file, const std::map<std::string, NpyArray>& npz, const std::string& name,
+                         const char* dtype, std::size_t width) {
   const auto it = npz.find(name);
-  if (it == npz.end() || it->second.dtype != dtype || it->second.bytes.size() / sizeof(T) < it->second.size)
+  if (it == npz.end() || it->second.dtype != dtype || it->second.bytes.size() / width < it->second.size)
     throw InputError(Diagnostic{file.string(), 0, 0,
                                 fmt::format("has no array '{}' of dtype {}; is it the fcd.npz of `platoonsim run "
                                             "--fcd` (docs/outputs.md)?",
                                             name, dtype),
                                 ""});
-  std::vector<T> v(it->second.size);
-  std::memcpy(v.data(), it->second.bytes.data(), v.size() * sizeof(T));
+  return it->second;
+}
+
+template <class T>
+std::vector<T> numbers(const fs::path& file, const std::map<std::string, NpyArray>& npz, const std::string& name,
+                       const char* dtype) {
+  const NpyArray& a = array_of(file, npz, name, dtype, sizeof(T));
+  std::vector<T> v(a.size);
+  std::memcpy(v.data(), a.bytes.data(), v.size() * sizeof(T));
   return v;
 }
 
@@ -117,13 +124,21 @@ std::string view_page(const fs::path& dir, const ViewOptions& opt) {
 
   // The records shown: those in [begin, end], every `every` s.
   const auto t = numbers<double>(npz_file, npz, "t", "<f8");
-  for (const char* name : {"vehicle", "lane", "leader", "platoon"}) numbers<std::int32_t>(npz_file, npz, name, "<i4");
-  for (const char* name : {"x", "y", "angle", "pos", "speed", "accel", "gap"}) numbers<float>(npz_file, npz, name, "<f4");
-  numbers<std::int16_t>(npz_file, npz, "class", "<i2");
-  numbers<std::int8_t>(npz_file, npz, "role", "|i1");
-  for (const char* name : {"vehicle", "x", "y", "angle", "speed", "accel", "gap", "class", "role", "platoon"})
-    if (npz.at(name).size != t.size())
-      throw InputError(Diagnostic{npz_file.string(), 0, 0, fmt::format("array '{}' is not as long as 't'", name), ""});
+  // every column of a run's fcd.npz, of its dtype; those the page holds as long as `t`
+  struct Column {
+    const char* name;
+    const char* dtype;
+    std::size_t width;
+    bool embedded;
+  };
+  for (const Column& c : {Column{"vehicle", "<i4", 4, true}, Column{"lane", "<i4", 4, false},
+                          Column{"leader", "<i4", 4, false}, Column{"platoon", "<i4", 4, true},
+                          Column{"x", "<f4", 4, true}, Column{"y", "<f4", 4, true}, Column{"angle", "<f4", 4, true},
+                          Column{"pos", "<f4", 4, false}, Column{"speed", "<f4", 4, true},
+                          Column{"accel", "<f4", 4, true}, Column{"gap", "<f4", 4, true},
+                          Column{"class", "<i2", 2, true}, Column{"role", "|i1", 1, true}})
+    if (array_of(npz_file, npz, c.name, c.dtype, c.width).size != t.size() && c.embedded)
+      throw InputError(Diagnostic{npz_file.string(), 0, 0, fmt::format("array '{}' is not as long as 't'", c.name), ""});
   std::vector<std::size_t> rows;
   std::vector<double> frame_t;
   std::vector<std::size_t> frame_begin;  // rows of frame k: [frame_begin[k], frame_begin[k + 1])
