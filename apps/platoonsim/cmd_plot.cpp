@@ -51,10 +51,9 @@ int run(const PlotCommand& o) {
     fs::remove_all(tmp);
     throw InputError(fmt::format("plotting failed ({}); is python3-matplotlib installed (scripts/install_deps.sh)?", cmd));
   }
-  ManifestOptions m = run_manifest("plot " + o.dir, true);
-  m.add_to_earlier = true;
-  for (const fs::path& f : figures) m.may_write.push_back(f.filename().string());
-  OutputDir out(o.dir, m);
+  std::vector<std::string> names;
+  for (const fs::path& f : figures) names.push_back(f.filename().string());
+  OutputDir out(o.dir, added_manifest("plot " + o.dir, names));
   for (const fs::path& f : figures) {
     std::ifstream in(f, std::ios::binary);
     std::ostringstream content;

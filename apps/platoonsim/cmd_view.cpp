@@ -22,10 +22,7 @@ int run(const ViewCommand& o) {
   if (o.opt.end < o.opt.begin) throw InputError(fmt::format("--end {} is before --begin {}", o.opt.end, o.opt.begin));
   const std::string page = view_page(o.dir, o.opt);
   // beside the run's files, added to its manifest (docs/outputs.md, "Output folders")
-  ManifestOptions m = run_manifest("view " + o.dir, true);
-  m.add_to_earlier = true;
-  m.may_write = {"view.html"};
-  OutputDir out(o.dir, m);
+  OutputDir out(o.dir, added_manifest("view " + o.dir, {"view.html"}));
   out.write("view.html", page);
   out.commit();
   std::cout << fmt::format("wrote {}/view.html ({:.1f} MB): open it in a browser\n", o.dir,

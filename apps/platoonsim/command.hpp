@@ -48,6 +48,9 @@ Handler setup_plot(CLI::App& sub);
 // The manifest of a command's --out folder (docs/outputs.md, "Output folders"), and the flag
 // that lets it write beside files platoonsim did not write.
 ManifestOptions run_manifest(const std::string& command, bool keep_other_files);
+// Files `names` added to the run's set in its folder (view, plot): the run's files and other
+// files are kept, a foreign file of one of these names is refused.
+ManifestOptions added_manifest(const std::string& command, std::vector<std::string> names);
 void add_keep_other_files(CLI::App& sub, bool& flag);
 
 // Numeric flags: a finite number in [lo, hi] (or (lo, hi]); a whole number in [lo, hi],

@@ -1,5 +1,6 @@
 // The --out folder's manifest and --keep-other-files, shared by the commands that write one set
-// of files (run, discharge, export-sumo; docs/outputs.md, "Output folders").
+// of files (run, discharge, export-sumo), and the manifest of the commands that add files to a
+// run's folder (view, plot; docs/outputs.md, "Output folders").
 #include "command.hpp"
 
 namespace psim::app {
@@ -9,6 +10,13 @@ ManifestOptions run_manifest(const std::string& command, bool keep_other_files) 
   m.enabled = true;
   m.allow_other_files = keep_other_files;
   m.command = "platoonsim " + command;
+  return m;
+}
+
+ManifestOptions added_manifest(const std::string& command, std::vector<std::string> names) {
+  ManifestOptions m = run_manifest(command, true);
+  m.add_to_earlier = true;
+  m.may_write = std::move(names);
   return m;
 }
 

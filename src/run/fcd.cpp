@@ -194,7 +194,7 @@ void FcdObserver::record(const Engine& e) {
     ++rows_;
     if (xml_ && !named_[n]) {
       named_[n] = 1;
-      job.ids.emplace_back(n, xml_escape(vt.trip[n] >= 0 ? name_(vt.trip[n], n) : std::to_string(n)));
+      job.ids.emplace_back(n, xml_escape(id_of(vt, n)));
     }
   }
   job.end = rows_;
@@ -206,6 +206,11 @@ void FcdObserver::record(const Engine& e) {
     push(std::move(spill_job));
   }
   filled_.clear();
+}
+
+// A vehicle's id: from the demand for a trip, its slot for a vehicle placed at t = 0.
+std::string FcdObserver::id_of(const VehicleTable& vt, std::size_t n) const {
+  return vt.trip[n] >= 0 ? name_(vt.trip[n], n) : std::to_string(n);
 }
 
 void FcdObserver::push(Job job) {
@@ -312,7 +317,7 @@ void FcdObserver::write_npz(const Engine& e) {
   // the tables the index columns refer to
   const VehicleTable& vt = e.vehicles();
   std::vector<std::string> ids, lanes, classes, signals;
-  for (std::size_t n = 0; n < vt.size(); ++n) ids.push_back(vt.trip[n] >= 0 ? name_(vt.trip[n], n) : std::to_string(n));
+  for (std::size_t n = 0; n < vt.size(); ++n) ids.push_back(id_of(vt, n));
   for (const Lane& l : e.network().lanes) lanes.push_back(l.id);
   for (const VehicleClass& c : e.classes().all()) classes.push_back(c.name);
   for (const SignalProgram& s : e.network().signals) signals.push_back(s.id);

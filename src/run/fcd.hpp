@@ -79,6 +79,7 @@ class FcdObserver : public Observer {
   void write_xml(const Job& job, std::vector<std::string>& ids, std::string& buf);
   void spill(const FcdBlock& b);
   void push(Job job);
+  std::string id_of(const VehicleTable& vt, std::size_t n) const;
   void stop_writer();
   void write_npz(const Engine& e);
 
