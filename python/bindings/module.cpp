@@ -492,7 +492,12 @@ PYBIND11_MODULE(_core, m) {
                                return v;
                              })
       .def_property_readonly("route_ids",
-                             [](const Simulation& s) { return python::ids_of(s.engine().routes()); })
+                             [](const Simulation& s) {
+                               std::vector<std::string> ids;
+                               for (std::size_t r = 0; r < s.engine().routes().size(); ++r)
+                                 ids.push_back(s.engine().routes()[r].id);
+                               return ids;
+                             })
       .def("_route_links",
            [](const Simulation& s, std::size_t r) {
              const auto& routes = s.engine().routes();

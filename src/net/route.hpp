@@ -37,7 +37,65 @@ struct RoutePlan {
   std::span<const LanePlan> at(std::size_t p) const { return {lanes.data() + first[p], first[p + 1] - first[p]}; }
 };
 
-// Throws InputError naming the route and the two links if consecutive links are not connected.
+// Plans routes on one network. It reads the lanes and connections from compact tables made
+// once, so that planning each of many routes (a city's demand) touches a few cache lines per
+// link rather than the network's full records. The network must outlive it.
+class RoutePlanner {
+ public:
+  explicit RoutePlanner(const Network& net);
+  // Throws InputError naming the route and the two links if consecutive links are not connected.
+  RoutePlan plan(const Route& route) const;
+
+ private:
+  struct LaneRow {
+    double length;
+    VClassMask allow;
+    LinkId link;
+    int index;
+    std::uint32_t out_first, out_end;  // its connections in out_
+  };
+  struct OutRow {
+    ConnectionId id;
+    LaneId to;
+    double via_length;  // m, of its junction lane (0: none)
+  };
+  const Network& net_;
+  std::vector<LaneRow> lanes_;
+  std::vector<OutRow> out_;
+};
+
+// The routes vehicles follow, with their plans: first those of a table the owner does not copy
+// (a scenario's, which must outlive it: every run of a scenario shares its routes), then those
+// added to it one by one.
+class RouteTable {
+ public:
+  // Routes 0 .. routes.size() - 1 are these; only before any add().
+  void share(const std::vector<Route>& routes, const std::vector<RoutePlan>& plans) {
+    shared_routes_ = &routes;
+    shared_plans_ = &plans;
+  }
+  RouteId add(Route route, RoutePlan plan) {
+    routes_.push_back(std::move(route));
+    plans_.push_back(std::move(plan));
+    return RouteId(static_cast<int>(size() - 1));
+  }
+  std::size_t size() const { return shared() + routes_.size(); }
+  const Route& operator[](std::size_t r) const { return r < shared() ? (*shared_routes_)[r] : routes_[r - shared()]; }
+  const Route& route(RouteId r) const { return (*this)[r.index()]; }
+  const RoutePlan& plan(RouteId r) const {
+    const std::size_t k = r.index();
+    return k < shared() ? (*shared_plans_)[k] : plans_[k - shared()];
+  }
+
+ private:
+  std::size_t shared() const { return shared_routes_ ? shared_routes_->size() : 0; }
+  const std::vector<Route>* shared_routes_ = nullptr;
+  const std::vector<RoutePlan>* shared_plans_ = nullptr;
+  std::vector<Route> routes_;
+  std::vector<RoutePlan> plans_;
+};
+
+// One route (a planner made for it): for a few routes; many share one RoutePlanner.
 RoutePlan plan_route(const Network& net, const Route& route);
 
 }  // namespace psim

@@ -6,6 +6,8 @@
 #include <limits>
 #include <map>
 #include <set>
+#include <string_view>
+#include <unordered_map>
 
 #include "core/limits.hpp"
 #include "core/rng.hpp"
@@ -206,7 +208,14 @@ Scenario sumo_scenario(SumoScenario raw, const SumoClasses& opt) {
   // Routes (one per edge list and vClass), vehicle types drawn from their distributions.
   DiagnosticSink sink;
   const Router router(net);
-  std::map<std::pair<std::string, VClassMask>, RouteId> routes;
+  const RoutePlanner planner(net);
+  // (keyed by views into the demand's own edge texts: `raw` outlives the map)
+  struct RouteKeyHash {
+    std::size_t operator()(const std::pair<std::string_view, VClassMask>& k) const {
+      return std::hash<std::string_view>{}(k.first) ^ (std::hash<VClassMask>{}(k.second) * 0x9e3779b97f4a7c15ULL);
+    }
+  };
+  std::unordered_map<std::pair<std::string_view, VClassMask>, RouteId, RouteKeyHash> routes;
   // Route ids as SUMO names them (TraCI's getRouteID): a named route's id (the first in order of
   // names when two list the same edges), else "!" and the id of the first vehicle that drives it;
   // a second route of the same edges for another vClass adds "#" and the vClass.
@@ -240,7 +249,7 @@ Scenario sumo_scenario(SumoScenario raw, const SumoClasses& opt) {
       edges = &cached;
     }
     RouteId route;
-    const auto key = std::make_pair(*edges, vt.vclass);  // (as written: identical texts share a route)
+    const auto key = std::make_pair(std::string_view(*edges), vt.vclass);  // (as written: identical texts share a route)
     if (const auto it = routes.find(key); it != routes.end()) {
       route = it->second;
     } else {
@@ -253,18 +262,19 @@ Scenario sumo_scenario(SumoScenario raw, const SumoClasses& opt) {
       }
       r.vclass = vt.vclass;
       bool ok = true;
-      for (const std::string& e : split_words(*edges)) {
+      for_each_word(*edges, [&](std::string_view e) {
+        if (!ok) return;
         const LinkId* l = s.net.edge(e);
         if (!l) {
           error(fmt::format("vehicle '{}': route edge '{}' does not exist", v->id, e));
           ok = false;
-          break;
+          return;
         }
         r.links.push_back(*l);
-      }
+      });
       if (!ok) continue;
       try {
-        out.plans.push_back(plan_route(net, r));
+        out.plans.push_back(planner.plan(r));
       } catch (const InputError& e) {
         error(fmt::format("vehicle '{}' (vClass {}): {}", v->id, vt.vclass_name, e.diagnostics().front().message));
         continue;

@@ -118,8 +118,9 @@ void make_trips(const ScenarioSpec& spec, const TomlOptions& opt, Scenario& s) {
     }
     return seg;
   };
+  const RoutePlanner planner(s.net);
   auto add_route = [&](Route rt) {
-    s.plans.push_back(plan_route(s.net, rt));  // throws if its links are not connected
+    s.plans.push_back(planner.plan(rt));  // throws if its links are not connected
     s.routes.push_back(std::move(rt));
     return RouteId(static_cast<int>(s.routes.size() - 1));
   };

@@ -176,7 +176,7 @@ void Engine::set_route(VehicleId i, RouteId r) {
   if (!veh.active[n]) throw InputError(fmt::format("set_route: vehicle slot {} is teleporting", i.value));
   const Lane& lane = model_.net.lane(veh.lane[n]);
   const Link& link = model_.net.link(lane.link);
-  const Route& route = model_.routes[r.index()];
+  const Route& route = model_.routes.route(r);
   if (link.internal)
     throw InputError(fmt::format("set_route: vehicle slot {} is inside junction '{}'; a route starts on a link",
                                  i.value, link.id));

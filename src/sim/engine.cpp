@@ -34,10 +34,12 @@ RouteId Engine::add_route(Route route) {
   return add_route(std::move(route), std::move(plan));
 }
 
-RouteId Engine::add_route(Route route, RoutePlan plan) {
-  model_.plans.push_back(std::move(plan));
-  model_.routes.push_back(std::move(route));
-  return RouteId(static_cast<int>(model_.routes.size() - 1));
+RouteId Engine::add_route(Route route, RoutePlan plan) { return model_.routes.add(std::move(route), std::move(plan)); }
+
+void Engine::share_routes(const std::vector<Route>& routes, const std::vector<RoutePlan>& plans) {
+  if (model_.routes.size() != 0) throw InputError("share_routes: the engine has routes already");
+  if (routes.size() != plans.size()) throw InputError("share_routes: one plan per route");
+  model_.routes.share(routes, plans);
 }
 
 VehicleId Engine::add_vehicle(ClassId cls, LaneId lane, double x, double v, RouteId route) {
@@ -48,7 +50,7 @@ VehicleId Engine::add_vehicle(ClassId cls, LaneId lane, double x, double v, Rout
   if (!(x >= 0.0 && x <= l.length) || !(v >= 0.0) || !std::isfinite(v))
     throw InputError(fmt::format("vehicle at x = {} m, v = {} m/s does not fit lane '{}' of length {} m", x, v,
                                  l.id, l.length));
-  if (route.valid() && (route.index() >= model_.routes.size() || model_.routes[route.index()].links.front() != l.link))
+  if (route.valid() && (route.index() >= model_.routes.size() || model_.routes.route(route).links.front() != l.link))
     throw InputError(fmt::format("vehicle on lane '{}' is not on the first link of its route", l.id));
   return place_vehicle(model_, data_.ctx, data_.veh, data_.lanes, data_.platoons, cls, lane, x, v, route);
 }
@@ -66,7 +68,7 @@ void Engine::schedule(const Departure& d) {
   if (d.route.valid() ? d.route.index() >= model_.routes.size() : !d.lane.valid())
     throw InputError("schedule: a departure needs a known route or a lane");
   if (d.lane.valid() && (d.lane.index() >= net.lanes.size() ||
-                         (d.route.valid() && net.lane(d.lane).link != model_.routes[d.route.index()].links.front())))
+                         (d.route.valid() && net.lane(d.lane).link != model_.routes.route(d.route).links.front())))
     throw InputError("schedule: the departure lane is not on the first link of the route");
   if (d.step < data_.ctx.step) throw InputError("schedule: the departure step has passed");
   auto& pending = data_.queue.pending;

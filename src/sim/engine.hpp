@@ -27,6 +27,9 @@ class Engine {
   RouteId add_route(Route route);
   // The same with its lane plan already made (plan_route of this network).
   RouteId add_route(Route route, RoutePlan plan);
+  // Routes 0 .. routes.size() - 1 with their plans, not copied: they must outlive the engine
+  // (a scenario's, shared by all its runs). Only before any other route is added.
+  void share_routes(const std::vector<Route>& routes, const std::vector<RoutePlan>& plans);
   // Insert a vehicle at its departure step, or later if its entry point is occupied.
   void schedule(const Departure& d);
 
@@ -70,8 +73,8 @@ class Engine {
   const std::vector<VehicleId>& lane_order(LaneId l) const { return data_.lanes.of(l); }
   const SignalState& signals() const { return data_.signals; }
 
-  const std::vector<Route>& routes() const { return model_.routes; }
-  const RoutePlan& plan(RouteId r) const { return model_.plans[r.index()]; }
+  const RouteTable& routes() const { return model_.routes; }
+  const RoutePlan& plan(RouteId r) const { return model_.routes.plan(r); }
   // Vehicles that left the network, in the order they left.
   const std::vector<VehicleId>& arrivals() const { return data_.arrivals; }
 

@@ -56,8 +56,8 @@ constexpr double kPositionEps = 0.1;  // m, kept clear between a found gap's end
 // The best lane of the route's first link: the lane that continues farthest on the route,
 // and among those the one with the most room at its start.
 LaneId best_lane(const SimModel& m, const VehicleTable& veh, const LaneState& lanes, const Departure& d) {
-  const auto first = m.plans[d.route.index()].at(0);
-  const Link& link = m.net.link(m.routes[d.route.index()].links.front());
+  const auto first = m.routes.plan(d.route).at(0);
+  const Link& link = m.net.link(m.routes.route(d.route).links.front());
   LaneId lane;
   double best_run = -1.0, best_room = -1.0;
   for (std::size_t q = 0; q < link.lanes.size(); ++q) {
@@ -78,7 +78,7 @@ LaneId best_lane(const SimModel& m, const VehicleTable& veh, const LaneState& la
 LaneId choose_lane(const SimModel& m, const VehicleTable& veh, const LaneState& lanes, const Departure& d,
                    RandomStream& draw) {
   if (d.lane_choice == DepartLane::kBest) return best_lane(m, veh, lanes, d);
-  const Route& route = m.routes[d.route.index()];
+  const Route& route = m.routes.route(d.route);
   std::vector<LaneId> allowed;
   for (LaneId l : m.net.link(route.links.front()).lanes)
     if (m.net.lane(l).allow & route.vclass) allowed.push_back(l);
@@ -268,7 +268,7 @@ void insert_departures(const SimModel& m, const StepContext& ctx, InsertionQueue
   q.link_blocked.resize(m.net.links.size(), 0);
   auto flag = [&](const Departure& d) -> char& {
     return d.lane.valid() ? q.lane_blocked[d.lane.index()]
-                          : q.link_blocked[m.routes[d.route.index()].links.front().index()];
+                          : q.link_blocked[m.routes.route(d.route).links.front().index()];
   };
   std::size_t kept = 0;
   for (std::size_t k = 0; k < q.waiting.size(); ++k) {

@@ -92,7 +92,7 @@ LaneNeed LaneChanger::lane_need(VehicleId i) const {
   PSIM_ASSERT(lanes <= kMaxLanes, "too many lanes on a link");
   need.lanes = lanes;
   if (veh_.route[n].valid()) {
-    const auto at = m_.plans[veh_.route[n].index()].at(static_cast<std::size_t>(veh_.route_pos[n]));
+    const auto at = m_.routes.plan(veh_.route[n]).at(static_cast<std::size_t>(veh_.route_pos[n]));
     const double x = veh_.x[n];
     for (int q = 0; q < lanes; ++q) {
       // the same relative position on lane q (lanes of a link mostly have one length)
@@ -132,7 +132,7 @@ void LaneChanger::consider(VehicleId i, std::size_t k_hint) {
   // goes on farther, needs a look (lane_need's mandatory rule, on the plan's best run)
   const bool asked = veh_.lc_want[n] >= 0 && veh_.lc_want_until[n] > ctx_.step;  // a command (change_lane)
   if (!discretionary && !asked && veh_.route[n].valid() && !wrong_lane_for_stop(i)) {
-    const RoutePlan& plan = m_.plans[veh_.route[n].index()];
+    const RoutePlan& plan = m_.routes.plan(veh_.route[n]);
     const std::size_t p = static_cast<std::size_t>(veh_.route_pos[n]);
     const double own = plan.at(p)[static_cast<std::size_t>(lane.index)].run;
     if (own - veh_.x[n] >= m_.cfg.lane_change.mandatory_distance || own >= plan.best_run[p]) return;
@@ -150,7 +150,7 @@ void LaneChanger::consider(VehicleId i, std::size_t k_hint) {
     const int want = std::min(veh_.lc_want[n], static_cast<int>(m_.net.link(lane.link).lanes.size()) - 1);
     const int target = lane.index + (want > lane.index ? 1 : -1);
     const LaneId to = m_.net.link(lane.link).lanes[static_cast<std::size_t>(std::max(target, 0))];
-    const bool allowed = !veh_.route[n].valid() || (m_.net.lane(to).allow & m_.routes[veh_.route[n].index()].vclass);
+    const bool allowed = !veh_.route[n].valid() || (m_.net.lane(to).allow & m_.routes.route(veh_.route[n]).vclass);
     if (want != lane.index && allowed) try_change(i, k, target, true);
     return;
   }

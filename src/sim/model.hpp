@@ -49,8 +49,7 @@ struct SimModel {
   // Per signal, per phase: the detectors that extend it (actuated programs; net/actuation.hpp).
   std::vector<std::vector<std::vector<DetectorId>>> phase_detectors;
 
-  std::vector<Route> routes;
-  std::vector<RoutePlan> plans;  // per route
+  RouteTable routes;  // with their plans (a scenario's shared, then those added)
 
   // Step counts derived from the configuration.
   Step lc_every = 1;                // steps between two lane-change considerations of one vehicle

@@ -21,7 +21,7 @@ ConnectionId next_connection(const SimModel& m, const VehicleTable& veh, Vehicle
     if (lane.out.empty()) *leaves = true;
     return lane.out.empty() ? ConnectionId() : lane.out.front();
   }
-  const RoutePlan& plan = m.plans[r.index()];
+  const RoutePlan& plan = m.routes.plan(r);
   const ConnectionId c = plan.at(static_cast<std::size_t>(pos))[static_cast<std::size_t>(lane.index)].conn;
   if (!c.valid() && static_cast<std::size_t>(pos) + 1 == plan.size()) *leaves = true;
   return c;

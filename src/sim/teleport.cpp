@@ -37,7 +37,7 @@ void start_teleports(const SimModel& m, const StepContext& ctx, TeleportData& tp
     const bool internal = m.net.link(m.net.lane(veh.lane[n]).link).internal;
     const std::int32_t pos = veh.route_pos[n] + (internal ? 0 : 1);
     const bool routed = veh.route[n].valid();
-    const Route* route = routed ? &m.routes[veh.route[n].index()] : nullptr;
+    const Route* route = routed ? &m.routes.route(veh.route[n]) : nullptr;
     const Step next = routed && static_cast<std::size_t>(pos) < route->links.size()
                           ? ctx.step + drive_steps(m.net, route->links[static_cast<std::size_t>(pos)], ctx.dt)
                           : ctx.step;
@@ -60,7 +60,7 @@ void continue_teleports(const SimModel& m, const StepContext& ctx, TeleportData&
       arrivals.push_back(t.vehicle);
       continue;
     }
-    const Route& route = m.routes[r.index()];
+    const Route& route = m.routes.route(r);
     if (static_cast<std::size_t>(t.pos) >= route.links.size()) {
       // the route is done: it arrives at the end of its last link
       const Link& last = m.net.link(route.links.back());
@@ -74,7 +74,7 @@ void continue_teleports(const SimModel& m, const StepContext& ctx, TeleportData&
     // room at the start of a lane of this link that continues on the route: its minimal gap
     // ahead, and the vehicle behind (on a way into the lane) keeps its secure gap
     const Link& link = m.net.link(route.links[static_cast<std::size_t>(t.pos)]);
-    const auto plan = m.plans[r.index()].at(static_cast<std::size_t>(t.pos));
+    const auto plan = m.routes.plan(r).at(static_cast<std::size_t>(t.pos));
     LaneId best;
     double best_run = 0.0;
     for (std::size_t q = 0; q < link.lanes.size(); ++q) {

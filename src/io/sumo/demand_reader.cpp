@@ -205,7 +205,7 @@ void read_sumo_demand(const XmlFile& f, SumoDemand& d, DiagnosticSink& sink, War
     XmlAttrs a(f, n, sink);
     if (pugi::xml_node r = n.child("route")) {
       v.edges = r.attribute("edges").value();
-      if (split_words(v.edges).empty()) sink.error(f.at(r, "<route> has no edges"));
+      if (!has_words(v.edges)) sink.error(f.at(r, "<route> has no edges"));
     } else if (a.has("route")) {
       const std::string id = a.str("route");
       const auto it = d.routes.find(id);
@@ -266,7 +266,7 @@ void read_sumo_demand(const XmlFile& f, SumoDemand& d, DiagnosticSink& sink, War
     } else if (name == "route") {
       const std::string id = a.str("id");
       d.routes[id] = a.str("edges");
-      if (split_words(d.routes[id]).empty()) sink.error(f.at(n, fmt::format("route '{}' has no edges", id)));
+      if (!has_words(d.routes[id])) sink.error(f.at(n, fmt::format("route '{}' has no edges", id)));
     } else if (name == "vehicle" || name == "trip") {
       SumoVehicle v;
       v.id = a.str("id");

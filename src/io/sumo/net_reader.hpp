@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/diag.hpp"
+#include "core/strings.hpp"
 #include "io/xml_file.hpp"
 #include "net/network.hpp"
 
@@ -19,11 +20,11 @@ namespace psim {
 struct SumoNetwork {
   Network net;
   std::string file;
-  std::unordered_map<std::string, LinkId> edges;      // normal edges by id
+  std::unordered_map<std::string, LinkId, StringHash, std::equal_to<>> edges;  // normal edges by id
   std::unordered_map<std::string, LaneId> lanes;      // lanes of normal edges and junction lanes by id
   std::unordered_map<std::string, SignalId> signals;  // tlLogic programs by id
   std::vector<std::vector<ConnectionId>> signal_links;  // per signal: connections that use it
-  const LinkId* edge(const std::string& id) const {
+  const LinkId* edge(std::string_view id) const {
     auto it = edges.find(id);
     return it == edges.end() ? nullptr : &it->second;
   }
