@@ -186,7 +186,7 @@ void Engine::set_route(VehicleId i, RouteId r) {
   if (veh.next_stop[n] >= 0) throw InputError(fmt::format("set_route: vehicle slot {} has stops ahead", i.value));
   veh.route[n] = r;
   veh.route_pos[n] = 0;
-  veh.wall[n] = wall_on(model_, veh, i, veh.lane[n]);
+  settle_on_lane(model_, veh, i);
   veh.next_lane_change_check[n] = std::min(veh.next_lane_change_check[n], data_.ctx.step);
 }
 

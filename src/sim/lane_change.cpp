@@ -57,7 +57,7 @@ class LaneChanger {
     lanes_.yield_pos[to.index()] = tail;
     lanes_.yield_until[to.index()] = ctx_.step + m_.lc_every + 1;  // renewed at the next consideration
   }
-  void update_wall(VehicleId i) { veh_.wall[i.index()] = road_.wall_on(i, veh_.lane[i.index()]); }
+  void update_wall(VehicleId i) { settle_on_lane(m_, veh_, i); }
   // The vehicle's next stop if it is ahead on its current link and in a given lane.
   const VehicleStop* stop_on_link(VehicleId i) const {
     const std::size_t n = i.index();

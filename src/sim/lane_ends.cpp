@@ -77,7 +77,7 @@ void cross_lane_ends(const SimModel& m, const StepContext& ctx, VehicleTable& ve
       }
       veh.x[n] = x;
       veh.lane[n] = lane;
-      veh.wall[n] = wall_on(m, veh, i, lane);
+      settle_on_lane(m, veh, i);
       insert_sorted(lanes, veh, lane, i);
     }
   }

@@ -12,8 +12,11 @@
 
 namespace psim {
 
-ConnectionId next_connection(const SimModel& m, const VehicleTable& veh, VehicleId i, LaneId lane_id, std::int32_t pos,
-                             bool* leaves) {
+namespace {
+
+// next_connection from the route's plan.
+ConnectionId planned_connection(const SimModel& m, const VehicleTable& veh, VehicleId i, LaneId lane_id,
+                                std::int32_t pos, bool* leaves) {
   const Lane& lane = m.net.lane(lane_id);
   const RouteId r = veh.route[i.index()];
   *leaves = false;
@@ -25,6 +28,27 @@ ConnectionId next_connection(const SimModel& m, const VehicleTable& veh, Vehicle
   const ConnectionId c = plan.at(static_cast<std::size_t>(pos))[static_cast<std::size_t>(lane.index)].conn;
   if (!c.valid() && static_cast<std::size_t>(pos) + 1 == plan.size()) *leaves = true;
   return c;
+}
+
+}  // namespace
+
+ConnectionId next_connection(const SimModel& m, const VehicleTable& veh, VehicleId i, LaneId lane_id, std::int32_t pos,
+                             bool* leaves) {
+  const NextConnection& kept = veh.next_conn[i.index()];
+  if (kept.pos == pos && kept.lane == lane_id) {
+    *leaves = kept.leaves != 0;
+    return kept.conn;
+  }
+  return planned_connection(m, veh, i, lane_id, pos, leaves);
+}
+
+void settle_on_lane(const SimModel& m, VehicleTable& veh, VehicleId i) {
+  const std::size_t n = i.index();
+  bool leaves = false;
+  const LaneId lane = veh.lane[n];
+  const ConnectionId c = planned_connection(m, veh, i, lane, veh.route_pos[n], &leaves);
+  veh.next_conn[n] = {lane, veh.route_pos[n], c, static_cast<std::uint8_t>(leaves ? 1 : 0)};
+  veh.wall[n] = c.valid() || leaves ? Road::kNoGap : m.net.lane(lane).length;
 }
 
 double wall_on(const SimModel& m, const VehicleTable& veh, VehicleId i, LaneId l) {

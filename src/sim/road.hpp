@@ -16,6 +16,9 @@ ConnectionId next_connection(const SimModel& m, const VehicleTable& veh, Vehicle
                              bool* leaves);
 // Lane-local x of l's end if i must leave l (a lane change is due), else infinity.
 double wall_on(const SimModel& m, const VehicleTable& veh, VehicleId i, LaneId l);
+// After i's lane, route or route position changed: its connection at the end of its lane
+// (veh.next_conn, which next_connection reads first) and its wall.
+void settle_on_lane(const SimModel& m, VehicleTable& veh, VehicleId i);
 
 struct Road {
   const SimModel& m;

@@ -88,7 +88,7 @@ void continue_teleports(const SimModel& m, const StepContext& ctx, TeleportData&
       veh.x[n] = veh.x_prev[n] = std::min(veh.length[n], m.net.lane(best).length);
       veh.route_pos[n] = t.pos;
       veh.active[n] = 1;
-      veh.wall[n] = wall_on(m, veh, t.vehicle, best);
+      settle_on_lane(m, veh, t.vehicle);
       insert_sorted(lanes, veh, best, t.vehicle);
       lead_own_platoon(m, ctx, veh, platoons, t.vehicle);  // its old platoon went on without it
       continue;

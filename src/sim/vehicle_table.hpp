@@ -24,6 +24,16 @@ struct VehicleStop {
   std::int32_t lane = -1;  // the stop's lane index on its link; -1: any
 };
 
+// The connection a vehicle's route takes at the end of `lane` from route position `pos`
+// (invalid: none; `leaves`: it leaves the network there), kept for its current lane so that
+// the per-step look-ups do not read the route's plan (a cache miss each on a city's routes).
+struct NextConnection {
+  LaneId lane;
+  std::int32_t pos = -1;  // -1: nothing kept
+  ConnectionId conn;
+  std::uint8_t leaves = 0;
+};
+
 struct VehicleTable {
   // Hot state, read and written every step.
   std::vector<double> x;       // m, front bumper, lane-local position
@@ -50,6 +60,8 @@ struct VehicleTable {
                                         // last one before the junction lane it is on)
   std::vector<double> wall;  // m, lane-local end of the lane when the route leaves it there
                              // (a lane change is due), inf otherwise
+  std::vector<NextConnection> next_conn;  // the connection its route takes at its lane's end
+                                          // (sim/road.hpp, settle_on_lane)
   std::vector<double> hold;  // m, lane-local position of the line that holds it this step (a red
                              // or yield line, a wait point; set for a lane's front vehicle), inf: none
   std::vector<double> speed_factor;  // its desired speed is this times the speed limit (SUMO's speedFactor)
@@ -123,6 +135,7 @@ struct VehicleTable {
     route.push_back(RouteId());
     route_pos.push_back(0);
     wall.push_back(kInf);
+    next_conn.emplace_back();
     hold.push_back(kInf);
     speed_factor.push_back(1.0);
     active.push_back(1);
