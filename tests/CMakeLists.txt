@@ -52,3 +52,11 @@ set_tests_properties(View.Chromium PROPERTIES LABELS unit SKIP_RETURN_CODE 77)
 # and the command on a run of the test junction.
 add_test(NAME Plots.RunFigures COMMAND /usr/bin/python3 -m pytest -q ${CMAKE_SOURCE_DIR}/tests/plots)
 set_tests_properties(Plots.RunFigures PROPERTIES LABELS unit ENVIRONMENT PSIM_BINARY=$<TARGET_FILE:platoonsim>)
+
+# The step on threads (docs/engine.md, "Threads"): byte-identical outputs, FCD included, for 1, 2
+# and 7 threads on the 10 000-vehicle netgenerate grid of bench/scale. About a minute: "slow".
+add_test(NAME Threads.CityGridByteIdentical
+         COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/scale/threads_identical.py --platoonsim $<TARGET_FILE:platoonsim>
+                 --out ${CMAKE_BINARY_DIR}/threads_grid)
+set_tests_properties(Threads.CityGridByteIdentical PROPERTIES LABELS slow SKIP_RETURN_CODE 77
+                     ENVIRONMENT SUMO_HOME=/usr/share/sumo)

@@ -8,6 +8,7 @@
 
 #include "command.hpp"
 #include "core/diag.hpp"
+#include "core/workers.hpp"
 #include "io/results/network_outputs.hpp"
 #include "run/from_sumo.hpp"
 #include "run/fcd.hpp"
@@ -27,6 +28,7 @@ struct RunCommand {
   FcdOptions fcd_options;
   std::string fcd_format = "both";
   double end = -1.0;
+  int threads = 0;  // 0: the machine's
   const CLI::Option* fcd_period_option = nullptr;
   const CLI::Option* fcd_begin_option = nullptr;
   const CLI::Option* fcd_end_option = nullptr;
@@ -84,6 +86,7 @@ int run(RunCommand& o) {
   opt.record_path = !o.no_trajectories;
   opt.end = o.end;
   opt.keep_partial = true;
+  opt.threads = o.threads > 0 ? o.threads : default_threads();
   const std::string class_warnings = sumo ? unused_class_flags(s, opt, o.scenario_options.classes) : "";
   std::cerr << class_warnings;
   std::unique_ptr<OutputDir> out;
@@ -182,6 +185,9 @@ Handler setup_run(CLI::App& sub) {
           ->check(CLI::IsMember({"both", "npz", "xml"}));
   sub.add_option("--end", o->end, "end of the run, s (default: the scenario's or configuration's end)")
       ->check(finite_in(0.0, 1e9));
+  sub.add_option("--threads", o->threads,
+                 "threads of the step (default: all cores); the outputs are the same for any number (docs/engine.md)")
+      ->check(whole_in(1, 1024));
   return [o] { return run(*o); };
 }
 

@@ -41,6 +41,7 @@ SimConfig run_config(const Scenario& s, const RunOptions& opt) {
 RunSession::RunSession(const Scenario& s, const RunOptions& opt, const std::vector<Observer*>& extra)
     : s_(s), opt_(opt), engine_(s.net, s.classes, run_config(s, opt)), demand_(s, {}) {
   // The routes, the initial vehicles and the demand with its classes.
+  engine_.set_threads(opt.threads, opt.part_vehicles);
   engine_.share_routes(s.routes, s.plans);
   for (const InitialVehicle& v : s.initial) engine_.add_vehicle(v.cls, v.lane, v.x, v.v, v.route);
   const std::vector<ClassChoice> classes = vehicle_classes(s, opt.equipment);

@@ -24,6 +24,8 @@ struct RunOptions {
   // A run that breaks (gridlock, an invariant) returns what it recorded up to then, its status
   // saying why (RunResult::status), instead of throwing.
   bool keep_partial = false;
+  int threads = 1;  // of the engine's step (results are the same for any number)
+  int part_vehicles = 2000;  // the fewest vehicles of a thread's part of the lanes (tests lower it)
 };
 
 // The class of every vehicle of the demand under the run's equipment (run/classes.hpp).

@@ -11,6 +11,16 @@ void SituationBatch::grow() {
   for (auto* col : {&v, &v_l, &g, &a_l, &v_limit, &xi}) col->resize(cap);
 }
 
+void SituationBatch::append(const SituationBatch& o) {
+  while (n_ + o.n_ > vehicle.size()) grow();
+  const auto at = static_cast<std::ptrdiff_t>(n_);
+  std::copy_n(o.vehicle.begin(), o.n_, vehicle.begin() + at);
+  const std::vector<double>* from[] = {&o.v, &o.v_l, &o.g, &o.a_l, &o.v_limit, &o.xi};
+  std::vector<double>* to[] = {&v, &v_l, &g, &a_l, &v_limit, &xi};
+  for (std::size_t c = 0; c < 6; ++c) std::copy_n(from[c]->begin(), o.n_, to[c]->begin() + at);
+  n_ += o.n_;
+}
+
 namespace {
 
 // (GCC only: clang does not clone function templates, and its builds, such as the fuzz

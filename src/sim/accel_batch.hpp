@@ -23,6 +23,8 @@ struct SituationBatch {
 
   std::size_t size() const { return n_; }
   void clear() { n_ = 0; }
+  // o's situations after these (the parts of a phase on threads, merged in lane order).
+  void append(const SituationBatch& o);
   void push(VehicleId id, const Situation& s) {  // s.has_leader must be s.g < infinity
     if (n_ == vehicle.size()) grow();
     vehicle[n_] = id;

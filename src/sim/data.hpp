@@ -134,9 +134,22 @@ struct Counters {
   std::vector<TeleportEvent> teleport_events;    // each teleport, in order
 };
 
+// What one part of the lanes produces in a phase on threads (sim/lane_parts.hpp), beside its
+// vehicles' columns; merged in part order, which is lane order, after the phase.
+struct PartBuffers {
+  std::vector<SituationBatch> batches;           // per class (leaders)
+  std::int64_t collisions = 0;                   // (leaders)
+  std::vector<CollisionEvent> collision_events;  // (leaders)
+  std::int64_t vehicle_updates = 0;              // (integrate)
+  std::vector<VehicleId> stood;                  // stood for the gridlock time (integrate)
+};
+
 // Buffers a phase reuses from step to step (their content does not outlive the phase).
 struct Scratch {
   std::vector<SituationBatch> batches;  // per class: the vehicles using its model
+  std::vector<PartBuffers> parts;       // per part of the lanes but the first, which writes
+                                        // straight into batches and the counters
+  std::vector<std::size_t> part_bounds; // the lanes of part p: [part_bounds[p], part_bounds[p + 1])
   std::vector<std::pair<VehicleId, std::size_t>> lc_candidates;  // with each one's place in its lane
   std::vector<VehicleId> moving;        // vehicles past a lane end
 };

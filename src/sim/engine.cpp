@@ -10,7 +10,8 @@
 
 namespace psim {
 
-Engine::Engine(const Network& net, const ClassTable& classes, SimConfig cfg) : model_(net, classes, cfg) {
+Engine::Engine(const Network& net, const ClassTable& classes, SimConfig cfg)
+    : model_(net, classes, cfg), workers_(std::make_unique<Workers>(1)) {
   SimData& d = data_;
   d.ctx.dt = model_.cfg.dt;
   const std::size_t lanes = net.lanes.size();
@@ -23,6 +24,14 @@ Engine::Engine(const Network& net, const ClassTable& classes, SimConfig cfg) : m
   start_signals(model_, d.ctx, d.signals);
   d.scratch.batches.resize(classes.size());
   d.veh.info_ring = static_cast<std::size_t>(model_.info_steps + 1);
+}
+
+void Engine::set_threads(int threads, int part_vehicles) {
+  if (threads < 1 || part_vehicles < 1)
+    throw InputError(fmt::format("set_threads: {} threads of {} vehicles at least; at least 1 each", threads,
+                                 part_vehicles));
+  if (threads != workers_->size()) workers_ = std::make_unique<Workers>(threads);
+  workers_->part_vehicles = part_vehicles;
 }
 
 RouteId Engine::add_route(Route route) {

@@ -2,9 +2,11 @@
 // (sim/data.hpp), set up before a run and stepped by step(), the one list of phases
 // (sim/step.cpp, sim/phases.hpp). Readers and experiments use this interface only.
 #pragma once
+#include <memory>
 #include <vector>
 
 #include "core/diag.hpp"
+#include "core/workers.hpp"
 #include "sim/data.hpp"
 #include "sim/model.hpp"
 
@@ -57,6 +59,12 @@ class Engine {
   void platoon_leave(VehicleId i, double hold);
   void platoon_join(VehicleId i);
 
+  // The threads of the step's parallel phases (docs/engine.md, "Threads"); 1 by default.
+  // Results are the same for any number.
+  // part_vehicles: the fewest vehicles a thread's part of the lanes gets (tests lower it).
+  void set_threads(int threads, int part_vehicles = 2000);
+  int threads() const { return workers_->size(); }
+
   void step();             // one step of the phase list (step.cpp)
   void run(Step n);        // n steps, then the invariant check on the final state
   void check_final_state();  // the leader table of the current state, with the no-collision check
@@ -107,6 +115,7 @@ class Engine {
  private:
   SimModel model_;
   SimData data_;
+  std::unique_ptr<Workers> workers_;
 };
 
 }  // namespace psim

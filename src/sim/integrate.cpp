@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "core/diag.hpp"
+#include "sim/lane_parts.hpp"
 #include "sim/phases.hpp"
 #include "sim/trip_clock.hpp"
 
@@ -31,40 +32,60 @@ double time_to_cover(double v, double a, double d, double dt, bool speed_model) 
 }
 
 void integrate(const SimModel& m, const StepContext& ctx, const LaneState& lanes, VehicleTable& veh,
-               Counters& counters, TeleportData& teleports) {
+               Counters& counters, TeleportData& teleports, Scratch& scratch, Workers& workers) {
   const double dt = ctx.dt;
   const TripClock clock(m, ctx);
-  for (std::size_t l = 0; l < lanes.order.size(); ++l) {
-    const auto& order = lanes.order[l];
-    if (order.empty()) continue;
-    const double v_limit = m.net.lanes[l].speed_limit;
-    auto move = [&]<bool kFront>(VehicleId i) {
-      const std::size_t n = i.index();
-      const double v0 = veh.v[n];
-      const double a = veh.a[n];
-      Motion mo = veh.update[n] == Update::kSpeed ? euler_speed_step(v0, a, dt) : ballistic_step(v0, a, dt);
-      // a negative speed or a non-finite position stops the run with the vehicle
-      if (!(mo.v1 >= 0.0) || !std::isfinite(mo.dx))
-        throw InvariantViolation(fmt::format(
-            "invalid motion at step {} (t = {:.2f} s): vehicle {} with v = {}, a = {} gives v' = {}, dx = {}",
-            ctx.step, ctx.t(), i.value, v0, a, mo.v1, mo.dx));
-      const double x0 = veh.x[n];
-      // the lane's front vehicle does not pass a line that holds it (red, yield, wait point)
-      // in this step: the kernel stops at it, and what the discrete step overshoots ends at
-      // the line (the others have a vehicle ahead on the lane)
-      if constexpr (kFront)
-        if (x0 + mo.dx > veh.hold[n]) mo = {0.0, std::max(0.0, veh.hold[n] - x0)};
-      veh.x_prev[n] = x0;
-      veh.v_prev[n] = v0;
-      veh.v[n] = mo.v1;
-      veh.x[n] = x0 + mo.dx;
-      veh.distance[n] += mo.dx;
-      const double v_allowed = std::min(v_limit * veh.speed_factor[n], m.profile[veh.cls[n].index()].v_max);
-      if (clock.tick(veh, n, v0, mo.v1, v_allowed)) stood_too_long(m, ctx, lanes, veh, teleports, i);
-    };
-    move.template operator()<true>(order.front());
-    for (std::size_t k = 1; k < order.size(); ++k) move.template operator()<false>(order[k]);
-    counters.vehicle_updates += static_cast<std::int64_t>(order.size());
+  const int parts = split_lanes(lanes, workers.size(), workers.part_vehicles, scratch.part_bounds);
+  if (scratch.parts.size() + 1 < static_cast<std::size_t>(parts)) scratch.parts.resize(static_cast<std::size_t>(parts) - 1);
+  // part 0's own buffers are kept here (the others' in scratch.parts)
+  std::int64_t updates0 = 0;
+  std::vector<VehicleId> stood0;
+  auto part = [&](int p, std::size_t first, std::size_t end) {
+    std::int64_t& updates = p == 0 ? updates0 : scratch.parts[static_cast<std::size_t>(p) - 1].vehicle_updates;
+    std::vector<VehicleId>& stood = p == 0 ? stood0 : scratch.parts[static_cast<std::size_t>(p) - 1].stood;
+    updates = 0;
+    stood.clear();
+    for (std::size_t l = first; l < end; ++l) {
+      const auto& order = lanes.order[l];
+      if (order.empty()) continue;
+      const double v_limit = m.net.lanes[l].speed_limit;
+      auto move = [&]<bool kFront>(VehicleId i) {
+        const std::size_t n = i.index();
+        const double v0 = veh.v[n];
+        const double a = veh.a[n];
+        Motion mo = veh.update[n] == Update::kSpeed ? euler_speed_step(v0, a, dt) : ballistic_step(v0, a, dt);
+        // a negative speed or a non-finite position stops the run with the vehicle
+        if (!(mo.v1 >= 0.0) || !std::isfinite(mo.dx))
+          throw InvariantViolation(fmt::format(
+              "invalid motion at step {} (t = {:.2f} s): vehicle {} with v = {}, a = {} gives v' = {}, dx = {}",
+              ctx.step, ctx.t(), i.value, v0, a, mo.v1, mo.dx));
+        const double x0 = veh.x[n];
+        // the lane's front vehicle does not pass a line that holds it (red, yield, wait point)
+        // in this step: the kernel stops at it, and what the discrete step overshoots ends at
+        // the line (the others have a vehicle ahead on the lane)
+        if constexpr (kFront)
+          if (x0 + mo.dx > veh.hold[n]) mo = {0.0, std::max(0.0, veh.hold[n] - x0)};
+        veh.x_prev[n] = x0;
+        veh.v_prev[n] = v0;
+        veh.v[n] = mo.v1;
+        veh.x[n] = x0 + mo.dx;
+        veh.distance[n] += mo.dx;
+        const double v_allowed = std::min(v_limit * veh.speed_factor[n], m.profile[veh.cls[n].index()].v_max);
+        if (clock.tick(veh, n, v0, mo.v1, v_allowed)) stood.push_back(i);
+      };
+      move.template operator()<true>(order.front());
+      for (std::size_t k = 1; k < order.size(); ++k) move.template operator()<false>(order[k]);
+      updates += static_cast<std::int64_t>(order.size());
+    }
+  };
+  for_lane_parts(workers, scratch.part_bounds, parts, part);
+  // in lane order: the gridlock watch (it stops the run, or the vehicles are due to teleport)
+  counters.vehicle_updates += updates0;
+  for (VehicleId i : stood0) stood_too_long(m, ctx, lanes, veh, teleports, i);
+  for (int p = 1; p < parts; ++p) {
+    PartBuffers& own = scratch.parts[static_cast<std::size_t>(p) - 1];
+    counters.vehicle_updates += own.vehicle_updates;
+    for (VehicleId i : own.stood) stood_too_long(m, ctx, lanes, veh, teleports, i);
   }
 }
 

@@ -8,6 +8,7 @@
 
 #include "core/diag.hpp"
 #include "core/rng.hpp"
+#include "sim/lane_parts.hpp"
 #include "sim/phases.hpp"
 #include "sim/platoon_steps.hpp"
 #include "sim/situation.hpp"
@@ -48,7 +49,8 @@ CollisionEvent collision_event(const StepContext& ctx, const VehicleTable& veh, 
 // and clamped to 0 under OnCollision::kCount: the kernel then sees a touching leader and stops).
 // Inlined: it runs for every vehicle in every step.
 [[gnu::always_inline]] inline void store_leader(const SimModel& m, const StepContext& ctx, VehicleTable& veh,
-                                                Counters& counters, VehicleId i, Road::Ahead& a) {
+                                                std::int64_t& collisions, std::vector<CollisionEvent>& events,
+                                                VehicleId i, Road::Ahead& a) {
   constexpr double kTolerance = 1e-9;  // m, rounding allowance of the no-collision check
   const std::size_t n = i.index();
   veh.leader[n] = a.leader;
@@ -56,8 +58,8 @@ CollisionEvent collision_event(const StepContext& ctx, const VehicleTable& veh, 
   if (a.gap < -kTolerance) {
     if (m.cfg.on_collision == SimConfig::OnCollision::kStop) collision(m, ctx, veh, i, a.leader, a.gap);
     if (veh.contact[n] == Contact::kClear) {
-      ++counters.collisions;
-      counters.collision_events.push_back(collision_event(ctx, veh, i, a));
+      ++collisions;
+      events.push_back(collision_event(ctx, veh, i, a));
     }
     veh.contact[n] = Contact::kOverlapping;
     a.gap = veh.gap[n] = 0.0;
@@ -83,36 +85,65 @@ void note_stop(const Road& road, VehicleTable& veh, std::size_t l, VehicleId i) 
 }  // namespace
 
 void find_leaders(const SimModel& m, const StepContext& ctx, const LaneState& lanes, const SignalState& signals,
-                  VehicleTable& veh, PlatoonData& platoons, Counters& counters, Scratch& scratch) {
-  for (auto& b : scratch.batches) b.clear();
+                  VehicleTable& veh, PlatoonData& platoons, Counters& counters, Scratch& scratch, Workers& workers) {
   const Road road{m, ctx, veh, lanes, signals};
   const bool with_platoons = m.cfg.platoons.enabled;
-  for (std::size_t l = 0; l < lanes.order.size(); ++l) {
-    const auto& order = lanes.order[l];
-    if (order.empty()) continue;
-    const double v_limit = m.net.lanes[l].speed_limit;
-    const bool yielding = lanes.yield_until[l] > ctx.step;
-    if (m.stop_signs[l] && veh.v[order[0].index()] < 0.1) note_stop(road, veh, l, order[0]);
-    for (std::size_t k = 0; k < order.size(); ++k) {
-      const VehicleId i = order[k];
-      const std::size_t n = i.index();
-      Road::Ahead ahead = road.nearest_ahead(l, k);
-      if (yielding) road.yield_to_merger(l, i, ahead);
-      store_leader(m, ctx, veh, counters, i, ahead);
-      if (k == 0) veh.hold[n] = veh.x[n] + ahead.line;  // only a lane's front vehicle meets a line
-      if (with_platoons && veh.plat_id[n] >= 0) platoon_step(road, veh, platoons, i, ahead);
-      // the lane's front vehicle slows down for a lower limit ahead (a turn) before it
-      double limit = v_limit;
-      if (k == 0) {
-        const double allowed = road.speed_ahead(i, LaneId(static_cast<int>(l)), m.net.lanes[l].length - veh.x[n]);
-        limit = std::min(limit, allowed / veh.speed_factor[n]);
-      }
-      ClassId owner;
-      const Situation s = situation_for(m, ctx, veh, platoons, i, ahead, limit, &owner);
-      scratch.batches[owner.index()].push(i, s);
-      veh.update[n] = m.profile[owner.index()].update;
+  // A stop sign's front vehicle standing at the line has made its stop, for all lanes before
+  // any leader is sought (the all-way rule reads it of the foes, sim/right_of_way.cpp).
+  for (std::size_t l = 0; l < lanes.order.size(); ++l)
+    if (m.stop_signs[l] && !lanes.order[l].empty() && veh.v[lanes.order[l][0].index()] < 0.1)
+      note_stop(road, veh, l, lanes.order[l][0]);
+  // The lanes in parts (one with platoon management: its state machine writes the platoons).
+  const int parts = with_platoons ? split_lanes(lanes, 1, workers.part_vehicles, scratch.part_bounds)
+                                  : split_lanes(lanes, workers.size(), workers.part_vehicles, scratch.part_bounds);
+  if (scratch.parts.size() + 1 < static_cast<std::size_t>(parts)) scratch.parts.resize(static_cast<std::size_t>(parts) - 1);
+  auto part = [&](int p, std::size_t first, std::size_t end) {
+    PartBuffers* own = p == 0 ? nullptr : &scratch.parts[static_cast<std::size_t>(p) - 1];
+    std::vector<SituationBatch>& batches = own ? own->batches : scratch.batches;
+    if (own) {
+      own->batches.resize(scratch.batches.size());
+      own->collisions = 0;
+      own->collision_events.clear();
     }
+    for (auto& b : batches) b.clear();
+    std::int64_t& collisions = own ? own->collisions : counters.collisions;
+    std::vector<CollisionEvent>& events = own ? own->collision_events : counters.collision_events;
+    for (std::size_t l = first; l < end; ++l) {
+      const auto& order = lanes.order[l];
+      if (order.empty()) continue;
+      const double v_limit = m.net.lanes[l].speed_limit;
+      const bool yielding = lanes.yield_until[l] > ctx.step;
+      for (std::size_t k = 0; k < order.size(); ++k) {
+        const VehicleId i = order[k];
+        const std::size_t n = i.index();
+        Road::Ahead ahead = road.nearest_ahead(l, k);
+        if (yielding) road.yield_to_merger(l, i, ahead);
+        store_leader(m, ctx, veh, collisions, events, i, ahead);
+        if (k == 0) veh.hold[n] = veh.x[n] + ahead.line;  // only a lane's front vehicle meets a line
+        if (with_platoons && veh.plat_id[n] >= 0) platoon_step(road, veh, platoons, i, ahead);
+        // the lane's front vehicle slows down for a lower limit ahead (a turn) before it
+        double limit = v_limit;
+        if (k == 0) {
+          const double allowed = road.speed_ahead(i, LaneId(static_cast<int>(l)), m.net.lanes[l].length - veh.x[n]);
+          limit = std::min(limit, allowed / veh.speed_factor[n]);
+        }
+        ClassId owner;
+        const Situation s = situation_for(m, ctx, veh, platoons, i, ahead, limit, &owner);
+        batches[owner.index()].push(i, s);
+        veh.update[n] = m.profile[owner.index()].update;
+      }
+    }
+  };
+  for_lane_parts(workers, scratch.part_bounds, parts, part);
+  // the parts in lane order: the batches as one serial pass would have filled them
+  for (int p = 1; p < parts; ++p) {
+    PartBuffers& own = scratch.parts[static_cast<std::size_t>(p) - 1];
+    for (std::size_t c = 0; c < scratch.batches.size(); ++c) scratch.batches[c].append(own.batches[c]);
+    counters.collisions += own.collisions;
+    counters.collision_events.insert(counters.collision_events.end(), own.collision_events.begin(),
+                                     own.collision_events.end());
   }
+  veh.gap_last = veh.gap;
   if (with_platoons) check_platoons(m, veh, platoons);
 }
 
@@ -149,8 +180,9 @@ void store_leaders(const SimModel& m, const StepContext& ctx, const LaneState& l
   for (std::size_t l = 0; l < lanes.order.size(); ++l)
     for (std::size_t k = 0; k < lanes.order[l].size(); ++k) {
       Road::Ahead a = road.nearest_ahead(l, k);
-      store_leader(m, ctx, veh, counters, lanes.order[l][k], a);
+      store_leader(m, ctx, veh, counters.collisions, counters.collision_events, lanes.order[l][k], a);
     }
+  veh.gap_last = veh.gap;
 }
 
 }  // namespace psim

@@ -5,6 +5,7 @@
 #pragma once
 #include <vector>
 
+#include "core/workers.hpp"
 #include "sim/data.hpp"
 #include "sim/model.hpp"
 
@@ -37,8 +38,9 @@ void change_lanes(const SimModel& m, const StepContext& ctx, const SignalState& 
 void manage_platoons(const SimModel& m, const StepContext& ctx, VehicleTable& veh, PlatoonData& platoons);
 // 4. leaders (leaders.cpp): the nearest thing ahead of every vehicle, its platoon state, the
 // model it uses now and its situation, into that model's batch; checks "no collision".
+// On the workers (sim/lane_parts.hpp) without platoon management.
 void find_leaders(const SimModel& m, const StepContext& ctx, const LaneState& lanes, const SignalState& signals,
-                  VehicleTable& veh, PlatoonData& platoons, Counters& counters, Scratch& scratch);
+                  VehicleTable& veh, PlatoonData& platoons, Counters& counters, Scratch& scratch, Workers& workers);
 // 5. accelerate (leaders.cpp): each model's kernel over its batch, into veh.a; checks finiteness.
 void accelerate(const SimModel& m, const StepContext& ctx, Scratch& scratch, VehicleTable& veh);
 // 5b. commands (commands.cpp): a vehicle under a speed command gets the acceleration that
@@ -46,9 +48,10 @@ void accelerate(const SimModel& m, const StepContext& ctx, Scratch& scratch, Veh
 void apply_speed_commands(const SimModel& m, const StepContext& ctx, VehicleTable& veh,
                           std::vector<VehicleId>& commanded);
 // 6. integrate (integrate.cpp): every vehicle moves by the one integrator; its odometer, its
-// trip statistics (time loss, waiting, stops) and the gridlock watch (or teleports due).
+// trip statistics (time loss, waiting, stops) and the gridlock watch (or teleports due), on
+// the workers.
 void integrate(const SimModel& m, const StepContext& ctx, const LaneState& lanes, VehicleTable& veh,
-               Counters& counters, TeleportData& teleports);
+               Counters& counters, TeleportData& teleports, Scratch& scratch, Workers& workers);
 // 7. detect (detectors.cpp): the fronts that crossed a detector on their lane this step.
 void detect(const SimModel& m, const StepContext& ctx, const LaneState& lanes, const VehicleTable& veh,
             DetectorLog& detectors);

@@ -88,7 +88,7 @@ bool Road::must_yield(const Connection& c, VehicleId i, double dist, double rest
     if (takes != f) return 0;
     const ClassProfile& foe = m.profile[veh.cls[q].index()];
     const double vj = veh.v[q];
-    if (vj < 0.5 && veh.gap[q] < 5.0) return -1;  // held behind its leader
+    if (vj < 0.5 && veh.gap_last[q] < 5.0) return -1;  // held behind its leader
     if (impatience > 0.0 && vj * vj < 2.0 * impatience * foe.b * d) return -1;
     const double t = time_to(d, vj, foe.a_max, m.net.lane(lane).speed_limit);
     return t < t_clear + kMargin ? 1 : -1;

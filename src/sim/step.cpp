@@ -36,10 +36,10 @@ void Engine::step() {
   register_approaches(m, ctx, d.signals, d.veh, d.lanes);
   change_lanes(m, ctx, d.signals, d.platoons, d.veh, d.lanes, d.counters, d.scratch);
   if (m.cfg.platoons.enabled) manage_platoons(m, ctx, d.veh, d.platoons);
-  find_leaders(m, ctx, d.lanes, d.signals, d.veh, d.platoons, d.counters, d.scratch);
+  find_leaders(m, ctx, d.lanes, d.signals, d.veh, d.platoons, d.counters, d.scratch, *workers_);
   accelerate(m, ctx, d.scratch, d.veh);
   if (!d.commanded.empty()) apply_speed_commands(m, ctx, d.veh, d.commanded);
-  integrate(m, ctx, d.lanes, d.veh, d.counters, d.teleports);
+  integrate(m, ctx, d.lanes, d.veh, d.counters, d.teleports, d.scratch, *workers_);
   detect(m, ctx, d.lanes, d.veh, d.detectors);
   cross_lane_ends(m, ctx, d.veh, d.lanes, d.platoons, d.detectors, d.arrivals, d.counters, d.scratch);
   if (!d.stopping.empty()) update_stops(m, ctx, d.veh, d.stopping);

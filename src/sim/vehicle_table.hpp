@@ -52,6 +52,8 @@ struct VehicleTable {
   // leader's speed and acceleration are read from its own columns (0 for obstacles).
   std::vector<VehicleId> leader;  // leading vehicle; invalid for an obstacle, a stop line or none
   std::vector<double> gap;        // m, to the leader's tail (obstacle, virtual stop vehicle); inf: none
+  std::vector<double> gap_last;   // m, the gap of the last completed leaders phase: what right of
+                                  // way reads of other vehicles (the same whatever the lane order)
 
   // Route: the link sequence it follows and its position on it (invalid route: the
   // vehicle takes each lane's first connection and leaves where there is none).
@@ -132,6 +134,7 @@ struct VehicleTable {
     update.push_back(Update::kBallistic);
     leader.push_back(VehicleId());
     gap.push_back(kInf);
+    gap_last.push_back(kInf);
     route.push_back(RouteId());
     route_pos.push_back(0);
     wall.push_back(kInf);

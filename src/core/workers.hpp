@@ -1,0 +1,46 @@
+// A fixed team of threads for the parallel parts of a step (docs/engine.md, "Threads"): the
+// caller and size() - 1 helpers, started once. run(f) calls f(k) for every part k in
+// [0, size()) at once and returns when all have returned. Which thread runs a part does not
+// matter to the results: callers give each part its own output and merge the parts in order.
+#pragma once
+#include <atomic>
+#include <cstdint>
+#include <exception>
+#include <functional>
+#include <thread>
+#include <vector>
+
+namespace psim {
+
+class Workers {
+ public:
+  // threads >= 1 (1: run() calls f(0) on the caller, nothing is started).
+  explicit Workers(int threads);
+  ~Workers();
+  Workers(const Workers&) = delete;
+  Workers& operator=(const Workers&) = delete;
+
+  int size() const { return static_cast<int>(helpers_.size()) + 1; }
+  // The fewest vehicles a thread's part of the lanes gets (sim/lane_parts.hpp); tests lower it
+  // to cut small scenarios into many parts.
+  int part_vehicles = 2000;
+  // f(k) for k in [0, size()), part 0 on the calling thread. If parts throw, the exception of
+  // the lowest such part is rethrown here (the one a serial loop over the parts would meet).
+  void run(const std::function<void(int)>& f);
+
+ private:
+  void helper(int part);
+  void call(int part);
+
+  std::vector<std::thread> helpers_;
+  std::vector<std::exception_ptr> errors_;  // per part, of the current run
+  const std::function<void(int)>* job_ = nullptr;
+  std::atomic<std::uint64_t> generation_{0};  // a new value starts a run (or the stop)
+  std::atomic<int> pending_{0};               // helpers still in the current run
+  std::atomic<bool> stop_{false};
+};
+
+// The default number of threads of a run: the machine's.
+int default_threads();
+
+}  // namespace psim
