@@ -39,7 +39,6 @@ RoutePlan RoutePlanner::plan(const Route& route) const {
   }
   plan.first[n] = total;
   plan.lanes.resize(total);
-  plan.best_run.resize(n);
   auto at = [&](std::size_t p) { return plan.lanes.data() + plan.first[p]; };
   // a lane the route's class may not use never continues (its run is hugely negative)
   constexpr double kClosed = -1e18;
@@ -99,12 +98,7 @@ RoutePlan RoutePlanner::plan(const Route& route) const {
                                    link.id, next_link.id));
     if (any_fit) std::copy(fit.begin(), fit.end(), all);
   }
-  for (std::size_t p = 0; p < n; ++p) {
-    double best = -std::numeric_limits<double>::infinity();
-    for (const LanePlan& lp : plan.at(p)) best = std::max(best, lp.run);
-    plan.best_run[p] = best;
-  }
-  plan.length = std::max(0.0, plan.best_run.front());
+  plan.length = std::max(0.0, plan.best_run(0));
   return plan;
 }
 

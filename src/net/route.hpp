@@ -3,8 +3,10 @@
 // can drive from the lane start without changing lanes (SUMO's "best lanes"). The plan
 // drives mandatory lane changes (sim/lane_change.cpp) and the choice at every lane end.
 #pragma once
-#include <string>
+#include <algorithm>
 #include <cstdint>
+#include <limits>
+#include <string>
 #include <span>
 #include <vector>
 
@@ -29,12 +31,18 @@ struct LanePlan {
 struct RoutePlan {
   std::vector<LanePlan> lanes;       // position p's lanes at [first[p], first[p + 1]), by lane index
   std::vector<std::uint32_t> first;  // per route position, and one past the last
-  std::vector<double> best_run;      // per route position: the largest run of its lanes
   double length = 0.0;               // m along the route's best lanes, junction lanes included
 
   std::size_t size() const { return first.empty() ? 0 : first.size() - 1; }
   // The lanes of route position p, by lane index within the link.
   std::span<const LanePlan> at(std::size_t p) const { return {lanes.data() + first[p], first[p + 1] - first[p]}; }
+  // The largest run of route position p's lanes (a few lanes: not kept, 8 bytes a position
+  // on a city's routes).
+  double best_run(std::size_t p) const {
+    double best = -std::numeric_limits<double>::infinity();
+    for (const LanePlan& lp : at(p)) best = std::max(best, lp.run);
+    return best;
+  }
 };
 
 // Plans routes on one network. It reads the lanes and connections from compact tables made

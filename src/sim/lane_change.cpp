@@ -135,7 +135,7 @@ void LaneChanger::consider(VehicleId i, std::size_t k_hint) {
     const RoutePlan& plan = m_.routes.plan(veh_.route[n]);
     const std::size_t p = static_cast<std::size_t>(veh_.route_pos[n]);
     const double own = plan.at(p)[static_cast<std::size_t>(lane.index)].run;
-    if (own - veh_.x[n] >= m_.cfg.lane_change.mandatory_distance || own >= plan.best_run[p]) return;
+    if (own - veh_.x[n] >= m_.cfg.lane_change.mandatory_distance || own >= plan.best_run(p)) return;
   }
   const auto& order = lanes_.order[veh_.lane[n].index()];
   std::size_t k = k_hint;
