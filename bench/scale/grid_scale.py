@@ -1,11 +1,13 @@
 #!/usr/bin/env python3
 """City scale beside SUMO (docs/performance.md, "City scale"): netgenerate grids with
 randomTrips.py demand, run by SUMO and by platoonsim on the same files, side by side, one case
-after the other. Writes CSV: case, grid, vehicles, sumo_wall_s, platoonsim_wall_s,
-ratio (SUMO / platoonsim), peak resident memory of each (MiB), trips arrived in each.
+after the other. Writes CSV: case, grid, vehicles, threads (of platoonsim's step), sumo_wall_s,
+platoonsim_wall_s, ratio (SUMO / platoonsim), peak resident memory of each (MiB), platoonsim's
+memory per vehicle beyond the network's own (KiB: its peak less the peak of a run of the same
+network without vehicles, over the vehicles), trips arrived in each. SUMO runs once per case.
 
     SUMO_HOME=/usr/share/sumo /usr/bin/python3 bench/scale/grid_scale.py --platoonsim build/platoonsim \\
-        --out /tmp/scale --cases 1k 10k [50k 200k]
+        --out /tmp/scale --cases 1k 10k [50k 200k] [--threads 1 2] [--no-sumo]
 
 Cases: 1k, 10k, 50k on a 40x40 grid (100 m blocks, one lane each way, a signal at every junction),
 200k on an 80x80 grid; trips at least 3 km long (30 blocks and more), all departing in the first
@@ -17,6 +19,7 @@ import csv
 import os
 import re
 import resource
+import shutil
 import subprocess
 import sys
 import time
@@ -77,6 +80,20 @@ def vtype_file(d):
         'length="5" maxSpeed="13.89"/>\n</additional>\n')
 
 
+def network_only(case, out):
+    """A configuration of the case's network with no vehicles (the network's own memory)."""
+    d = out / case
+    cfg = d / "empty.sumocfg"
+    if not cfg.exists():
+        (d / "empty.rou.xml").write_text("<routes/>\n")
+        cfg.write_text(f"""<configuration>
+  <input><net-file value="net.net.xml"/><route-files value="empty.rou.xml"/></input>
+  <time><begin value="0"/><end value="{END}"/><step-length value="1"/></time>
+</configuration>
+""")
+    return cfg
+
+
 def counts(text):
     m = re.search(r"(\d+) arrived", text)
     return int(m.group(1)) if m else -1
@@ -87,24 +104,38 @@ def main():
     ap.add_argument("--platoonsim", required=True)
     ap.add_argument("--out", required=True, type=Path)
     ap.add_argument("--cases", nargs="+", default=["1k", "10k"], choices=list(CASES))
+    ap.add_argument("--threads", nargs="+", type=int, default=[1], help="platoonsim's step threads, one row each")
+    ap.add_argument("--no-sumo", action="store_true", help="platoonsim only (the SUMO columns empty)")
     a = ap.parse_args()
     w = csv.writer(sys.stdout)
-    w.writerow(["case", "grid", "vehicles", "sumo_wall_s", "platoonsim_wall_s", "ratio", "sumo_peak_mib",
-                "platoonsim_peak_mib", "sumo_arrived", "platoonsim_arrived"])
+    w.writerow(["case", "grid", "vehicles", "threads", "sumo_wall_s", "platoonsim_wall_s", "ratio", "sumo_peak_mib",
+                "platoonsim_peak_mib", "platoonsim_kib_per_vehicle", "sumo_arrived", "platoonsim_arrived"])
     for case in a.cases:
         d = a.out / case
         d.mkdir(parents=True, exist_ok=True)
         vtype_file(d)
         cfg = build(case, a.out)
-        sumo_log, ps_log = d / "sumo.log", d / "platoonsim.log"
-        sw, sm = run(["sumo", "-c", str(cfg), "--duration-log.statistics"], log=sumo_log)
-        pw, pm = run([a.platoonsim, "run", str(cfg), "--out", str(d / "platoonsim")], log=ps_log)
-        sumo_text, ps_text = sumo_log.read_text(), ps_log.read_text()
-        ins, running = re.search(r"Inserted: (\d+)", sumo_text), re.search(r"Running: (\d+)", sumo_text)
-        sumo_arrived = int(ins.group(1)) - int(running.group(1)) if ins and running else ""
-        w.writerow([case, f"{CASES[case][0]}x{CASES[case][0]}", CASES[case][1], f"{sw:.2f}", f"{pw:.2f}",
-                    f"{sw / pw:.2f}", f"{sm:.0f}", f"{pm:.0f}", sumo_arrived, counts(ps_text)])
-        sys.stdout.flush()
+        sw = sm = sumo_arrived = ""
+        if not a.no_sumo:
+            sumo_log = d / "sumo.log"
+            sw, sm = run(["sumo", "-c", str(cfg), "--duration-log.statistics"], log=sumo_log)
+            sumo_text = sumo_log.read_text()
+            ins, running = re.search(r"Inserted: (\d+)", sumo_text), re.search(r"Running: (\d+)", sumo_text)
+            sumo_arrived = int(ins.group(1)) - int(running.group(1)) if ins and running else ""
+        _, net_peak = run([a.platoonsim, "run", str(network_only(case, a.out)), "--threads", "1"],
+                          log=d / "platoonsim_network.log")
+        for threads in a.threads:
+            ps_log = d / f"platoonsim_{threads}t.log"
+            out = d / f"platoonsim_{threads}t"
+            if out.exists():
+                shutil.rmtree(out)
+            pw, pm = run([a.platoonsim, "run", str(cfg), "--out", str(out), "--threads", str(threads)], log=ps_log)
+            per_vehicle = (pm - net_peak) * 1024.0 / CASES[case][1]
+            w.writerow([case, f"{CASES[case][0]}x{CASES[case][0]}", CASES[case][1], threads,
+                        f"{sw:.2f}" if sw != "" else "", f"{pw:.2f}", f"{sw / pw:.2f}" if sw != "" else "",
+                        f"{sm:.0f}" if sm != "" else "", f"{pm:.0f}", f"{per_vehicle:.2f}", sumo_arrived,
+                        counts(ps_log.read_text())])
+            sys.stdout.flush()
     return 0
 
 

@@ -9,9 +9,12 @@ Workers::Workers(int threads) : errors_(static_cast<std::size_t>(std::max(1, thr
 }
 
 Workers::~Workers() {
-  stop_.store(true, std::memory_order_relaxed);
-  generation_.fetch_add(1, std::memory_order_release);
-  generation_.notify_all();
+  {
+    const std::lock_guard lock(mutex_);
+    stop_ = true;
+    ++generation_;
+  }
+  start_.notify_all();
   for (std::thread& t : helpers_) t.join();
 }
 
@@ -25,28 +28,33 @@ void Workers::call(int part) {
 
 void Workers::helper(int part) {
   std::uint64_t seen = 0;
+  std::unique_lock lock(mutex_);
   for (;;) {
-    // sleeps (a futex) until the generation moves on
-    generation_.wait(seen, std::memory_order_acquire);
-    seen = generation_.load(std::memory_order_acquire);
-    if (stop_.load(std::memory_order_relaxed)) return;
+    start_.wait(lock, [&] { return generation_ != seen; });
+    seen = generation_;
+    if (stop_) return;
+    lock.unlock();
     call(part);
-    if (pending_.fetch_sub(1, std::memory_order_acq_rel) == 1) pending_.notify_one();
+    lock.lock();
+    if (--pending_ == 0) done_.notify_one();
   }
 }
 
 void Workers::run(const std::function<void(int)>& f) {
-  job_ = &f;
-  std::fill(errors_.begin(), errors_.end(), nullptr);
-  if (!helpers_.empty()) {
-    pending_.store(static_cast<int>(helpers_.size()), std::memory_order_relaxed);
-    generation_.fetch_add(1, std::memory_order_release);
-    generation_.notify_all();
+  {
+    const std::lock_guard lock(mutex_);
+    job_ = &f;
+    std::fill(errors_.begin(), errors_.end(), nullptr);
+    pending_ = static_cast<int>(helpers_.size());
+    ++generation_;
   }
+  if (!helpers_.empty()) start_.notify_all();
   call(0);
-  for (int left = pending_.load(std::memory_order_acquire); left != 0; left = pending_.load(std::memory_order_acquire))
-    pending_.wait(left, std::memory_order_acquire);
-  job_ = nullptr;
+  {
+    std::unique_lock lock(mutex_);
+    done_.wait(lock, [&] { return pending_ == 0; });
+    job_ = nullptr;
+  }
   for (const std::exception_ptr& e : errors_)
     if (e) std::rethrow_exception(e);
 }

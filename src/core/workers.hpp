@@ -3,10 +3,11 @@
 // [0, size()) at once and returns when all have returned. Which thread runs a part does not
 // matter to the results: callers give each part its own output and merge the parts in order.
 #pragma once
-#include <atomic>
+#include <condition_variable>
 #include <cstdint>
 #include <exception>
 #include <functional>
+#include <mutex>
 #include <thread>
 #include <vector>
 
@@ -34,10 +35,13 @@ class Workers {
 
   std::vector<std::thread> helpers_;
   std::vector<std::exception_ptr> errors_;  // per part, of the current run
+  // Guarded by mutex_ (a mutex and condition variables: tools such as helgrind see the order).
+  std::mutex mutex_;
+  std::condition_variable start_, done_;
   const std::function<void(int)>* job_ = nullptr;
-  std::atomic<std::uint64_t> generation_{0};  // a new value starts a run (or the stop)
-  std::atomic<int> pending_{0};               // helpers still in the current run
-  std::atomic<bool> stop_{false};
+  std::uint64_t generation_ = 0;  // a new value starts a run (or the stop)
+  int pending_ = 0;               // helpers still in the current run
+  bool stop_ = false;
 };
 
 // The default number of threads of a run: the machine's.
