@@ -7,56 +7,67 @@
 // the merge may reach it first.
 #include <algorithm>
 
+#include "sim/lane_parts.hpp"
 #include "sim/phases.hpp"
 #include "sim/road.hpp"
 
 namespace psim {
 
 void register_approaches(const SimModel& m, const StepContext& ctx, const SignalState& signals,
-                         const VehicleTable& veh, LaneState& lanes) {
+                         const VehicleTable& veh, LaneState& lanes, Scratch& scratch, Workers& workers) {
   for (const LaneId l : lanes.approached) lanes.approach[l.index()] = {};
   lanes.approached.clear();
   const Road road{m, ctx, veh, lanes, signals};
-  for (std::size_t l = 0; l < lanes.order.size(); ++l) {
-    if (lanes.order[l].empty()) continue;
-    const VehicleId j = lanes.order[l].front();
-    const LaneId from(static_cast<int>(l));
-    LaneId lane = from;
-    std::int32_t pos = veh.route_pos[j.index()];
-    double offset = m.net.lanes[l].length - veh.x[j.index()];  // from j's front to the end of `lane`
-    double rest = 0.0;                                           // from the end of `from` to that of `lane`
-    // as far as it may get in this step, plus what it needs to stop at its b: farther on, it
-    // can still yield, and the vehicles merging see it when it is nearer
-    const ClassProfile& p = m.profile[veh.cls[j.index()].index()];
-    const double reach =
-        std::min(m.sight, (veh.v[j.index()] + p.a_max * ctx.dt) * ctx.dt + road.brake_distance(j));
-    if (offset + m.to_merging[l] > reach) continue;  // no merge within its reach on any way
-    for (int hops = 0; hops < 64 && offset <= reach; ++hops) {
-      bool leaves = false;
-      const ConnectionId cid = road.next_connection(j, lane, pos, &leaves);
-      if (!cid.valid()) break;
-      const Connection& c = m.net.connection(cid);
-      // it waits at a wait point inside the junction first, or a stop line holds it
-      if (c.wait >= 0.0 || road.stop_line_blocks(c, j, offset)) break;
-      const LaneId next = c.next();
-      const Lane& nl = m.net.lane(next);
-      if (!lanes.order[next.index()].empty()) break;  // the vehicles there come first
-      if (!m.net.link(nl.link).internal) ++pos;
-      offset += nl.length;
-      rest += nl.length;
-      if (m.merging[next.index()]) {
-        // the nearest of those on their way keeps the entry
-        Approach& a = lanes.approach[next.index()];
-        if (!a.vehicle.valid()) {
-          lanes.approached.push_back(next);
-          a = {j, from, rest};
-        } else if (m.net.lane(a.from).length - veh.x[a.vehicle.index()] + a.rest > offset) {
-          a = {j, from, rest};
-        }
+  const int parts = split_lanes(lanes, workers.size(), workers.part_vehicles, scratch.part_bounds);
+  if (scratch.parts.size() < static_cast<std::size_t>(parts)) scratch.parts.resize(static_cast<std::size_t>(parts));
+  // Each part finds its lanes' front vehicles' ways (reading only), in lane order.
+  auto part = [&](int p, std::size_t first, std::size_t end) {
+    std::vector<ApproachFound>& found = scratch.parts[static_cast<std::size_t>(p)].approaches;
+    found.clear();
+    for (std::size_t l = first; l < end; ++l) {
+      if (lanes.order[l].empty()) continue;
+      const VehicleId j = lanes.order[l].front();
+      const LaneId from(static_cast<int>(l));
+      LaneId lane = from;
+      std::int32_t pos = veh.route_pos[j.index()];
+      double offset = m.net.lanes[l].length - veh.x[j.index()];  // from j's front to the end of `lane`
+      double rest = 0.0;                                           // from the end of `from` to that of `lane`
+      // as far as it may get in this step, plus what it needs to stop at its b: farther on, it
+      // can still yield, and the vehicles merging see it when it is nearer
+      const ClassProfile& pr = m.profile[veh.cls[j.index()].index()];
+      const double reach =
+          std::min(m.sight, (veh.v[j.index()] + pr.a_max * ctx.dt) * ctx.dt + road.brake_distance(j));
+      if (offset + m.to_merging[l] > reach) continue;  // no merge within its reach on any way
+      for (int hops = 0; hops < 64 && offset <= reach; ++hops) {
+        bool leaves = false;
+        const ConnectionId cid = road.next_connection(j, lane, pos, &leaves);
+        if (!cid.valid()) break;
+        const Connection& c = m.net.connection(cid);
+        // it waits at a wait point inside the junction first, or a stop line holds it
+        if (c.wait >= 0.0 || road.stop_line_blocks(c, j, offset)) break;
+        const LaneId next = c.next();
+        const Lane& nl = m.net.lane(next);
+        if (!lanes.order[next.index()].empty()) break;  // the vehicles there come first
+        if (!m.net.link(nl.link).internal) ++pos;
+        offset += nl.length;
+        rest += nl.length;
+        if (m.merging[next.index()]) found.push_back({next, {j, from, rest}, offset});
+        lane = next;
       }
-      lane = next;
     }
-  }
+  };
+  for_lane_parts(workers, scratch.part_bounds, parts, part);
+  // In lane order, the nearest of those on their way keeps the entry (the first found of equals).
+  for (int p = 0; p < parts; ++p)
+    for (const ApproachFound& f : scratch.parts[static_cast<std::size_t>(p)].approaches) {
+      Approach& a = lanes.approach[f.lane.index()];
+      if (!a.vehicle.valid()) {
+        lanes.approached.push_back(f.lane);
+        a = f.approach;
+      } else if (m.net.lane(a.from).length - veh.x[a.vehicle.index()] + a.rest > f.offset) {
+        a = f.approach;
+      }
+    }
 }
 
 }  // namespace psim

@@ -134,9 +134,18 @@ struct Counters {
   std::vector<TeleportEvent> teleport_events;    // each teleport, in order
 };
 
+// A vehicle found on its way to an empty merging junction lane, `offset` m ahead of its front
+// (approaches phase; the nearest one keeps the lane's entry).
+struct ApproachFound {
+  LaneId lane;
+  Approach approach;
+  double offset;  // m
+};
+
 // What one part of the lanes produces in a phase on threads (sim/lane_parts.hpp), beside its
 // vehicles' columns; merged in part order, which is lane order, after the phase.
 struct PartBuffers {
+  std::vector<ApproachFound> approaches;         // (approaches)
   std::vector<SituationBatch> batches;           // per class (leaders)
   std::int64_t collisions = 0;                   // (leaders)
   std::vector<CollisionEvent> collision_events;  // (leaders)
@@ -147,8 +156,8 @@ struct PartBuffers {
 // Buffers a phase reuses from step to step (their content does not outlive the phase).
 struct Scratch {
   std::vector<SituationBatch> batches;  // per class: the vehicles using its model
-  std::vector<PartBuffers> parts;       // per part of the lanes but the first, which writes
-                                        // straight into batches and the counters
+  std::vector<PartBuffers> parts;       // per part of the lanes (in the leaders phase part 0
+                                        // writes straight into batches and the counters)
   std::vector<std::size_t> part_bounds; // the lanes of part p: [part_bounds[p], part_bounds[p + 1])
   std::vector<std::pair<VehicleId, std::size_t>> lc_candidates;  // with each one's place in its lane
   std::vector<VehicleId> moving;        // vehicles past a lane end

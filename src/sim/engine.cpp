@@ -92,7 +92,7 @@ void Engine::run(Step n) {
 }
 
 void Engine::check_final_state() {
-  register_approaches(model_, data_.ctx, data_.signals, data_.veh, data_.lanes);
+  register_approaches(model_, data_.ctx, data_.signals, data_.veh, data_.lanes, data_.scratch, *workers_);
   store_leaders(model_, data_.ctx, data_.lanes, data_.signals, data_.veh, data_.counters);
 }
 

@@ -36,13 +36,10 @@ void integrate(const SimModel& m, const StepContext& ctx, const LaneState& lanes
   const double dt = ctx.dt;
   const TripClock clock(m, ctx);
   const int parts = split_lanes(lanes, workers.size(), workers.part_vehicles, scratch.part_bounds);
-  if (scratch.parts.size() + 1 < static_cast<std::size_t>(parts)) scratch.parts.resize(static_cast<std::size_t>(parts) - 1);
-  // part 0's own buffers are kept here (the others' in scratch.parts)
-  std::int64_t updates0 = 0;
-  std::vector<VehicleId> stood0;
+  if (scratch.parts.size() < static_cast<std::size_t>(parts)) scratch.parts.resize(static_cast<std::size_t>(parts));
   auto part = [&](int p, std::size_t first, std::size_t end) {
-    std::int64_t& updates = p == 0 ? updates0 : scratch.parts[static_cast<std::size_t>(p) - 1].vehicle_updates;
-    std::vector<VehicleId>& stood = p == 0 ? stood0 : scratch.parts[static_cast<std::size_t>(p) - 1].stood;
+    std::int64_t& updates = scratch.parts[static_cast<std::size_t>(p)].vehicle_updates;
+    std::vector<VehicleId>& stood = scratch.parts[static_cast<std::size_t>(p)].stood;
     updates = 0;
     stood.clear();
     for (std::size_t l = first; l < end; ++l) {
@@ -80,10 +77,8 @@ void integrate(const SimModel& m, const StepContext& ctx, const LaneState& lanes
   };
   for_lane_parts(workers, scratch.part_bounds, parts, part);
   // in lane order: the gridlock watch (it stops the run, or the vehicles are due to teleport)
-  counters.vehicle_updates += updates0;
-  for (VehicleId i : stood0) stood_too_long(m, ctx, lanes, veh, teleports, i);
-  for (int p = 1; p < parts; ++p) {
-    PartBuffers& own = scratch.parts[static_cast<std::size_t>(p) - 1];
+  for (int p = 0; p < parts; ++p) {
+    PartBuffers& own = scratch.parts[static_cast<std::size_t>(p)];
     counters.vehicle_updates += own.vehicle_updates;
     for (VehicleId i : own.stood) stood_too_long(m, ctx, lanes, veh, teleports, i);
   }

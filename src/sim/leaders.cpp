@@ -96,9 +96,9 @@ void find_leaders(const SimModel& m, const StepContext& ctx, const LaneState& la
   // The lanes in parts (one with platoon management: its state machine writes the platoons).
   const int parts = with_platoons ? split_lanes(lanes, 1, workers.part_vehicles, scratch.part_bounds)
                                   : split_lanes(lanes, workers.size(), workers.part_vehicles, scratch.part_bounds);
-  if (scratch.parts.size() + 1 < static_cast<std::size_t>(parts)) scratch.parts.resize(static_cast<std::size_t>(parts) - 1);
+  if (scratch.parts.size() < static_cast<std::size_t>(parts)) scratch.parts.resize(static_cast<std::size_t>(parts));
   auto part = [&](int p, std::size_t first, std::size_t end) {
-    PartBuffers* own = p == 0 ? nullptr : &scratch.parts[static_cast<std::size_t>(p) - 1];
+    PartBuffers* own = p == 0 ? nullptr : &scratch.parts[static_cast<std::size_t>(p)];
     std::vector<SituationBatch>& batches = own ? own->batches : scratch.batches;
     if (own) {
       own->batches.resize(scratch.batches.size());
@@ -137,7 +137,7 @@ void find_leaders(const SimModel& m, const StepContext& ctx, const LaneState& la
   for_lane_parts(workers, scratch.part_bounds, parts, part);
   // the parts in lane order: the batches as one serial pass would have filled them
   for (int p = 1; p < parts; ++p) {
-    PartBuffers& own = scratch.parts[static_cast<std::size_t>(p) - 1];
+    PartBuffers& own = scratch.parts[static_cast<std::size_t>(p)];
     for (std::size_t c = 0; c < scratch.batches.size(); ++c) scratch.batches[c].append(own.batches[c]);
     counters.collisions += own.collisions;
     counters.collision_events.insert(counters.collision_events.end(), own.collision_events.begin(),

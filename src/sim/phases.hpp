@@ -28,9 +28,9 @@ void update_signals(const SimModel& m, const StepContext& ctx, const LaneState& 
 void switch_signal(const SimModel& m, const StepContext& ctx, SignalState& signals, SignalId s, int phase,
                    double duration);
 // 2b. approaches (approaches.cpp): the nearest vehicle on its way to each empty junction lane
-// that merges, for the merge rule (Road::merge_leader).
+// that merges, for the merge rule (Road::merge_leader); the search on the workers.
 void register_approaches(const SimModel& m, const StepContext& ctx, const SignalState& signals,
-                         const VehicleTable& veh, LaneState& lanes);
+                         const VehicleTable& veh, LaneState& lanes, Scratch& scratch, Workers& workers);
 // 3. lane changes (lane_change.cpp): mandatory and MOBIL, one at a time in lane order.
 void change_lanes(const SimModel& m, const StepContext& ctx, const SignalState& signals, const PlatoonData& platoons,
                   VehicleTable& veh, LaneState& lanes, Counters& counters, Scratch& scratch);

@@ -33,7 +33,7 @@ void Engine::step() {
   insert_departures(m, ctx, d.queue, d.veh, d.lanes, d.platoons, d.stopping, d.counters);
   if (!d.teleports.under_way.empty()) continue_teleports(m, ctx, d.teleports, d.veh, d.lanes, d.platoons, d.arrivals);
   update_signals(m, ctx, d.lanes, d.veh, d.detectors, d.signals);
-  register_approaches(m, ctx, d.signals, d.veh, d.lanes);
+  register_approaches(m, ctx, d.signals, d.veh, d.lanes, d.scratch, *workers_);
   change_lanes(m, ctx, d.signals, d.platoons, d.veh, d.lanes, d.counters, d.scratch);
   if (m.cfg.platoons.enabled) manage_platoons(m, ctx, d.veh, d.platoons);
   find_leaders(m, ctx, d.lanes, d.signals, d.veh, d.platoons, d.counters, d.scratch, *workers_);
