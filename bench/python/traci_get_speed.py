@@ -6,7 +6,8 @@ platoonsim.traci, the comparison docs/performance.md reports:
         CONFIG.sumocfg --impl platoonsim|sumo [--end S]
 
 The same script, the same calls (traci.start, simulation.getMinExpectedNumber, simulationStep,
-vehicle.getIDList, vehicle.getSpeed) on both; time them side by side with farm-bench. Prints
+vehicle.getIDList, vehicle.getSpeed) on both; time them side by side (alternating, whole
+processes, e.g. with /usr/bin/time -v). Prints
 the steps, the getSpeed calls, their speed sum (so that nothing is optimized away) and the wall
 time of the loop and of the whole run."""
 import argparse
