@@ -143,7 +143,7 @@ void find_leaders(const SimModel& m, const StepContext& ctx, const LaneState& la
     counters.collision_events.insert(counters.collision_events.end(), own.collision_events.begin(),
                                      own.collision_events.end());
   }
-  veh.gap_last = veh.gap;
+  if (m.has_foes) veh.gap_last = veh.gap;  // (only right of way reads it)
   if (with_platoons) check_platoons(m, veh, platoons);
 }
 
@@ -182,7 +182,7 @@ void store_leaders(const SimModel& m, const StepContext& ctx, const LaneState& l
       Road::Ahead a = road.nearest_ahead(l, k);
       store_leader(m, ctx, veh, counters.collisions, counters.collision_events, lanes.order[l][k], a);
     }
-  veh.gap_last = veh.gap;
+  if (m.has_foes) veh.gap_last = veh.gap;
 }
 
 }  // namespace psim

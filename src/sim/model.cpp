@@ -62,6 +62,7 @@ SimModel::SimModel(const Network& network, const ClassTable& class_table, SimCon
     for (const ConnectionId c : lane.out) {
       const Connection& cc = net.connection(c);
       if (!cc.stop && (cc.state == 's' || cc.state == 'w')) stop_signs[l] = 1;
+      if (!cc.foes.empty()) has_foes = true;
     }
   }
   // The distance from each lane's end to the start of the nearest merging junction lane, by
