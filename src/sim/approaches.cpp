@@ -18,7 +18,7 @@ void register_approaches(const SimModel& m, const StepContext& ctx, const Signal
   for (const LaneId l : lanes.approached) lanes.approach[l.index()] = {};
   lanes.approached.clear();
   const Road road{m, ctx, veh, lanes, signals};
-  const int parts = split_lanes(lanes, workers.size(), workers.part_vehicles, scratch.part_bounds);
+  const int parts = scratch.lane_parts.count;
   if (scratch.parts.size() < static_cast<std::size_t>(parts)) scratch.parts.resize(static_cast<std::size_t>(parts));
   // Each part finds its lanes' front vehicles' ways (reading only), in lane order.
   auto part = [&](int p, std::size_t first, std::size_t end) {
@@ -56,7 +56,7 @@ void register_approaches(const SimModel& m, const StepContext& ctx, const Signal
       }
     }
   };
-  for_lane_parts(workers, scratch.part_bounds, parts, part);
+  for_lane_parts(workers, scratch.lane_parts, part);
   // In lane order, the nearest of those on their way keeps the entry (the first found of equals).
   for (int p = 0; p < parts; ++p)
     for (const ApproachFound& f : scratch.parts[static_cast<std::size_t>(p)].approaches) {

@@ -153,12 +153,19 @@ struct PartBuffers {
   std::vector<VehicleId> stood;                  // stood for the gridlock time (integrate)
 };
 
+// The lanes cut into parts for the phases on threads (sim/lane_parts.hpp): part p is lanes
+// [bounds[p], bounds[p + 1]).
+struct LaneParts {
+  int count = 1;
+  std::vector<std::size_t> bounds = {0, 0};
+};
+
 // Buffers a phase reuses from step to step (their content does not outlive the phase).
 struct Scratch {
   std::vector<SituationBatch> batches;  // per class: the vehicles using its model
   std::vector<PartBuffers> parts;       // per part of the lanes (in the leaders phase part 0
                                         // writes straight into batches and the counters)
-  std::vector<std::size_t> part_bounds; // the lanes of part p: [part_bounds[p], part_bounds[p + 1])
+  LaneParts lane_parts;                 // this step's cut (Engine::step)
   std::vector<std::pair<VehicleId, std::size_t>> lc_candidates;  // with each one's place in its lane
   std::vector<VehicleId> moving;        // vehicles past a lane end
 };

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 #include <limits>
 
+#include "sim/lane_parts.hpp"
 #include "sim/phases.hpp"
 #include "sim/situation.hpp"
 
@@ -92,6 +93,7 @@ void Engine::run(Step n) {
 }
 
 void Engine::check_final_state() {
+  split_lanes(data_.lanes, workers_->size(), workers_->part_vehicles, in_network(), data_.scratch.lane_parts);
   register_approaches(model_, data_.ctx, data_.signals, data_.veh, data_.lanes, data_.scratch, *workers_);
   store_leaders(model_, data_.ctx, data_.lanes, data_.signals, data_.veh, data_.counters);
 }

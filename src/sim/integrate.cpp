@@ -35,7 +35,7 @@ void integrate(const SimModel& m, const StepContext& ctx, const LaneState& lanes
                Counters& counters, TeleportData& teleports, Scratch& scratch, Workers& workers) {
   const double dt = ctx.dt;
   const TripClock clock(m, ctx);
-  const int parts = split_lanes(lanes, workers.size(), workers.part_vehicles, scratch.part_bounds);
+  const int parts = scratch.lane_parts.count;
   if (scratch.parts.size() < static_cast<std::size_t>(parts)) scratch.parts.resize(static_cast<std::size_t>(parts));
   auto part = [&](int p, std::size_t first, std::size_t end) {
     std::int64_t& updates = scratch.parts[static_cast<std::size_t>(p)].vehicle_updates;
@@ -75,7 +75,7 @@ void integrate(const SimModel& m, const StepContext& ctx, const LaneState& lanes
       updates += static_cast<std::int64_t>(order.size());
     }
   };
-  for_lane_parts(workers, scratch.part_bounds, parts, part);
+  for_lane_parts(workers, scratch.lane_parts, part);
   // in lane order: the gridlock watch (it stops the run, or the vehicles are due to teleport)
   for (int p = 0; p < parts; ++p) {
     PartBuffers& own = scratch.parts[static_cast<std::size_t>(p)];

@@ -12,18 +12,22 @@
 namespace psim {
 
 // Cuts the lanes into at most `threads` parts of at least `per_part` vehicles each (one part:
-// fewer); part p is lanes [bounds[p], bounds[p + 1]). Returns the number of parts.
-int split_lanes(const LaneState& lanes, int threads, int per_part, std::vector<std::size_t>& bounds);
+// fewer); part p is lanes [bounds[p], bounds[p + 1]). `vehicles` bounds the number of vehicles
+// on the lanes from above: below 2 per_part there is one part, found without a look at the lanes.
+// Any cut gives the same results, so the engine cuts once a step (the lane changes in between
+// only move a few vehicles).
+void split_lanes(const LaneState& lanes, int threads, int per_part, std::size_t vehicles, LaneParts& parts);
 
 // f(part, first lane, end lane) for every part: on the workers when there are several parts.
 template <class F>
-void for_lane_parts(Workers& workers, const std::vector<std::size_t>& bounds, int parts, F&& f) {
-  if (parts == 1) {
-    f(0, bounds[0], bounds[1]);
+void for_lane_parts(Workers& workers, const LaneParts& parts, F&& f) {
+  const auto& b = parts.bounds;
+  if (parts.count == 1) {
+    f(0, b[0], b[1]);
     return;
   }
   workers.run([&](int p) {
-    if (p < parts) f(p, bounds[static_cast<std::size_t>(p)], bounds[static_cast<std::size_t>(p) + 1]);
+    if (p < parts.count) f(p, b[static_cast<std::size_t>(p)], b[static_cast<std::size_t>(p) + 1]);
   });
 }
 

@@ -90,12 +90,14 @@ void find_leaders(const SimModel& m, const StepContext& ctx, const LaneState& la
   const bool with_platoons = m.cfg.platoons.enabled;
   // A stop sign's front vehicle standing at the line has made its stop, for all lanes before
   // any leader is sought (the all-way rule reads it of the foes, sim/right_of_way.cpp).
-  for (std::size_t l = 0; l < lanes.order.size(); ++l)
-    if (m.stop_signs[l] && !lanes.order[l].empty() && veh.v[lanes.order[l][0].index()] < 0.1)
-      note_stop(road, veh, l, lanes.order[l][0]);
+  for (const LaneId sl : m.stop_sign_lanes) {
+    const std::size_t l = sl.index();
+    if (!lanes.order[l].empty() && veh.v[lanes.order[l][0].index()] < 0.1) note_stop(road, veh, l, lanes.order[l][0]);
+  }
   // The lanes in parts (one with platoon management: its state machine writes the platoons).
-  const int parts = with_platoons ? split_lanes(lanes, 1, workers.part_vehicles, scratch.part_bounds)
-                                  : split_lanes(lanes, workers.size(), workers.part_vehicles, scratch.part_bounds);
+  const LaneParts one{1, {0, lanes.order.size()}};
+  const LaneParts& cut = with_platoons ? one : scratch.lane_parts;
+  const int parts = cut.count;
   if (scratch.parts.size() < static_cast<std::size_t>(parts)) scratch.parts.resize(static_cast<std::size_t>(parts));
   auto part = [&](int p, std::size_t first, std::size_t end) {
     PartBuffers* own = p == 0 ? nullptr : &scratch.parts[static_cast<std::size_t>(p)];
@@ -134,7 +136,7 @@ void find_leaders(const SimModel& m, const StepContext& ctx, const LaneState& la
       }
     }
   };
-  for_lane_parts(workers, scratch.part_bounds, parts, part);
+  for_lane_parts(workers, cut, part);
   // the parts in lane order: the batches as one serial pass would have filled them
   for (int p = 1; p < parts; ++p) {
     PartBuffers& own = scratch.parts[static_cast<std::size_t>(p)];

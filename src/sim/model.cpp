@@ -64,6 +64,7 @@ SimModel::SimModel(const Network& network, const ClassTable& class_table, SimCon
       if (!cc.stop && (cc.state == 's' || cc.state == 'w')) stop_signs[l] = 1;
       if (!cc.foes.empty()) has_foes = true;
     }
+    if (stop_signs[l]) stop_sign_lanes.push_back(LaneId(static_cast<int>(l)));
   }
   // The distance from each lane's end to the start of the nearest merging junction lane, by
   // relaxation over the connections up to the look-ahead (the approaches phase skips a lane

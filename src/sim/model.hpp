@@ -45,6 +45,7 @@ struct SimModel {
   std::vector<double> to_merging;        // m from the lane's end to the nearest merging junction lane
                                          // on any way (inf: none within `sight`)
   std::vector<std::uint8_t> stop_signs;  // 1: a connection at its end is a stop sign or all-way stop
+  std::vector<LaneId> stop_sign_lanes;   // the lanes with stop_signs set, ascending
   bool has_foes = false;                 // some connection yields to others (right of way)
 
   // Per signal, per phase: the detectors that extend it (actuated programs; net/actuation.hpp).

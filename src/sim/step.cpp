@@ -3,6 +3,7 @@
 //                   teleporting vehicles (SUMO runs) that find room ahead on their route
 //   2. signals      every signal program's state at t (actuated ones by gap control)
 //   2b approaches  the nearest vehicle on its way to each empty junction lane that merges
+//                   (the lanes are cut into parts for the threads first, sim/lane_parts.hpp)
 //   3. lane change  each vehicle every lc_every steps (staggered): mandatory or MOBIL, applied
 //                   one at a time in lane order so that no two vehicles take the same gap;
 //                   platoon members that left the network split off, leaders broadcast
@@ -22,6 +23,7 @@
 // Invariants are checked on the way: a negative gap (phase 4, and after the last step), a NaN
 // or infinite acceleration (phase 5), a negative speed or non-finite position (phase 6).
 #include "sim/engine.hpp"
+#include "sim/lane_parts.hpp"
 #include "sim/phases.hpp"
 
 namespace psim {
@@ -33,6 +35,7 @@ void Engine::step() {
   insert_departures(m, ctx, d.queue, d.veh, d.lanes, d.platoons, d.stopping, d.counters);
   if (!d.teleports.under_way.empty()) continue_teleports(m, ctx, d.teleports, d.veh, d.lanes, d.platoons, d.arrivals);
   update_signals(m, ctx, d.lanes, d.veh, d.detectors, d.signals);
+  split_lanes(d.lanes, workers_->size(), workers_->part_vehicles, in_network(), d.scratch.lane_parts);
   register_approaches(m, ctx, d.signals, d.veh, d.lanes, d.scratch, *workers_);
   change_lanes(m, ctx, d.signals, d.platoons, d.veh, d.lanes, d.counters, d.scratch);
   if (m.cfg.platoons.enabled) manage_platoons(m, ctx, d.veh, d.platoons);

@@ -102,20 +102,27 @@ TEST(Threads, LanesAreCutIntoPartsOfAboutEqualVehicleCounts) {
   for (int k = 0; k < 10; ++k) lanes.order[0].push_back(VehicleId(k));
   for (int k = 0; k < 10; ++k) lanes.order[3].push_back(VehicleId(10 + k));
   for (int k = 0; k < 20; ++k) lanes.order[8].push_back(VehicleId(20 + k));
-  std::vector<std::size_t> b;
+  LaneParts p;
   // two parts: 20 vehicles each, lanes [0, 4) and [4, 10)
-  ASSERT_EQ(split_lanes(lanes, 2, 1, b), 2);
-  EXPECT_EQ(b, (std::vector<std::size_t>{0, 4, 10}));
+  split_lanes(lanes, 2, 1, 40, p);
+  EXPECT_EQ(p.count, 2);
+  EXPECT_EQ(p.bounds, (std::vector<std::size_t>{0, 4, 10}));
   // four parts: quarter marks at 10, 20, 30 vehicles
-  ASSERT_EQ(split_lanes(lanes, 4, 1, b), 4);
-  EXPECT_EQ(b, (std::vector<std::size_t>{0, 1, 4, 9, 10}));
+  split_lanes(lanes, 4, 1, 40, p);
+  EXPECT_EQ(p.count, 4);
+  EXPECT_EQ(p.bounds, (std::vector<std::size_t>{0, 1, 4, 9, 10}));
   // at least 15 vehicles a part: two parts, whatever the threads
-  ASSERT_EQ(split_lanes(lanes, 7, 15, b), 2);
-  EXPECT_EQ(b.front(), 0u);
-  EXPECT_EQ(b.back(), 10u);
-  // fewer vehicles than one part needs: one part of all lanes
-  ASSERT_EQ(split_lanes(lanes, 7, 100, b), 1);
-  EXPECT_EQ(b, (std::vector<std::size_t>{0, 10}));
+  split_lanes(lanes, 7, 15, 40, p);
+  EXPECT_EQ(p.count, 2);
+  EXPECT_EQ(p.bounds.size(), 3u);
+  EXPECT_EQ(p.bounds.front(), 0u);
+  EXPECT_EQ(p.bounds.back(), 10u);
+  // fewer vehicles than two parts need, or one thread: one part of all lanes
+  for (const auto& [threads, per_part] : {std::pair{7, 100}, std::pair{1, 1}}) {
+    split_lanes(lanes, threads, per_part, 40, p);
+    EXPECT_EQ(p.count, 1);
+    EXPECT_EQ(p.bounds, (std::vector<std::size_t>{0, 10}));
+  }
 }
 
 }  // namespace
