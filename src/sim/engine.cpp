@@ -29,8 +29,8 @@ Engine::Engine(const Network& net, const ClassTable& classes, SimConfig cfg)
 
 void Engine::set_threads(int threads, int part_vehicles) {
   if (threads < 1 || part_vehicles < 1)
-    throw InputError(fmt::format("set_threads: {} threads of {} vehicles at least; at least 1 each", threads,
-                                 part_vehicles));
+    throw InputError(fmt::format("set_threads: threads ({}) and vehicles per part ({}) must each be at least 1",
+                                 threads, part_vehicles));
   if (threads != workers_->size()) workers_ = std::make_unique<Workers>(threads);
   workers_->part_vehicles = part_vehicles;
 }
