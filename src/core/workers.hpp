@@ -22,9 +22,6 @@ class Workers {
   Workers& operator=(const Workers&) = delete;
 
   int size() const { return static_cast<int>(helpers_.size()) + 1; }
-  // The fewest vehicles a thread's part of the lanes gets (sim/lane_parts.hpp); tests lower it
-  // to cut small scenarios into many parts.
-  int part_vehicles = 2000;
   // f(k) for k in [0, size()), part 0 on the calling thread. If parts throw, the exception of
   // the lowest such part is rethrown here (the one a serial loop over the parts would meet).
   void run(const std::function<void(int)>& f);

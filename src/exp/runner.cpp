@@ -16,6 +16,7 @@
 #include <thread>
 
 #include "core/diag.hpp"
+#include "core/workers.hpp"
 #include "exp/progress.hpp"
 #include "io/csv.hpp"
 #include "io/output_dir.hpp"
@@ -281,7 +282,7 @@ SweepOutcome run_sweep(const Plan& plan, const std::string& out_dir, const Runne
 
   // Threads take runs in index order; each finished run is one row in this rank's file.
   PartialWriter writer(partial / fmt::format("rank{}.csv", comm.rank()), partial_header(plan));
-  int threads = opt.threads > 0 ? opt.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  int threads = opt.threads > 0 ? opt.threads : default_threads();
   threads = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(threads), std::max<std::size_t>(todo.size(), 1)));
   Progress progress(plan.spec.name, todo.size(), opt.progress && comm.rank() == 0);
   std::atomic<std::size_t> next{0};

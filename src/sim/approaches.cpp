@@ -19,7 +19,6 @@ void register_approaches(const SimModel& m, const StepContext& ctx, const Signal
   lanes.approached.clear();
   const Road road{m, ctx, veh, lanes, signals};
   const int parts = scratch.lane_parts.count;
-  if (scratch.parts.size() < static_cast<std::size_t>(parts)) scratch.parts.resize(static_cast<std::size_t>(parts));
   // Each part finds its lanes' front vehicles' ways (reading only), in lane order.
   auto part = [&](int p, std::size_t first, std::size_t end) {
     std::vector<ApproachFound>& found = scratch.parts[static_cast<std::size_t>(p)].approaches;

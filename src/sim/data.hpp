@@ -163,8 +163,9 @@ struct LaneParts {
 // Buffers a phase reuses from step to step (their content does not outlive the phase).
 struct Scratch {
   std::vector<SituationBatch> batches;  // per class: the vehicles using its model
-  std::vector<PartBuffers> parts;       // per part of the lanes (in the leaders phase part 0
-                                        // writes straight into batches and the counters)
+  std::vector<PartBuffers> parts;       // at least one per part of the cut (Engine::cut_lanes; in
+                                        // the leaders phase part 0 writes straight into batches
+                                        // and the counters)
   LaneParts lane_parts;                 // this step's cut (Engine::step)
   std::vector<std::pair<VehicleId, std::size_t>> lc_candidates;  // with each one's place in its lane
   std::vector<VehicleId> moving;        // vehicles past a lane end

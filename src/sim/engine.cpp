@@ -32,7 +32,14 @@ void Engine::set_threads(int threads, int part_vehicles) {
     throw InputError(fmt::format("set_threads: threads ({}) and vehicles per part ({}) must each be at least 1",
                                  threads, part_vehicles));
   if (threads != workers_->size()) workers_ = std::make_unique<Workers>(threads);
-  workers_->part_vehicles = part_vehicles;
+  part_vehicles_ = part_vehicles;
+}
+
+void Engine::cut_lanes() {
+  Scratch& s = data_.scratch;
+  split_lanes(data_.lanes, workers_->size(), part_vehicles_, in_network(), s.lane_parts);
+  const auto count = static_cast<std::size_t>(s.lane_parts.count);
+  if (s.parts.size() < count) s.parts.resize(count);
 }
 
 RouteId Engine::add_route(Route route) {
@@ -93,7 +100,7 @@ void Engine::run(Step n) {
 }
 
 void Engine::check_final_state() {
-  split_lanes(data_.lanes, workers_->size(), workers_->part_vehicles, in_network(), data_.scratch.lane_parts);
+  cut_lanes();
   register_approaches(model_, data_.ctx, data_.signals, data_.veh, data_.lanes, data_.scratch, *workers_);
   store_leaders(model_, data_.ctx, data_.lanes, data_.signals, data_.veh, data_.counters);
 }

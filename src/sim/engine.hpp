@@ -63,7 +63,6 @@ class Engine {
   // Results are the same for any number.
   // part_vehicles: the fewest vehicles a thread's part of the lanes gets (tests lower it).
   void set_threads(int threads, int part_vehicles = 2000);
-  int threads() const { return workers_->size(); }
 
   void step();             // one step of the phase list (step.cpp)
   void run(Step n);        // n steps, then the invariant check on the final state
@@ -113,9 +112,13 @@ class Engine {
   bool uses_cooperative_model(VehicleId i) const;
 
  private:
+  // The lanes cut into parts for this step's phases on threads, with a buffer for each part.
+  void cut_lanes();
+
   SimModel model_;
   SimData data_;
   std::unique_ptr<Workers> workers_;
+  int part_vehicles_ = 2000;  // the fewest vehicles of a part (sim/lane_parts.hpp)
 };
 
 }  // namespace psim

@@ -36,7 +36,6 @@ void integrate(const SimModel& m, const StepContext& ctx, const LaneState& lanes
   const double dt = ctx.dt;
   const TripClock clock(m, ctx);
   const int parts = scratch.lane_parts.count;
-  if (scratch.parts.size() < static_cast<std::size_t>(parts)) scratch.parts.resize(static_cast<std::size_t>(parts));
   auto part = [&](int p, std::size_t first, std::size_t end) {
     std::int64_t& updates = scratch.parts[static_cast<std::size_t>(p)].vehicle_updates;
     std::vector<VehicleId>& stood = scratch.parts[static_cast<std::size_t>(p)].stood;

@@ -98,7 +98,6 @@ void find_leaders(const SimModel& m, const StepContext& ctx, const LaneState& la
   const LaneParts one{1, {0, lanes.order.size()}};
   const LaneParts& cut = with_platoons ? one : scratch.lane_parts;
   const int parts = cut.count;
-  if (scratch.parts.size() < static_cast<std::size_t>(parts)) scratch.parts.resize(static_cast<std::size_t>(parts));
   auto part = [&](int p, std::size_t first, std::size_t end) {
     PartBuffers* own = p == 0 ? nullptr : &scratch.parts[static_cast<std::size_t>(p)];
     std::vector<SituationBatch>& batches = own ? own->batches : scratch.batches;

@@ -48,7 +48,7 @@ void settle_on_lane(const SimModel& m, VehicleTable& veh, VehicleId i) {
   const LaneId lane = veh.lane[n];
   const ConnectionId c = planned_connection(m, veh, i, lane, veh.route_pos[n], &leaves);
   veh.next_conn[n] = {lane, veh.route_pos[n], c, static_cast<std::uint8_t>(leaves ? 1 : 0)};
-  veh.wall[n] = c.valid() || leaves ? Road::kNoGap : m.net.lane(lane).length;
+  veh.wall[n] = wall_on(m, veh, i, lane);  // (from the connection just kept)
 }
 
 double wall_on(const SimModel& m, const VehicleTable& veh, VehicleId i, LaneId l) {

@@ -23,7 +23,6 @@
 // Invariants are checked on the way: a negative gap (phase 4, and after the last step), a NaN
 // or infinite acceleration (phase 5), a negative speed or non-finite position (phase 6).
 #include "sim/engine.hpp"
-#include "sim/lane_parts.hpp"
 #include "sim/phases.hpp"
 
 namespace psim {
@@ -35,7 +34,7 @@ void Engine::step() {
   insert_departures(m, ctx, d.queue, d.veh, d.lanes, d.platoons, d.stopping, d.counters);
   if (!d.teleports.under_way.empty()) continue_teleports(m, ctx, d.teleports, d.veh, d.lanes, d.platoons, d.arrivals);
   update_signals(m, ctx, d.lanes, d.veh, d.detectors, d.signals);
-  split_lanes(d.lanes, workers_->size(), workers_->part_vehicles, in_network(), d.scratch.lane_parts);
+  cut_lanes();
   register_approaches(m, ctx, d.signals, d.veh, d.lanes, d.scratch, *workers_);
   change_lanes(m, ctx, d.signals, d.platoons, d.veh, d.lanes, d.counters, d.scratch);
   if (m.cfg.platoons.enabled) manage_platoons(m, ctx, d.veh, d.platoons);
