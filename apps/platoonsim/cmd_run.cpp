@@ -80,13 +80,14 @@ int run(RunCommand& o) {
     throw InputError("--fcd-period, --fcd-begin, --fcd-end and --fcd-format go with --fcd");
   if (o.fcd_options.end < o.fcd_options.begin)
     throw InputError(fmt::format("--fcd-end {} is before --fcd-begin {}", o.fcd_options.end, o.fcd_options.begin));
-  const Scenario s = o.scenario_options.load(o.scenario);
+  const int threads = o.threads > 0 ? o.threads : default_threads();
+  const Scenario s = o.scenario_options.load(o.scenario, threads);
   if (sumo) std::cerr << s.warnings.format();
   RunOptions opt = o.scenario_options.run_options(s);
   opt.record_path = !o.no_trajectories;
   opt.end = o.end;
   opt.keep_partial = true;
-  opt.threads = o.threads > 0 ? o.threads : default_threads();
+  opt.threads = threads;
   const std::string class_warnings = sumo ? unused_class_flags(s, opt, o.scenario_options.classes) : "";
   std::cerr << class_warnings;
   std::unique_ptr<OutputDir> out;
@@ -186,7 +187,8 @@ Handler setup_run(CLI::App& sub) {
   sub.add_option("--end", o->end, "end of the run, s (default: the scenario's or configuration's end)")
       ->check(finite_in(0.0, 1e9));
   sub.add_option("--threads", o->threads,
-                 "threads of the step (default: all cores); the outputs are the same for any number (docs/engine.md)")
+                 "threads of the step and of routing trips (default: all cores); the outputs are the same for any number "
+                 "(docs/engine.md)")
       ->check(whole_in(1, 1024));
   return [o] { return run(*o); };
 }

@@ -85,7 +85,8 @@ struct ScenarioOptions {
 
   void add_to(CLI::App& sub, bool with_platoons = true);
   // A scenario file, an embedded scenario or a SUMO configuration, with its classes.
-  Scenario load(const std::string& path_or_name) const;
+  // threads: those that route a SUMO configuration's trips
+  Scenario load(const std::string& path_or_name, int threads = 1) const;
   // The run's equipment and platoon management from the flags.
   RunOptions run_options(const Scenario& s) const;
 };

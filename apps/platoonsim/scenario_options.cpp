@@ -19,8 +19,9 @@ void ScenarioOptions::add_to(CLI::App& sub, bool with_platoons) {
                     ->check(whole_in(0, kMaxSeed));
 }
 
-Scenario ScenarioOptions::load(const std::string& path_or_name) const {
+Scenario ScenarioOptions::load(const std::string& path_or_name, int threads) const {
   LoadOptions opt;
+  opt.threads = threads;
   opt.classes = classes.source();
   if (preset->count() == 0) opt.classes.preset = "";  // the scenario's
   if (seed_option->count() > 0) opt.seed = static_cast<std::uint64_t>(seed);

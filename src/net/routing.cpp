@@ -1,65 +1,162 @@
 #include "net/routing.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <functional>
 #include <limits>
-#include <queue>
+#include <tuple>
+
+#include "core/workers.hpp"
 
 namespace psim {
 
-Router::Router(const Network& net) : net_(net), arcs_(net.links.size()), own_cost_(net.links.size(), 0.0) {
-  for (std::size_t k = 0; k < net.links.size(); ++k) {
+// The buffers of one search: distances and predecessors of every link (reset after each
+// search on the links it reached only), the heap, and the unsettled targets.
+struct Router::Search {
+  explicit Search(std::size_t links)
+      : dist(links, std::numeric_limits<double>::infinity()), prev(links, -1), target(links, 0) {}
+  std::vector<double> dist;
+  std::vector<int> prev;
+  std::vector<std::int32_t> target;  // per link: how many of this search's trips end there, unsettled
+  std::vector<int> touched;
+  std::vector<std::pair<double, int>> heap;  // min-heap on (cost, link)
+};
+
+Router::Router(const Network& net) : own_cost_(net.links.size(), 0.0) {
+  const std::size_t n = net.links.size();
+  for (std::size_t k = 0; k < n; ++k) {
     double best = std::numeric_limits<double>::infinity();
     for (LaneId l : net.links[k].lanes) best = std::min(best, net.lane(l).length / net.lane(l).speed_limit);
     own_cost_[k] = best;
   }
-  // One arc per pair of non-internal links joined by a connection: the cheapest one.
+  // The cheapest connection between each pair of links, in the order the connections first
+  // join them (the order of the search's relaxations).
+  struct Arc {
+    int to;
+    double cost;
+  };
+  std::vector<std::vector<Arc>> arcs(n);
   for (const Connection& c : net.connections) {
     const Lane& from = net.lane(c.from);
     const Lane& to = net.lane(c.to);
     if (net.link(from.link).internal || net.link(to.link).internal) continue;
     const double via = c.via.valid() ? net.lane(c.via).length / net.lane(c.via).speed_limit : 0.0;
     const double cost = via + own_cost_[to.link.index()];
-    auto& list = arcs_[from.link.index()];
+    auto& list = arcs[from.link.index()];
     auto it = std::find_if(list.begin(), list.end(), [&](const Arc& a) { return a.to == to.link.value; });
     if (it == list.end())
       list.push_back({to.link.value, cost});
     else
       it->cost = std::min(it->cost, cost);
   }
+  arc_begin_.reserve(n + 1);
+  arc_begin_.push_back(0);
+  for (const auto& list : arcs) {
+    for (const Arc& a : list) {
+      arc_to_.push_back(a.to);
+      arc_cost_.push_back(a.cost);
+    }
+    arc_begin_.push_back(static_cast<std::int32_t>(arc_to_.size()));
+  }
 }
 
-Route Router::shortest(LinkId from, LinkId to) const {
-  const std::size_t n = net_.links.size();
-  std::vector<double> dist(n, std::numeric_limits<double>::infinity());
-  std::vector<int> prev(n, -1);
-  using Item = std::pair<double, int>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
-  dist[from.index()] = own_cost_[from.index()];
-  open.push({dist[from.index()], from.value});
-  while (!open.empty()) {
-    const auto [d, u] = open.top();
-    open.pop();
-    if (d > dist[static_cast<std::size_t>(u)]) continue;
-    if (u == to.value) break;
-    for (const Arc& a : arcs_[static_cast<std::size_t>(u)]) {
-      const double nd = d + a.cost;
+void Router::search(LinkId from, std::span<const std::pair<LinkId, std::size_t>> targets, Search& s,
+                    std::vector<Route>& routes) const {
+  std::size_t left = 0;
+  for (const auto& [to, _] : targets)
+    if (s.target[to.index()]++ == 0) ++left;
+  const auto greater = std::greater<std::pair<double, int>>{};
+  auto push = [&](double d, int u) {
+    s.heap.emplace_back(d, u);
+    std::push_heap(s.heap.begin(), s.heap.end(), greater);
+  };
+  auto reach = [&](int u) {
+    if (std::isinf(s.dist[static_cast<std::size_t>(u)])) s.touched.push_back(u);
+  };
+  reach(from.value);
+  s.dist[from.index()] = own_cost_[from.index()];
+  push(s.dist[from.index()], from.value);
+  // Dijkstra's search; a target's route is taken when it is settled, when a search for it
+  // alone would stop, so that it is the route shortest(from, to) finds.
+  while (!s.heap.empty() && left > 0) {
+    std::pop_heap(s.heap.begin(), s.heap.end(), greater);
+    const auto [d, u] = s.heap.back();
+    s.heap.pop_back();
+    const auto uu = static_cast<std::size_t>(u);
+    if (d > s.dist[uu]) continue;
+    if (s.target[uu] > 0) {
+      s.target[uu] = 0;
+      --left;
+      Route r;
+      for (int k = u; k != -1; k = (k == from.value) ? -1 : s.prev[static_cast<std::size_t>(k)])
+        r.links.push_back(LinkId(k));
+      std::reverse(r.links.begin(), r.links.end());
+      // (targets are sorted by link)
+      auto [b, e] = std::equal_range(targets.begin(), targets.end(), std::pair{LinkId(u), std::size_t{0}},
+                                     [](const auto& x, const auto& y) { return x.first.value < y.first.value; });
+      for (auto it = b; it != e; ++it) routes[it->second] = r;
+      if (left == 0) break;
+    }
+    for (std::int32_t a = arc_begin_[uu]; a < arc_begin_[uu + 1]; ++a) {
+      const auto v = static_cast<std::size_t>(arc_to_[static_cast<std::size_t>(a)]);
+      const double nd = d + arc_cost_[static_cast<std::size_t>(a)];
       // ties broken by the lower link index: the same route on every machine
-      if (nd < dist[static_cast<std::size_t>(a.to)] ||
-          (nd == dist[static_cast<std::size_t>(a.to)] && u < prev[static_cast<std::size_t>(a.to)])) {
-        dist[static_cast<std::size_t>(a.to)] = nd;
-        prev[static_cast<std::size_t>(a.to)] = u;
-        open.push({nd, a.to});
+      if (nd < s.dist[v] || (nd == s.dist[v] && u < s.prev[v])) {
+        reach(static_cast<int>(v));
+        s.dist[v] = nd;
+        s.prev[v] = u;
+        push(nd, static_cast<int>(v));
       }
     }
   }
-  Route r;
-  if (!std::isfinite(dist[to.index()])) return r;
-  for (int k = to.value; k != -1; k = (k == from.value) ? -1 : prev[static_cast<std::size_t>(k)])
-    r.links.push_back(LinkId(k));
-  std::reverse(r.links.begin(), r.links.end());
-  return r;
+  // unreachable targets keep no links; the buffers are left as they were found
+  for (const auto& [to, _] : targets) s.target[to.index()] = 0;
+  for (int u : s.touched) {
+    s.dist[static_cast<std::size_t>(u)] = std::numeric_limits<double>::infinity();
+    s.prev[static_cast<std::size_t>(u)] = -1;
+  }
+  s.touched.clear();
+  s.heap.clear();
+}
+
+Route Router::shortest(LinkId from, LinkId to) const {
+  Search s(own_cost_.size());
+  std::vector<Route> routes(1);
+  const std::pair<LinkId, std::size_t> target{to, 0};
+  search(from, {&target, 1}, s, routes);
+  return std::move(routes[0]);
+}
+
+std::vector<Route> Router::shortest(std::span<const std::pair<LinkId, LinkId>> trips, int threads) const {
+  std::vector<Route> routes(trips.size());
+  // the trips' slots in `routes` grouped by origin, and by destination within a group
+  std::vector<std::size_t> order(trips.size());
+  for (std::size_t k = 0; k < trips.size(); ++k) order[k] = k;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return std::tuple(trips[a].first.value, trips[a].second.value, a) <
+           std::tuple(trips[b].first.value, trips[b].second.value, b);
+  });
+  std::vector<std::pair<LinkId, std::size_t>> targets(trips.size());
+  std::vector<std::size_t> group_begin;
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    if (k == 0 || trips[order[k]].first != trips[order[k - 1]].first) group_begin.push_back(k);
+    targets[k] = {trips[order[k]].second, order[k]};
+  }
+  group_begin.push_back(order.size());
+  // Origins handed out one at a time to whichever thread is free: each writes its own trips'
+  // routes only, so the thread count changes nothing but the time.
+  const std::size_t groups = group_begin.size() - 1;
+  Workers team(static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(std::max(1, threads)), std::max<std::size_t>(1, groups))));
+  std::atomic<std::size_t> next{0};
+  team.run([&](int) {
+    Search s(own_cost_.size());
+    for (std::size_t g; (g = next.fetch_add(1)) < groups;) {
+      const std::size_t b = group_begin[g], e = group_begin[g + 1];
+      search(trips[order[b]].first, std::span(targets).subspan(b, e - b), s, routes);
+    }
+  });
+  return routes;
 }
 
 }  // namespace psim

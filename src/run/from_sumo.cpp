@@ -164,7 +164,7 @@ ClassTable make_classes(const SumoScenario& s, const std::vector<char>& used, co
 
 }  // namespace
 
-Scenario sumo_scenario(SumoScenario raw, const SumoClasses& opt) {
+Scenario sumo_scenario(SumoScenario raw, const SumoClasses& opt, int threads) {
   const SumoScenario& s = raw;
   Scenario out;
   out.name = s.config.file;
@@ -223,7 +223,25 @@ Scenario sumo_scenario(SumoScenario raw, const SumoClasses& opt) {
   for (const auto& [name, text] : s.demand.routes)
     if (auto [it, fresh] = route_name.try_emplace(text, name); !fresh && name < it->second) it->second = name;
   std::set<std::string> route_ids;
+  // The trips' routes (edge texts by origin and destination), found before the vehicles are
+  // read, all at once; "" where the destination cannot be reached.
   std::map<std::pair<std::string, std::string>, std::string> trip_routes;
+  {
+    std::vector<std::pair<LinkId, LinkId>> ods;
+    std::vector<std::string*> texts;
+    for (const SumoVehicle* v : order) {
+      const LinkId* from = v->edges.empty() ? s.net.edge(v->from) : nullptr;
+      const LinkId* to = v->edges.empty() ? s.net.edge(v->to) : nullptr;
+      if (!from || !to) continue;
+      if (auto [it, fresh] = trip_routes.try_emplace({v->from, v->to}); fresh) {
+        ods.emplace_back(*from, *to);
+        texts.push_back(&it->second);
+      }
+    }
+    const std::vector<Route> found = router.shortest(ods, threads);
+    for (std::size_t k = 0; k < found.size(); ++k)
+      for (LinkId l : found[k].links) *texts[k] += (texts[k]->empty() ? "" : " ") + net.link(l).id;
+  }
   for (std::size_t q = 0; q < order.size(); ++q) {
     const SumoVehicle* v = order[q];
     const std::size_t type = vtype[q];
@@ -237,11 +255,7 @@ Scenario sumo_scenario(SumoScenario raw, const SumoClasses& opt) {
         error(fmt::format("trip '{}': edge '{}' does not exist", v->id, !from ? v->from : v->to));
         continue;
       }
-      auto& cached = trip_routes[{v->from, v->to}];
-      if (cached.empty()) {
-        const Route r = router.shortest(*from, *to);
-        for (LinkId l : r.links) cached += (cached.empty() ? "" : " ") + net.link(l).id;
-      }
+      const std::string& cached = trip_routes.at({v->from, v->to});
       if (cached.empty()) {
         error(fmt::format("trip '{}': edge '{}' cannot be reached from '{}'", v->id, v->to, v->from));
         continue;

@@ -17,7 +17,8 @@ struct SumoClasses {
   std::string preset = "paper-table";
 };
 
-// Throws InputError (file:line) for a vehicle that cannot run.
-Scenario sumo_scenario(SumoScenario raw, const SumoClasses& classes = {});
+// Throws InputError (file:line) for a vehicle that cannot run. Trips are routed on `threads`
+// threads (the same routes for any number).
+Scenario sumo_scenario(SumoScenario raw, const SumoClasses& classes = {}, int threads = 1);
 
 }  // namespace psim

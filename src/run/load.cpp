@@ -40,7 +40,7 @@ Scenario load_scenario(const std::string& path_or_name, const LoadOptions& opt) 
     classes.platoonsim = class_specs(opt.classes);
     if (!opt.classes.preset.empty()) classes.preset = opt.classes.preset;
     find_preset(classes.preset);
-    return sumo_scenario(read_sumo_scenario(path_or_name, read), classes);
+    return sumo_scenario(read_sumo_scenario(path_or_name, read), classes, opt.threads);
   }
   ScenarioSpec spec = load_network_scenario(path_or_name);
   if (opt.seed) spec.seed = *opt.seed;

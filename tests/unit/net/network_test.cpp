@@ -157,6 +157,114 @@ TEST(Routing, UnreachableDestinationIsEmpty) {
   EXPECT_TRUE(Router(b.net).shortest(b.find("l00_10")->first, b.find("iso")->last).links.empty());
 }
 
+Route route_of(std::vector<LinkId> links) {
+  Route r;
+  r.links = std::move(links);
+  return r;
+}
+
+// A route's free-flow cost as the router defines it (docs/scenarios.md): each link at its
+// fastest lane, each junction lane between two links at its speed limit.
+double route_cost(const Network& net, const Route& rt) {
+  auto lane_time = [&](LaneId l) { return net.lane(l).length / net.lane(l).speed_limit; };
+  auto link_time = [&](LinkId k) {
+    double best = INFINITY;
+    for (LaneId l : net.link(k).lanes) best = std::min(best, lane_time(l));
+    return best;
+  };
+  double cost = link_time(rt.links.front());
+  for (std::size_t p = 1; p < rt.links.size(); ++p) {
+    double via = INFINITY;
+    for (const Connection& c : net.connections)
+      if (net.lane(c.from).link == rt.links[p - 1] && net.lane(c.to).link == rt.links[p])
+        via = std::min(via, c.via.valid() ? lane_time(c.via) : 0.0);
+    cost += via + link_time(rt.links[p]);
+  }
+  return cost;
+}
+
+// Many trips routed at once (one search per origin, origins on threads) get the routes that
+// routing each alone gives, for any thread count, and each is as cheap as the cheapest route
+// found by relaxing every connection until nothing changes (Bellman and Ford).
+TEST(Routing, ManyTripsAtOnceAreRoutedAsOneByOne) {
+  NetworkSpec s;
+  s.file = "grid";
+  constexpr int kN = 4;
+  for (int i = 0; i < kN; ++i)  // blocks of unequal lengths, so that most routes are unique
+    for (int j = 0; j < kN; ++j)
+      s.nodes.push_back({fmt::format("n{}{}", i, j), 200.0 * i + 37.0 * ((i * j) % 3), 200.0 * j + 23.0 * (i % 2),
+                         NodeKind::kPriority, {}, 0.0, 0});
+  for (int i = 0; i < kN; ++i)
+    for (int j = 0; j < kN; ++j)
+      for (auto [k, l] : {std::pair{i + 1, j}, std::pair{i, j + 1}})
+        if (k < kN && l < kN) {
+          s.links.push_back({fmt::format("l{}{}_{}{}", i, j, k, l), fmt::format("n{}{}", i, j), fmt::format("n{}{}", k, l),
+                             1, 10.0 + i + j, -1.0, 0, 0.0, 0});
+          s.links.push_back({fmt::format("l{}{}_{}{}", k, l, i, j), fmt::format("n{}{}", k, l), fmt::format("n{}{}", i, j),
+                             1, 10.0 + i + j, -1.0, 0, 0.0, 0});
+        }
+  s.nodes.push_back({"island", 2000.0, 2000.0, NodeKind::kPriority, {}, 0.0, 0});
+  s.nodes.push_back({"island2", 2200.0, 2000.0, NodeKind::kPriority, {}, 0.0, 0});
+  s.links.push_back({"iso", "island", "island2", 1, 10.0, -1.0, 0, 0.0, 0});
+  const BuiltNetwork b = build_network(s);
+  const Network& net = b.net;
+  std::vector<LinkId> links;
+  for (std::size_t k = 0; k < net.links.size(); ++k)
+    if (!net.links[k].internal) links.push_back(LinkId(static_cast<int>(k)));
+  // every ordered pair, some twice, the island among them
+  std::vector<std::pair<LinkId, LinkId>> trips;
+  for (LinkId a : links)
+    for (LinkId z : links) trips.emplace_back(a, z);
+  trips.push_back(trips[5]);
+  trips.push_back(trips[0]);
+  const Router router(net);
+
+  // the cheapest cost from each link's start to each link's end, by Bellman and Ford
+  const std::size_t n = net.links.size();
+  std::vector<std::vector<double>> hop(n, std::vector<double>(n, INFINITY));  // from the end of u to the end of v
+  for (LinkId u : links)
+    for (LinkId v : links)
+      if (u != v) hop[u.index()][v.index()] = route_cost(net, route_of({u, v})) - route_cost(net, route_of({u}));
+  std::vector<std::vector<double>> best(n, std::vector<double>(n, INFINITY));
+  for (LinkId a : links) {
+    auto& d = best[a.index()];
+    d[a.index()] = route_cost(net, route_of({a}));
+    for (bool changed = true; changed;) {
+      changed = false;
+      for (LinkId u : links)
+        for (LinkId v : links)
+          if (d[u.index()] + hop[u.index()][v.index()] < d[v.index()] - 1e-9) {
+            d[v.index()] = d[u.index()] + hop[u.index()][v.index()];
+            changed = true;
+          }
+    }
+  }
+
+  std::vector<Route> alone;
+  for (const auto& [a, z] : trips) alone.push_back(router.shortest(a, z));
+  int unreachable = 0;
+  for (std::size_t k = 0; k < trips.size(); ++k) {
+    const auto& [a, z] = trips[k];
+    const double cheapest = best[a.index()][z.index()];
+    if (!std::isfinite(cheapest)) {
+      EXPECT_TRUE(alone[k].links.empty());
+      ++unreachable;
+      continue;
+    }
+    ASSERT_FALSE(alone[k].links.empty());
+    EXPECT_EQ(alone[k].links.front(), a);
+    EXPECT_EQ(alone[k].links.back(), z);
+    EXPECT_NEAR(route_cost(net, alone[k]), cheapest, 1e-9) << net.link(a).id << " -> " << net.link(z).id;
+  }
+  EXPECT_EQ(unreachable, 2 * static_cast<int>(links.size()) - 2);  // to and from the island
+  for (int threads : {1, 2, 7}) {
+    const std::vector<Route> many = router.shortest(trips, threads);
+    ASSERT_EQ(many.size(), trips.size());
+    for (std::size_t k = 0; k < trips.size(); ++k)
+      EXPECT_EQ(many[k].links, alone[k].links) << "trip " << k << ", " << threads << " threads";
+  }
+}
+
 // Bad scenario files: an error names the file and the line of the problem.
 void expect_error(const std::string& toml, int line, const std::string& part) {
   try {
