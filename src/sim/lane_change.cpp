@@ -294,6 +294,16 @@ bool LaneChanger::try_change(VehicleId i, std::size_t k, int target, bool mandat
   const Road::Ahead lead_now = road_.nearest_ahead(cur.index(), k);
   acc.self_now = accel_behind(i, lead_now, lane.speed_limit);
   acc.self_after = accel_behind(i, lead_after, tl.speed_limit);
+  // Nor may the changer have to brake behind its new leader harder than its new follower
+  // counts on: a speed model (Krauss) its own b, within the step it reacts in (a bus that took
+  // a 0.4 m gap behind a faster car braked at 6.6 m/s^2 on Bologna's pasubio and was
+  // rear-ended), a ballistic model the changer's b_max (its safety bound, docs/engine.md). One
+  // standing still brakes nothing.
+  if (follower.valid() && veh_.v[n] > 0.0 &&
+      acc.self_after < -(theirs.update == Update::kSpeed ? theirs.b : mine.b_max)) {
+    if (forced) request_room(to, x_t - len);
+    return false;
+  }
   if (follower.valid()) acc.new_follower_now = accel_behind(follower, follower_now, follower_limit);
   const auto& order = lanes_.order[cur.index()];
   const VehicleId o = k + 1 < order.size() ? order[k + 1] : VehicleId();

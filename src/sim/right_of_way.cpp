@@ -38,8 +38,15 @@ bool Road::exit_blocked(const Connection& c, VehicleId i) const {
 }
 
 bool Road::wait_point_blocks(const Connection& c, VehicleId i, double dist) const {
-  if (c.wait < 0.0 || dist < 0.0 || !minor_now(c)) return false;
-  return brake_distance(i) <= dist && must_yield(c, i, dist, m.net.lane(c.via).length - c.wait);
+  // a vehicle held at the point stands on it up to rounding (x + (hold - x) need not be hold)
+  constexpr double kAtPoint = 1e-6;  // m
+  if (c.wait < 0.0 || dist < -kAtPoint || c.foes.empty()) return false;
+  dist = std::max(dist, 0.0);
+  // past its line, a vehicle still yields at its wait point when its signal has turned yellow
+  // or red (SUMO's internal junction has no signal): only a major green lets it go unheeded
+  const bool minor = minor_now(c) || (c.stop && is_stop_state(signals.at(c.stop->signal, c.stop->link_index)));
+  if (!minor) return false;
+  return (brake_distance(i) <= dist || still_held(i, dist)) && must_yield(c, i, dist, m.net.lane(c.via).length - c.wait);
 }
 
 // Gap acceptance (a simplification of SUMO's approach windows): i waits while a foe vehicle
@@ -97,7 +104,9 @@ bool Road::must_yield(const Connection& c, VehicleId i, double dist, double rest
   for (std::size_t q = 0; q < c.foes.size(); ++q) {
     const ConnectionId f = c.foes[q];
     const Connection& fc = m.net.connection(f);
-    if (fc.stop && is_stop_state(signals.at(fc.stop->signal, fc.stop->link_index))) continue;
+    // a foe's yellow or red holds only the vehicles that can stop at its line (the yellow rule,
+    // sim/road.cpp); those inside the junction and those too near to stop go on
+    const bool held = fc.stop && is_stop_state(signals.at(fc.stop->signal, fc.stop->link_index));
     // a foe i yields to only while the foe has priority (a green 'G'): not while it is minor too
     if (!c.foe_always.empty() && !c.foe_always[q] && minor_now(fc)) continue;
     if (fc.via.valid() && !lanes.order[fc.via.index()].empty()) {
@@ -126,6 +135,7 @@ bool Road::must_yield(const Connection& c, VehicleId i, double dist, double rest
       const double d = from.length - veh.x[j.index()];
       if (d > kHorizon) break;
       verdict = threat(j, fc.from, veh.route_pos[j.index()], d, f);
+      if (verdict > 0 && held && stop_line_blocks(fc, j, d)) verdict = -1;  // it stops, and those behind it
     }
     if (verdict > 0) return true;
   }

@@ -66,22 +66,25 @@ double Road::brake_distance(VehicleId i, double b) const {
   return dt * (k * v - bb * k * (k + 1.0) / 2.0);
 }
 
+bool Road::still_held(VehicleId i, double dist) const {
+  constexpr double kSameLine = 1e-6;  // m
+  const std::size_t n = i.index();
+  if (!(std::abs(veh.hold[n] - (veh.x[n] + dist)) < kSameLine)) return false;
+  const double b_max = m.profile[veh.cls[n].index()].b_max;
+  return brake_distance(i, b_max) <= dist + b_max * ctx.dt * ctx.dt;
+}
+
 bool Road::stop_line_blocks(const Connection& c, VehicleId i, double dist_to_line) const {
   const bool can_stop = brake_distance(i) <= dist_to_line;
   if (c.stop) {
     const char s = signals.at(c.stop->signal, c.stop->link_index);
     // yellow and red: stop if the line can be reached at max(min(yellow_min_decel, b_max), b),
-    // else go on rather than stop inside the junction (SUMO's rule). A vehicle that the line
-    // already held in the last step keeps stopping while its emergency deceleration b_max
-    // still can, allowing for what one discrete step of braking misses (b_max dt^2; the line
-    // is then held, sim/integrate.cpp): a model's braking towards the line may exceed b.
+    // else go on rather than stop inside the junction (SUMO's rule), unless the line already
+    // held i in the last step and still can
     if (s == 'y' || is_stop_state(s)) {
-      const std::size_t n = i.index();
-      const ClassProfile& p = m.profile[veh.cls[n].index()];
-      if (brake_distance(i, std::max(std::min(m.cfg.yellow_min_decel, p.b_max), p.b)) <= dist_to_line) return true;
-      constexpr double kSameLine = 1e-6;  // m
-      if (!(std::abs(veh.hold[n] - (veh.x[n] + dist_to_line)) < kSameLine)) return false;
-      return brake_distance(i, p.b_max) <= dist_to_line + p.b_max * ctx.dt * ctx.dt;
+      const ClassProfile& p = m.profile[veh.cls[i.index()].index()];
+      return brake_distance(i, std::max(std::min(m.cfg.yellow_min_decel, p.b_max), p.b)) <= dist_to_line ||
+             still_held(i, dist_to_line);
     }
   }
   if (!can_stop) return false;

@@ -72,6 +72,10 @@ struct Road {
   // default at its comfortable b.
   double brake_distance(VehicleId i, double decel) const;
   double brake_distance(VehicleId i) const { return brake_distance(i, m.profile[veh.cls[i.index()].index()].b); }
+  // Whether i, which a line `dist` ahead held in the last step, can still stop there at its
+  // emergency deceleration b_max, allowing for what one discrete step of braking misses
+  // (b_max dt^2; the line is then held, sim/integrate.cpp): a model may brake harder than b.
+  bool still_held(VehicleId i, double dist) const;
 
   // Right of way (sim/right_of_way.cpp): whether c is a minor movement now; whether i, `dist`
   // before the point where it waits (the stop line, or c.wait inside the junction), must wait

@@ -33,5 +33,27 @@ TEST(JunctionWaitPoint, AWaitingUTurnDoesNotHoldTheMajorStream) {
   }
 }
 
+// A U-turn waiting at its wait point inside a signalized junction goes on waiting when its
+// signal turns yellow or red: the through vehicles too near their line to stop pass on yellow
+// (tests/data/sumo/grid3tl*). It had taken its own yellow for a free way (and, standing on
+// its wait point up to rounding or having crept 2 mm past it, for a point already passed) and
+// drove into the through vehicle: 1 collision at 1 s steps here, 20 on a 40x40 grid with
+// 10 000 vehicles in 300 s. SUMO 1.15: mean duration 101.1 / 85.0 / 84.5 s at 1 / 0.5 / 0.1 s
+// (platoonsim 89.7 / 82.4 / 82.5 s, measured 2026-12-17).
+TEST(JunctionWaitPoint, AUTurnKeepsWaitingThroughTheYellow) {
+  const double sumo[] = {101.13, 84.97, 84.52};
+  int k = 0;
+  for (double step : {1.0, 0.5, 0.1}) {
+    const fs::path cfg =
+        test::sumo_config("grid3tl" + std::to_string(step), "grid3tl.net.xml", "grid3tl_uturn.rou.xml", step);
+    const RunResult r = run_scenario(sumo_scenario(read_sumo_scenario(cfg.string())), {});
+    ASSERT_EQ(r.arrived, 429u) << step;
+    EXPECT_EQ(r.collisions, 0) << step;
+    double duration = 0.0;
+    for (const TripRecord& t : r.trips) duration += t.travel_time;
+    EXPECT_NEAR(duration / static_cast<double>(r.trips.size()), sumo[k++], 0.15 * 101.13) << step;
+  }
+}
+
 }  // namespace
 }  // namespace psim
