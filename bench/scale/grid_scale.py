@@ -4,7 +4,9 @@ randomTrips.py demand, run by SUMO and by platoonsim on the same files, side by 
 after the other. Writes CSV: case, grid, vehicles, threads (of platoonsim's step), sumo_wall_s,
 platoonsim_wall_s, ratio (SUMO / platoonsim), peak resident memory of each (MiB), platoonsim's
 memory per vehicle beyond the network's own (KiB: its peak less the peak of a run of the same
-network without vehicles, over the vehicles), trips arrived in each. SUMO runs once per case.
+network without vehicles, over the vehicles), trips arrived in each, and platoonsim's step loop
+alone (its summary.json: wall seconds, vehicle-updates, millions of them per second: how the
+cost grows with the vehicles). SUMO runs once per case.
 
     SUMO_HOME=/usr/share/sumo /usr/bin/python3 bench/scale/grid_scale.py --platoonsim build/platoonsim \\
         --out /tmp/scale --cases 1k 10k [50k 200k] [--threads 1 2] [--no-sumo]
@@ -12,10 +14,14 @@ network without vehicles, over the vehicles), trips arrived in each. SUMO runs o
 Cases: 1k, 10k, 50k on a 40x40 grid (100 m blocks, one lane each way, a signal at every junction),
 200k on an 80x80 grid; trips at least 3 km long (30 blocks and more), all departing in the first
 300 s, which is the run; a 1 s step; IDM (tau 1, accel 2.6, decel 4.5) in both simulators.
-The scenario files are built once per case under --out and reused.
+The routes of 1k-50k are duarouter's (randomTrips.py -r), read by both. The 200k case is given as
+trips (from and to edges), which each simulator routes itself: duarouter had written no route
+of it after 40 minutes on this machine. The scenario files are built once per case under --out
+and reused.
 """
 import argparse
 import csv
+import json
 import os
 import re
 import resource
@@ -28,6 +34,7 @@ from pathlib import Path
 CASES = {  # name -> (grid size, vehicles)
     "1k": (40, 1000), "10k": (40, 10000), "50k": (40, 50000), "200k": (80, 200000),
 }
+AS_TRIPS = {"200k"}  # cases whose demand is trips, routed by each simulator
 END = 300
 
 
@@ -58,13 +65,18 @@ def build(case, out):
              "--default-junction-type", "traffic_light", "--seed", "4", "-o", str(net)], log=d / "netgenerate.log")
     # all vehicles depart in the first `END` s: the period spreads them evenly
     period = END / vehicles
+    trips = case in AS_TRIPS
     run([sys.executable, str(tools / "randomTrips.py"), "-n", str(net), "-e", str(END), "--period", f"{period:.6f}",
          "--seed", "14", "--min-distance", "3000", "--trip-attributes", 'type="idm"', "--additional-file", str(d / "vtype.add.xml"),
-         "-o", str(d / "trips.trips.xml"), "-r", str(d / "routes.rou.xml")], log=d / "randomTrips.log")
+         "-o", str(d / "trips.trips.xml")] + ([] if trips else ["-r", str(d / "routes.rou.xml")]),
+        log=d / "randomTrips.log")
+    # (duarouter copies the vType into its routes; trips need it beside them)
+    demand = ('<route-files value="trips.trips.xml"/>\n    <additional-files value="vtype.add.xml"/>' if trips
+              else '<route-files value="routes.rou.xml"/>')
     cfg.write_text(f"""<configuration>
   <input>
     <net-file value="net.net.xml"/>
-    <route-files value="routes.rou.xml"/>
+    {demand}
   </input>
   <time><begin value="0"/><end value="{END}"/><step-length value="1"/></time>
   <processing><time-to-teleport value="300"/></processing>
@@ -109,7 +121,8 @@ def main():
     a = ap.parse_args()
     w = csv.writer(sys.stdout)
     w.writerow(["case", "grid", "vehicles", "threads", "sumo_wall_s", "platoonsim_wall_s", "ratio", "sumo_peak_mib",
-                "platoonsim_peak_mib", "platoonsim_kib_per_vehicle", "sumo_arrived", "platoonsim_arrived"])
+                "platoonsim_peak_mib", "platoonsim_kib_per_vehicle", "sumo_arrived", "platoonsim_arrived",
+                "platoonsim_step_s", "vehicle_updates", "m_updates_per_s"])
     for case in a.cases:
         d = a.out / case
         d.mkdir(parents=True, exist_ok=True)
@@ -131,10 +144,12 @@ def main():
                 shutil.rmtree(out)
             pw, pm = run([a.platoonsim, "run", str(cfg), "--out", str(out), "--threads", str(threads)], log=ps_log)
             per_vehicle = (pm - net_peak) * 1024.0 / CASES[case][1]
+            summary = json.loads((out / "summary.json").read_text())
+            step_s, updates = summary["wall_s"], summary["vehicle_updates"]
             w.writerow([case, f"{CASES[case][0]}x{CASES[case][0]}", CASES[case][1], threads,
                         f"{sw:.2f}" if sw != "" else "", f"{pw:.2f}", f"{sw / pw:.2f}" if sw != "" else "",
                         f"{sm:.0f}" if sm != "" else "", f"{pm:.0f}", f"{per_vehicle:.2f}", sumo_arrived,
-                        counts(ps_log.read_text())])
+                        counts(ps_log.read_text()), f"{step_s:.2f}", updates, f"{1e-6 * updates / step_s:.2f}"])
             sys.stdout.flush()
     return 0
 
