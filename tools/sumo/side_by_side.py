@@ -59,7 +59,9 @@ def step_config(cfg, dt, end, out):
         if e is None:
             e = ET.SubElement(time_sec, key)
         e.set("value", str(val))
-    for sec in ("output", "report"):
+    # the outputs are the tool's own; sumo-gui's settings file (Bologna's) is looked for by
+    # sumo too, where the copy is
+    for sec in ("output", "report", "gui_only"):
         for e in root.findall(sec):
             root.remove(e)
     out.mkdir(parents=True, exist_ok=True)
