@@ -223,31 +223,56 @@ Scenario sumo_scenario(SumoScenario raw, const SumoClasses& opt, int threads) {
   for (const auto& [name, text] : s.demand.routes)
     if (auto [it, fresh] = route_name.try_emplace(text, name); !fresh && name < it->second) it->second = name;
   std::set<std::string> route_ids;
-  // The trips' routes (edge texts by origin and destination), found before the vehicles are
-  // read, all at once; "" where the destination cannot be reached.
-  std::map<std::pair<std::string, std::string>, std::string> trip_routes;
+  // The trips' routes, found before the vehicles are read, all at once (by origin and
+  // destination; no links where the destination cannot be reached). Where some vehicle's route
+  // is written out, a trip's route is shared by its edges' text as those are, so that a trip
+  // shares a written route of the same edges; else by origin and destination alone, without
+  // texts (a city's 200 000 trips had 140 MB of them).
+  std::map<std::pair<std::string, std::string>, std::size_t> trip_index;
+  std::vector<Route> trip_found;
+  std::vector<std::string> trip_text;
+  const bool any_written = std::any_of(order.begin(), order.end(), [](const SumoVehicle* v) { return !v->edges.empty(); });
   {
     std::vector<std::pair<LinkId, LinkId>> ods;
-    std::vector<std::string*> texts;
     for (const SumoVehicle* v : order) {
       const LinkId* from = v->edges.empty() ? s.net.edge(v->from) : nullptr;
       const LinkId* to = v->edges.empty() ? s.net.edge(v->to) : nullptr;
-      if (!from || !to) continue;
-      if (auto [it, fresh] = trip_routes.try_emplace({v->from, v->to}); fresh) {
-        ods.emplace_back(*from, *to);
-        texts.push_back(&it->second);
-      }
+      if (from && to && trip_index.try_emplace({v->from, v->to}, ods.size()).second) ods.emplace_back(*from, *to);
     }
-    const std::vector<Route> found = router.shortest(ods, threads);
-    for (std::size_t k = 0; k < found.size(); ++k)
-      for (LinkId l : found[k].links) *texts[k] += (texts[k]->empty() ? "" : " ") + net.link(l).id;
+    trip_found = router.shortest(ods, threads);
+    if (any_written) {
+      trip_text.resize(trip_found.size());
+      for (std::size_t k = 0; k < trip_found.size(); ++k)
+        for (LinkId l : trip_found[k].links) trip_text[k] += (trip_text[k].empty() ? "" : " ") + net.link(l).id;
+    }
   }
+  std::map<std::pair<std::size_t, VClassMask>, RouteId> trip_routes;  // (without texts)
   for (std::size_t q = 0; q < order.size(); ++q) {
     const SumoVehicle* v = order[q];
     const std::size_t type = vtype[q];
     const SumoVType& vt = s.demand.types[type];
     auto error = [&](std::string msg) { sink.error({v->file, v->line, 0, std::move(msg), ""}); };
+    // a new route of v's vClass, named as SUMO names it (`text`: its edges, for a named route
+    // of the same edges); invalid, with the error, if it cannot be planned
+    auto add_route = [&](Route r, const std::string& text) {
+      const auto named = route_name.find(text);
+      r.id = named != route_name.end() ? named->second : "!" + v->id;
+      if (!route_ids.insert(r.id).second) {
+        r.id += "#" + vt.vclass_name;
+        route_ids.insert(r.id);
+      }
+      r.vclass = vt.vclass;
+      try {
+        out.plans.push_back(planner.plan(r));
+      } catch (const InputError& e) {
+        error(fmt::format("vehicle '{}' (vClass {}): {}", v->id, vt.vclass_name, e.diagnostics().front().message));
+        return RouteId();
+      }
+      out.routes.push_back(std::move(r));
+      return RouteId(static_cast<int>(out.routes.size() - 1));
+    };
     const std::string* edges = &v->edges;
+    RouteId route;
     if (edges->empty()) {
       const LinkId* from = s.net.edge(v->from);
       const LinkId* to = s.net.edge(v->to);
@@ -255,47 +280,42 @@ Scenario sumo_scenario(SumoScenario raw, const SumoClasses& opt, int threads) {
         error(fmt::format("trip '{}': edge '{}' does not exist", v->id, !from ? v->from : v->to));
         continue;
       }
-      const std::string& cached = trip_routes.at({v->from, v->to});
-      if (cached.empty()) {
+      const std::size_t od = trip_index.at({v->from, v->to});
+      if (trip_found[od].links.empty()) {
         error(fmt::format("trip '{}': edge '{}' cannot be reached from '{}'", v->id, v->to, v->from));
         continue;
       }
-      edges = &cached;
+      if (any_written) {
+        edges = &trip_text[od];
+      } else {
+        RouteId& shared = trip_routes[{od, vt.vclass}];
+        if (!shared.valid()) shared = add_route(trip_found[od], "");
+        if (!shared.valid()) continue;
+        route = shared;
+      }
     }
-    RouteId route;
-    const auto key = std::make_pair(std::string_view(*edges), vt.vclass);  // (as written: identical texts share a route)
-    if (const auto it = routes.find(key); it != routes.end()) {
-      route = it->second;
-    } else {
-      Route r;
-      const auto named = route_name.find(*edges);
-      r.id = named != route_name.end() ? named->second : "!" + v->id;
-      if (!route_ids.insert(r.id).second) {
-        r.id += "#" + vt.vclass_name;
-        route_ids.insert(r.id);
+    if (!route.valid()) {
+      const auto key = std::make_pair(std::string_view(*edges), vt.vclass);  // (as written: identical texts share a route)
+      if (const auto it = routes.find(key); it != routes.end()) {
+        route = it->second;
+      } else {
+        Route r;
+        bool ok = true;
+        for_each_word(*edges, [&](std::string_view e) {
+          if (!ok) return;
+          const LinkId* l = s.net.edge(e);
+          if (!l) {
+            error(fmt::format("vehicle '{}': route edge '{}' does not exist", v->id, e));
+            ok = false;
+            return;
+          }
+          r.links.push_back(*l);
+        });
+        if (!ok) continue;
+        route = add_route(std::move(r), *edges);
+        if (!route.valid()) continue;
+        routes[key] = route;
       }
-      r.vclass = vt.vclass;
-      bool ok = true;
-      for_each_word(*edges, [&](std::string_view e) {
-        if (!ok) return;
-        const LinkId* l = s.net.edge(e);
-        if (!l) {
-          error(fmt::format("vehicle '{}': route edge '{}' does not exist", v->id, e));
-          ok = false;
-          return;
-        }
-        r.links.push_back(*l);
-      });
-      if (!ok) continue;
-      try {
-        out.plans.push_back(planner.plan(r));
-      } catch (const InputError& e) {
-        error(fmt::format("vehicle '{}' (vClass {}): {}", v->id, vt.vclass_name, e.diagnostics().front().message));
-        continue;
-      }
-      out.routes.push_back(std::move(r));
-      route = RouteId(static_cast<int>(out.routes.size() - 1));
-      routes[key] = route;
     }
     const Route& rt = out.routes[route.index()];
     Departure d;
