@@ -192,6 +192,7 @@ Scenario sumo_scenario(SumoScenario raw, const SumoClasses& opt, int threads) {
   cfg.teleport = s.config.time_to_teleport > 0.0;
   cfg.gridlock_time = cfg.teleport ? s.config.time_to_teleport : 1e9;
   cfg.on_collision = SimConfig::OnCollision::kCount;  // as SUMO, which warns and goes on
+  cfg.signals_switch_early = true;                     // fixed-time phases on SUMO's steps
   // lane changes: strategic ones from 400 m before the lane leaves the route, considered
   // every step; discretionary ones (MOBIL) every 2 s, as LC2013 wants a lasting speed gain
   cfg.lane_change.mandatory_distance = 400;

@@ -58,6 +58,10 @@ struct SimConfig {
   // m/s^2: at yellow and red a vehicle stops if it can at max(min(this, b_max), b), else it
   // goes on (SUMO's --tls.yellow.min-decel, default 3).
   double yellow_min_decel = 3.0;
+  // When a fixed-time signal shows its next phase: from the first step at or after the switch
+  // time (false), or, as SUMO, from the last step at or before it, so that a step starts with
+  // the phase in force at its end (true; a switch at 8.7 s shows at 8 s with 1 s steps).
+  bool signals_switch_early = false;
 
   static SimConfig with_dt(double dt) {
     SimConfig c;

@@ -72,6 +72,40 @@ Outcome run(const fs::path& cfg) {
   return r;
 }
 
+// A fixed-time program switches on the steps SUMO 1.15 switches it on: the last step at or
+// before each switch time (offset 8.7 s; 10 s green, 3.5 s yellow, 1.5 + 35 s red). SUMO's
+// SaveTLSStates output for this program on the tiny network, at each step length, gives the
+// times below; platoonsim had shown each phase from the first step at or after its time
+// (green at 9 s with 1 s steps).
+TEST(FixedTimeSignal, SwitchesOnTheStepsSumoSwitchesOn) {
+  const std::vector<std::pair<double, std::vector<double>>> sumo = {
+      {1.0, {8, 18, 22, 58, 68, 72, 108, 118}},
+      {0.5, {8.5, 18.5, 22, 58.5, 68.5, 72, 108.5, 118.5}},
+      {0.3, {8.7, 18.6, 22.2, 58.5, 68.7, 72, 108.6, 118.5}},
+      {0.1, {8.7, 18.7, 22.2, 58.7, 68.7, 72.2, 108.7, 118.7}},
+  };
+  for (const auto& [dt, at] : sumo) {
+    const fs::path dir = test::scratch("fixed" + std::to_string(dt));
+    fs::create_directories(dir);
+    std::ofstream(dir / "fixed.add.xml") << R"(<additional>
+    <tlLogic id="J1" type="static" programID="s" offset="8.7">
+        <phase duration="10" state="GG"/>
+        <phase duration="3.5" state="yy"/>
+        <phase duration="1.5" state="rr"/>
+        <phase duration="35" state="rr"/>
+    </tlLogic>
+</additional>
+)";
+    std::ofstream(dir / "run.sumocfg") << "<configuration><input><net-file value=\"" << (kData / "tiny.net.xml").string()
+                                       << "\"/><route-files value=\"" << (kData / "tiny.rou.xml").string()
+                                       << "\"/><additional-files value=\"fixed.add.xml\"/></input><time><step-length "
+                                       << "value=\"" << dt << "\"/><end value=\"120\"/></time></configuration>\n";
+    const Outcome r = run(dir / "run.sumocfg");
+    ASSERT_EQ(r.signal.states, "rGyrGyrGy") << dt;
+    for (std::size_t k = 0; k < at.size(); ++k) EXPECT_NEAR(r.signal.at[k + 1], at[k], 1e-9) << dt << " switch " << k;
+  }
+}
+
 TEST(ActuatedSignal, DetectorsLieWhereSumoPutsThem) {
   const SumoScenario s = read_sumo_scenario(scene("place", "", 1.0).string());
   const Network& net = s.net.net;
