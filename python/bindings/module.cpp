@@ -23,6 +23,7 @@
 #include "run/load.hpp"
 #include "run/fcd.hpp"
 #include "run/observers.hpp"
+#include "core/workers.hpp"
 #include "net/routing.hpp"
 #include "run/pipeline.hpp"
 
@@ -45,6 +46,7 @@ struct Options {
   bool fcd = false;                   // out/fcd.xml, fcd.npz, network.json
   bool keep_other_files = false;      // write into an out folder that holds files platoonsim did not write
   double fcd_period = 1.0;            // s
+  std::optional<int> threads;         // of the step and of routing trips (default: the machine's)
 };
 
 void check_range(const char* name, double v, double lo, double hi, bool lo_open = false) {
@@ -66,6 +68,9 @@ class Simulation {
     }
     load.dt = o.step_length;
     load.classes.flag = "classes";
+    if (o.threads && (*o.threads < 1 || *o.threads > 1024))
+      throw InputError(fmt::format("threads = {} is out of range; must be in [1, 1024]", *o.threads));
+    load.threads = o.threads ? *o.threads : default_threads();
     sumo_ = is_sumo_config(path);
     scenario_ = std::make_unique<Scenario>(load_scenario(path, load));
 
@@ -80,6 +85,7 @@ class Simulation {
       run.equipment.text = *o.equipped;
     }
     if (o.platoons) run.platoons = *o.platoons ? 1 : 0;
+    run.threads = load.threads;
     if (o.end) {
       check_range("end", *o.end, 0.0, 1e9);
       run.end = *o.end;
@@ -351,7 +357,8 @@ PYBIND11_MODULE(_core, m) {
       .def_readwrite("out", &Options::out)
       .def_readwrite("fcd", &Options::fcd)
       .def_readwrite("fcd_period", &Options::fcd_period)
-      .def_readwrite("keep_other_files", &Options::keep_other_files);
+      .def_readwrite("keep_other_files", &Options::keep_other_files)
+      .def_readwrite("threads", &Options::threads);
 
   py::class_<Simulation>(m, "Simulation")
       .def(py::init<const std::string&, const Options&>())

@@ -194,6 +194,8 @@ class Simulation:
             out/network.json, every ``fcd_period`` s (docs/outputs.md).
         keep_other_files: write into an ``out`` folder that holds files platoonsim did not
             write (they are kept); else such a folder is refused.
+        threads: threads of the step and of routing a SUMO file's trips, 1-1024 (default: all
+            cores); the results are the same for any number (docs/engine.md, "Threads").
 
     Raises:
         InputError: a bad file, name or option, with the command line's message.
@@ -203,7 +205,7 @@ class Simulation:
                  share: Optional[float] = None, equipped: Optional[str] = None, platoons: Optional[bool] = None,
                  seed: Optional[int] = None, end: Optional[float] = None, step_length: Optional[float] = None,
                  out: Optional[str | os.PathLike] = None, fcd: bool = False, fcd_period: float = 1.0,
-                 keep_other_files: bool = False) -> None:
+                 keep_other_files: bool = False, threads: Optional[int] = None) -> None:
         o = _core.Options()
         o.classes = None if classes is None else os.fspath(classes)
         o.share = share
@@ -216,6 +218,7 @@ class Simulation:
         o.fcd = fcd
         o.fcd_period = fcd_period
         o.keep_other_files = keep_other_files
+        o.threads = threads
         self._sim = _core.Simulation(os.fspath(path), o)
         self._result: Optional[Result] = None
         self._vids = _VehicleIds(self._sim)

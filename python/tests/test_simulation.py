@@ -106,6 +106,19 @@ def test_bad_input_raises_the_command_lines_located_message(tmp_path):
     assert np.isfinite(speed).all()  # a view taken before close() still reads the engine's memory
 
 
+def test_threads_change_nothing_but_the_time():
+    # the step's and the routing's threads (docs/engine.md, "Threads"); a count out of range is refused
+    summaries = []
+    for threads in (1, 2, 7):
+        with platoonsim.Simulation(TINY, threads=threads) as sim:
+            sim.run()
+        summaries.append({k: v for k, v in sim.result.summary.items() if "wall" not in k and k != "updates_per_s"})
+    assert summaries[0] == summaries[1] == summaries[2]
+    assert summaries[0]["arrived"] > 0
+    with pytest.raises(platoonsim.InputError, match=r"threads = 0 is out of range; must be in \[1, 1024\]"):
+        platoonsim.Simulation(TINY, threads=0)
+
+
 def test_help_describes_the_api():
     doc = platoonsim.Simulation.__doc__
     assert "step_length" in doc and "InputError" in doc
