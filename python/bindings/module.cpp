@@ -25,6 +25,7 @@
 #include "run/observers.hpp"
 #include "core/workers.hpp"
 #include "net/routing.hpp"
+#include "sim/phases.hpp"
 #include "run/pipeline.hpp"
 
 #include "readouts.hpp"
@@ -542,8 +543,9 @@ PYBIND11_MODULE(_core, m) {
                next = static_cast<double>(st.next_check[k]) * e.context().dt;
              } else {
                double elapsed = 0.0;
-               const std::size_t ph = p.phase_index_at(e.time(), &elapsed);
-               next = e.time() - elapsed + p.phases[ph].duration;
+               const double shown = fixed_time_shown(e.config(), e.time());
+               const std::size_t ph = p.phase_index_at(shown, &elapsed);
+               next = shown - elapsed + p.phases[ph].duration;
              }
              return py::make_tuple(phases, next, p.actuated.has_value());
            })

@@ -147,7 +147,8 @@ std::vector<Route> Router::shortest(std::span<const std::pair<LinkId, LinkId>> t
   // Origins handed out one at a time to whichever thread is free: each writes its own trips'
   // routes only, so the thread count changes nothing but the time.
   const std::size_t groups = group_begin.size() - 1;
-  Workers team(static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(std::max(1, threads)), std::max<std::size_t>(1, groups))));
+  const std::size_t size = std::min(static_cast<std::size_t>(std::max(1, threads)), std::max<std::size_t>(1, groups));
+  Workers team(static_cast<int>(size));
   std::atomic<std::size_t> next{0};
   team.run([&](int) {
     Search s(own_cost_.size());

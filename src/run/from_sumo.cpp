@@ -232,7 +232,8 @@ Scenario sumo_scenario(SumoScenario raw, const SumoClasses& opt, int threads) {
   std::map<std::pair<std::string, std::string>, std::size_t> trip_index;
   std::vector<Route> trip_found;
   std::vector<std::string> trip_text;
-  const bool any_written = std::any_of(order.begin(), order.end(), [](const SumoVehicle* v) { return !v->edges.empty(); });
+  const bool any_written =
+      std::any_of(order.begin(), order.end(), [](const SumoVehicle* v) { return !v->edges.empty(); });
   {
     std::vector<std::pair<LinkId, LinkId>> ods;
     for (const SumoVehicle* v : order) {
@@ -253,10 +254,10 @@ Scenario sumo_scenario(SumoScenario raw, const SumoClasses& opt, int threads) {
     const std::size_t type = vtype[q];
     const SumoVType& vt = s.demand.types[type];
     auto error = [&](std::string msg) { sink.error({v->file, v->line, 0, std::move(msg), ""}); };
-    // a new route of v's vClass, named as SUMO names it (`text`: its edges, for a named route
-    // of the same edges); invalid, with the error, if it cannot be planned
-    auto add_route = [&](Route r, const std::string& text) {
-      const auto named = route_name.find(text);
+    // a new route of v's vClass, named as SUMO names it (`text`, where given: its edges, for a
+    // named route of the same edges); invalid, with the error, if it cannot be planned
+    auto add_route = [&](Route r, const std::string* text) {
+      const auto named = text ? route_name.find(*text) : route_name.end();
       r.id = named != route_name.end() ? named->second : "!" + v->id;
       if (!route_ids.insert(r.id).second) {
         r.id += "#" + vt.vclass_name;
@@ -290,13 +291,14 @@ Scenario sumo_scenario(SumoScenario raw, const SumoClasses& opt, int threads) {
         edges = &trip_text[od];
       } else {
         RouteId& shared = trip_routes[{od, vt.vclass}];
-        if (!shared.valid()) shared = add_route(trip_found[od], "");
+        if (!shared.valid()) shared = add_route(trip_found[od], nullptr);
         if (!shared.valid()) continue;
         route = shared;
       }
     }
     if (!route.valid()) {
-      const auto key = std::make_pair(std::string_view(*edges), vt.vclass);  // (as written: identical texts share a route)
+      // (as written: identical texts share a route)
+      const auto key = std::make_pair(std::string_view(*edges), vt.vclass);
       if (const auto it = routes.find(key); it != routes.end()) {
         route = it->second;
       } else {
@@ -313,7 +315,7 @@ Scenario sumo_scenario(SumoScenario raw, const SumoClasses& opt, int threads) {
           r.links.push_back(*l);
         });
         if (!ok) continue;
-        route = add_route(std::move(r), *edges);
+        route = add_route(std::move(r), edges);
         if (!route.valid()) continue;
         routes[key] = route;
       }

@@ -20,6 +20,13 @@ void continue_teleports(const SimModel& m, const StepContext& ctx, TeleportData&
 // 2. signals (signals.cpp): every program's state at t; actuated programs switch by gap
 // control on their detectors. start_signals sets the state at step 0.
 void start_signals(const SimModel& m, const StepContext& ctx, SignalState& signals);
+// The time whose phase a fixed-time program shows in the step that starts at t: t, or, with
+// signals_switch_early (SUMO), the step's end less a microsecond (a switch at the end belongs
+// to the next step).
+inline double fixed_time_shown(const SimConfig& cfg, double t) {
+  constexpr double kBeforeEnd = 1e-6;  // s
+  return cfg.signals_switch_early ? t + cfg.dt - kBeforeEnd : t;
+}
 void update_signals(const SimModel& m, const StepContext& ctx, const LaneState& lanes, const VehicleTable& veh,
                     const DetectorLog& detectors, SignalState& signals);
 // A command between steps (SUMO's setPhase and setPhaseDuration): signal s shows `phase` from

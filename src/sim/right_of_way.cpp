@@ -46,7 +46,8 @@ bool Road::wait_point_blocks(const Connection& c, VehicleId i, double dist) cons
   // or red (SUMO's internal junction has no signal): only a major green lets it go unheeded
   const bool minor = minor_now(c) || (c.stop && is_stop_state(signals.at(c.stop->signal, c.stop->link_index)));
   if (!minor) return false;
-  return (brake_distance(i) <= dist || still_held(i, dist)) && must_yield(c, i, dist, m.net.lane(c.via).length - c.wait);
+  return (brake_distance(i) <= dist || still_held(i, dist)) &&
+         must_yield(c, i, dist, m.net.lane(c.via).length - c.wait);
 }
 
 // Gap acceptance (a simplification of SUMO's approach windows): i waits while a foe vehicle

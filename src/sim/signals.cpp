@@ -34,14 +34,6 @@ double since_detection(const SimModel& m, const StepContext& ctx, const LaneStat
   return std::max(0.0, ctx.t() - log.last_clear_t[d.index()]);
 }
 
-// The time whose phase a fixed-time program shows in the step that starts at t: t, or, with
-// signals_switch_early (SUMO), the step's end (less a microsecond: a switch at the end
-// belongs to the next step).
-double fixed_time_at(const SimModel& m, const StepContext& ctx, double t) {
-  constexpr double kBeforeEnd = 1e-6;  // s
-  return m.cfg.signals_switch_early ? t + ctx.dt - kBeforeEnd : t;
-}
-
 }  // namespace
 
 void start_signals(const SimModel& m, const StepContext& ctx, SignalState& signals) {
@@ -63,7 +55,7 @@ void start_signals(const SimModel& m, const StepContext& ctx, SignalState& signa
   }
   for (std::size_t s = 0; s < n; ++s) {
     const SignalProgram& p = m.net.signals[s];
-    if (!p.actuated) signals.phase[s] = static_cast<std::int32_t>(p.phase_index_at(fixed_time_at(m, ctx, ctx.t())));
+    if (!p.actuated) signals.phase[s] = static_cast<std::int32_t>(p.phase_index_at(fixed_time_shown(m.cfg, ctx.t())));
     signals.state[s] = p.phases[static_cast<std::size_t>(signals.phase[s])].state.c_str();
   }
 }
@@ -85,7 +77,7 @@ void update_signals(const SimModel& m, const StepContext& ctx, const LaneState& 
       continue;
     }
     if (!p.actuated) {
-      const std::size_t k = p.phase_index_at(fixed_time_at(m, ctx, t));
+      const std::size_t k = p.phase_index_at(fixed_time_shown(m.cfg, t));
       signals.phase[s] = static_cast<std::int32_t>(k);
       signals.state[s] = p.phases[k].state.c_str();
       continue;
