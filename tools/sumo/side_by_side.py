@@ -3,6 +3,7 @@
 
     tools/sumo/side_by_side.py CONFIG.sumocfg --out DIR [--steps 1,0.5,0.1] [--end S]
                                [--classes FILE] [--platoonsim BIN] [--sumo BIN] [--movements N]
+                               [--internal]
 
 For every step size the configuration is copied into DIR/step_<dt>/ with that step length (the
 input files are referred to where they are: nothing is written beside them), then
@@ -13,7 +14,8 @@ sizes") gives per simulator and step: arrivals, mean duration, departDelay, wait
 time loss over the trips that arrived, collisions and teleports; then the N busiest movements
 (first edge -> last edge) with their mean durations, and per edge the mean time from a
 vehicle's first FCD record on it to its first record on the next edge (internal edges, ':...',
-are edges of their own; both simulators record every --fcd-period s, default 1). Everything is also written to DIR/side_by_side.csv.
+are edges of their own, listed with --internal; both simulators record every --fcd-period s,
+default 1). Everything is also written to DIR/side_by_side.csv.
 Needs only the Python standard library, sumo and platoonsim.
 """
 import argparse
@@ -130,6 +132,8 @@ def main():
     ap.add_argument("--sumo", default="sumo")
     ap.add_argument("--movements", type=int, default=6, help="how many of the busiest movements to list")
     ap.add_argument("--fcd-period", default="1", help="s between two FCD records (both simulators)")
+    ap.add_argument("--internal", action="store_true",
+                    help="list the junctions' internal edges (':...') in the per-edge table too")
     a = ap.parse_args()
     if shutil.which(a.sumo) is None:
         print(f"side_by_side.py: {a.sumo} is not installed (scripts/install_deps.sh installs Debian's sumo)")
@@ -199,7 +203,7 @@ def main():
     print("\nmean time per edge, s (FCD: first record on the edge to the first on the next)")
     edges = sorted(set().union(*(r["edges"].keys() for r in results.values())))
     for e in edges:
-        if e.startswith(":"):
+        if e.startswith(":") and not a.internal:
             continue
         cells = []
         for (sim, dt), r in results.items():
