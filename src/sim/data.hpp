@@ -70,7 +70,7 @@ struct InsertionQueue {
   std::vector<Departure> pending;  // sorted by step; [next_pending, end) not yet due
   std::size_t next_pending = 0;
   std::vector<Departure> waiting;  // due, waiting for room, in order
-  std::vector<char> lane_blocked, link_blocked;  // this step's refusals (all 0 between steps)
+  std::vector<char> blocked;  // per entry point (Departure::entry): this step's refusals (all 0 between steps)
 
   std::size_t not_yet_due() const { return pending.size() - next_pending; }
 };

@@ -254,9 +254,12 @@ bool try_insert(const SimModel& m, const StepContext& ctx, Departure& d, Vehicle
 
 void insert_departures(const SimModel& m, const StepContext& ctx, InsertionQueue& q, VehicleTable& veh,
                        LaneState& lanes, PlatoonData& platoons, std::vector<VehicleId>& stopping, Counters& counters) {
-  // the ones already waiting first, then those due now, each in order
-  while (q.next_pending < q.pending.size() && q.pending[q.next_pending].step <= ctx.step)
-    q.waiting.push_back(std::move(q.pending[q.next_pending++]));
+  // the ones already waiting first, then those due now, each in order, with their entry point
+  while (q.next_pending < q.pending.size() && q.pending[q.next_pending].step <= ctx.step) {
+    Departure& d = q.waiting.emplace_back(std::move(q.pending[q.next_pending++]));
+    d.entry = d.lane.valid() ? d.lane.value
+                             : static_cast<std::int32_t>(m.net.lanes.size()) + m.routes.route(d.route).links.front().value;
+  }
   if (q.next_pending == q.pending.size() && q.next_pending > 0) {
     q.pending.clear();
     q.next_pending = 0;
@@ -264,12 +267,8 @@ void insert_departures(const SimModel& m, const StepContext& ctx, InsertionQueue
   if (q.waiting.empty()) return;
   // entry points that refused a vehicle this step (per lane, or per first link); the flags
   // are kept between steps and cleared behind use
-  q.lane_blocked.resize(m.net.lanes.size(), 0);
-  q.link_blocked.resize(m.net.links.size(), 0);
-  auto flag = [&](const Departure& d) -> char& {
-    return d.lane.valid() ? q.lane_blocked[d.lane.index()]
-                          : q.link_blocked[m.routes.route(d.route).links.front().index()];
-  };
+  q.blocked.resize(m.net.lanes.size() + m.net.links.size(), 0);
+  auto flag = [&](const Departure& d) -> char& { return q.blocked[static_cast<std::size_t>(d.entry)]; };
   std::size_t kept = 0;
   for (std::size_t k = 0; k < q.waiting.size(); ++k) {
     Departure& d = q.waiting[k];
