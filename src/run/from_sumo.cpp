@@ -274,6 +274,7 @@ Scenario sumo_scenario(SumoScenario raw, const SumoClasses& opt, int threads) {
       return RouteId(static_cast<int>(out.routes.size() - 1));
     };
     const std::string* edges = &v->edges;
+    const Route* routed = nullptr;  // a trip's route, found already
     RouteId route;
     if (edges->empty()) {
       const LinkId* from = s.net.edge(v->from);
@@ -289,6 +290,7 @@ Scenario sumo_scenario(SumoScenario raw, const SumoClasses& opt, int threads) {
       }
       if (any_written) {
         edges = &trip_text[od];
+        routed = &trip_found[od];
       } else {
         RouteId& shared = trip_routes[{od, vt.vclass}];
         if (!shared.valid()) shared = add_route(trip_found[od], nullptr);
@@ -304,16 +306,20 @@ Scenario sumo_scenario(SumoScenario raw, const SumoClasses& opt, int threads) {
       } else {
         Route r;
         bool ok = true;
-        for_each_word(*edges, [&](std::string_view e) {
-          if (!ok) return;
-          const LinkId* l = s.net.edge(e);
-          if (!l) {
-            error(fmt::format("vehicle '{}': route edge '{}' does not exist", v->id, e));
-            ok = false;
-            return;
-          }
-          r.links.push_back(*l);
-        });
+        if (routed) {
+          r.links = routed->links;
+        } else {
+          for_each_word(*edges, [&](std::string_view e) {
+            if (!ok) return;
+            const LinkId* l = s.net.edge(e);
+            if (!l) {
+              error(fmt::format("vehicle '{}': route edge '{}' does not exist", v->id, e));
+              ok = false;
+              return;
+            }
+            r.links.push_back(*l);
+          });
+        }
         if (!ok) continue;
         route = add_route(std::move(r), edges);
         if (!route.valid()) continue;

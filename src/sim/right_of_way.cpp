@@ -43,9 +43,14 @@ bool Road::wait_point_blocks(const Connection& c, VehicleId i, double dist) cons
   if (c.wait < 0.0 || dist < -kAtPoint || c.foes.empty()) return false;
   dist = std::max(dist, 0.0);
   // past its line, a vehicle still yields at its wait point when its signal has turned yellow
-  // or red (SUMO's internal junction has no signal): only a major green lets it go unheeded
-  const bool minor = minor_now(c) || (c.stop && is_stop_state(signals.at(c.stop->signal, c.stop->link_index)));
-  if (!minor) return false;
+  // or red (SUMO's internal junction has no signal): only a major green ('G', or 'O' when the
+  // signal is off) lets it go unheeded
+  if (c.stop) {
+    const char s = signals.at(c.stop->signal, c.stop->link_index);
+    if (s == 'G' || s == 'O') return false;
+  } else if (!minor_now(c)) {
+    return false;
+  }
   return (brake_distance(i) <= dist || still_held(i, dist)) &&
          must_yield(c, i, dist, m.net.lane(c.via).length - c.wait);
 }
