@@ -543,7 +543,8 @@ PYBIND11_MODULE(_core, m) {
                next = static_cast<double>(st.next_check[k]) * e.context().dt;
              } else {
                double elapsed = 0.0;
-               const double shown = fixed_time_shown(e.config(), e.time());
+               // the phase shown now is the one of the step just done (at 0: of the first step)
+               const double shown = fixed_time_shown(e.config(), std::max(0.0, e.time() - e.context().dt));
                const std::size_t ph = p.phase_index_at(shown, &elapsed);
                next = shown - elapsed + p.phases[ph].duration;
              }

@@ -59,8 +59,9 @@ struct SimConfig {
   // goes on (SUMO's --tls.yellow.min-decel, default 3).
   double yellow_min_decel = 3.0;
   // When a fixed-time signal shows its next phase: from the first step at or after the switch
-  // time (false), or, as SUMO, from the last step at or before it, so that a step starts with
-  // the phase in force at its end (true; a switch at 8.7 s shows at 8 s with 1 s steps).
+  // time (false), or as SUMO: from the step before the last step at or before it, so that the
+  // motion SUMO records at that time is under the new phase (true; a switch at 8.7 s shows in
+  // the step from 7 to 8 s with 1 s steps; sim/phases.hpp).
   bool signals_switch_early = false;
 
   static SimConfig with_dt(double dt) {

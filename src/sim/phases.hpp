@@ -21,11 +21,13 @@ void continue_teleports(const SimModel& m, const StepContext& ctx, TeleportData&
 // control on their detectors. start_signals sets the state at step 0.
 void start_signals(const SimModel& m, const StepContext& ctx, SignalState& signals);
 // The time whose phase a fixed-time program shows in the step that starts at t: t, or, with
-// signals_switch_early (SUMO), the step's end less a microsecond (a switch at the end belongs
-// to the next step).
+// signals_switch_early (SUMO), the end of the step after it less a microsecond. SUMO applies a
+// switch in the step whose time is the last at or before it, and that step's motion is the one
+// its outputs record at that time, which is our step before it (docs/sumo.md, "Fixed-time
+// signals").
 inline double fixed_time_shown(const SimConfig& cfg, double t) {
   constexpr double kBeforeEnd = 1e-6;  // s
-  return cfg.signals_switch_early ? t + cfg.dt - kBeforeEnd : t;
+  return cfg.signals_switch_early ? t + 2.0 * cfg.dt - kBeforeEnd : t;
 }
 void update_signals(const SimModel& m, const StepContext& ctx, const LaneState& lanes, const VehicleTable& veh,
                     const DetectorLog& detectors, SignalState& signals);

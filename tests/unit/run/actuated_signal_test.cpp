@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <tuple>
 
 #include "../../cli/cli_util.hpp"
 #include "io/sumo/scenario_reader.hpp"
@@ -72,11 +73,13 @@ Outcome run(const fs::path& cfg) {
   return r;
 }
 
-// A fixed-time program switches on the steps SUMO 1.15 switches it on: the last step at or
-// before each switch time (offset 8.7 s; 10 s green, 3.5 s yellow, 1.5 + 35 s red). SUMO's
-// SaveTLSStates output for this program on the tiny network, at each step length, gives the
-// times below; platoonsim had shown each phase from the first step at or after its time
-// (green at 9 s with 1 s steps).
+// A fixed-time program switches on the steps SUMO 1.15 switches it on (offset 8.7 s; 10 s
+// green, 3.5 s yellow, 1.5 + 35 s red). SUMO's SaveTLSStates output for this program on the
+// tiny network, at each step length, gives the times below: the last step at or before each
+// switch time. SUMO's vehicles move under the phase of that time in the step that its outputs
+// record at that time, so our step that ends there shows it: the one starting dt before
+// (platoonsim had shown each phase from the first step at or after its time, green at 9 s with
+// 1 s steps, then from 8 s).
 TEST(FixedTimeSignal, SwitchesOnTheStepsSumoSwitchesOn) {
   const std::vector<std::pair<double, std::vector<double>>> sumo = {
       {1.0, {8, 18, 22, 58, 68, 72, 108, 118}},
@@ -102,7 +105,55 @@ TEST(FixedTimeSignal, SwitchesOnTheStepsSumoSwitchesOn) {
                                        << "value=\"" << dt << "\"/><end value=\"120\"/></time></configuration>\n";
     const Outcome r = run(dir / "run.sumocfg");
     ASSERT_EQ(r.signal.states, "rGyrGyrGy") << dt;
-    for (std::size_t k = 0; k < at.size(); ++k) EXPECT_NEAR(r.signal.at[k + 1], at[k], 1e-9) << dt << " switch " << k;
+    for (std::size_t k = 0; k < at.size(); ++k)
+      EXPECT_NEAR(r.signal.at[k + 1], at[k] - dt, 1e-9) << dt << " switch " << k;
+  }
+}
+
+// The same rule seen in the vehicles: a car standing at a red line that turns green at 40.3 s
+// first moves, in SUMO 1.15's FCD output on these files, at 40 s with 1 s and 0.5 s steps and at
+// 40.3 s with 0.1 s steps; the car behind it one step later (41, 40.5 and 40.4 s).
+struct StartRecorder : Observer {
+  std::vector<double> started;  // per vehicle slot: the time of its first motion after standing, -1
+  std::vector<char> stood;
+  void after_step(const Engine& e) override {
+    const auto& v = e.vehicles().v;
+    started.resize(v.size(), -1.0);
+    stood.resize(v.size(), 0);
+    for (std::size_t n = 0; n < v.size(); ++n) {
+      if (v[n] < 1e-3 && e.time() > 10.0) stood[n] = 1;  // (standing creeps by less than 1 mm/s)
+      else if (v[n] > 1e-2 && stood[n] && started[n] < 0.0) started[n] = e.time();
+    }
+  }
+};
+
+TEST(FixedTimeSignal, AQueueStartsInTheStepSumoStartsIt) {
+  for (const auto& [dt, first, second] : {std::tuple{1.0, 40.0, 41.0}, {0.5, 40.0, 40.5}, {0.1, 40.3, 40.4}}) {
+    const fs::path dir = test::scratch("start" + std::to_string(dt));
+    fs::create_directories(dir);
+    std::ofstream(dir / "red.add.xml") << R"(<additional>
+    <tlLogic id="J1" type="static" programID="s" offset="0">
+        <phase duration="40.3" state="rr"/>
+        <phase duration="30" state="GG"/>
+        <phase duration="30" state="rr"/>
+    </tlLogic>
+</additional>
+)";
+    std::ofstream(dir / "two.rou.xml") << R"(<routes>
+    <vType id="car" accel="2.6" decel="4.5" sigma="0" length="5" minGap="2.5" maxSpeed="30" speedDev="0"/>
+    <vehicle id="first" type="car" depart="0" departLane="1"><route edges="a b"/></vehicle>
+    <vehicle id="second" type="car" depart="2" departLane="1"><route edges="a b"/></vehicle>
+</routes>
+)";
+    std::ofstream(dir / "run.sumocfg") << "<configuration><input><net-file value=\"" << (kData / "tiny.net.xml").string()
+                                       << "\"/><route-files value=\"two.rou.xml\"/><additional-files "
+                                       << "value=\"red.add.xml\"/></input><time><step-length value=\"" << dt
+                                       << "\"/><end value=\"60\"/></time></configuration>\n";
+    StartRecorder rec;
+    run_scenario(sumo_scenario(read_sumo_scenario((dir / "run.sumocfg").string())), {}, {&rec});
+    ASSERT_EQ(rec.started.size(), 2u) << dt;
+    EXPECT_NEAR(rec.started[0], first, 1e-9) << dt;
+    EXPECT_NEAR(rec.started[1], second, 1e-9) << dt;
   }
 }
 
