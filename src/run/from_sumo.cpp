@@ -128,6 +128,15 @@ ClassTable make_classes(const SumoScenario& s, const std::vector<char>& used, co
         continue;
       }
       spec = *it;
+      // SUMO simulates the vType's own model: say so where that is not the class's
+      if (spec.model != t.model)
+        warnings.warn("vType class model " + t.id,
+                      {t.file, t.line, 0,
+                       fmt::format("vType '{}' is run as platoonsim class '{}' (model {}), while SUMO runs its "
+                                   "carFollowModel {}: the two simulators drive it differently",
+                                   t.id, t.platoonsim_class, spec.model, t.sumo_model),
+                       "to compare with SUMO, give the class file export-sumo was given (--classes), or a class of "
+                       "model idm or krauss (docs/sumo.md)"});
     } else if (!t.platoonsim_model.empty() || !t.model.empty()) {
       // a model of ours: SUMO's Krauss or IDM as read, or platoonsim.model with the vType's values
       spec.model = t.platoonsim_model.empty() ? t.model : t.platoonsim_model;

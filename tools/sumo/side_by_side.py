@@ -165,6 +165,11 @@ def main():
                      + (["--classes", a.classes] if a.classes else []),
                      d / "platoonsim.log")
         summary = json.loads((ps_out / "summary.json").read_text())
+        # what platoonsim does not simulate as written (a vType run as one of its classes is
+        # a different car-following model than SUMO's): once, before the table
+        warned = (ps_out / "warnings.txt").read_text().strip() if (ps_out / "warnings.txt").is_file() else ""
+        if warned and dt == steps[0]:
+            print(f"platoonsim warnings (also in {ps_out / 'warnings.txt'}):\n{warned}\n", file=sys.stderr)
         results[("platoonsim", dt)] = {"wall": wall_p, "trips": tripinfos(ps_out / "tripinfo.xml"),
                                        "collisions": summary.get("collisions", 0),
                                        "teleports": summary.get("teleports", 0),

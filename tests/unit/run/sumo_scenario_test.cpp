@@ -183,6 +183,11 @@ TEST(SumoScenario, VTypesNamePlatoonsimClassesAndModels) {
   EXPECT_DOUBLE_EQ(car.length, 5.0);
   EXPECT_NE(s.warnings.format().find("car-following model 'W99' is not supported"), std::string::npos)
       << s.warnings.format();
+  // SUMO runs that vType as Krauss: a comparison of the two would compare two models
+  EXPECT_NE(s.warnings.format().find("tiny.rou.xml:3: warning: vType 'car' is run as platoonsim class 'cacc' (model "
+                                     "cacc), while SUMO runs its carFollowModel Krauss"),
+            std::string::npos)
+      << s.warnings.format();
   RunOptions opt;
   opt.platoons = 1;
   const RunResult r = run_scenario(s, opt);
@@ -192,6 +197,7 @@ TEST(SumoScenario, VTypesNamePlatoonsimClassesAndModels) {
   const Scenario m = sumo_scenario(read_sumo_scenario(model.string()));
   const VehicleClass& iidm = m.classes[m.classes.find("car")];
   EXPECT_EQ(iidm.model_name, "iidm-paper");
+  EXPECT_EQ(m.warnings.format().find("is run as platoonsim class"), std::string::npos) << m.warnings.format();
   EXPECT_DOUBLE_EQ(iidm.params.at("a_max"), 2.6);   // the vType's accel
   EXPECT_DOUBLE_EQ(iidm.params.at("v_max"), 30.0);  // its maxSpeed
 }
