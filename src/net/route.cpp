@@ -46,7 +46,7 @@ RoutePlan RoutePlanner::plan(const Route& route) const {
   auto allowed = [&](LaneId l) { return (lane(l).allow & route.vclass) != 0; };
   const Link& last = net.link(route.links[n - 1]);
   for (std::size_t k = 0; k < last.lanes.size(); ++k)
-    at(n - 1)[k] = {ConnectionId(), allowed(last.lanes[k]) ? lane(last.lanes[k]).length : kClosed};
+    at(n - 1)[k] = {ConnectionId(), 0, allowed(last.lanes[k]) ? lane(last.lanes[k]).length : kClosed};
   std::vector<int> changes;  // per lane of the next link: the lane changes it needs (reused)
   std::vector<LanePlan> fit;  // per lane of this link: its best connection onto a lane that fits (reused)
   for (std::size_t p = n - 1; p-- > 0;) {
@@ -76,17 +76,18 @@ RoutePlan RoutePlanner::plan(const Route& route) const {
     for (std::size_t k = 0; k < link.lanes.size(); ++k) {
       const LaneId l = link.lanes[k];
       const LaneRow& from = lane(l);
-      LanePlan best{ConnectionId(), allowed(l) ? from.length : kClosed}, best_fit = best;
+      LanePlan best{ConnectionId(), 0, allowed(l) ? from.length : kClosed}, best_fit = best;
       for (std::uint32_t o = from.out_first; o < from.out_end; ++o) {
         const OutRow& c = out_[o];
         const LaneRow& t = lane(c.to);
         if (!allowed(l) || (t.allow & route.vclass) == 0 || t.link != route.links[p + 1]) continue;
         const double run = from.length + c.via_length + next[static_cast<std::size_t>(t.index)].run;
         const ConnectionId cid = c.id;
-        if (!best.conn.valid() || run > best.run) best = {cid, run};
+        const std::int32_t cross = next[static_cast<std::size_t>(t.index)].cross;
+        if (!best.conn.valid() || run > best.run) best = {cid, cross, run};
         if (t.length >= kPerChange * changes[static_cast<std::size_t>(t.index)] &&
             (!best_fit.conn.valid() || run > best_fit.run))
-          best_fit = {cid, run};
+          best_fit = {cid, cross, run};
       }
       any = any || best.conn.valid();
       any_fit = any_fit || best_fit.conn.valid();
@@ -97,6 +98,16 @@ RoutePlan RoutePlanner::plan(const Route& route) const {
       throw InputError(fmt::format("route '{}': link '{}' has no connection to the next link '{}'", route.id,
                                    link.id, next_link.id));
     if (any_fit) std::copy(fit.begin(), fit.end(), all);
+    // a lane whose run ends here: the lanes to cross to the nearest one that goes on farther
+    const int lanes = static_cast<int>(link.lanes.size());
+    for (int k = 0; k < lanes; ++k) {
+      if (all[k].conn.valid()) continue;
+      int d = 1;
+      for (; d < lanes; ++d)
+        if ((k + d < lanes && all[k + d].run > all[k].run + 1e-9) || (k - d >= 0 && all[k - d].run > all[k].run + 1e-9))
+          break;
+      all[k].cross = d < lanes ? d : 0;
+    }
   }
   plan.length = std::max(0.0, plan.best_run(0));
   return plan;

@@ -22,9 +22,11 @@ struct Route {
 };
 
 struct LanePlan {
-  ConnectionId conn;  // invalid: the lane does not continue on the route (last link, or a lane change is due)
-  double run = 0.0;   // m from the lane start to where this lane (and its continuation) leaves the route
+  ConnectionId conn;       // invalid: the lane does not continue on the route (last link, or a lane change is due)
+  std::int32_t cross = 0;  // lanes to cross where the run ends, to the nearest lane that goes on farther (0: the route ends there)
+  double run = 0.0;        // m from the lane start to where this lane (and its continuation) leaves the route
 };
+static_assert(sizeof(LanePlan) == 16, "a lane plan is two words");
 
 // One flat table per route: the lanes of every route position, position after position, so that
 // the per-step look-ups (next_connection, lane changes) read one array, not a vector per link.

@@ -207,6 +207,8 @@ Scenario sumo_scenario(SumoScenario raw, const SumoClasses& opt, int threads) {
   cfg.lane_change.mandatory_distance = 400;
   cfg.lane_change.interval = 1.0;
   cfg.lane_change.discretionary_interval = 2.0;
+  cfg.lane_change.distance_per_lane = true;
+  cfg.lane_change.fall_behind_blocker = true;
   // one mix per vType: its own class, nobody equipped unless the run asks (and for cars only)
   for (std::size_t k = 0; k < s.demand.types.size(); ++k) {
     ClassMix m;

@@ -19,10 +19,16 @@ struct LaneChangeConfig {
   double discretionary_interval = 0.0;  // s, and a discretionary one this often (0: at every consideration)
   double cooldown = 3.0;                // s, no discretionary change this soon after the last one
   double mandatory_distance = 250.0;    // m, a lane that leaves the route within this is left
+  bool distance_per_lane = false;       // and within that times the lanes to cross at its end (SUMO)
   double b_safe_mandatory = 8.0;        // m/s^2, MOBIL's b_safe for mandatory changes (drivers accept
                                         // shorter gaps when they must leave the lane)
   double force_after = 10.0;            // s standing at the lane end, after which any gap the new
                                         // follower can stop behind is taken
+  // A moving vehicle whose mandatory change a moving vehicle beside it on the target lane
+  // blocks slows down to fall in behind that one, spread over half the time its own lane still
+  // lasts at its speed, at most at its comfortable deceleration (SUMO's LC2013 adapts its speed
+  // so; false: it waits for a gap to pass by). sim/lane_change.cpp
+  bool fall_behind_blocker = false;
 };
 
 // Platoon management (sim/platoons.hpp, docs/platoons.md).

@@ -24,15 +24,24 @@ struct Approach {
   double rest = 0.0;  // m
 };
 
+// A vehicle falling behind the one that blocks its mandatory change (sim/lane_change.cpp):
+// that much less acceleration until its next consideration.
+struct SlowDown {
+  VehicleId vehicle;
+  double by = 0.0;  // m/s^2
+  Step until = 0;   // holds while step < this
+};
+
 // Per lane: the vehicles on it, front first (x descending), a request to make room for a
 // vehicle stuck at the end of a neighbour lane (sim/lane_change.cpp), and, for a merging
-// junction lane, the vehicle approaching it.
+// junction lane, the vehicle approaching it. Besides, the vehicles slowing down for a change.
 struct LaneState {
   std::vector<std::vector<VehicleId>> order;
   std::vector<double> yield_pos;  // m, where vehicles stop to let a merger in
   std::vector<Step> yield_until;  // the request holds while step < this
   std::vector<Approach> approach;  // per lane (merging junction lanes only)
   std::vector<LaneId> approached;  // the lanes with an approach entry
+  std::vector<SlowDown> slow_downs;
 
   const std::vector<VehicleId>& of(LaneId l) const { return order[l.index()]; }
 };

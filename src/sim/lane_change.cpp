@@ -2,19 +2,25 @@
 // link considers a change every lc_every steps, staggered by its id (its first check is id
 // mod lc_every steps after it enters) so that a share of them does so at each step.
 //   mandatory     its lane leaves the route within min(best, mandatory_distance) of where it
-//                 is, where `best` is the farthest any lane of the link continues on the route
-//                 (net/route.hpp): it moves one lane towards such a lane as soon as that is safe
+//                 is (with distance_per_lane: within that times the lanes it would still have
+//                 to cross there), where `best` is the farthest any lane of the link continues
+//                 on the route (net/route.hpp): it moves one lane towards a lane that is kept as
+//                 soon as that is safe
 //                 (MOBIL's safety rule with the larger b_safe_mandatory; no incentive needed);
 //   discretionary otherwise, to a neighbour lane that also continues far enough, when MOBIL's
 //                 safety and incentive rules hold (model/lane_change/mobil.hpp), and not within
 //                 `cooldown` of its last change. A platoon member that changes lanes splits
 //                 its platoon (sim/platoons.hpp).
+// A mandatory change that a moving vehicle beside it on the target lane blocks (its would-be
+// leader or follower overlaps it, or leaves it no safe gap) may slow the changer down to fall
+// in behind that vehicle (LaneChangeConfig::fall_behind_blocker; 5c in sim/phases.hpp).
 // Changes are instantaneous and applied one at a time in lane order, so each decision sees
 // the ones before it and no two vehicles take the same gap. A change needs room: the gaps to
 // the new leader and to the new follower must be positive, and the follower may also be the
 // first vehicle of a lane that feeds the target lane.
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <limits>
 
 #include "core/diag.hpp"
@@ -31,8 +37,8 @@ constexpr int kMaxLanes = 20;  // per link: 16 lanes and 4 pocket lanes (net/bui
 struct LaneNeed {
   std::array<double, kMaxLanes> rem;  // per lane of the link: m it continues on the route from here
   int lanes = 0;
-  double enough = 0.0;        // m a lane must continue to be kept
-  int mandatory_target = -1;  // lane index to move to now, -1: no mandatory change
+  std::array<bool, kMaxLanes> ok;  // per lane: it continues far enough to be kept
+  int mandatory_target = -1;        // lane index to move to now, -1: no mandatory change
 };
 
 // The lane changes of one step: the road, and what a change writes.
@@ -48,7 +54,10 @@ class LaneChanger {
 
  private:
   LaneNeed lane_need(VehicleId i) const;
-  bool try_change(VehicleId i, std::size_t k, int target, bool mandatory);
+  // `left`: m the vehicle's lane still continues on its route (for a mandatory change)
+  bool try_change(VehicleId i, std::size_t k, int target, bool mandatory, double left);
+  // i, whose mandatory change j (on the target lane, i at x_t there) blocks, falls behind j
+  void fall_behind(VehicleId i, VehicleId j, double x_t, double left);
   bool try_swap(VehicleId i, VehicleId j);
   // Courtesy: a vehicle that has waited `force_after` at the end of its lane asks the target
   // lane to make room; vehicles there behind its tail that can stop comfortably stop behind
@@ -107,14 +116,28 @@ LaneNeed LaneChanger::lane_need(VehicleId i) const {
   if (const VehicleStop* st = stop_on_link(i); st && st->lane < lanes)
     for (int q = 0; q < lanes; ++q)
       if (q != st->lane) need.rem[static_cast<std::size_t>(q)] = std::min(need.rem[static_cast<std::size_t>(q)], st->pos - veh_.x[n]);
-  const double best = *std::max_element(need.rem.begin(), need.rem.begin() + lanes);
-  need.enough = std::min(best, m_.cfg.lane_change.mandatory_distance);
-  if (need.rem[static_cast<std::size_t>(lane.index)] >= need.enough) return need;
-  // mandatory: one lane towards the nearest lane that continues far enough
+  // A lane is kept if it continues min(best, mandatory_distance) on the route; with
+  // distance_per_lane (SUMO's LC2013), if it continues that much per lane it leaves to cross
+  // where it ends (route plan's `cross`), or as much per lane as the best lane of the link.
+  double score[kMaxLanes];
+  double best_score = -std::numeric_limits<double>::infinity();
+  for (int q = 0; q < lanes; ++q) {
+    const std::size_t u = static_cast<std::size_t>(q);
+    const int cross = veh_.route[n].valid() && m_.cfg.lane_change.distance_per_lane
+                          ? m_.routes.plan(veh_.route[n]).at(static_cast<std::size_t>(veh_.route_pos[n]))[u].cross
+                          : 1;
+    score[u] = need.rem[u] / std::max(cross, 1);
+    best_score = std::max(best_score, score[u]);
+  }
+  for (int q = 0; q < lanes; ++q)
+    need.ok[static_cast<std::size_t>(q)] =
+        score[static_cast<std::size_t>(q)] >= std::min(best_score, m_.cfg.lane_change.mandatory_distance);
+  if (need.ok[static_cast<std::size_t>(lane.index)]) return need;
+  // mandatory: one lane towards the nearest lane that is kept
   for (int d = 1; d < lanes && need.mandatory_target < 0; ++d) {
-    if (lane.index + d < lanes && need.rem[static_cast<std::size_t>(lane.index + d)] >= need.enough)
+    if (lane.index + d < lanes && need.ok[static_cast<std::size_t>(lane.index + d)])
       need.mandatory_target = lane.index + 1;
-    else if (lane.index - d >= 0 && need.rem[static_cast<std::size_t>(lane.index - d)] >= need.enough)
+    else if (lane.index - d >= 0 && need.ok[static_cast<std::size_t>(lane.index - d)])
       need.mandatory_target = lane.index - 1;
   }
   return need;
@@ -135,7 +158,10 @@ void LaneChanger::consider(VehicleId i, std::size_t k_hint) {
     const RoutePlan& plan = m_.routes.plan(veh_.route[n]);
     const std::size_t p = static_cast<std::size_t>(veh_.route_pos[n]);
     const double own = plan.at(p)[static_cast<std::size_t>(lane.index)].run;
-    if (own - veh_.x[n] >= m_.cfg.lane_change.mandatory_distance || own >= plan.best_run(p)) return;
+    std::int32_t cross = 1;
+    if (m_.cfg.lane_change.distance_per_lane)
+      for (const LanePlan& q : plan.at(p)) cross = std::max(cross, q.cross);
+    if (own - veh_.x[n] >= m_.cfg.lane_change.mandatory_distance * cross || own >= plan.best_run(p)) return;
   }
   const auto& order = lanes_.order[veh_.lane[n].index()];
   std::size_t k = k_hint;
@@ -151,12 +177,13 @@ void LaneChanger::consider(VehicleId i, std::size_t k_hint) {
     const int target = lane.index + (want > lane.index ? 1 : -1);
     const LaneId to = m_.net.link(lane.link).lanes[static_cast<std::size_t>(std::max(target, 0))];
     const bool allowed = !veh_.route[n].valid() || (m_.net.lane(to).allow & m_.routes.route(veh_.route[n]).vclass);
-    if (want != lane.index && allowed) try_change(i, k, target, true);
+    if (want != lane.index && allowed) try_change(i, k, target, true, std::numeric_limits<double>::infinity());
     return;
   }
   const LaneNeed need = lane_need(i);
-  if (need.rem[static_cast<std::size_t>(lane.index)] < need.enough) {
-    if (need.mandatory_target >= 0) try_change(i, k, need.mandatory_target, true);
+  if (!need.ok[static_cast<std::size_t>(lane.index)]) {
+    if (need.mandatory_target >= 0)
+      try_change(i, k, need.mandatory_target, true, need.rem[static_cast<std::size_t>(lane.index)]);
     return;
   }
   const Step last = veh_.last_lane_change[n];
@@ -164,8 +191,8 @@ void LaneChanger::consider(VehicleId i, std::size_t k_hint) {
   if (!discretionary) return;
   const int lanes = need.lanes;
   for (int target : {lane.index + 1, lane.index - 1})
-    if (target >= 0 && target < lanes && need.rem[static_cast<std::size_t>(target)] >= need.enough &&
-        try_change(i, k, target, false))
+    if (target >= 0 && target < lanes && need.ok[static_cast<std::size_t>(target)] &&
+        try_change(i, k, target, false, 0.0))
       return;
 }
 
@@ -218,7 +245,25 @@ bool LaneChanger::try_swap(VehicleId i, VehicleId j) {
   return true;
 }
 
-bool LaneChanger::try_change(VehicleId i, std::size_t k, int target, bool mandatory) {
+void LaneChanger::fall_behind(VehicleId i, VehicleId j, double x_t, double left) {
+  if (!m_.cfg.lane_change.fall_behind_blocker || !j.valid() || !std::isfinite(left)) return;
+  const std::size_t n = i.index(), o = j.index();
+  constexpr double kMoving = 1.0;  // m/s: a standing blocker is waited for, not followed
+  const double v = veh_.v[n], v_j = veh_.v[o];
+  if (v < kMoving || v_j < kMoving) return;
+  const bool behind = veh_.x[o] < x_t;  // the would-be follower
+  // a faster vehicle ahead, or a slower one behind, opens the gap by itself
+  if ((!behind && v_j > v + kMoving) || (behind && v_j < v - kMoving)) return;
+  const ClassProfile& p = m_.profile[veh_.cls[n].index()];
+  // i's front g_min behind j's tail, reached in half the time i's lane still lasts
+  const double d = x_t + p.g_min - (veh_.x[o] - veh_.length[o]);
+  if (!(d > 0.0)) return;
+  const double half = 0.5 * std::max(left, 0.0) / v;
+  const double slow = half > ctx_.dt ? 2.0 * d / (half * half) : p.b;
+  lanes_.slow_downs.push_back({i, std::min(slow, p.b), ctx_.step + m_.lc_every});
+}
+
+bool LaneChanger::try_change(VehicleId i, std::size_t k, int target, bool mandatory, double left) {
   const std::size_t n = i.index();
   const LaneId cur = veh_.lane[n];
   const Lane& lane = m_.net.lane(cur);
@@ -238,7 +283,9 @@ bool LaneChanger::try_change(VehicleId i, std::size_t k, int target, bool mandat
       mandatory && static_cast<double>(veh_.standing[n]) * ctx_.dt >= m_.cfg.lane_change.force_after;
   if (!(lead_after.gap > 0.0)) {
     if (forced) request_room(to, x_t - len);
-    return mandatory && lead_after.leader.valid() && try_swap(i, lead_after.leader);
+    if (mandatory && lead_after.leader.valid() && try_swap(i, lead_after.leader)) return true;
+    if (mandatory) fall_behind(i, lead_after.leader, x_t, left);
+    return false;
   }
   VehicleId follower;
   Road::Ahead follower_now;
@@ -265,7 +312,9 @@ bool LaneChanger::try_change(VehicleId i, std::size_t k, int target, bool mandat
   }
   if (follower.valid() && !(follower_gap > 0.0)) {
     if (forced) request_room(to, x_t - len);
-    return mandatory && ahead < order_t.size() && try_swap(i, follower);
+    if (mandatory && ahead < order_t.size() && try_swap(i, follower)) return true;
+    if (mandatory && ahead < order_t.size()) fall_behind(i, follower, x_t, left);
+    return false;
   }
   // Kinematic safety, whatever the models expect of each other (a CAH follower trusts its
   // leader to keep going): the changer can stop behind its new leader at its comfortable
@@ -281,11 +330,15 @@ bool LaneChanger::try_change(VehicleId i, std::size_t k, int target, bool mandat
   };
   const ClassProfile& mine = m_.profile[veh_.cls[n].index()];
   const double v_lead = lead_after.leader.valid() ? veh_.v[lead_after.leader.index()] : 0.0;
-  if (lead_after.gap != Road::kNoGap && !can_stop_behind(i, v_lead, lead_after.gap, mine.b)) return false;
+  if (lead_after.gap != Road::kNoGap && !can_stop_behind(i, v_lead, lead_after.gap, mine.b)) {
+    if (mandatory) fall_behind(i, lead_after.leader, x_t, left);
+    return false;
+  }
   const ClassProfile& theirs = follower.valid() ? m_.profile[veh_.cls[follower.index()].index()] : mine;
   if (follower.valid() && !can_stop_behind(follower, veh_.v[n], follower_gap,
                                            theirs.update == Update::kSpeed ? theirs.b : theirs.b_max)) {
     if (forced) request_room(to, x_t - len);
+    if (mandatory && ahead < order_t.size()) fall_behind(i, follower, x_t, left);
     return false;
   }
 
@@ -302,6 +355,7 @@ bool LaneChanger::try_change(VehicleId i, std::size_t k, int target, bool mandat
   if (follower.valid() && veh_.v[n] > 0.0 &&
       acc.self_after < -(theirs.update == Update::kSpeed ? theirs.b : mine.b_max)) {
     if (forced) request_room(to, x_t - len);
+    if (mandatory) fall_behind(i, lead_after.leader, x_t, left);
     return false;
   }
   if (follower.valid()) acc.new_follower_now = accel_behind(follower, follower_now, follower_limit);
@@ -335,6 +389,7 @@ bool LaneChanger::try_change(VehicleId i, std::size_t k, int target, bool mandat
   }
   if (!(forced && follower_can_stop) && !mobil_safe(p, acc)) {
     if (forced) request_room(to, x_t - len);
+    if (mandatory && ahead < order_t.size()) fall_behind(i, follower, x_t, left);
     return false;
   }
   if (!mandatory && !(mobil_advantage(p, acc) > 0.0)) return false;
@@ -371,8 +426,19 @@ void change_lanes(const SimModel& m, const StepContext& ctx, const SignalState& 
       candidates.emplace_back(order[k], k);
     }
   }
+  // a slow-down lasts until the vehicle's next consideration, which decides anew
+  std::erase_if(lanes.slow_downs, [&](const SlowDown& s) { return s.until <= ctx.step; });
   LaneChanger changer(m, ctx, signals, platoons, veh, lanes, counters);
   for (const auto& [i, k] : candidates) changer.consider(i, k);
+}
+
+void slow_down_for_lane_changes(const SimModel& m, const StepContext& ctx, const LaneState& lanes, VehicleTable& veh) {
+  for (const SlowDown& s : lanes.slow_downs) {
+    const std::size_t n = s.vehicle.index();
+    if (!veh.active[n] || s.until <= ctx.step) continue;
+    const double b = m.profile[veh.cls[n].index()].b;
+    veh.a[n] = std::min(veh.a[n], std::max(veh.a[n] - s.by, -b));
+  }
 }
 
 }  // namespace psim

@@ -56,6 +56,9 @@ void accelerate(const SimModel& m, const StepContext& ctx, Scratch& scratch, Veh
 // drives it there (within its limits and the safe bound) instead of its model's.
 void apply_speed_commands(const SimModel& m, const StepContext& ctx, VehicleTable& veh,
                           std::vector<VehicleId>& commanded);
+// 5c. (lane_change.cpp) a vehicle that falls behind the one blocking its mandatory change gets
+// that much less acceleration, no lower than its comfortable deceleration (or its model's).
+void slow_down_for_lane_changes(const SimModel& m, const StepContext& ctx, const LaneState& lanes, VehicleTable& veh);
 // 6. integrate (integrate.cpp): every vehicle moves by the one integrator; its odometer, its
 // trip statistics (time loss, waiting, stops) and the gridlock watch (or teleports due), on
 // the workers.

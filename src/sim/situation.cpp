@@ -1,5 +1,7 @@
 #include "sim/situation.hpp"
 
+#include <algorithm>
+
 namespace psim {
 
 // The value recorded info_steps steps ago, in slot (step - D) mod (D + 1) = (step + 1) mod (D + 1).
@@ -14,7 +16,12 @@ void leader_info(const SimModel& m, const StepContext& ctx, const VehicleTable& 
 
 double accel_behind(const Road& road, const PlatoonData& platoons, VehicleId i, const Road::Ahead& a, double v_limit) {
   ClassId owner;
-  const Situation s = situation_for(road.m, road.ctx, road.veh, platoons, i, a, v_limit, &owner);
+  Situation s = situation_for(road.m, road.ctx, road.veh, platoons, i, a, v_limit, &owner);
+  // A speed model (Krauss) gives the speed change of one step as an acceleration: a speed it
+  // must shed within its reaction time tau would read as ten times the braking at 0.1 s steps
+  // as at 1 s. Over max(dt, tau) it reads the same at every step length.
+  const ClassProfile& p = road.m.profile[owner.index()];
+  if (p.update == Update::kSpeed) s.dt = std::max(s.dt, p.tau);
   return accel(road.m.classes[owner].model, s);
 }
 

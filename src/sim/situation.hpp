@@ -50,7 +50,8 @@ inline Situation situation_for(const SimModel& m, const StepContext& ctx, const 
   return s;
 }
 
-// The acceleration i's model gives behind `a`, without the random draw.
+// The acceleration i's model gives behind `a`, without the random draw (a speed model's over
+// max(dt, tau), sim/situation.cpp): what lane changes weigh.
 double accel_behind(const Road& road, const PlatoonData& platoons, VehicleId i, const Road::Ahead& a, double v_limit);
 
 }  // namespace psim

@@ -13,6 +13,7 @@
 //                   before every vehicle has its acceleration); each model's kernel runs over
 //                   its vehicles in one vectorized loop (accel_batch.cpp)
 //   5b commands    a vehicle under a speed command (set between steps) is driven to it
+//   5c lane change  a vehicle falling behind the one that blocks its mandatory change slows
 //   6. integrate    all vehicles move at once (the one integrator); in the same pass their
 //                   trip statistics and the gridlock watch (or teleports due)
 //   7. detect       detector crossings on the vehicles' lanes
@@ -41,6 +42,7 @@ void Engine::step() {
   find_leaders(m, ctx, d.lanes, d.signals, d.veh, d.platoons, d.counters, d.scratch, *workers_);
   accelerate(m, ctx, d.scratch, d.veh);
   if (!d.commanded.empty()) apply_speed_commands(m, ctx, d.veh, d.commanded);
+  if (!d.lanes.slow_downs.empty()) slow_down_for_lane_changes(m, ctx, d.lanes, d.veh);
   integrate(m, ctx, d.lanes, d.veh, d.counters, d.teleports, d.scratch, *workers_);
   detect(m, ctx, d.lanes, d.veh, d.detectors);
   cross_lane_ends(m, ctx, d.veh, d.lanes, d.platoons, d.detectors, d.arrivals, d.counters, d.scratch);
