@@ -17,6 +17,16 @@ add_test(NAME SumoRoundTrip.Arterial
                  --platoonsim $<TARGET_FILE:platoonsim>)
 set_tests_properties(SumoRoundTrip.Arterial PROPERTIES LABELS slow SKIP_RETURN_CODE 77)
 
+# The green wave (docs/sumo.md, "Side by side at several step sizes"): the arterial exported
+# with the ordinary class as IDM, SUMO and platoonsim at 1, 0.5 and 0.1 s steps; the through
+# route and the all-trip mean within 10 % of SUMO's at each, the through route within 5 % of
+# itself over the step sizes, no collision. About three minutes: "slow".
+add_test(NAME SumoArterial.GreenWave
+         COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/sumo/green_wave.py --out ${CMAKE_BINARY_DIR}/green_wave
+                 --platoonsim $<TARGET_FILE:platoonsim> --tolerance 0.10 --spread 0.05)
+set_tests_properties(SumoArterial.GreenWave PROPERTIES LABELS slow SKIP_RETURN_CODE 77
+                     ENVIRONMENT SUMO_HOME=/usr/share/sumo)
+
 # Generated networks (docs/sumo.md, "Generated networks"): netgenerate grid, spider and random
 # networks with randomTrips demand, SUMO and platoonsim at 1, 0.5 and 0.1 s steps; mean
 # durations within 5 % of SUMO's and no collision. About a minute: "slow".
