@@ -22,6 +22,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <span>
 
 #include "core/diag.hpp"
 #include "sim/phases.hpp"
@@ -121,11 +122,12 @@ LaneNeed LaneChanger::lane_need(VehicleId i) const {
   // where it ends (route plan's `cross`), or as much per lane as the best lane of the link.
   double score[kMaxLanes];
   double best_score = -std::numeric_limits<double>::infinity();
+  const bool per_lane = veh_.route[n].valid() && m_.cfg.lane_change.distance_per_lane;
+  const std::span<const LanePlan> plan_here =
+      per_lane ? m_.routes.plan(veh_.route[n]).at(static_cast<std::size_t>(veh_.route_pos[n])) : std::span<const LanePlan>();
   for (int q = 0; q < lanes; ++q) {
     const std::size_t u = static_cast<std::size_t>(q);
-    const int cross = veh_.route[n].valid() && m_.cfg.lane_change.distance_per_lane
-                          ? m_.routes.plan(veh_.route[n]).at(static_cast<std::size_t>(veh_.route_pos[n]))[u].cross
-                          : 1;
+    const int cross = per_lane ? plan_here[u].cross : 1;
     score[u] = need.rem[u] / std::max(cross, 1);
     best_score = std::max(best_score, score[u]);
   }
