@@ -82,6 +82,11 @@ SumoConfig read_sumo_config(const std::string& path, WarningLog& warnings) {
                               "Euler update (x += v(t+dt) dt), the other models by the ballistic one"));
       else if (std::find(not_simulated.begin(), not_simulated.end(), key) != not_simulated.end())
         warnings.warn("option " + key, f.at(o, fmt::format("option '{}' is not simulated", key)));
+      else if (std::string(section.name()) == "output")
+        warnings.warn("option " + key,
+                      f.at(o, fmt::format("option '{}' ('{}') is not written there: platoonsim writes its outputs into "
+                                          "the --out folder (tripinfo.xml, and with --fcd fcd.xml; docs/outputs.md)",
+                                          key, value)));
     }
   }
   if (c.net.empty()) sink.error(f.at(f.root(), "the configuration names no net-file"));

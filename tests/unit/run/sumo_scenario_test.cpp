@@ -289,6 +289,17 @@ TEST(SumoScenario, BallisticStepMethodIsAWarning) {
       << s.warnings.format();
 }
 
+// A configuration's output files are not written where it asks (platoonsim writes into --out):
+// a warning naming the option, not silence.
+TEST(SumoScenario, OutputOptionsAreAWarning) {
+  const auto cfg = edited_copy("outputs", "tiny.sumocfg", "<time>",
+                               "<output><fcd-output value=\"fcd.xml\"/></output><time>");
+  const SumoScenario s = read_sumo_scenario(cfg.string());
+  EXPECT_NE(s.warnings.format().find("tiny.sumocfg:7: warning: option 'fcd-output' ('fcd.xml') is not written there"),
+            std::string::npos)
+      << s.warnings.format();
+}
+
 TEST(SumoScenario, ABusChangesToItsStopsLane) {
   // the bus enters on its bus lane a_0 and stops at 150 m of a_1 (where the cars drive): it
   // changes and stands there in a_1
