@@ -57,8 +57,23 @@ class LaneChanger {
   LaneNeed lane_need(VehicleId i) const;
   // `left`: m the vehicle's lane still continues on its route (for a mandatory change)
   bool try_change(VehicleId i, std::size_t k, int target, bool mandatory, double left);
-  // i, whose mandatory change j (on the target lane, i at x_t there) blocks, falls behind j
-  void fall_behind(VehicleId i, VehicleId j, double x_t, double left);
+  // i, whose mandatory change j blocks, falls behind j: by `short_by` m (what the gap behind j
+  // lacks), spread over half the time i's lane still lasts (`left` m at its speed)
+  void fall_behind(VehicleId i, VehicleId j, double short_by, double left);
+  // what the gap lacks for i to be g_min behind its would-be leader j (gap: from i's front at its
+  // place on the target lane to j's tail) with room to brake to j's speed at b
+  double short_behind_leader(VehicleId i, VehicleId j, double gap) const {
+    const ClassProfile& p = m_.profile[veh_.cls[i.index()].index()];
+    const double v = veh_.v[i.index()], v_j = veh_.v[j.index()];
+    if (v_j > v + 1.0) return 0.0;  // it pulls away: the gap opens by itself
+    return p.g_min + std::max(0.0, (v * v - v_j * v_j) / (2.0 * p.b)) - gap;
+  }
+  // what i must fall back to be g_min behind its would-be follower j on the target lane (i's
+  // front at x_t there); only asked of a follower that i does not outrun
+  double short_behind_follower(VehicleId i, VehicleId j, double x_t) const {
+    const ClassProfile& p = m_.profile[veh_.cls[i.index()].index()];
+    return x_t + p.g_min - (veh_.x[j.index()] - veh_.length[j.index()]);
+  }
   bool try_swap(VehicleId i, VehicleId j);
   // Courtesy: a vehicle that has waited `force_after` at the end of its lane asks the target
   // lane to make room; vehicles there behind its tail that can stop comfortably stop behind
@@ -247,21 +262,15 @@ bool LaneChanger::try_swap(VehicleId i, VehicleId j) {
   return true;
 }
 
-void LaneChanger::fall_behind(VehicleId i, VehicleId j, double x_t, double left) {
-  if (!m_.cfg.lane_change.fall_behind_blocker || !j.valid() || !std::isfinite(left)) return;
+void LaneChanger::fall_behind(VehicleId i, VehicleId j, double short_by, double left) {
+  if (!m_.cfg.lane_change.fall_behind_blocker || !j.valid() || !std::isfinite(left) || !(short_by > 0.0)) return;
   const std::size_t n = i.index(), o = j.index();
   constexpr double kMoving = 1.0;  // m/s: a standing blocker is waited for, not followed
   const double v = veh_.v[n], v_j = veh_.v[o];
   if (v < kMoving || v_j < kMoving) return;
-  const bool behind = veh_.x[o] < x_t;  // the would-be follower
-  // a faster vehicle ahead, or a slower one behind, opens the gap by itself
-  if ((!behind && v_j > v + kMoving) || (behind && v_j < v - kMoving)) return;
   const ClassProfile& p = m_.profile[veh_.cls[n].index()];
-  // i's front g_min behind j's tail, reached in half the time i's lane still lasts
-  const double d = x_t + p.g_min - (veh_.x[o] - veh_.length[o]);
-  if (!(d > 0.0)) return;
   const double half = 0.5 * std::max(left, 0.0) / v;
-  const double slow = half > ctx_.dt ? 2.0 * d / (half * half) : p.b;
+  const double slow = half > ctx_.dt ? 2.0 * short_by / (half * half) : p.b;
   lanes_.slow_downs.push_back({i, std::min(slow, p.b), ctx_.step + m_.lc_every});
 }
 
@@ -286,7 +295,8 @@ bool LaneChanger::try_change(VehicleId i, std::size_t k, int target, bool mandat
   if (!(lead_after.gap > 0.0)) {
     if (forced) request_room(to, x_t - len);
     if (mandatory && lead_after.leader.valid() && try_swap(i, lead_after.leader)) return true;
-    if (mandatory) fall_behind(i, lead_after.leader, x_t, left);
+    if (mandatory && lead_after.leader.valid())
+      fall_behind(i, lead_after.leader, short_behind_leader(i, lead_after.leader, lead_after.gap), left);
     return false;
   }
   VehicleId follower;
@@ -315,7 +325,8 @@ bool LaneChanger::try_change(VehicleId i, std::size_t k, int target, bool mandat
   if (follower.valid() && !(follower_gap > 0.0)) {
     if (forced) request_room(to, x_t - len);
     if (mandatory && ahead < order_t.size() && try_swap(i, follower)) return true;
-    if (mandatory && ahead < order_t.size()) fall_behind(i, follower, x_t, left);
+    if (mandatory && ahead < order_t.size() && veh_.v[follower.index()] >= veh_.v[n] - 1.0)
+      fall_behind(i, follower, short_behind_follower(i, follower, x_t), left);
     return false;
   }
   // Kinematic safety, whatever the models expect of each other (a CAH follower trusts its
@@ -333,14 +344,16 @@ bool LaneChanger::try_change(VehicleId i, std::size_t k, int target, bool mandat
   const ClassProfile& mine = m_.profile[veh_.cls[n].index()];
   const double v_lead = lead_after.leader.valid() ? veh_.v[lead_after.leader.index()] : 0.0;
   if (lead_after.gap != Road::kNoGap && !can_stop_behind(i, v_lead, lead_after.gap, mine.b)) {
-    if (mandatory) fall_behind(i, lead_after.leader, x_t, left);
+    if (mandatory && lead_after.leader.valid())
+      fall_behind(i, lead_after.leader, short_behind_leader(i, lead_after.leader, lead_after.gap), left);
     return false;
   }
   const ClassProfile& theirs = follower.valid() ? m_.profile[veh_.cls[follower.index()].index()] : mine;
   if (follower.valid() && !can_stop_behind(follower, veh_.v[n], follower_gap,
                                            theirs.update == Update::kSpeed ? theirs.b : theirs.b_max)) {
     if (forced) request_room(to, x_t - len);
-    if (mandatory && ahead < order_t.size()) fall_behind(i, follower, x_t, left);
+    if (mandatory && ahead < order_t.size() && veh_.v[follower.index()] >= veh_.v[n] - 1.0)
+      fall_behind(i, follower, short_behind_follower(i, follower, x_t), left);
     return false;
   }
 
@@ -357,7 +370,8 @@ bool LaneChanger::try_change(VehicleId i, std::size_t k, int target, bool mandat
   if (follower.valid() && veh_.v[n] > 0.0 &&
       acc.self_after < -(theirs.update == Update::kSpeed ? theirs.b : mine.b_max)) {
     if (forced) request_room(to, x_t - len);
-    if (mandatory) fall_behind(i, lead_after.leader, x_t, left);
+    if (mandatory && lead_after.leader.valid())
+      fall_behind(i, lead_after.leader, short_behind_leader(i, lead_after.leader, lead_after.gap), left);
     return false;
   }
   if (follower.valid()) acc.new_follower_now = accel_behind(follower, follower_now, follower_limit);
@@ -391,7 +405,8 @@ bool LaneChanger::try_change(VehicleId i, std::size_t k, int target, bool mandat
   }
   if (!(forced && follower_can_stop) && !mobil_safe(p, acc)) {
     if (forced) request_room(to, x_t - len);
-    if (mandatory && ahead < order_t.size()) fall_behind(i, follower, x_t, left);
+    if (mandatory && ahead < order_t.size() && veh_.v[follower.index()] >= veh_.v[n] - 1.0)
+      fall_behind(i, follower, short_behind_follower(i, follower, x_t), left);
     return false;
   }
   if (!mandatory && !(mobil_advantage(p, acc) > 0.0)) return false;
