@@ -73,6 +73,20 @@ Outcome run(const fs::path& cfg) {
   return r;
 }
 
+// A configuration on tiny.net.xml whose additional file holds `program` (a tlLogic for J1),
+// with the route file `routes`, at step length dt until `end` s.
+fs::path with_program(const std::string& name, const std::string& program, const fs::path& routes, double dt,
+                      double end) {
+  const fs::path dir = test::scratch(name + std::to_string(dt));
+  fs::create_directories(dir);
+  std::ofstream(dir / "program.add.xml") << "<additional>\n" << program << "</additional>\n";
+  std::ofstream(dir / "run.sumocfg") << "<configuration><input><net-file value=\"" << (kData / "tiny.net.xml").string()
+                                     << "\"/><route-files value=\"" << routes.string()
+                                     << "\"/><additional-files value=\"program.add.xml\"/></input><time><step-length "
+                                     << "value=\"" << dt << "\"/><end value=\"" << end << "\"/></time></configuration>\n";
+  return dir / "run.sumocfg";
+}
+
 // A fixed-time program switches on the steps SUMO 1.15 switches it on (offset 8.7 s; 10 s
 // green, 3.5 s yellow, 1.5 + 35 s red). SUMO's SaveTLSStates output for this program on the
 // tiny network, at each step length, gives the times below: the last step at or before each
@@ -88,22 +102,14 @@ TEST(FixedTimeSignal, SwitchesOnTheStepsSumoSwitchesOn) {
       {0.1, {8.7, 18.7, 22.2, 58.7, 68.7, 72.2, 108.7, 118.7}},
   };
   for (const auto& [dt, at] : sumo) {
-    const fs::path dir = test::scratch("fixed" + std::to_string(dt));
-    fs::create_directories(dir);
-    std::ofstream(dir / "fixed.add.xml") << R"(<additional>
-    <tlLogic id="J1" type="static" programID="s" offset="8.7">
+    const fs::path cfg = with_program("fixed", R"(    <tlLogic id="J1" type="static" programID="s" offset="8.7">
         <phase duration="10" state="GG"/>
         <phase duration="3.5" state="yy"/>
         <phase duration="1.5" state="rr"/>
         <phase duration="35" state="rr"/>
     </tlLogic>
-</additional>
-)";
-    std::ofstream(dir / "run.sumocfg") << "<configuration><input><net-file value=\"" << (kData / "tiny.net.xml").string()
-                                       << "\"/><route-files value=\"" << (kData / "tiny.rou.xml").string()
-                                       << "\"/><additional-files value=\"fixed.add.xml\"/></input><time><step-length "
-                                       << "value=\"" << dt << "\"/><end value=\"120\"/></time></configuration>\n";
-    const Outcome r = run(dir / "run.sumocfg");
+)", kData / "tiny.rou.xml", dt, 120.0);
+    const Outcome r = run(cfg);
     ASSERT_EQ(r.signal.states, "rGyrGyrGy") << dt;
     for (std::size_t k = 0; k < at.size(); ++k)
       EXPECT_NEAR(r.signal.at[k + 1], at[k] - dt, 1e-9) << dt << " switch " << k;
@@ -129,28 +135,22 @@ struct StartRecorder : Observer {
 
 TEST(FixedTimeSignal, AQueueStartsInTheStepSumoStartsIt) {
   for (const auto& [dt, first, second] : {std::tuple{1.0, 40.0, 41.0}, {0.5, 40.0, 40.5}, {0.1, 40.3, 40.4}}) {
-    const fs::path dir = test::scratch("start" + std::to_string(dt));
-    fs::create_directories(dir);
-    std::ofstream(dir / "red.add.xml") << R"(<additional>
-    <tlLogic id="J1" type="static" programID="s" offset="0">
-        <phase duration="40.3" state="rr"/>
-        <phase duration="30" state="GG"/>
-        <phase duration="30" state="rr"/>
-    </tlLogic>
-</additional>
-)";
-    std::ofstream(dir / "two.rou.xml") << R"(<routes>
+    const fs::path routes = test::scratch("start_routes") / "two.rou.xml";
+    fs::create_directories(routes.parent_path());
+    std::ofstream(routes) << R"(<routes>
     <vType id="car" accel="2.6" decel="4.5" sigma="0" length="5" minGap="2.5" maxSpeed="30" speedDev="0"/>
     <vehicle id="first" type="car" depart="0" departLane="1"><route edges="a b"/></vehicle>
     <vehicle id="second" type="car" depart="2" departLane="1"><route edges="a b"/></vehicle>
 </routes>
 )";
-    std::ofstream(dir / "run.sumocfg") << "<configuration><input><net-file value=\"" << (kData / "tiny.net.xml").string()
-                                       << "\"/><route-files value=\"two.rou.xml\"/><additional-files "
-                                       << "value=\"red.add.xml\"/></input><time><step-length value=\"" << dt
-                                       << "\"/><end value=\"60\"/></time></configuration>\n";
+    const fs::path cfg = with_program("start", R"(    <tlLogic id="J1" type="static" programID="s" offset="0">
+        <phase duration="40.3" state="rr"/>
+        <phase duration="30" state="GG"/>
+        <phase duration="30" state="rr"/>
+    </tlLogic>
+)", routes, dt, 60.0);
     StartRecorder rec;
-    run_scenario(sumo_scenario(read_sumo_scenario((dir / "run.sumocfg").string())), {}, {&rec});
+    run_scenario(sumo_scenario(read_sumo_scenario(cfg.string())), {}, {&rec});
     ASSERT_EQ(rec.started.size(), 2u) << dt;
     EXPECT_NEAR(rec.started[0], first, 1e-9) << dt;
     EXPECT_NEAR(rec.started[1], second, 1e-9) << dt;
