@@ -95,6 +95,8 @@ def main():
         cfg = make(name, d, d / "make.log")
         sbs = d / "side_by_side"
         end = ["--end", str(END[name])] if name in END else []
+        if name in END:  # the city grid: its FCD would take longer to read than to run
+            end.append("--no-edges")
         r = subprocess.run([sys.executable, str(HERE / "side_by_side.py"), str(cfg), "--out", str(sbs),
                             "--steps", a.steps, "--platoonsim", a.platoonsim, "--movements", "0", *end],
                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)

@@ -3,7 +3,7 @@
 
     tools/sumo/side_by_side.py CONFIG.sumocfg --out DIR [--steps 1,0.5,0.1] [--end S]
                                [--classes FILE] [--platoonsim BIN] [--sumo BIN] [--movements N]
-                               [--internal]
+                               [--internal] [--no-edges]
 
 For every step size the configuration is copied into DIR/step_<dt>/ with that step length (the
 input files are referred to where they are: nothing is written beside them), then
@@ -134,6 +134,8 @@ def main():
     ap.add_argument("--fcd-period", default="1", help="s between two FCD records (both simulators)")
     ap.add_argument("--internal", action="store_true",
                     help="list the junctions' internal edges (':...') in the per-edge table too")
+    ap.add_argument("--no-edges", action="store_true",
+                    help="no FCD output and no per-edge table (a city's FCD takes longer to read than to run)")
     a = ap.parse_args()
     if shutil.which(a.sumo) is None:
         print(f"side_by_side.py: {a.sumo} is not installed (scripts/install_deps.sh installs Debian's sumo)")
@@ -153,15 +155,16 @@ def main():
         cfg = step_config(a.config, dt, a.end, d)
         (d / "sumo").mkdir(exist_ok=True)
         wall_s = run([a.sumo, "-c", cfg, "--tripinfo-output", d / "sumo" / "tripinfo.xml",
-                      "--fcd-output", d / "sumo" / "fcd.xml", "--device.fcd.period", a.fcd_period,
+                      *([] if a.no_edges else ["--fcd-output", d / "sumo" / "fcd.xml", "--device.fcd.period", a.fcd_period]),
                       "--no-step-log", "true", "--duration-log.statistics", "true"], d / "sumo" / "log.txt")
         coll, tele = sumo_counts(d / "sumo" / "log.txt")
         results[("SUMO", dt)] = {"wall": wall_s, "trips": tripinfos(d / "sumo" / "tripinfo.xml"),
                                  "collisions": coll, "teleports": tele,
-                                 "edges": edge_times(d / "sumo" / "fcd.xml")}
+                                 "edges": {} if a.no_edges else edge_times(d / "sumo" / "fcd.xml")}
         ps_out = d / "platoonsim"
         shutil.rmtree(ps_out, ignore_errors=True)  # this script's own output folder, from an earlier call
-        wall_p = run([a.platoonsim, "run", cfg, "--out", ps_out, "--json", "--fcd", "--fcd-period", a.fcd_period]
+        wall_p = run([a.platoonsim, "run", cfg, "--out", ps_out, "--json"]
+                     + ([] if a.no_edges else ["--fcd", "--fcd-period", a.fcd_period])
                      + (["--classes", a.classes] if a.classes else []),
                      d / "platoonsim.log")
         summary = json.loads((ps_out / "summary.json").read_text())
@@ -173,7 +176,7 @@ def main():
         results[("platoonsim", dt)] = {"wall": wall_p, "trips": tripinfos(ps_out / "tripinfo.xml"),
                                        "collisions": summary.get("collisions", 0),
                                        "teleports": summary.get("teleports", 0),
-                                       "edges": edge_times(ps_out / "fcd.xml")}
+                                       "edges": {} if a.no_edges else edge_times(ps_out / "fcd.xml")}
 
     rows = []
     print(f"{'simulator':<11} {'step s':>6} {'wall s':>7} {'arrived':>7} {'duration':>9} {'departDelay':>11} "
@@ -205,8 +208,9 @@ def main():
                          "arrived": len(ds), "duration": v})
         print(f"{m[0] + '->' + m[1]:<28} {' '.join(c.rjust(14) for c in cells)}")
 
-    print("\nmean time per edge, s (FCD: first record on the edge to the first on the next)")
     edges = sorted(set().union(*(r["edges"].keys() for r in results.values())))
+    if edges:
+        print("\nmean time per edge, s (FCD: first record on the edge to the first on the next)")
     for e in edges:
         if e.startswith(":") and not a.internal:
             continue
