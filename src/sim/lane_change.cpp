@@ -69,8 +69,9 @@ class LaneChanger {
     return p.g_min + std::max(0.0, (v * v - v_j * v_j) / (2.0 * p.b)) - gap;
   }
   // what i must fall back to be g_min behind its would-be follower j on the target lane (i's
-  // front at x_t there); only asked of a follower that i does not outrun
+  // front at x_t there)
   double short_behind_follower(VehicleId i, VehicleId j, double x_t) const {
+    if (veh_.v[j.index()] < veh_.v[i.index()] - 1.0) return 0.0;  // i outruns it: the gap opens by itself
     const ClassProfile& p = m_.profile[veh_.cls[i.index()].index()];
     return x_t + p.g_min - (veh_.x[j.index()] - veh_.length[j.index()]);
   }
@@ -174,10 +175,11 @@ void LaneChanger::consider(VehicleId i, std::size_t k_hint) {
   if (!discretionary && !asked && veh_.route[n].valid() && !wrong_lane_for_stop(i)) {
     const RoutePlan& plan = m_.routes.plan(veh_.route[n]);
     const std::size_t p = static_cast<std::size_t>(veh_.route_pos[n]);
-    const double own = plan.at(p)[static_cast<std::size_t>(lane.index)].run;
+    const auto here = plan.at(p);
+    const double own = here[static_cast<std::size_t>(lane.index)].run;
     std::int32_t cross = 1;
     if (m_.cfg.lane_change.distance_per_lane)
-      for (const LanePlan& q : plan.at(p)) cross = std::max(cross, q.cross);
+      for (const LanePlan& q : here) cross = std::max(cross, q.cross);
     if (own - veh_.x[n] >= m_.cfg.lane_change.mandatory_distance * cross || own >= plan.best_run(p)) return;
   }
   const auto& order = lanes_.order[veh_.lane[n].index()];
@@ -292,11 +294,15 @@ bool LaneChanger::try_change(VehicleId i, std::size_t k, int target, bool mandat
   const Road::Ahead lead_after = road_.ahead_at(to, x_t, i, ahead, road_.wall_on(i, to));
   const bool forced =
       mandatory && static_cast<double>(veh_.standing[n]) * ctx_.dt >= m_.cfg.lane_change.force_after;
+  // a refused mandatory change: the changer falls behind its would-be leader
+  auto behind_leader = [&] {
+    if (mandatory && lead_after.leader.valid())
+      fall_behind(i, lead_after.leader, short_behind_leader(i, lead_after.leader, lead_after.gap), left);
+  };
   if (!(lead_after.gap > 0.0)) {
     if (forced) request_room(to, x_t - len);
     if (mandatory && lead_after.leader.valid() && try_swap(i, lead_after.leader)) return true;
-    if (mandatory && lead_after.leader.valid())
-      fall_behind(i, lead_after.leader, short_behind_leader(i, lead_after.leader, lead_after.gap), left);
+    behind_leader();
     return false;
   }
   VehicleId follower;
@@ -322,11 +328,14 @@ bool LaneChanger::try_change(VehicleId i, std::size_t k, int target, bool mandat
       }
     }
   }
+  // or behind its would-be follower on the target lane
+  auto behind_follower = [&] {
+    if (mandatory && ahead < order_t.size()) fall_behind(i, follower, short_behind_follower(i, follower, x_t), left);
+  };
   if (follower.valid() && !(follower_gap > 0.0)) {
     if (forced) request_room(to, x_t - len);
     if (mandatory && ahead < order_t.size() && try_swap(i, follower)) return true;
-    if (mandatory && ahead < order_t.size() && veh_.v[follower.index()] >= veh_.v[n] - 1.0)
-      fall_behind(i, follower, short_behind_follower(i, follower, x_t), left);
+    behind_follower();
     return false;
   }
   // Kinematic safety, whatever the models expect of each other (a CAH follower trusts its
@@ -344,16 +353,14 @@ bool LaneChanger::try_change(VehicleId i, std::size_t k, int target, bool mandat
   const ClassProfile& mine = m_.profile[veh_.cls[n].index()];
   const double v_lead = lead_after.leader.valid() ? veh_.v[lead_after.leader.index()] : 0.0;
   if (lead_after.gap != Road::kNoGap && !can_stop_behind(i, v_lead, lead_after.gap, mine.b)) {
-    if (mandatory && lead_after.leader.valid())
-      fall_behind(i, lead_after.leader, short_behind_leader(i, lead_after.leader, lead_after.gap), left);
+    behind_leader();
     return false;
   }
   const ClassProfile& theirs = follower.valid() ? m_.profile[veh_.cls[follower.index()].index()] : mine;
   if (follower.valid() && !can_stop_behind(follower, veh_.v[n], follower_gap,
                                            theirs.update == Update::kSpeed ? theirs.b : theirs.b_max)) {
     if (forced) request_room(to, x_t - len);
-    if (mandatory && ahead < order_t.size() && veh_.v[follower.index()] >= veh_.v[n] - 1.0)
-      fall_behind(i, follower, short_behind_follower(i, follower, x_t), left);
+    behind_follower();
     return false;
   }
 
@@ -370,8 +377,7 @@ bool LaneChanger::try_change(VehicleId i, std::size_t k, int target, bool mandat
   if (follower.valid() && veh_.v[n] > 0.0 &&
       acc.self_after < -(theirs.update == Update::kSpeed ? theirs.b : mine.b_max)) {
     if (forced) request_room(to, x_t - len);
-    if (mandatory && lead_after.leader.valid())
-      fall_behind(i, lead_after.leader, short_behind_leader(i, lead_after.leader, lead_after.gap), left);
+    behind_leader();
     return false;
   }
   if (follower.valid()) acc.new_follower_now = accel_behind(follower, follower_now, follower_limit);
@@ -405,8 +411,7 @@ bool LaneChanger::try_change(VehicleId i, std::size_t k, int target, bool mandat
   }
   if (!(forced && follower_can_stop) && !mobil_safe(p, acc)) {
     if (forced) request_room(to, x_t - len);
-    if (mandatory && ahead < order_t.size() && veh_.v[follower.index()] >= veh_.v[n] - 1.0)
-      fall_behind(i, follower, short_behind_follower(i, follower, x_t), left);
+    behind_follower();
     return false;
   }
   if (!mandatory && !(mobil_advantage(p, acc) > 0.0)) return false;
