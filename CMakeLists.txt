@@ -97,6 +97,22 @@ target_compile_definitions(platoonsim_cli PRIVATE PSIM_SOURCE_DIR="${CMAKE_SOURC
 add_executable(platoonsim apps/platoonsim/main.cpp)
 target_link_libraries(platoonsim PRIVATE platoonsim_cli)
 
+# mimalloc: the program's allocator, on when found (not under the sanitizers, which bring their
+# own), with 2 MiB pages: reading a city's files and its vehicle columns then takes far fewer
+# page faults and TLB misses (docs/performance.md, "Memory pages"). Only the program links it;
+# the library and the Python module keep the allocator of the process that loads them.
+option(PSIM_WITH_MIMALLOC "Link the platoonsim program with mimalloc" ON)
+if(PSIM_WITH_MIMALLOC AND NOT PSIM_SANITIZE AND NOT PSIM_FUZZ)
+  find_package(mimalloc 2.0 QUIET)
+endif()
+if(PSIM_WITH_MIMALLOC AND mimalloc_FOUND AND NOT PSIM_SANITIZE AND NOT PSIM_FUZZ)
+  target_link_libraries(platoonsim PRIVATE mimalloc)
+  target_compile_definitions(platoonsim PRIVATE PSIM_HAVE_MIMALLOC=1)
+  message(STATUS "platoonsim: mimalloc enabled")
+else()
+  message(STATUS "platoonsim: mimalloc disabled (the C library's allocator)")
+endif()
+
 # MPI: a build option, on when found (sweeps split over ranks under mpirun).
 option(PSIM_WITH_MPI "Build with MPI support for sweeps" ON)
 if(PSIM_WITH_MPI)
