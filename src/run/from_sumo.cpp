@@ -13,6 +13,7 @@
 #include "core/rng.hpp"
 #include "core/strings.hpp"
 #include "net/routing.hpp"
+#include "run/sumo_routes.hpp"
 
 namespace psim {
 
@@ -221,13 +222,12 @@ Scenario sumo_scenario(SumoScenario raw, const SumoClasses& opt, int threads) {
   DiagnosticSink sink;
   const Router router(net);
   const RoutePlanner planner(net);
-  // (keyed by views into the demand's own edge texts: `raw` outlives the map)
+  // (routes are keyed by views into the demand's own edge texts: `raw` outlives the map)
   struct RouteKeyHash {
     std::size_t operator()(const std::pair<std::string_view, VClassMask>& k) const {
       return std::hash<std::string_view>{}(k.first) ^ (std::hash<VClassMask>{}(k.second) * 0x9e3779b97f4a7c15ULL);
     }
   };
-  std::unordered_map<std::pair<std::string_view, VClassMask>, RouteId, RouteKeyHash> routes;
   // Route ids as SUMO names them (TraCI's getRouteID): a named route's id (the first in order of
   // names when two list the same edges), else "!" and the id of the first vehicle that drives it;
   // a second route of the same edges for another vClass adds "#" and the vClass.
@@ -259,84 +259,80 @@ Scenario sumo_scenario(SumoScenario raw, const SumoClasses& opt, int threads) {
         for (LinkId l : trip_found[k].links) trip_text[k] += (trip_text[k].empty() ? "" : " ") + net.link(l).id;
     }
   }
-  std::map<std::pair<std::size_t, VClassMask>, RouteId> trip_routes;  // (without texts)
+  // Each distinct route the vehicles ask for, in the order of first use: by its edges' text
+  // (as written, or a trip's found route's where some route is written out; identical texts
+  // share a route) or, for trips without texts, by origin and destination. Its first vehicle
+  // names it as SUMO does (by `text`, where given: its edges, for a named route of the same
+  // edges). Then all of them read and planned at once, on the threads.
+  std::vector<RouteRequest> requests;
+  std::unordered_map<std::pair<std::string_view, VClassMask>, std::size_t, RouteKeyHash> by_text;
+  std::map<std::pair<std::size_t, VClassMask>, std::size_t> by_trip;
+  auto request = [&](const SumoVehicle& v, const SumoVType& vt, const std::vector<LinkId>* links,
+                     const std::string* text) {
+    const auto known = text ? route_name.find(*text) : route_name.end();
+    std::string id = known != route_name.end() ? known->second : "!" + v.id;
+    if (!route_ids.insert(id).second) {
+      id += "#" + vt.vclass_name;
+      route_ids.insert(id);
+    }
+    requests.push_back({std::move(id), links, text, vt.vclass});
+  };
+  constexpr std::size_t kNoRequest = std::numeric_limits<std::size_t>::max();  // a trip's edges are wrong
+  std::vector<std::size_t> request_of(order.size(), kNoRequest);
+  for (std::size_t q = 0; q < order.size(); ++q) {
+    const SumoVehicle* v = order[q];
+    const SumoVType& vt = s.demand.types[vtype[q]];
+    const std::string* edges = &v->edges;
+    const std::vector<LinkId>* links = nullptr;
+    if (edges->empty()) {
+      if (!s.net.edge(v->from) || !s.net.edge(v->to)) continue;
+      const std::size_t od = trip_index.at({v->from, v->to});
+      if (trip_found[od].links.empty()) continue;
+      links = &trip_found[od].links;
+      if (!any_written) {
+        const auto [it, fresh] = by_trip.try_emplace({od, vt.vclass}, requests.size());
+        if (fresh) request(*v, vt, links, nullptr);
+        request_of[q] = it->second;
+        continue;
+      }
+      edges = &trip_text[od];
+    }
+    const auto [it, fresh] = by_text.try_emplace({std::string_view(*edges), vt.vclass}, requests.size());
+    if (fresh) request(*v, vt, links, edges);
+    request_of[q] = it->second;
+  }
+  // (a load with any error stops below: the routes are those of the requests, in their order)
+  const std::vector<RouteProblem> problems = prepare_routes(s.net, planner, requests, threads, out.routes, out.plans);
+  out.vehicles.reserve(order.size());  // (grown by doubling, its old buffers would stay unused)
   for (std::size_t q = 0; q < order.size(); ++q) {
     const SumoVehicle* v = order[q];
     const std::size_t type = vtype[q];
     const SumoVType& vt = s.demand.types[type];
     auto error = [&](std::string msg) { sink.error({v->file, v->line, 0, std::move(msg), ""}); };
-    // a new route of v's vClass, named as SUMO names it (`text`, where given: its edges, for a
-    // named route of the same edges); invalid, with the error, if it cannot be planned
-    auto add_route = [&](Route r, const std::string* text) {
-      const auto named = text ? route_name.find(*text) : route_name.end();
-      r.id = named != route_name.end() ? named->second : "!" + v->id;
-      if (!route_ids.insert(r.id).second) {
-        r.id += "#" + vt.vclass_name;
-        route_ids.insert(r.id);
-      }
-      r.vclass = vt.vclass;
-      try {
-        out.plans.push_back(planner.plan(r));
-      } catch (const InputError& e) {
-        error(fmt::format("vehicle '{}' (vClass {}): {}", v->id, vt.vclass_name, e.diagnostics().front().message));
-        return RouteId();
-      }
-      out.routes.push_back(std::move(r));
-      return RouteId(static_cast<int>(out.routes.size() - 1));
-    };
-    const std::string* edges = &v->edges;
-    const Route* routed = nullptr;  // a trip's route, found already
-    RouteId route;
-    if (edges->empty()) {
+    if (v->edges.empty()) {
       const LinkId* from = s.net.edge(v->from);
       const LinkId* to = s.net.edge(v->to);
       if (!from || !to) {
         error(fmt::format("trip '{}': edge '{}' does not exist", v->id, !from ? v->from : v->to));
         continue;
       }
-      const std::size_t od = trip_index.at({v->from, v->to});
-      if (trip_found[od].links.empty()) {
+      if (trip_found[trip_index.at({v->from, v->to})].links.empty()) {
         error(fmt::format("trip '{}': edge '{}' cannot be reached from '{}'", v->id, v->to, v->from));
         continue;
       }
-      if (any_written) {
-        edges = &trip_text[od];
-        routed = &trip_found[od];
-      } else {
-        RouteId& shared = trip_routes[{od, vt.vclass}];
-        if (!shared.valid()) shared = add_route(trip_found[od], nullptr);
-        if (!shared.valid()) continue;
-        route = shared;
-      }
     }
-    if (!route.valid()) {
-      // (as written: identical texts share a route)
-      const auto key = std::make_pair(std::string_view(*edges), vt.vclass);
-      if (const auto it = routes.find(key); it != routes.end()) {
-        route = it->second;
-      } else {
-        Route r;
-        bool ok = true;
-        if (routed) {
-          r.links = routed->links;
-        } else {
-          for_each_word(*edges, [&](std::string_view e) {
-            if (!ok) return;
-            const LinkId* l = s.net.edge(e);
-            if (!l) {
-              error(fmt::format("vehicle '{}': route edge '{}' does not exist", v->id, e));
-              ok = false;
-              return;
-            }
-            r.links.push_back(*l);
-          });
-        }
-        if (!ok) continue;
-        route = add_route(std::move(r), edges);
-        if (!route.valid()) continue;
-        routes[key] = route;
-      }
+    // a route that cannot run is an error of each vehicle on it
+    const std::size_t k = request_of[q];
+    const auto problem = std::lower_bound(problems.begin(), problems.end(), k,
+                                          [](const RouteProblem& p, std::size_t r) { return p.request < r; });
+    if (problem != problems.end() && problem->request == k) {
+      if (!problem->missing_edge.empty())
+        error(fmt::format("vehicle '{}': route edge '{}' does not exist", v->id, problem->missing_edge));
+      else
+        error(fmt::format("vehicle '{}' (vClass {}): {}", v->id, vt.vclass_name, problem->plan_error));
+      continue;
     }
+    const RouteId route(static_cast<int>(k));
     const Route& rt = out.routes[route.index()];
     Departure d;
     if (!(v->depart >= 0.0 && v->depart / cfg.dt <= static_cast<double>(kMaxSteps))) {

@@ -36,6 +36,7 @@ Scenario load_scenario(const std::string& path_or_name, const LoadOptions& opt) 
     read.seed = opt.seed;
     read.seed_offset = opt.seed_offset;
     read.step_length = opt.dt;
+    read.threads = opt.threads;
     SumoClasses classes;
     classes.platoonsim = class_specs(opt.classes);
     if (!opt.classes.preset.empty()) classes.preset = opt.classes.preset;

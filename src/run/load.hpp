@@ -29,7 +29,7 @@ struct LoadOptions {
   std::uint64_t seed_offset = 0;      // added to the seed (a sweep's replicate index)
   std::optional<double> dt;           // replaces the step length, s
   double demand_scale = 1.0;          // every demand row's flow times this (scenario files)
-  int threads = 1;                    // threads that route a SUMO configuration's trips
+  int threads = 1;                    // threads that read a SUMO configuration's files and route its trips
 };
 
 bool is_sumo_config(const std::string& path);

@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <fmt/format.h>
+#include <memory>
 
 #include "core/limits.hpp"
+#include "core/workers.hpp"
 #include "net/actuation.hpp"
 
 namespace psim {
@@ -77,24 +79,43 @@ SumoScenario read_sumo_scenario(const std::string& sumocfg, const SumoReadOption
     if (!e.empty()) throw InputError(e);
     s.config.step_length = *opt.step_length;
   }
-  s.net = read_sumo_net(XmlFile(s.config.net), s.warnings);
+  // The network is read on this thread while the additional and route files are parsed on
+  // another (with threads >= 2); their elements are read below, in SUMO's order. A bad network
+  // is reported before a bad other file, as one thread would meet them.
+  std::vector<std::string> others = s.config.additionals;
+  others.insert(others.end(), s.config.routes.begin(), s.config.routes.end());
+  std::vector<std::unique_ptr<const XmlFile>> parsed(others.size());
+  auto read_net = [&] { s.net = read_sumo_net(XmlFile(s.config.net), s.warnings); };
+  auto parse_others = [&] {
+    for (std::size_t k = 0; k < others.size(); ++k) parsed[k] = std::make_unique<const XmlFile>(others[k]);
+  };
+  if (opt.threads >= 2 && !others.empty()) {
+    Workers team(2);
+    team.run([&](int part) { part == 0 ? read_net() : parse_others(); });
+  } else {
+    read_net();
+    parse_others();
+  }
   DiagnosticSink sink;
   s.demand.begin = s.config.begin;
   s.demand.end = s.config.end;
   s.demand.seed = s.config.seed;
   // SUMO's order: additional files (vTypes may be there), then route files
-  for (const std::string& p : s.config.additionals) {
-    const XmlFile f(p);
+  const std::size_t n_additional = s.config.additionals.size();
+  for (std::size_t k = 0; k < n_additional; ++k) {
+    const XmlFile& f = *parsed[k];
     read_additional(f, s, sink, s.warnings);
     read_sumo_demand(f, s.demand, sink, s.warnings);
+    parsed[k].reset();
   }
-  for (const std::string& p : s.config.routes) {
-    const XmlFile f(p);
+  for (std::size_t k = n_additional; k < parsed.size(); ++k) {
+    const XmlFile& f = *parsed[k];
     read_sumo_demand(f, s.demand, sink, s.warnings);
     for (pugi::xml_node n : f.root().children())
       if (!is_sumo_demand_element(n.name()) && *n.name())
         s.warnings.warn(std::string("element ") + n.name(),
                         f.at(n, fmt::format("<{}> in a route file is not simulated", n.name())));
+    parsed[k].reset();
   }
   sink.throw_if_any();
   place_signal_detectors(s.net.net);

@@ -7,6 +7,8 @@
 #include <fstream>
 #include <sstream>
 
+#include <fmt/format.h>
+
 #include "../../cli/cli_util.hpp"
 #include "run/from_sumo.hpp"
 #include "run/fcd.hpp"
@@ -333,6 +335,81 @@ TEST(SumoScenario, ABusChangesToItsStopsLane) {
   EXPECT_EQ(watch.stand_lane, "a_1");
   EXPECT_NEAR(watch.stood, 150.0, 1.0);
   EXPECT_EQ(r.collisions, 0);
+}
+
+// The distinct routes of a demand are read and planned on the run's threads (a block of 256
+// each): the same routes, plans and errors, in the same order, on 1, 2 and 7 threads.
+TEST(SumoScenario, RoutesAreTheSameOnAnyThreadCount) {
+  // 900 vehicles on 900 distinct route texts (the spaces between the edges differ), trips, and
+  // with `bad`, every 97th on a route through a missing edge and every 89th on one that is
+  // not connected
+  auto demand = [](bool bad) {
+    std::string rou = "<routes>\n<vType id=\"car\" sigma=\"0\"/>\n";
+    for (int k = 0; k < 900; ++k) {
+      std::string edges = k % 5 == 0 ? "b" : "a";
+      edges.append(static_cast<std::size_t>(k + 1), ' ');
+      if (k % 5 != 0) edges += "b";
+      if (bad && k % 97 == 0) edges = "a x";
+      if (bad && k % 89 == 0) edges = "b a";
+      if (k % 7 == 0)
+        rou += fmt::format("<trip id=\"t{}\" type=\"car\" depart=\"{}\" from=\"a\" to=\"b\"/>\n", k, k * 0.5);
+      else
+        rou += fmt::format("<vehicle id=\"v{}\" type=\"car\" depart=\"{}\"><route edges=\"{}\"/></vehicle>\n", k,
+                           k * 0.5, edges);
+    }
+    return rou + "</routes>\n";
+  };
+  auto load = [&](bool bad, int threads) {
+    const fs::path dir = test::scratch(fmt::format("threads_{}", bad));
+    fs::create_directories(dir);
+    std::ofstream(dir / "tiny.net.xml") << slurp(kData / "tiny.net.xml");
+    std::ofstream(dir / "tiny.rou.xml") << demand(bad);
+    std::ofstream(dir / "tiny.sumocfg") << slurp(kData / "tiny.sumocfg");
+    SumoReadOptions read;
+    read.threads = threads;
+    return sumo_scenario(read_sumo_scenario((dir / "tiny.sumocfg").string(), read), {}, threads);
+  };
+  const Scenario one = load(false, 1);
+  ASSERT_EQ(one.routes.size(), 900u - 900u / 7);  // the trips share one route
+  EXPECT_EQ(one.routes[0].id, "!t0");
+  EXPECT_EQ(one.routes[1].id, "!v1");
+  ASSERT_EQ(one.routes[0].links.size(), 2u);
+  for (const int threads : {2, 7}) {
+    const Scenario other = load(false, threads);
+    ASSERT_EQ(other.routes.size(), one.routes.size());
+    for (std::size_t r = 0; r < one.routes.size(); ++r) {
+      EXPECT_EQ(other.routes[r].id, one.routes[r].id);
+      EXPECT_EQ(other.routes[r].links, one.routes[r].links);
+      const RoutePlan &p = one.plans[r], &q = other.plans[r];
+      EXPECT_EQ(q.first, p.first);
+      ASSERT_EQ(q.lanes.size(), p.lanes.size());
+      for (std::size_t l = 0; l < p.lanes.size(); ++l) {
+        EXPECT_EQ(q.lanes[l].conn, p.lanes[l].conn);
+        EXPECT_EQ(q.lanes[l].run, p.lanes[l].run);
+      }
+    }
+    for (std::size_t v = 0; v < one.vehicles.size(); ++v)
+      EXPECT_EQ(other.vehicles[v].departure.route, one.vehicles[v].departure.route);
+  }
+  // every vehicle on a route that cannot run is named, in the file's order, on any thread count
+  auto error_of = [&](int threads) {
+    try {
+      load(true, threads);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  const std::string errors = error_of(1);
+  EXPECT_NE(errors.find("vehicle 'v97': route edge 'x' does not exist"), std::string::npos) << errors;
+  EXPECT_NE(errors.find("vehicle 'v89' (vClass passenger): route '!v89': link 'b' has no connection to the next link 'a'"),
+            std::string::npos)
+      << errors;
+  EXPECT_LT(errors.find("'v89'"), errors.find("'v97'"));
+  EXPECT_LT(errors.find("'v97'"), errors.find("'v178'"));
+  EXPECT_EQ(errors.find("'v0'"), std::string::npos) << "v0 is a trip";
+  EXPECT_EQ(error_of(2), errors);
+  EXPECT_EQ(error_of(7), errors);
 }
 
 }  // namespace

@@ -1,0 +1,36 @@
+// The distinct routes a SUMO demand asks for, each read from its edges' text (or taken from a
+// trip's search) and planned (net/route.hpp), on threads: a city's 50 000 vehicles each have
+// their own route. Every route is the same whatever the thread count.
+#pragma once
+#include <span>
+#include <string>
+#include <vector>
+
+#include "io/sumo/net_reader.hpp"
+#include "net/route.hpp"
+
+namespace psim {
+
+// A route vehicles ask for: the links of a trip's search, or else the edge ids of a text.
+struct RouteRequest {
+  std::string id;
+  const std::vector<LinkId>* links = nullptr;
+  const std::string* text = nullptr;  // edge ids, by white space (read when links is null)
+  VClassMask vclass = kAllVClasses;
+};
+
+// Why a request cannot run: the first edge of its text that the network lacks, or else the
+// planner's message.
+struct RouteProblem {
+  std::size_t request = 0;
+  std::string missing_edge;
+  std::string plan_error;
+};
+
+// routes[k] and plans[k] for request k; the problems in the requests' order (their routes
+// stay empty).
+std::vector<RouteProblem> prepare_routes(const SumoNetwork& net, const RoutePlanner& planner,
+                                         std::span<const RouteRequest> requests, int threads,
+                                         std::vector<Route>& routes, std::vector<RoutePlan>& plans);
+
+}  // namespace psim
