@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstring>
 #include <fmt/format.h>
 #include <fstream>
 #include <limits>
@@ -14,8 +15,10 @@ namespace psim {
 XmlFile::XmlFile(std::string path) : path_(std::move(path)) {
   text_ = read_input_file(path_, "XML file");
   line_starts_.push_back(0);
-  for (std::size_t k = 0; k < text_.size(); ++k)
-    if (text_[k] == '\n') line_starts_.push_back(k + 1);
+  const char* const begin = text_.data();
+  const char* const end = begin + text_.size();
+  for (const char* p = begin; (p = static_cast<const char*>(std::memchr(p, '\n', static_cast<std::size_t>(end - p))));)
+    line_starts_.push_back(static_cast<std::size_t>(++p - begin));
   // parsed in place: the document's strings point into text_
   const pugi::xml_parse_result r =
       doc_.load_buffer_inplace(text_.data(), text_.size(), pugi::parse_default, pugi::encoding_utf8);
