@@ -56,8 +56,11 @@ constexpr double kPositionEps = 0.1;  // m, kept clear between a found gap's end
 // The best lane of the route's first link: the lane that continues farthest on the route,
 // and among those the one with the most room at its start.
 LaneId best_lane(const SimModel& m, const VehicleTable& veh, const LaneState& lanes, const Departure& d) {
+  // the route's first link is the entry point (insert_departures): a link of one lane needs no
+  // look at the route's plan (a city's waiting vehicles are tried every step)
+  const Link& link = m.net.links[static_cast<std::size_t>(d.entry) - m.net.lanes.size()];
+  if (link.lanes.size() == 1) return link.lanes.front();
   const auto first = m.routes.plan(d.route).at(0);
-  const Link& link = m.net.link(m.routes.route(d.route).links.front());
   LaneId lane;
   double best_run = -1.0, best_room = -1.0;
   for (std::size_t q = 0; q < link.lanes.size(); ++q) {
