@@ -66,6 +66,20 @@ SimModel::SimModel(const Network& network, const ClassTable& class_table, SimCon
     }
     if (stop_signs[l]) stop_sign_lanes.push_back(LaneId(static_cast<int>(l)));
   }
+  merge_length.assign(net.lanes.size(), 0.0);
+  feeders_first.assign(net.lanes.size() + 1, 0);
+  for (std::size_t l = 0; l < net.lanes.size(); ++l) {
+    feeders_first[l] = static_cast<std::uint32_t>(feeders.size());
+    if (!merging[l]) continue;
+    merge_length[l] = net.lanes[l].length;
+    for (const ConnectionId c : net.lane(net.connection(net.lanes[l].out.front()).to).in) {
+      const LaneId f = net.connection(c).from;
+      if (f.index() == l) continue;
+      const Lane& fl = net.lane(f);
+      feeders.push_back({f, fl.length, fl.in.empty() ? -1.0 : net.connection(fl.in.front()).wait});
+    }
+  }
+  feeders_first[net.lanes.size()] = static_cast<std::uint32_t>(feeders.size());
   // The distance from each lane's end to the start of the nearest merging junction lane, by
   // relaxation over the connections up to the look-ahead (the approaches phase skips a lane
   // whose front vehicle cannot get that far).

@@ -42,6 +42,18 @@ struct SimModel {
   std::vector<std::vector<DetectorId>> detectors;
   std::vector<LaneId> detector_lanes;  // the lanes with a detector, ascending
   std::vector<std::uint8_t> merging;     // 1: a junction lane into a lane with other feeders
+  // Of a merging junction lane l: its length, and the other junction lanes into the same lane,
+  // at [feeders_first[l], feeders_first[l + 1]) of `feeders` in the order of that lane's
+  // incoming connections, with their lengths and wait points (Road::merge_leader reads these
+  // rather than the network's connection and lane records: a few cache lines, not a dozen).
+  struct MergeFeeder {
+    LaneId lane;
+    double length = 0.0;
+    double wait = -1.0;  // m along it where its movement waits for foes (< 0: at the stop line)
+  };
+  std::vector<double> merge_length;
+  std::vector<std::uint32_t> feeders_first;
+  std::vector<MergeFeeder> feeders;
   std::vector<double> to_merging;        // m from the lane's end to the nearest merging junction lane
                                          // on any way (inf: none within `sight`)
   std::vector<std::uint8_t> stop_signs;  // 1: a connection at its end is a stop sign or all-way stop

@@ -154,13 +154,12 @@ constexpr double kAtWaitPoint = 0.5;  // m, how far past its wait point a vehicl
 // one lane, the vehicle nearer to the merge point goes first, and the one behind follows it
 // as if it were ahead on the same lane; side by side, it waits before the merge point.
 void Road::merge_leader(LaneId via, VehicleId i, double offset, double& best, VehicleId& who) const {
-  if (!m.merging[via.index()]) return;
-  const Lane& v = m.net.lane(via);
-  const Lane& to = m.net.lane(m.net.connection(v.out.front()).to);
-  const double mine = offset + v.length;  // from the front of i to the merge point
-  for (ConnectionId cid : to.in) {
-    const LaneId f = m.net.connection(cid).from;
-    if (f == via) continue;
+  const std::size_t v = via.index();
+  if (!m.merging[v]) return;
+  const double mine = offset + m.merge_length[v];  // from the front of i to the merge point
+  for (std::uint32_t q = m.feeders_first[v]; q < m.feeders_first[v + 1]; ++q) {
+    const SimModel::MergeFeeder& fd = m.feeders[q];
+    const LaneId f = fd.lane;
     const auto& order = lanes.order[f.index()];
     VehicleId j;
     double theirs = 0.0;  // from the front of j to the merge point
@@ -168,11 +167,9 @@ void Road::merge_leader(LaneId via, VehicleId i, double offset, double& best, Ve
       // the way onto that junction lane; one with a wait point inside the junction (SUMO's
       // internal junction) holds its vehicles there for their foes first: one that has not
       // passed its wait point yields there, and waiting for it would wait for each other
-      const Lane& fl = m.net.lane(f);
-      const double wait = fl.in.empty() ? -1.0 : m.net.connection(fl.in.front()).wait;
       j = order.front();
-      if (wait >= 0.0 && veh.x[j.index()] <= wait + kAtWaitPoint) continue;
-      theirs = fl.length - veh.x[j.index()];
+      if (fd.wait >= 0.0 && veh.x[j.index()] <= fd.wait + kAtWaitPoint) continue;
+      theirs = fd.length - veh.x[j.index()];
     } else {
       // nobody on that junction lane: the nearest vehicle on its way to it (sim/approaches.cpp;
       // with long steps a vehicle crosses short lanes in one step), if it is still the front
