@@ -309,20 +309,17 @@ Scenario sumo_scenario(SumoScenario raw, const SumoClasses& opt, int threads) {
     const std::size_t type = vtype[q];
     const SumoVType& vt = s.demand.types[type];
     auto error = [&](std::string msg) { sink.error({v->file, v->line, 0, std::move(msg), ""}); };
-    if (v->edges.empty()) {
+    const std::size_t k = request_of[q];
+    if (k == kNoRequest) {  // a trip the pre-pass found no route for: which of its edges is wrong
       const LinkId* from = s.net.edge(v->from);
       const LinkId* to = s.net.edge(v->to);
-      if (!from || !to) {
+      if (!from || !to)
         error(fmt::format("trip '{}': edge '{}' does not exist", v->id, !from ? v->from : v->to));
-        continue;
-      }
-      if (trip_found[trip_index.at({v->from, v->to})].links.empty()) {
+      else
         error(fmt::format("trip '{}': edge '{}' cannot be reached from '{}'", v->id, v->to, v->from));
-        continue;
-      }
+      continue;
     }
     // a route that cannot run is an error of each vehicle on it
-    const std::size_t k = request_of[q];
     const auto problem = std::lower_bound(problems.begin(), problems.end(), k,
                                           [](const RouteProblem& p, std::size_t r) { return p.request < r; });
     if (problem != problems.end() && problem->request == k) {
