@@ -41,37 +41,52 @@ void integrate(const SimModel& m, const StepContext& ctx, const LaneState& lanes
     std::vector<VehicleId>& stood = scratch.parts[static_cast<std::size_t>(p)].stood;
     updates = 0;
     stood.clear();
+    // the columns as raw pointers, read once (no vehicle is added or removed in this phase)
+    const TripColumns trip(veh);
+    double* x = veh.x.data();
+    double* x_prev = veh.x_prev.data();
+    double* v = veh.v.data();
+    double* v_prev = veh.v_prev.data();
+    double* distance = veh.distance.data();
+    const double* acc = veh.a.data();
+    const double* hold = veh.hold.data();
+    const double* speed_factor = veh.speed_factor.data();
+    const Update* update = veh.update.data();
+    const ClassId* cls = veh.cls.data();
+    const ClassProfile* profile = m.profile.data();
     for (std::size_t l = first; l < end; ++l) {
       const auto& order = lanes.order[l];
       if (order.empty()) continue;
       const double v_limit = m.net.lanes[l].speed_limit;
       auto move = [&]<bool kFront>(VehicleId i) {
         const std::size_t n = i.index();
-        const double v0 = veh.v[n];
-        const double a = veh.a[n];
-        Motion mo = veh.update[n] == Update::kSpeed ? euler_speed_step(v0, a, dt) : ballistic_step(v0, a, dt);
+        const double v0 = v[n];
+        const double a = acc[n];
+        Motion mo = update[n] == Update::kSpeed ? euler_speed_step(v0, a, dt) : ballistic_step(v0, a, dt);
         // a negative speed or a non-finite position stops the run with the vehicle
         if (!(mo.v1 >= 0.0) || !std::isfinite(mo.dx))
           throw InvariantViolation(fmt::format(
               "invalid motion at step {} (t = {:.2f} s): vehicle {} with v = {}, a = {} gives v' = {}, dx = {}",
               ctx.step, ctx.t(), i.value, v0, a, mo.v1, mo.dx));
-        const double x0 = veh.x[n];
+        const double x0 = x[n];
         // the lane's front vehicle does not pass a line that holds it (red, yield, wait point)
         // in this step: the kernel stops at it, and what the discrete step overshoots ends at
         // the line (the others have a vehicle ahead on the lane)
         if constexpr (kFront)
-          if (x0 + mo.dx > veh.hold[n]) mo = {0.0, std::max(0.0, veh.hold[n] - x0)};
-        veh.x_prev[n] = x0;
-        veh.v_prev[n] = v0;
-        veh.v[n] = mo.v1;
-        veh.x[n] = x0 + mo.dx;
-        veh.distance[n] += mo.dx;
-        const double v_allowed = std::min(v_limit * veh.speed_factor[n], m.profile[veh.cls[n].index()].v_max);
-        if (clock.tick(veh, n, v0, mo.v1, v_allowed)) stood.push_back(i);
+          if (x0 + mo.dx > hold[n]) mo = {0.0, std::max(0.0, hold[n] - x0)};
+        x_prev[n] = x0;
+        v_prev[n] = v0;
+        v[n] = mo.v1;
+        x[n] = x0 + mo.dx;
+        distance[n] += mo.dx;
+        const double v_allowed = std::min(v_limit * speed_factor[n], profile[cls[n].index()].v_max);
+        if (clock.tick(trip, n, v0, mo.v1, v_allowed)) stood.push_back(i);
       };
-      move.template operator()<true>(order.front());
-      for (std::size_t k = 1; k < order.size(); ++k) move.template operator()<false>(order[k]);
-      updates += static_cast<std::int64_t>(order.size());
+      const VehicleId* ord = order.data();
+      const std::size_t count = order.size();
+      move.template operator()<true>(ord[0]);
+      for (std::size_t k = 1; k < count; ++k) move.template operator()<false>(ord[k]);
+      updates += static_cast<std::int64_t>(count);
     }
   };
   for_lane_parts(workers, scratch.lane_parts, part);

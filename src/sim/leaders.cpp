@@ -82,6 +82,60 @@ void note_stop(const Road& road, VehicleTable& veh, std::size_t l, VehicleId i) 
   if (!cc.stop && (cc.state == 's' || cc.state == 'w')) veh.stopped_at[n] = c;
 }
 
+// The vehicles of a plain lane from the k-th on (k > 0): each that has no wall and no stop
+// ahead, does not overlap the vehicle ahead and, where the lane has more than one way out
+// (`diverging`), cannot reach the lane's end within its braking distance and two steps (where
+// Road::beyond_diverging looks beyond it), follows that vehicle and nothing else. It gets
+// what the general path of find_leaders would give it, in a loop whose columns stay in
+// registers. Returns the first k it could not take (order.size(): all taken).
+std::size_t follow_plain(const SimModel& m, const StepContext& ctx, VehicleTable& veh,
+                         std::vector<SituationBatch>& batches, const std::vector<VehicleId>& order, std::size_t k,
+                         double v_limit, bool diverging, double lane_length) {
+  const VehicleId* ord = order.data();
+  const std::size_t end = order.size();
+  const double* x = veh.x.data();
+  const double* length = veh.length.data();
+  const double* wall = veh.wall.data();
+  const std::int32_t* next_stop = veh.next_stop.data();
+  const double* v = veh.v.data();
+  const double* v_prev = veh.v_prev.data();
+  const double* speed_factor = veh.speed_factor.data();
+  const double* max_speed = veh.max_speed.data();
+  const ClassId* cls = veh.cls.data();
+  VehicleId* leader = veh.leader.data();
+  double* gap = veh.gap.data();
+  Contact* contact = veh.contact.data();
+  Update* update = veh.update.data();
+  const ClassProfile* profile = m.profile.data();
+  SituationBatch* batch = batches.data();
+  const double dt = ctx.dt, inv_dt = 1.0 / ctx.dt;
+  for (; k < end; ++k) {
+    const std::size_t n = ord[k].index(), j = ord[k - 1].index();
+    if (wall[n] != Road::kNoGap || next_stop[n] >= 0) return k;
+    if (diverging) {
+      const double vn = v[n], to_end = lane_length - x[n];
+      if (!(to_end > vn * vn / (2.0 * profile[cls[n].index()].b) + 2.0 * vn * dt)) return k;
+    }
+    const double g = x[j] - length[j] - x[n];
+    if (!(g >= 0.0)) return k;  // an overlap (or rounding) takes the general path
+    leader[n] = ord[k - 1];
+    gap[n] = g;
+    contact[n] = Contact::kClear;
+    const ClassId owner = m.classes.model_class(cls[n], cls[j]);
+    Situation s;
+    s.v = v[n];
+    s.v_l = v[j];
+    s.a_l = (s.v_l - v_prev[j]) * inv_dt;
+    s.g = g;
+    s.v_limit = std::min(v_limit * speed_factor[n], max_speed[n]);
+    s.dt = dt;
+    s.has_leader = g != Road::kNoGap;
+    batch[owner.index()].push(ord[k], s);
+    update[n] = profile[owner.index()].update;
+  }
+  return k;
+}
+
 }  // namespace
 
 void find_leaders(const SimModel& m, const StepContext& ctx, const LaneState& lanes, const SignalState& signals,
@@ -114,7 +168,13 @@ void find_leaders(const SimModel& m, const StepContext& ctx, const LaneState& la
       if (order.empty()) continue;
       const double v_limit = m.net.lanes[l].speed_limit;
       const bool yielding = lanes.yield_until[l] > ctx.step;
+      // A plain lane (no obstacle, not merging, nobody yielding, no platoons): most vehicles
+      // behind the front one follow the vehicle ahead and nothing else, taken by follow_plain.
+      const bool plain = !with_platoons && !yielding && m.obstacles[l].empty() && !m.merging[l];
+      const bool diverging = m.net.lanes[l].out.size() > 1;
       for (std::size_t k = 0; k < order.size(); ++k) {
+        if (plain && k > 0 && (k = follow_plain(m, ctx, veh, batches, order, k, v_limit, diverging, m.net.lanes[l].length)) == order.size())
+          break;
         const VehicleId i = order[k];
         const std::size_t n = i.index();
         Road::Ahead ahead = road.nearest_ahead(l, k);

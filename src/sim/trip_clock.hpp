@@ -11,6 +11,20 @@
 
 namespace psim {
 
+// The columns the clock writes, as raw pointers read once per pass (a store through one
+// column would otherwise make the compiler read every column's address again per vehicle).
+struct TripColumns {
+  const Step* stop_until;
+  double* stop_time;
+  double* time_loss;
+  double* waiting;
+  std::int32_t* stops;
+  std::int32_t* standing;
+  explicit TripColumns(VehicleTable& veh)
+      : stop_until(veh.stop_until.data()), stop_time(veh.stop_time.data()), time_loss(veh.time_loss.data()),
+        waiting(veh.waiting.data()), stops(veh.stops.data()), standing(veh.standing.data()) {}
+};
+
 struct TripClock {
   double dt = 0.0;                  // s
   std::int32_t gridlock_steps = 0;  // standing longer than this is gridlock
@@ -19,20 +33,20 @@ struct TripClock {
 
   // Vehicle n has just moved from speed v0 to v1, where it may drive at v_allowed; true when
   // it has now stood for longer than the gridlock time.
-  bool tick(VehicleTable& veh, std::size_t n, double v0, double v1, double v_allowed) const {
+  bool tick(const TripColumns& c, std::size_t n, double v0, double v1, double v_allowed) const {
     constexpr double kStopped = 0.1;  // m/s, SUMO's "waiting" speed
-    if (veh.stop_until[n] >= 0) {
-      veh.stop_time[n] += dt;
+    if (c.stop_until[n] >= 0) {
+      c.stop_time[n] += dt;
       return false;
     }
-    veh.time_loss[n] += dt * std::max(0.0, 1.0 - v1 / v_allowed);
+    c.time_loss[n] += dt * std::max(0.0, 1.0 - v1 / v_allowed);
     if (!(v1 < kStopped)) {
-      veh.standing[n] = 0;
+      c.standing[n] = 0;
       return false;
     }
-    veh.waiting[n] += dt;
-    if (v0 >= kStopped) ++veh.stops[n];
-    return ++veh.standing[n] > gridlock_steps;
+    c.waiting[n] += dt;
+    if (v0 >= kStopped) ++c.stops[n];
+    return ++c.standing[n] > gridlock_steps;
   }
 };
 
