@@ -436,11 +436,8 @@ void change_lanes(const SimModel& m, const StepContext& ctx, const SignalState& 
   if (!m.cfg.lane_change.enabled) return;
   auto& candidates = scratch.lc_candidates;
   candidates.clear();
-  for (std::size_t l = 0; l < lanes.order.size(); ++l) {
-    if (lanes.order[l].empty()) continue;
-    const Link& link = m.net.link(m.net.lanes[l].link);
-    if (link.internal || link.lanes.size() < 2) continue;
-    const auto& order = lanes.order[l];
+  for (const LaneId lane : m.changing_lanes) {
+    const auto& order = lanes.order[lane.index()];
     for (std::size_t k = 0; k < order.size(); ++k) {
       Step& next = veh.next_lane_change_check[order[k].index()];
       if (next > ctx.step) continue;

@@ -19,7 +19,7 @@ void cross_lane_ends(const SimModel& m, const StepContext& ctx, VehicleTable& ve
   for (std::size_t l = 0; l < lanes.order.size(); ++l) {
     auto& order = lanes.order[l];
     std::size_t passed = 0;
-    while (passed < order.size() && veh.x[order[passed].index()] > m.net.lanes[l].length) ++passed;
+    while (passed < order.size() && veh.x[order[passed].index()] > m.lane_length[l]) ++passed;
     if (passed == 0) continue;
     moving.assign(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(passed));
     order.erase(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(passed));

@@ -57,6 +57,9 @@ SimModel::SimModel(const Network& network, const ClassTable& class_table, SimCon
   stop_signs.assign(net.lanes.size(), 0);
   for (std::size_t l = 0; l < net.lanes.size(); ++l) {
     const Lane& lane = net.lanes[l];
+    lane_length.push_back(lane.length);
+    if (!net.link(lane.link).internal && net.link(lane.link).lanes.size() >= 2)
+      changing_lanes.push_back(LaneId(static_cast<int>(l)));
     if (net.link(lane.link).internal && !lane.out.empty())
       merging[l] = net.lane(net.connection(lane.out.front()).to).in.size() > 1 ? 1 : 0;
     for (const ConnectionId c : lane.out) {

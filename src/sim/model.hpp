@@ -38,6 +38,10 @@ struct SimModel {
                                       // the longest stopping distance of any class
 
   // Per lane.
+  std::vector<double> lane_length;  // m, the lanes' lengths side by side (the lane ends phase
+                                    // reads every lane's in every step)
+  std::vector<LaneId> changing_lanes;  // the lanes of links (not junction lanes) with two or more
+                                       // lanes, ascending: where lane changes are considered
   std::vector<std::vector<std::size_t>> obstacles;  // obstacle indices, pos descending
   std::vector<std::vector<DetectorId>> detectors;
   std::vector<LaneId> detector_lanes;  // the lanes with a detector, ascending
