@@ -9,7 +9,7 @@ packages=(
   libcli11-dev libtomlplusplus-dev nlohmann-json3-dev libfmt-dev libpugixml-dev zlib1g-dev libmimalloc-dev
   libopenmpi-dev openmpi-bin
   python3-matplotlib python3-numpy python3-pytest pybind11-dev python3-dev
-  sumo sumo-tools
+  sumo sumo-tools valgrind
   nodejs chromium
 )
 # `install_deps.sh fuzz` (make fuzz) also installs clang and libFuzzer
