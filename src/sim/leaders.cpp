@@ -173,8 +173,10 @@ void find_leaders(const SimModel& m, const StepContext& ctx, const LaneState& la
       const bool plain = !with_platoons && !yielding && m.obstacles[l].empty() && !m.merging[l];
       const bool diverging = m.net.lanes[l].out.size() > 1;
       for (std::size_t k = 0; k < order.size(); ++k) {
-        if (plain && k > 0 && (k = follow_plain(m, ctx, veh, batches, order, k, v_limit, diverging, m.net.lanes[l].length)) == order.size())
-          break;
+        if (plain && k > 0) {
+          k = follow_plain(m, ctx, veh, batches, order, k, v_limit, diverging, m.net.lanes[l].length);
+          if (k == order.size()) break;
+        }
         const VehicleId i = order[k];
         const std::size_t n = i.index();
         Road::Ahead ahead = road.nearest_ahead(l, k);

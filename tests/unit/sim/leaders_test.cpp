@@ -16,8 +16,8 @@ struct Trace {
 };
 
 // A queue of mixed classes (ordinary, ACC, CACC) standing behind the end of a 600 m lane with
-// two ways out, each vehicle taking one of them, released at t = 0: the start wave, platoons of
-// CACC vehicles, free flow, right-turners ahead of vehicles that must stop at the straight
+// two ways out, each vehicle taking one of them, released at t = 0: the start wave, CACC
+// vehicles behind one another, free flow, right-turners ahead of vehicles that must stop at the straight
 // way's red, and vehicles near the lane's end (where the loop hands them to the general path)
 // all occur within 120 s. With `obstacle`, a standing obstacle at the lane's start, behind
 // every vehicle.
