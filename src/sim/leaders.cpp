@@ -174,7 +174,7 @@ void find_leaders(const SimModel& m, const StepContext& ctx, const LaneState& la
       const bool diverging = m.net.lanes[l].out.size() > 1;
       for (std::size_t k = 0; k < order.size(); ++k) {
         if (plain && k > 0) {
-          k = follow_plain(m, ctx, veh, batches, order, k, v_limit, diverging, m.net.lanes[l].length);
+          k = follow_plain(m, ctx, veh, batches, order, k, v_limit, diverging, m.lane_length[l]);
           if (k == order.size()) break;
         }
         const VehicleId i = order[k];

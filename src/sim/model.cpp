@@ -69,12 +69,10 @@ SimModel::SimModel(const Network& network, const ClassTable& class_table, SimCon
     }
     if (stop_signs[l]) stop_sign_lanes.push_back(LaneId(static_cast<int>(l)));
   }
-  merge_length.assign(net.lanes.size(), 0.0);
   feeders_first.assign(net.lanes.size() + 1, 0);
   for (std::size_t l = 0; l < net.lanes.size(); ++l) {
     feeders_first[l] = static_cast<std::uint32_t>(feeders.size());
     if (!merging[l]) continue;
-    merge_length[l] = net.lanes[l].length;
     for (const ConnectionId c : net.lane(net.connection(net.lanes[l].out.front()).to).in) {
       const LaneId f = net.connection(c).from;
       if (f.index() == l) continue;

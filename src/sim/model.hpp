@@ -39,14 +39,14 @@ struct SimModel {
 
   // Per lane.
   std::vector<double> lane_length;  // m, the lanes' lengths side by side (the lane ends phase
-                                    // reads every lane's in every step)
+                                    // reads every lane's in every step; merges and the leaders too)
   std::vector<LaneId> changing_lanes;  // the lanes of links (not junction lanes) with two or more
                                        // lanes, ascending: where lane changes are considered
   std::vector<std::vector<std::size_t>> obstacles;  // obstacle indices, pos descending
   std::vector<std::vector<DetectorId>> detectors;
   std::vector<LaneId> detector_lanes;  // the lanes with a detector, ascending
   std::vector<std::uint8_t> merging;     // 1: a junction lane into a lane with other feeders
-  // Of a merging junction lane l: its length, and the other junction lanes into the same lane,
+  // Of a merging junction lane l: the other junction lanes into the same lane,
   // at [feeders_first[l], feeders_first[l + 1]) of `feeders` in the order of that lane's
   // incoming connections, with their lengths and wait points (Road::merge_leader reads these
   // rather than the network's connection and lane records: a few cache lines, not a dozen).
@@ -55,7 +55,6 @@ struct SimModel {
     double length = 0.0;
     double wait = -1.0;  // m along it where its movement waits for foes (< 0: at the stop line)
   };
-  std::vector<double> merge_length;
   std::vector<std::uint32_t> feeders_first;
   std::vector<MergeFeeder> feeders;
   std::vector<double> to_merging;        // m from the lane's end to the nearest merging junction lane

@@ -156,7 +156,7 @@ constexpr double kAtWaitPoint = 0.5;  // m, how far past its wait point a vehicl
 void Road::merge_leader(LaneId via, VehicleId i, double offset, double& best, VehicleId& who) const {
   const std::size_t v = via.index();
   if (!m.merging[v]) return;
-  const double mine = offset + m.merge_length[v];  // from the front of i to the merge point
+  const double mine = offset + m.lane_length[v];  // from the front of i to the merge point
   for (std::uint32_t q = m.feeders_first[v]; q < m.feeders_first[v + 1]; ++q) {
     const SimModel::MergeFeeder& fd = m.feeders[q];
     const LaneId f = fd.lane;
