@@ -204,12 +204,14 @@ Scenario sumo_scenario(SumoScenario raw, const SumoClasses& opt, int threads) {
   cfg.on_collision = SimConfig::OnCollision::kCount;  // as SUMO, which warns and goes on
   cfg.signals_switch_early = true;                     // fixed-time phases on SUMO's steps
   // lane changes: strategic ones from 400 m before the lane leaves the route, considered
-  // every step; discretionary ones (MOBIL) every 2 s, as LC2013 wants a lasting speed gain
+  // every step; discretionary ones (MOBIL) every 2 s, as LC2013 wants a lasting speed gain;
+  // the vehicle behind on the target lane lets an urgent changer in (LC2013's cooperation)
   cfg.lane_change.mandatory_distance = 400;
   cfg.lane_change.interval = 1.0;
   cfg.lane_change.discretionary_interval = 2.0;
   cfg.lane_change.distance_per_lane = true;
   cfg.lane_change.fall_behind_blocker = true;
+  cfg.lane_change.followers_help = true;
   // one mix per vType: its own class, nobody equipped unless the run asks (and for cars only)
   for (std::size_t k = 0; k < s.demand.types.size(); ++k) {
     ClassMix m;

@@ -29,6 +29,15 @@ struct LaneChangeConfig {
   // lasts at its speed, at most at its comfortable deceleration (SUMO's LC2013 adapts its speed
   // so; false: it waits for a gap to pass by). sim/lane_change.cpp
   bool fall_behind_blocker = false;
+  // The vehicle behind on the target lane of an urgent mandatory change that it blocks slows
+  // down, no harder than its comfortable deceleration, to let the changer in: following the
+  // changer as if it were ahead already, when one second of braking at that deceleration opens
+  // the gap the follower needs behind it, or braking at it when the time the changer has left
+  // would (SUMO's LC2013 asks the follower so; false: only the changer adapts). Urgent: the
+  // changer's lane leaves its route within its look-ahead speed times 10 s (a change to the
+  // right) or 20 s (to the left) plus twice its length and minimal gap, per lane to cross, as
+  // LC2013's strategic urgency. sim/lane_change.cpp
+  bool followers_help = false;
 };
 
 // Platoon management (sim/platoons.hpp, docs/platoons.md).

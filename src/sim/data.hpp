@@ -3,6 +3,7 @@
 // Each phase (sim/phases.hpp) takes the parts it writes by reference and the rest as const.
 #pragma once
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "core/ids.hpp"
@@ -24,12 +25,15 @@ struct Approach {
   double rest = 0.0;  // m
 };
 
-// A vehicle falling behind the one that blocks its mandatory change (sim/lane_change.cpp):
-// that much less acceleration until its next consideration.
+// A vehicle falling behind the one that blocks its mandatory change, or one that lets such a
+// changer in ahead of it (sim/lane_change.cpp): that much less acceleration, or at most
+// `at_most`, until the changer's next consideration.
 struct SlowDown {
   VehicleId vehicle;
-  double by = 0.0;  // m/s^2
-  Step until = 0;   // holds while step < this
+  double by = 0.0;                                          // m/s^2
+  double at_most = std::numeric_limits<double>::infinity();  // m/s^2
+  Step until = 0;                                           // holds while step < this
+  VehicleId changer;                                        // the one let in (helping only)
 };
 
 // Per lane: the vehicles on it, front first (x descending), a request to make room for a

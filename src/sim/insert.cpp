@@ -54,7 +54,9 @@ constexpr int kRandomFreeTries = 10;  // random positions before a free one (SUM
 constexpr double kPositionEps = 0.1;  // m, kept clear between a found gap's ends
 
 // The best lane of the route's first link: the lane that continues farthest on the route,
-// and among those the one with the most room at its start.
+// and among those the one with the most room at its start. As in SUMO, lanes that go on to the
+// route's end continue equally far, whatever their junction lanes' lengths, and so do lanes
+// that go on for 3000 m or more.
 LaneId best_lane(const SimModel& m, const VehicleTable& veh, const LaneState& lanes, const Departure& d) {
   // the route's first link is the entry point (insert_departures): a link of one lane needs no
   // look at the route's plan (a city's waiting vehicles are tried every step)
@@ -63,13 +65,16 @@ LaneId best_lane(const SimModel& m, const VehicleTable& veh, const LaneState& la
   const auto first = m.routes.plan(d.route).at(0);
   LaneId lane;
   double best_run = -1.0, best_room = -1.0;
+  constexpr double kFarEnough = 3000.0;  // m (SUMO's look-ahead for the best lanes)
   for (std::size_t q = 0; q < link.lanes.size(); ++q) {
     const auto& order = lanes.order[link.lanes[q].index()];
     const double room = order.empty() ? m.net.lane(link.lanes[q]).length
                                       : veh.x[order.back().index()] - veh.length[order.back().index()];
+    const bool to_the_end = first[q].cross == 0 && first[q].run >= 0.0;  // (a closed lane's run is negative)
+    const double run = to_the_end ? kFarEnough : std::min(first[q].run, kFarEnough);
     constexpr double kSameRun = 1.0;  // m
-    if (first[q].run > best_run + kSameRun || (first[q].run > best_run - kSameRun && room > best_room)) {
-      best_run = std::max(best_run, first[q].run);
+    if (run > best_run + kSameRun || (run > best_run - kSameRun && room > best_room)) {
+      best_run = std::max(best_run, run);
       best_room = room;
       lane = link.lanes[q];
     }

@@ -13,7 +13,8 @@
 //                 its platoon (sim/platoons.hpp).
 // A mandatory change that a moving vehicle beside it on the target lane blocks (its would-be
 // leader or follower overlaps it, or leaves it no safe gap) may slow the changer down to fall
-// in behind that vehicle (LaneChangeConfig::fall_behind_blocker; 5c in sim/phases.hpp).
+// in behind that vehicle (LaneChangeConfig::fall_behind_blocker; 5c in sim/phases.hpp), or,
+// when it is urgent, the would-be follower down to let it in (LaneChangeConfig::followers_help).
 // Changes are instantaneous and applied one at a time in lane order, so each decision sees
 // the ones before it and no two vehicles take the same gap. A change needs room: the gaps to
 // the new leader and to the new follower must be positive, and the follower may also be the
@@ -40,6 +41,7 @@ struct LaneNeed {
   int lanes = 0;
   std::array<bool, kMaxLanes> ok;  // per lane: it continues far enough to be kept
   int mandatory_target = -1;        // lane index to move to now, -1: no mandatory change
+  int to_cross = 0;                 // lanes to cross to the nearest lane that is kept
 };
 
 // The lane changes of one step: the road, and what a change writes.
@@ -55,11 +57,25 @@ class LaneChanger {
 
  private:
   LaneNeed lane_need(VehicleId i) const;
-  // `left`: m the vehicle's lane still continues on its route (for a mandatory change)
-  bool try_change(VehicleId i, std::size_t k, int target, bool mandatory, double left);
+  // Within this distance per lane to cross of where its lane leaves the route a change is
+  // urgent, to the left or to the right (LC2013's look-ahead distance)
+  double urgent_distance(VehicleId i, bool left) const {
+    constexpr double kRight = 10.0, kLeft = 20.0;  // s of the look-ahead speed
+    const std::size_t n = i.index();
+    return veh_.lc_lookahead[n] * (left ? kLeft : kRight) +
+           2.0 * (veh_.length[n] + m_.profile[veh_.cls[n].index()].g_min);
+  }
+  // `left`: m the vehicle's lane still continues on its route (for a mandatory change), with
+  // `to_cross` lanes to cross from it
+  bool try_change(VehicleId i, std::size_t k, int target, bool mandatory, double left, int to_cross = 1);
   // i, whose mandatory change j blocks, falls behind j: by `short_by` m (what the gap behind j
   // lacks), spread over half the time i's lane still lasts (`left` m at its speed)
   void fall_behind(VehicleId i, VehicleId j, double short_by, double left);
+  // f, the vehicle behind on the target lane (to the left or not) of i's mandatory change
+  // (`gap` m from its front to i's tail there, `v_limit` its lane's speed limit), slows down
+  // to let i in if the change is urgent and that can open the gap f needs in time; false: it
+  // does not, i falls behind it instead
+  bool help_in(VehicleId i, VehicleId f, double gap, double v_limit, double left, int to_cross, bool to_left);
   // what the gap lacks for i to be g_min behind its would-be leader j (gap: from i's front at its
   // place on the target lane to j's tail) with room to brake to j's speed at b
   double short_behind_leader(VehicleId i, VehicleId j, double gap) const {
@@ -154,15 +170,21 @@ LaneNeed LaneChanger::lane_need(VehicleId i) const {
   // mandatory: one lane towards the nearest lane that is kept
   for (int d = 1; d < lanes && need.mandatory_target < 0; ++d) {
     if (lane.index + d < lanes && need.ok[static_cast<std::size_t>(lane.index + d)])
-      need.mandatory_target = lane.index + 1;
+      need.mandatory_target = lane.index + 1, need.to_cross = d;
     else if (lane.index - d >= 0 && need.ok[static_cast<std::size_t>(lane.index - d)])
-      need.mandatory_target = lane.index - 1;
+      need.mandatory_target = lane.index - 1, need.to_cross = d;
   }
   return need;
 }
 
 void LaneChanger::consider(VehicleId i, std::size_t k_hint) {
   const std::size_t n = i.index();
+  // the look-ahead speed: up at once, down by a tenth of the difference a second
+  if (m_.cfg.lane_change.followers_help) {
+    double& la = veh_.lc_lookahead[n];
+    const double keep = std::max(0.0, 1.0 - 0.1 * m_.cfg.lane_change.interval);
+    la = veh_.v[n] > la ? veh_.v[n] : keep * la + (1.0 - keep) * veh_.v[n];
+  }
   if (veh_.x[n] < veh_.length[n]) return;  // its tail is still on the lane behind
   if (veh_.stop_until[n] >= 0) return;      // standing at a stop
   const Lane& lane = m_.net.lane(veh_.lane[n]);
@@ -202,7 +224,7 @@ void LaneChanger::consider(VehicleId i, std::size_t k_hint) {
   const LaneNeed need = lane_need(i);
   if (!need.ok[static_cast<std::size_t>(lane.index)]) {
     if (need.mandatory_target >= 0)
-      try_change(i, k, need.mandatory_target, true, need.rem[static_cast<std::size_t>(lane.index)]);
+      try_change(i, k, need.mandatory_target, true, need.rem[static_cast<std::size_t>(lane.index)], need.to_cross);
     return;
   }
   const Step last = veh_.last_lane_change[n];
@@ -273,10 +295,40 @@ void LaneChanger::fall_behind(VehicleId i, VehicleId j, double short_by, double 
   const ClassProfile& p = m_.profile[veh_.cls[n].index()];
   const double half = 0.5 * std::max(left, 0.0) / v;
   const double slow = half > ctx_.dt ? 2.0 * short_by / (half * half) : p.b;
-  lanes_.slow_downs.push_back({i, std::min(slow, p.b), ctx_.step + m_.lc_every});
+  lanes_.slow_downs.push_back({.vehicle = i, .by = std::min(slow, p.b), .until = ctx_.step + m_.lc_every, .changer = VehicleId()});
 }
 
-bool LaneChanger::try_change(VehicleId i, std::size_t k, int target, bool mandatory, double left) {
+bool LaneChanger::help_in(VehicleId i, VehicleId f, double gap, double v_limit, double left, int to_cross,
+                          bool to_left) {
+  if (!m_.cfg.lane_change.followers_help || !f.valid() || !std::isfinite(left)) return false;
+  if (left > urgent_distance(i, to_left) * std::max(to_cross, 1)) return false;
+  const ClassProfile& pf = m_.profile[veh_.cls[f.index()].index()];
+  const double v = veh_.v[i.index()], v_f = veh_.v[f.index()];
+  // the gap after one second of braking at b, the changer keeping its speed, against the gap
+  // the follower needs behind it then
+  constexpr double kHelpTime = 1.0;  // s
+  const double v_f1 = std::max(0.0, v_f - pf.b * kHelpTime);
+  const double run_f = v_f1 > 0.0 ? 0.5 * (v_f + v_f1) * kHelpTime : v_f * v_f / (2.0 * pf.b);
+  const double gap1 = gap + v * kHelpTime - run_f;
+  const double need = pf.g_min + std::max(0.0, (v_f1 * v_f1 - v * v) / (2.0 * pf.b));
+  double at_most = -pf.b;
+  if (gap1 >= need) {
+    // it follows the changer as if it were ahead already, braking no harder than b
+    if (gap > 0.0) at_most = std::max(-pf.b, accel_behind(f, {i, gap}, v_limit));
+  } else {
+    // or it brakes at b if the gap opens within the time left: the changer should be over in
+    // half the time its lane still lasts at its speed, per lane to cross (LC2013's urgency)
+    constexpr double kUrgency = 2.0;
+    constexpr double kCreeping = 0.1;  // m/s
+    const double remaining = left / std::max(v, kCreeping) / std::max(to_cross, 1) / kUrgency;
+    const double dv = v - v_f1;
+    if (!(dv > 0.0) || !(dv * (remaining - kHelpTime) > need - gap1)) return false;
+  }
+  lanes_.slow_downs.push_back({.vehicle = f, .at_most = at_most, .until = ctx_.step + m_.lc_every, .changer = i});
+  return true;
+}
+
+bool LaneChanger::try_change(VehicleId i, std::size_t k, int target, bool mandatory, double left, int to_cross) {
   const std::size_t n = i.index();
   const LaneId cur = veh_.lane[n];
   const Lane& lane = m_.net.lane(cur);
@@ -330,7 +382,8 @@ bool LaneChanger::try_change(VehicleId i, std::size_t k, int target, bool mandat
   }
   // or behind its would-be follower on the target lane
   auto behind_follower = [&] {
-    if (mandatory && ahead < order_t.size()) fall_behind(i, follower, short_behind_follower(i, follower, x_t), left);
+    if (mandatory && ahead < order_t.size() && !help_in(i, follower, follower_gap, follower_limit, left, to_cross, target > lane.index))
+      fall_behind(i, follower, short_behind_follower(i, follower, x_t), left);
   };
   if (follower.valid() && !(follower_gap > 0.0)) {
     if (forced) request_room(to, x_t - len);
@@ -425,7 +478,10 @@ bool LaneChanger::try_change(VehicleId i, std::size_t k, int target, bool mandat
   veh_.lane[n] = to;
   update_wall(i);
   veh_.last_lane_change[n] = ctx_.step;
+  veh_.lc_lookahead[n] = 0.0;  // (LC2013 starts it anew: the speed at the next consideration)
   ++counters_.lane_changes;
+  // whoever let it in follows it now as its leader
+  std::erase_if(lanes_.slow_downs, [&](const SlowDown& s) { return s.changer == i; });
   return true;
 }
 
@@ -456,7 +512,7 @@ void slow_down_for_lane_changes(const SimModel& m, const StepContext& ctx, const
     const std::size_t n = s.vehicle.index();
     if (!veh.active[n] || s.until <= ctx.step) continue;
     const double b = m.profile[veh.cls[n].index()].b;
-    veh.a[n] = std::min(veh.a[n], std::max(veh.a[n] - s.by, -b));
+    veh.a[n] = std::min({veh.a[n], std::max(veh.a[n] - s.by, -b), s.at_most});
   }
 }
 

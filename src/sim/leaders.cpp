@@ -104,6 +104,7 @@ std::size_t follow_plain(const SimModel& m, const StepContext& ctx, VehicleTable
   const ClassId* cls = veh.cls.data();
   VehicleId* leader = veh.leader.data();
   double* gap = veh.gap.data();
+  double* hold = veh.hold.data();
   Contact* contact = veh.contact.data();
   Update* update = veh.update.data();
   const ClassProfile* profile = m.profile.data();
@@ -120,6 +121,7 @@ std::size_t follow_plain(const SimModel& m, const StepContext& ctx, VehicleTable
     if (!(g >= 0.0)) return k;  // an overlap (or rounding) takes the general path
     leader[n] = ord[k - 1];
     gap[n] = g;
+    hold[n] = Road::kNoGap;
     contact[n] = Contact::kClear;
     const ClassId owner = m.classes.model_class(cls[n], cls[j]);
     Situation s;
@@ -182,7 +184,9 @@ void find_leaders(const SimModel& m, const StepContext& ctx, const LaneState& la
         Road::Ahead ahead = road.nearest_ahead(l, k);
         if (yielding) road.yield_to_merger(l, i, ahead);
         store_leader(m, ctx, veh, collisions, events, i, ahead);
-        if (k == 0) veh.hold[n] = veh.x[n] + ahead.line;  // only a lane's front vehicle meets a line
+        // only a lane's front vehicle meets a line; behind it none holds (a vehicle that was at
+        // the front until another came in ahead must not find its old line when it is again)
+        veh.hold[n] = k == 0 ? veh.x[n] + ahead.line : Road::kNoGap;
         if (with_platoons && veh.plat_id[n] >= 0) platoon_step(road, veh, platoons, i, ahead);
         // the lane's front vehicle slows down for a lower limit ahead (a turn) before it
         double limit = v_limit;

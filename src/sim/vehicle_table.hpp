@@ -87,6 +87,7 @@ struct VehicleTable {
 
   // Lane changing (sim/lane_change.cpp).
   std::vector<Step> last_lane_change;        // step of the last lane change, -1: none
+  std::vector<double> lc_lookahead;  // m/s, the speed its strategic lane-change distance counts on (LC2013)
   std::vector<Step> next_lane_change_check;  // first step of its next lane-change consideration
 
   // Scheduled stops (sim/stops.cpp).
@@ -160,6 +161,7 @@ struct VehicleTable {
     contact.push_back(Contact::kClear);
     stopped_at.push_back(ConnectionId());
     last_lane_change.push_back(-1);
+    lc_lookahead.push_back(speed);
     next_lane_change_check.push_back(now);
     stop_list.emplace_back();
     next_stop.push_back(-1);
