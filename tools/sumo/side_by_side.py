@@ -15,13 +15,15 @@ time loss over the trips that arrived, collisions and teleports; then the N busi
 (first edge -> last edge) with their mean durations, and per edge the mean time from a
 vehicle's first FCD record on it to its first record on the next edge (internal edges, ':...',
 are edges of their own, listed with --internal; both simulators record every --fcd-period s,
-default 1). Everything is also written to DIR/side_by_side.csv.
+default 1); last, per step, how closely the per-edge times agree (edge_agreement) and the
+edges that differ most. Everything is also written to DIR/side_by_side.csv.
 Needs only the Python standard library, sumo and platoonsim.
 """
 import argparse
 import collections
 import csv
 import json
+import math
 import shutil
 import statistics
 import subprocess
@@ -119,6 +121,17 @@ def edge_times(path):
 
 def mean(xs):
     return statistics.fmean(xs) if xs else float("nan")
+
+
+def edge_agreement(ref, ours, min_time=5.0, worst=5):
+    """How closely per-edge times agree: the mean of |ln(ours / ref)| over the normal edges (not
+    ':...') that both timed, SUMO's mean above min_time s (shorter ones are mostly rounding to
+    the FCD period), and the `worst` edges by absolute difference as (edge, ref s, ours s).
+    An all-trip mean can agree by cancellation; this number cannot."""
+    common = [e for e in ref if not e.startswith(":") and e in ours and ref[e] > min_time and ours[e] > 0.0]
+    score = mean([abs(math.log(ours[e] / ref[e])) for e in common])
+    largest = sorted(common, key=lambda e: -abs(ours[e] - ref[e]))[:worst]
+    return len(common), score, [(e, ref[e], ours[e]) for e in largest]
 
 
 def main():
@@ -221,8 +234,19 @@ def main():
             rows.append({"table": "edge", "movement": e, "simulator": sim, "step": dt, "duration": v})
         print(f"{e:<28} {' '.join(cells)}")
 
+    # per-edge agreement with SUMO at the same step
+    if edges:
+        print("\nper-edge agreement with SUMO at the same step: mean |ln(platoonsim / SUMO)| over the edges"
+              " SUMO takes more than 5 s on, and the largest differences (SUMO / platoonsim, s)")
+    for dt in steps if edges else []:
+        n, score, largest = edge_agreement(results[("SUMO", dt)]["edges"], results[("platoonsim", dt)]["edges"])
+        rows.append({"table": "edge_agreement", "movement": "", "simulator": "platoonsim", "step": dt,
+                     "edges": n, "agreement": score})
+        worst = ", ".join(f"{e} {r:.1f} / {o:.1f}" for e, r, o in largest)
+        print(f"step {dt:g} s: {n} edges, {score:.3f}; {worst}")
+
     keys = ["table", "movement", "simulator", "step", "wall_s", "arrived", "duration", "departDelay",
-            "waitingTime", "timeLoss", "collisions", "teleports"]
+            "waitingTime", "timeLoss", "collisions", "teleports", "edges", "agreement"]
     with open(a.out / "side_by_side.csv", "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=keys, extrasaction="ignore")
         w.writeheader()
