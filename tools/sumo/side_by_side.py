@@ -123,10 +123,12 @@ def mean(xs):
     return statistics.fmean(xs) if xs else float("nan")
 
 
-def edge_agreement(ref, ours, min_time=5.0, worst=5):
+MIN_EDGE_TIME = 5.0  # s: shorter mean edge times are mostly rounding to the FCD period
+
+
+def edge_agreement(ref, ours, min_time=MIN_EDGE_TIME, worst=5):
     """How closely per-edge times agree: the mean of |ln(ours / ref)| over the normal edges (not
-    ':...') that both timed, SUMO's mean above min_time s (shorter ones are mostly rounding to
-    the FCD period), and the `worst` edges by absolute difference as (edge, ref s, ours s).
+    ':...') that both timed, SUMO's mean above min_time s, and the `worst` edges by absolute difference as (edge, ref s, ours s).
     An all-trip mean can agree by cancellation; this number cannot."""
     common = [e for e in ref if not e.startswith(":") and e in ours and ref[e] > min_time and ours[e] > 0.0]
     score = mean([abs(math.log(ours[e] / ref[e])) for e in common])
@@ -237,13 +239,13 @@ def main():
     # per-edge agreement with SUMO at the same step
     if edges:
         print("\nper-edge agreement with SUMO at the same step: mean |ln(platoonsim / SUMO)| over the edges"
-              " SUMO takes more than 5 s on, and the largest differences (SUMO / platoonsim, s)")
-    for dt in steps if edges else []:
-        n, score, largest = edge_agreement(results[("SUMO", dt)]["edges"], results[("platoonsim", dt)]["edges"])
-        rows.append({"table": "edge_agreement", "movement": "", "simulator": "platoonsim", "step": dt,
-                     "edges": n, "agreement": score})
-        worst = ", ".join(f"{e} {r:.1f} / {o:.1f}" for e, r, o in largest)
-        print(f"step {dt:g} s: {n} edges, {score:.3f}; {worst}")
+              f" SUMO takes more than {MIN_EDGE_TIME:g} s on, and the largest differences (SUMO / platoonsim, s)")
+        for dt in steps:
+            n, score, largest = edge_agreement(results[("SUMO", dt)]["edges"], results[("platoonsim", dt)]["edges"])
+            rows.append({"table": "edge_agreement", "movement": "", "simulator": "platoonsim", "step": dt,
+                         "edges": n, "agreement": score})
+            worst = ", ".join(f"{e} {r:.1f} / {o:.1f}" for e, r, o in largest)
+            print(f"step {dt:g} s: {n} edges, {score:.3f}; {worst}")
 
     keys = ["table", "movement", "simulator", "step", "wall_s", "arrived", "duration", "departDelay",
             "waitingTime", "timeLoss", "collisions", "teleports", "edges", "agreement"]
