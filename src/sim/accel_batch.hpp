@@ -27,19 +27,55 @@ struct SituationBatch {
   void append(const SituationBatch& o);
   void push(VehicleId id, const Situation& s) {  // s.has_leader must be s.g < infinity
     if (n_ == vehicle.size()) grow();
-    vehicle[n_] = id;
-    v[n_] = s.v;
-    v_l[n_] = s.v_l;
-    g[n_] = s.g;
-    a_l[n_] = s.a_l;
-    v_limit[n_] = s.v_limit;
-    xi[n_] = s.xi;
+    columns().put(n_, id, s);
     ++n_;
   }
 
+  // Appends to one batch through raw pointers, with room made first for as many as may come:
+  // a run of situations is written without reading the batch's vectors or checking their size
+  // again for each (leaders.cpp, follow_plain). The batch's size is set by close().
+  class Tail;
+
  private:
+  // The columns' storage, written at row k.
+  struct Columns {
+    VehicleId* vehicle;
+    double *v, *v_l, *g, *a_l, *v_limit, *xi;
+    void put(std::size_t k, VehicleId id, const Situation& s) const {
+      vehicle[k] = id;
+      v[k] = s.v;
+      v_l[k] = s.v_l;
+      g[k] = s.g;
+      a_l[k] = s.a_l;
+      v_limit[k] = s.v_limit;
+      xi[k] = s.xi;
+    }
+  };
+  Columns columns() {
+    return {vehicle.data(), v.data(), v_l.data(), g.data(), a_l.data(), v_limit.data(), xi.data()};
+  }
   void grow();
   std::size_t n_ = 0;
+};
+
+class SituationBatch::Tail {
+ public:
+  void open(SituationBatch& b, std::size_t room) {
+    while (b.n_ + room > b.vehicle.size()) b.grow();
+    b_ = &b;
+    n_ = b.n_;
+    c_ = b.columns();
+  }
+  void push(VehicleId id, const Situation& s) {  // at most `room` between open and close
+    c_.put(n_, id, s);
+    ++n_;
+  }
+  void close() const { b_->n_ = n_; }
+
+ private:
+  SituationBatch* b_ = nullptr;
+  std::size_t n_ = 0;
+  Columns c_{};
 };
 
 // Safe by construction (docs/engine.md): the largest acceleration over the next step after

@@ -110,21 +110,21 @@ std::size_t follow_plain(const SimModel& m, const StepContext& ctx, VehicleTable
   const ClassProfile* profile = m.profile.data();
   SituationBatch* batch = batches.data();
   const double dt = ctx.dt, inv_dt = 1.0 / ctx.dt;
-  for (; k < end; ++k) {
+  // vehicle k's leader columns and situation; false: it takes the general path
+  auto prepare = [&](std::size_t k, Situation& s, ClassId& owner) {
     const std::size_t n = ord[k].index(), j = ord[k - 1].index();
-    if (wall[n] != Road::kNoGap || next_stop[n] >= 0) return k;
+    if (wall[n] != Road::kNoGap || next_stop[n] >= 0) return false;
     if (diverging) {
       const double vn = v[n], to_end = lane_length - x[n];
-      if (!(to_end > vn * vn / (2.0 * profile[cls[n].index()].b) + 2.0 * vn * dt)) return k;
+      if (!(to_end > vn * vn / (2.0 * profile[cls[n].index()].b) + 2.0 * vn * dt)) return false;
     }
     const double g = x[j] - length[j] - x[n];
-    if (!(g >= 0.0)) return k;  // an overlap (or rounding) takes the general path
+    if (!(g >= 0.0)) return false;  // an overlap (or rounding) takes the general path
     leader[n] = ord[k - 1];
     gap[n] = g;
     hold[n] = Road::kNoGap;
     contact[n] = Contact::kClear;
-    const ClassId owner = m.classes.model_class(cls[n], cls[j]);
-    Situation s;
+    owner = m.classes.model_class(cls[n], cls[j]);
     s.v = v[n];
     s.v_l = v[j];
     s.a_l = (s.v_l - v_prev[j]) * inv_dt;
@@ -132,8 +132,32 @@ std::size_t follow_plain(const SimModel& m, const StepContext& ctx, VehicleTable
     s.v_limit = std::min(v_limit * speed_factor[n], max_speed[n]);
     s.dt = dt;
     s.has_leader = g != Road::kNoGap;
-    batch[owner.index()].push(ord[k], s);
     update[n] = profile[owner.index()].update;
+    return true;
+  };
+  Situation s;
+  ClassId owner;
+  // While the vehicles use the model of the first one (a lane of one model, the usual case),
+  // their situations go to its batch through a tail kept open, without the batch's vectors
+  // read again for each; from the first of another model on, each goes to its model's batch by
+  // table look-up, with no branch on the model that a random order of classes would mispredict.
+  if (k < end) {
+    if (!prepare(k, s, owner)) return k;
+    const ClassId first = owner;
+    SituationBatch::Tail tail;
+    tail.open(batch[first.index()], end - k);
+    do {
+      tail.push(ord[k], s);
+      ++k;
+    } while (k < end && prepare(k, s, owner) && owner == first);
+    tail.close();
+    if (k == end || owner == first) return k;  // all taken, or k takes the general path
+    batch[owner.index()].push(ord[k], s);
+    ++k;
+  }
+  for (; k < end; ++k) {
+    if (!prepare(k, s, owner)) return k;
+    batch[owner.index()].push(ord[k], s);
   }
   return k;
 }

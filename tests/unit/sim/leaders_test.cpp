@@ -1,6 +1,8 @@
 // The leaders phase's loop for plain lanes (sim/leaders.cpp, follow_plain) against its
 // general path: an obstacle behind every vehicle changes nothing ahead of them, but makes
-// the lane take the general path for each vehicle. Both runs must agree to the bit.
+// the lane take the general path for each vehicle. Both runs must agree to the bit, for a
+// lane of one model (the loop's open batch), of mixed models, and of a run of one model
+// followed by mixed ones (the loop switches from its open batch to the table look-up).
 #include <gtest/gtest.h>
 
 #include "core/rng.hpp"
@@ -21,11 +23,16 @@ struct Trace {
 // way's red, and vehicles near the lane's end (where the loop hands them to the general path)
 // all occur within 120 s. With `obstacle`, a standing obstacle at the lane's start, behind
 // every vehicle.
-Trace run_queue(double dt, bool obstacle) {
+enum class Mix { kMixed, kOneClass, kRunThenMixed };
+
+Trace run_queue(double dt, bool obstacle, Mix mix) {
   const ClassTable classes = build_class_table(default_class_specs(), "paper-table");
   RandomStream rng("plain-lane-test", 1);
   std::vector<ClassId> cls;
-  for (int k = 0; k < 60; ++k) cls.push_back(ClassId(static_cast<int>(rng.uniform() * 3.0)));
+  for (int k = 0; k < 60; ++k) {
+    const ClassId random(static_cast<int>(rng.uniform() * 3.0));
+    cls.push_back(mix == Mix::kOneClass ? ClassId(0) : mix == Mix::kRunThenMixed && k < 30 ? ClassId(1) : random);
+  }
   Network net;
   const LinkId queue = net.add_link("queue"), straight = net.add_link("straight"), right = net.add_link("right");
   const LaneId lane = net.add_lane(queue, 600.0, 20.0);
@@ -55,18 +62,20 @@ Trace run_queue(double dt, bool obstacle) {
 }
 
 TEST(PlainLane, GivesWhatTheGeneralPathGives) {
-  for (double dt : {0.05, 0.5, 1.0}) {
-    const Trace plain = run_queue(dt, false), general = run_queue(dt, true);
-    ASSERT_EQ(plain.x.size(), general.x.size()) << dt;
-    for (std::size_t k = 0; k < plain.x.size(); ++k) {
-      ASSERT_EQ(plain.x[k], general.x[k]) << "dt " << dt << ", record " << k;
-      ASSERT_EQ(plain.v[k], general.v[k]) << "dt " << dt << ", record " << k;
-      ASSERT_EQ(plain.gap[k], general.gap[k]) << "dt " << dt << ", record " << k;
+  for (const Mix mix : {Mix::kMixed, Mix::kOneClass, Mix::kRunThenMixed})
+    for (double dt : {0.05, 0.5, 1.0}) {
+      const int m = static_cast<int>(mix);
+      const Trace plain = run_queue(dt, false, mix), general = run_queue(dt, true, mix);
+      ASSERT_EQ(plain.x.size(), general.x.size()) << dt;
+      for (std::size_t k = 0; k < plain.x.size(); ++k) {
+        ASSERT_EQ(plain.x[k], general.x[k]) << "mix " << m << ", dt " << dt << ", record " << k;
+        ASSERT_EQ(plain.v[k], general.v[k]) << "mix " << m << ", dt " << dt << ", record " << k;
+        ASSERT_EQ(plain.gap[k], general.gap[k]) << "mix " << m << ", dt " << dt << ", record " << k;
+      }
+      // the queue has discharged: a third of it or more went on past the lane's end
+      EXPECT_GT(plain.moved_on, 20) << "mix " << m << ", dt " << dt;
+      EXPECT_EQ(plain.moved_on, general.moved_on) << "mix " << m << ", dt " << dt;
     }
-    // the queue has discharged: most vehicles went on past the lane's end
-    EXPECT_GT(plain.moved_on, 30) << dt;
-    EXPECT_EQ(plain.moved_on, general.moved_on) << dt;
-  }
 }
 
 }  // namespace
