@@ -110,9 +110,9 @@ std::size_t follow_plain(const SimModel& m, const StepContext& ctx, VehicleTable
   const ClassProfile* profile = m.profile.data();
   SituationBatch* batch = batches.data();
   const double dt = ctx.dt, inv_dt = 1.0 / ctx.dt;
-  // vehicle k's leader columns and situation; false: it takes the general path
-  auto prepare = [&](std::size_t k, Situation& s, ClassId& owner) {
-    const std::size_t n = ord[k].index(), j = ord[k - 1].index();
+  // vehicle q's leader columns and situation; false: it takes the general path
+  auto prepare = [&](std::size_t q, Situation& s, ClassId& owner) {
+    const std::size_t n = ord[q].index(), j = ord[q - 1].index();
     if (wall[n] != Road::kNoGap || next_stop[n] >= 0) return false;
     if (diverging) {
       const double vn = v[n], to_end = lane_length - x[n];
@@ -120,7 +120,7 @@ std::size_t follow_plain(const SimModel& m, const StepContext& ctx, VehicleTable
     }
     const double g = x[j] - length[j] - x[n];
     if (!(g >= 0.0)) return false;  // an overlap (or rounding) takes the general path
-    leader[n] = ord[k - 1];
+    leader[n] = ord[q - 1];
     gap[n] = g;
     hold[n] = Road::kNoGap;
     contact[n] = Contact::kClear;

@@ -72,7 +72,7 @@ TEST(PlainLane, GivesWhatTheGeneralPathGives) {
         ASSERT_EQ(plain.v[k], general.v[k]) << "mix " << m << ", dt " << dt << ", record " << k;
         ASSERT_EQ(plain.gap[k], general.gap[k]) << "mix " << m << ", dt " << dt << ", record " << k;
       }
-      // the queue has discharged: a third of it or more went on past the lane's end
+      // the queue has discharged: more than a third of it went on past the lane's end
       EXPECT_GT(plain.moved_on, 20) << "mix " << m << ", dt " << dt;
       EXPECT_EQ(plain.moved_on, general.moved_on) << "mix " << m << ", dt " << dt;
     }
