@@ -64,8 +64,8 @@ add_test(NAME Plots.RunFigures COMMAND /usr/bin/python3 -m pytest -q ${CMAKE_SOU
 set_tests_properties(Plots.RunFigures PROPERTIES LABELS unit ENVIRONMENT PSIM_BINARY=$<TARGET_FILE:platoonsim>)
 
 # The per-edge agreement score of tools/sumo/side_by_side.py (docs/sumo.md), on times known by hand.
-add_test(NAME Tools.SideBySideAgreement COMMAND /usr/bin/python3 -m pytest -q ${CMAKE_SOURCE_DIR}/tests/tools)
-set_tests_properties(Tools.SideBySideAgreement PROPERTIES LABELS unit)
+add_test(NAME Tools.SideBySide COMMAND /usr/bin/python3 -m pytest -q ${CMAKE_SOURCE_DIR}/tests/tools)
+set_tests_properties(Tools.SideBySide PROPERTIES LABELS unit)
 
 # The step on threads (docs/engine.md, "Threads"): byte-identical outputs, FCD included, for 1, 2
 # and 7 threads on the 10 000-vehicle netgenerate grid of bench/scale. About a minute: "slow".

@@ -12,7 +12,8 @@ input files are referred to where they are: nothing is written beside them), the
 Both simulators read the same files. The table (docs/sumo.md, "Side by side at several step
 sizes") gives per simulator and step: arrivals, mean duration, departDelay, waiting time and
 time loss over the trips that arrived, collisions and teleports; then the N busiest movements
-(first edge -> last edge) with their mean durations, and per edge the mean time from a
+(first edge -> last edge) with their mean durations, the N origins (first edges) whose arrivals
+differ most from SUMO's at the same step, with their mean departDelay, and per edge the mean time from a
 vehicle's first FCD record on it to its first record on the next edge (internal edges, ':...',
 are edges of their own, listed with --internal; both simulators record every --fcd-period s,
 default 1); last, per step, how closely the per-edge times agree (edge_agreement) and the
@@ -136,6 +137,23 @@ def edge_agreement(ref, ours, min_time=MIN_EDGE_TIME, worst=5):
     return len(common), score, [(e, ref[e], ours[e]) for e in largest]
 
 
+def origin_differences(ref, ours, worst):
+    """Per origin (a trip's first edge): the `worst` origins whose arrivals differ most between
+    two lists of trips (tripinfos), as (edge, arrived in ref, arrived in ours, mean departDelay in
+    ref, in ours), largest difference first (ties by edge). Entries held back at the origin show
+    here, where an all-trip count or mean would spread them."""
+    def by_origin(trips):
+        n, delay = collections.Counter(), collections.defaultdict(list)
+        for x in trips:
+            n[x["from"]] += 1
+            delay[x["from"]].append(x["departDelay"])
+        return n, delay
+    n_ref, d_ref = by_origin(ref)
+    n_ours, d_ours = by_origin(ours)
+    origins = sorted(set(n_ref) | set(n_ours), key=lambda e: (-abs(n_ours[e] - n_ref[e]), e))[:worst]
+    return [(e, n_ref[e], n_ours[e], mean(d_ref[e]), mean(d_ours[e])) for e in origins]
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("config", type=Path)
@@ -145,7 +163,8 @@ def main():
     ap.add_argument("--platoonsim", default="build/platoonsim")
     ap.add_argument("--classes", help="class file for platoonsim (the classes a vType names by platoonsim.class)")
     ap.add_argument("--sumo", default="sumo")
-    ap.add_argument("--movements", type=int, default=6, help="how many of the busiest movements to list")
+    ap.add_argument("--movements", type=int, default=6,
+                    help="how many of the busiest movements, and of the origins that differ most, to list")
     ap.add_argument("--fcd-period", default="1", help="s between two FCD records (both simulators)")
     ap.add_argument("--internal", action="store_true",
                     help="list the junctions' internal edges (':...') in the per-edge table too")
@@ -222,6 +241,17 @@ def main():
             rows.append({"table": "movement", "movement": f"{m[0]}->{m[1]}", "simulator": sim, "step": dt,
                          "arrived": len(ds), "duration": v})
         print(f"{m[0] + '->' + m[1]:<28} {' '.join(c.rjust(14) for c in cells)}")
+
+    # the origins whose arrivals differ most from SUMO's, per step
+    print(f"\norigins whose arrivals differ most from SUMO's: arrived and mean departDelay (s), SUMO / platoonsim")
+    for dt in steps:
+        diffs = origin_differences(results[("SUMO", dt)]["trips"], results[("platoonsim", dt)]["trips"], a.movements)
+        for e, n_ref, n_ours, d_ref, d_ours in diffs:
+            for sim, n, d in (("SUMO", n_ref, d_ref), ("platoonsim", n_ours, d_ours)):
+                rows.append({"table": "origin", "movement": e, "simulator": sim, "step": dt, "arrived": n,
+                             "departDelay": d})
+        print(f"step {dt:g} s: " + ", ".join(f"{e} {n_ref} / {n_ours} ({d_ref:.1f} / {d_ours:.1f} s)"
+                                            for e, n_ref, n_ours, d_ref, d_ours in diffs))
 
     edges = sorted(set().union(*(r["edges"].keys() for r in results.values())))
     if edges:
