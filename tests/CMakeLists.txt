@@ -63,7 +63,8 @@ set_tests_properties(View.Chromium PROPERTIES LABELS unit SKIP_RETURN_CODE 77)
 add_test(NAME Plots.RunFigures COMMAND /usr/bin/python3 -m pytest -q ${CMAKE_SOURCE_DIR}/tests/plots)
 set_tests_properties(Plots.RunFigures PROPERTIES LABELS unit ENVIRONMENT PSIM_BINARY=$<TARGET_FILE:platoonsim>)
 
-# The per-edge agreement score of tools/sumo/side_by_side.py (docs/sumo.md), on times known by hand.
+# The per-edge agreement score and the origin table of tools/sumo/side_by_side.py (docs/sumo.md),
+# on times and trips known by hand.
 add_test(NAME Tools.SideBySide COMMAND /usr/bin/python3 -m pytest -q ${CMAKE_SOURCE_DIR}/tests/tools)
 set_tests_properties(Tools.SideBySide PROPERTIES LABELS unit)
 

@@ -12,9 +12,9 @@ input files are referred to where they are: nothing is written beside them), the
 Both simulators read the same files. The table (docs/sumo.md, "Side by side at several step
 sizes") gives per simulator and step: arrivals, mean duration, departDelay, waiting time and
 time loss over the trips that arrived, collisions and teleports; then the N busiest movements
-(first edge -> last edge) with their mean durations, the N origins (first edges) whose arrivals
-differ most from SUMO's at the same step, with their mean departDelay, and per edge the mean time from a
-vehicle's first FCD record on it to its first record on the next edge (internal edges, ':...',
+(first edge -> last edge) with their mean durations, the N origins (first edges) whose
+arrivals differ most from SUMO's at the same step, with their mean departDelay, and per edge the
+mean time from a vehicle's first FCD record on it to its first record on the next edge (internal edges, ':...',
 are edges of their own, listed with --internal; both simulators record every --fcd-period s,
 default 1); last, per step, how closely the per-edge times agree (edge_agreement) and the
 edges that differ most. Everything is also written to DIR/side_by_side.csv.
@@ -129,8 +129,9 @@ MIN_EDGE_TIME = 5.0  # s: shorter mean edge times are mostly rounding to the FCD
 
 def edge_agreement(ref, ours, min_time=MIN_EDGE_TIME, worst=5):
     """How closely per-edge times agree: the mean of |ln(ours / ref)| over the normal edges (not
-    ':...') that both timed, SUMO's mean above min_time s, and the `worst` edges by absolute difference as (edge, ref s, ours s).
-    An all-trip mean can agree by cancellation; this number cannot."""
+    ':...') that both timed, SUMO's mean above min_time s, and the `worst` edges by absolute
+    difference as (edge, ref s, ours s). An all-trip mean can agree by cancellation; this number
+    cannot."""
     common = [e for e in ref if not e.startswith(":") and e in ours and ref[e] > min_time and ours[e] > 0.0]
     score = mean([abs(math.log(ours[e] / ref[e])) for e in common])
     largest = sorted(common, key=lambda e: -abs(ours[e] - ref[e]))[:worst]
@@ -142,16 +143,14 @@ def origin_differences(ref, ours, worst):
     two lists of trips (tripinfos), as (edge, arrived in ref, arrived in ours, mean departDelay in
     ref, in ours), largest difference first (ties by edge). Entries held back at the origin show
     here, where an all-trip count or mean would spread them."""
-    def by_origin(trips):
-        n, delay = collections.Counter(), collections.defaultdict(list)
+    def delays_by_origin(trips):  # an origin's arrivals are the length of its list
+        delay = collections.defaultdict(list)
         for x in trips:
-            n[x["from"]] += 1
             delay[x["from"]].append(x["departDelay"])
-        return n, delay
-    n_ref, d_ref = by_origin(ref)
-    n_ours, d_ours = by_origin(ours)
-    origins = sorted(set(n_ref) | set(n_ours), key=lambda e: (-abs(n_ours[e] - n_ref[e]), e))[:worst]
-    return [(e, n_ref[e], n_ours[e], mean(d_ref[e]), mean(d_ours[e])) for e in origins]
+        return delay
+    d_ref, d_ours = delays_by_origin(ref), delays_by_origin(ours)
+    origins = sorted(set(d_ref) | set(d_ours), key=lambda e: (-abs(len(d_ours[e]) - len(d_ref[e])), e))[:worst]
+    return [(e, len(d_ref[e]), len(d_ours[e]), mean(d_ref[e]), mean(d_ours[e])) for e in origins]
 
 
 def main():
@@ -243,7 +242,7 @@ def main():
         print(f"{m[0] + '->' + m[1]:<28} {' '.join(c.rjust(14) for c in cells)}")
 
     # the origins whose arrivals differ most from SUMO's, per step
-    print(f"\norigins whose arrivals differ most from SUMO's: arrived and mean departDelay (s), SUMO / platoonsim")
+    print("\norigins whose arrivals differ most from SUMO's: arrived and mean departDelay (s), SUMO / platoonsim")
     for dt in steps:
         diffs = origin_differences(results[("SUMO", dt)]["trips"], results[("platoonsim", dt)]["trips"], a.movements)
         for e, n_ref, n_ours, d_ref, d_ours in diffs:
