@@ -1,5 +1,6 @@
-// The phases that run on threads (leaders and integrate; docs/engine.md, "Threads") cut the
-// lanes into parts: contiguous lane ranges with about equal numbers of vehicles. A part writes
+// The phases on threads that visit lanes (approaches and leaders; docs/engine.md, "Threads") cut
+// the lanes into parts: contiguous lane ranges with about equal numbers of vehicles (the
+// integrate phase cuts the vehicle table into as many ranges of ids instead). A part writes
 // only the columns of the vehicles on its lanes and its own buffers (sim/data.hpp, PartBuffers),
 // which are merged in lane order afterwards; so the results are the same for any number of parts.
 #pragma once

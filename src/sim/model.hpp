@@ -40,6 +40,8 @@ struct SimModel {
   // Per lane.
   std::vector<double> lane_length;  // m, the lanes' lengths side by side (the lane ends phase
                                     // reads every lane's in every step; merges and the leaders too)
+  std::vector<double> lane_speed_limit;  // m/s, and their speed limits (the integrate phase reads
+                                         // them by vehicle)
   std::vector<LaneId> changing_lanes;  // the lanes of links (not junction lanes) with two or more
                                        // lanes, ascending: where lane changes are considered
   std::vector<std::vector<std::size_t>> obstacles;  // obstacle indices, pos descending
