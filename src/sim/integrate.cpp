@@ -35,16 +35,8 @@ void integrate(const SimModel& m, const StepContext& ctx, const LaneState& lanes
   const double dt = ctx.dt;
   const TripClock clock(m, ctx);
   const int parts = scratch.lane_parts.count;
-  // Each vehicle moves on its own, so the parts are ranges of vehicle ids, cut at whole cache
-  // lines: a thread writes no line of a column that another writes (parts of lanes would share
-  // nearly every line, their vehicles' ids being mixed).
-  const std::size_t size = veh.size();
-  constexpr std::size_t kLine = 64;  // vehicles: a cache line of the narrowest column written
-  auto bound = [&](int p) {
-    const std::size_t b = (size * static_cast<std::size_t>(p) / static_cast<std::size_t>(parts) + kLine - 1) / kLine * kLine;
-    return std::min(b, size);
-  };
-  auto part = [&](int p) {
+  // Vehicles [first, end) of a part (by id), or of lanes [first, end) on one thread.
+  auto part = [&]<bool kByLane>(int p, std::size_t first, std::size_t end) {
     std::int64_t& updates = scratch.parts[static_cast<std::size_t>(p)].vehicle_updates;
     std::vector<VehicleId>& stood = scratch.parts[static_cast<std::size_t>(p)].stood;
     updates = 0;
@@ -61,13 +53,10 @@ void integrate(const SimModel& m, const StepContext& ctx, const LaneState& lanes
     const double* speed_factor = veh.speed_factor.data();
     const Update* update = veh.update.data();
     const ClassId* cls = veh.cls.data();
-    const LaneId* lane = veh.lane.data();
-    const std::uint8_t* active = veh.active.data();
     const ClassProfile* profile = m.profile.data();
-    const double* speed_limit = m.lane_speed_limit.data();
-    const std::size_t end = bound(p + 1);
-    for (std::size_t n = bound(p); n < end; ++n) {
-      if (!active[n]) continue;
+    // kHeld: it may be held by a line, as a lane's front vehicle (the leaders phase gives every
+    // other vehicle no line, so this only skips a comparison that cannot hold)
+    auto move = [&]<bool kHeld>(std::size_t n, double v_limit) {
       const double v0 = v[n];
       const double a = acc[n];
       Motion mo = update[n] == Update::kSpeed ? euler_speed_step(v0, a, dt) : ballistic_step(v0, a, dt);
@@ -78,25 +67,55 @@ void integrate(const SimModel& m, const StepContext& ctx, const LaneState& lanes
             ctx.step, ctx.t(), n, v0, a, mo.v1, mo.dx));
       const double x0 = x[n];
       // a lane's front vehicle does not pass a line that holds it (red, yield, wait point) in
-      // this step: the kernel stops at it, and what the discrete step overshoots ends at the
-      // line (the leaders phase gives every other vehicle no line)
-      if (x0 + mo.dx > hold[n]) mo = {0.0, std::max(0.0, hold[n] - x0)};
+      // this step: the kernel stops at it, and what the discrete step overshoots ends at the line
+      if constexpr (kHeld)
+        if (x0 + mo.dx > hold[n]) mo = {0.0, std::max(0.0, hold[n] - x0)};
       x_prev[n] = x0;
       v_prev[n] = v0;
       v[n] = mo.v1;
       x[n] = x0 + mo.dx;
       distance[n] += mo.dx;
-      const double v_allowed = std::min(speed_limit[lane[n].index()] * speed_factor[n], profile[cls[n].index()].v_max);
+      const double v_allowed = std::min(v_limit * speed_factor[n], profile[cls[n].index()].v_max);
       if (clock.tick(trip, n, v0, mo.v1, v_allowed)) stood.push_back(VehicleId(static_cast<std::int32_t>(n)));
-      ++updates;
+    };
+    if constexpr (kByLane) {
+      for (std::size_t l = first; l < end; ++l) {
+        const auto& order = lanes.order[l];
+        if (order.empty()) continue;
+        const double v_limit = m.lane_speed_limit[l];
+        const VehicleId* ord = order.data();
+        const std::size_t count = order.size();
+        move.template operator()<true>(ord[0].index(), v_limit);
+        for (std::size_t k = 1; k < count; ++k) move.template operator()<false>(ord[k].index(), v_limit);
+        updates += static_cast<std::int64_t>(count);
+      }
+    } else {
+      const LaneId* lane = veh.lane.data();
+      const std::uint8_t* active = veh.active.data();
+      const double* speed_limit = m.lane_speed_limit.data();
+      for (std::size_t n = first; n < end; ++n) {
+        if (!active[n]) continue;  // (every vehicle on a lane is active, and no other)
+        move.template operator()<true>(n, speed_limit[lane[n].index()]);
+        ++updates;
+      }
     }
   };
-  if (parts == 1)
-    part(0);
-  else
+  if (parts == 1) {
+    part.template operator()<true>(0, 0, lanes.order.size());
+  } else {
+    // Each vehicle moves on its own, so the parts are ranges of vehicle ids, cut at whole
+    // cache lines: a thread writes no line of a column that another writes (parts of lanes
+    // would share nearly every line, their vehicles' ids being mixed).
+    const std::size_t size = veh.size();
+    constexpr std::size_t kLine = 64;  // vehicles: a cache line of the narrowest column written
+    auto bound = [&](int p) {
+      const std::size_t b = (size * static_cast<std::size_t>(p) / static_cast<std::size_t>(parts) + kLine - 1) / kLine * kLine;
+      return std::min(b, size);
+    };
     workers.run([&](int p) {
-      if (p < parts) part(p);
+      if (p < parts) part.template operator()<false>(p, bound(p), bound(p + 1));
     });
+  }
   // in lane order (as the lanes are, in their order of vehicles): the gridlock watch (it
   // stops the run, or the vehicles are due to teleport)
   std::vector<VehicleId>& stood = scratch.parts[0].stood;
@@ -105,7 +124,7 @@ void integrate(const SimModel& m, const StepContext& ctx, const LaneState& lanes
     counters.vehicle_updates += own.vehicle_updates;
     if (p > 0) stood.insert(stood.end(), own.stood.begin(), own.stood.end());
   }
-  if (stood.size() > 1) {
+  if (parts > 1 && stood.size() > 1) {
     auto place = [&](VehicleId i) {
       const auto& order = lanes.order[veh.lane[i.index()].index()];
       return std::pair(veh.lane[i.index()].value, std::find(order.begin(), order.end(), i) - order.begin());
