@@ -63,10 +63,11 @@ set_tests_properties(View.Chromium PROPERTIES LABELS unit SKIP_RETURN_CODE 77)
 add_test(NAME Plots.RunFigures COMMAND /usr/bin/python3 -m pytest -q ${CMAKE_SOURCE_DIR}/tests/plots)
 set_tests_properties(Plots.RunFigures PROPERTIES LABELS unit ENVIRONMENT PSIM_BINARY=$<TARGET_FILE:platoonsim>)
 
-# The per-edge agreement score and the origin table of tools/sumo/side_by_side.py (docs/sumo.md),
-# on times and trips known by hand.
-add_test(NAME Tools.SideBySide COMMAND /usr/bin/python3 -m pytest -q ${CMAKE_SOURCE_DIR}/tests/tools)
-set_tests_properties(Tools.SideBySide PROPERTIES LABELS unit)
+# The per-edge agreement score and the origin table of tools/sumo/side_by_side.py, and the change
+# counting of tools/sumo/lane_change_reasons.py (docs/sumo.md), on times, trips and lane
+# observations known by hand.
+add_test(NAME Tools.SumoComparison COMMAND /usr/bin/python3 -m pytest -q ${CMAKE_SOURCE_DIR}/tests/tools)
+set_tests_properties(Tools.SumoComparison PROPERTIES LABELS unit)
 
 # The step on threads (docs/engine.md, "Threads"): byte-identical outputs, FCD included, for 1, 2
 # and 7 threads on the 10 000-vehicle netgenerate grid of bench/scale. About a minute: "slow".
