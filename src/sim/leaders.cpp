@@ -17,6 +17,14 @@ namespace psim {
 
 namespace {
 
+// A column entry is written only when its value changes: most stay as they were from step to
+// step, and an unwritten cache line can stay in both cores' caches while the other thread's
+// part writes its neighbours (docs/engine.md, "Threads").
+template <class T>
+[[gnu::always_inline]] inline void keep(T& slot, T value) {
+  if (!(slot == value)) slot = value;
+}
+
 [[noreturn]] void collision(const SimModel& m, const StepContext& ctx, const VehicleTable& veh, VehicleId i,
                             VehicleId j, double gap) {
   const auto& c = m.classes[veh.cls[i.index()]];
@@ -53,7 +61,7 @@ CollisionEvent collision_event(const StepContext& ctx, const VehicleTable& veh, 
                                                 VehicleId i, Road::Ahead& a) {
   constexpr double kTolerance = 1e-9;  // m, rounding allowance of the no-collision check
   const std::size_t n = i.index();
-  veh.leader[n] = a.leader;
+  keep(veh.leader[n], a.leader);
   veh.gap[n] = a.gap;
   if (a.gap < -kTolerance) {
     if (m.cfg.on_collision == SimConfig::OnCollision::kStop) collision(m, ctx, veh, i, a.leader, a.gap);
@@ -64,7 +72,7 @@ CollisionEvent collision_event(const StepContext& ctx, const VehicleTable& veh, 
     veh.contact[n] = Contact::kOverlapping;
     a.gap = veh.gap[n] = 0.0;
   } else {
-    veh.contact[n] = Contact::kClear;
+    keep(veh.contact[n], Contact::kClear);
   }
 }
 
@@ -120,10 +128,10 @@ std::size_t follow_plain(const SimModel& m, const StepContext& ctx, VehicleTable
     }
     const double g = x[j] - length[j] - x[n];
     if (!(g >= 0.0)) return false;  // an overlap (or rounding) takes the general path
-    leader[n] = ord[q - 1];
+    keep(leader[n], ord[q - 1]);
     gap[n] = g;
-    hold[n] = Road::kNoGap;
-    contact[n] = Contact::kClear;
+    keep(hold[n], Road::kNoGap);
+    keep(contact[n], Contact::kClear);
     owner = m.classes.model_class(cls[n], cls[j]);
     s.v = v[n];
     s.v_l = v[j];
@@ -132,7 +140,7 @@ std::size_t follow_plain(const SimModel& m, const StepContext& ctx, VehicleTable
     s.v_limit = std::min(v_limit * speed_factor[n], max_speed[n]);
     s.dt = dt;
     s.has_leader = g != Road::kNoGap;
-    update[n] = profile[owner.index()].update;
+    keep(update[n], profile[owner.index()].update);
     return true;
   };
   Situation s;
@@ -210,7 +218,7 @@ void find_leaders(const SimModel& m, const StepContext& ctx, const LaneState& la
         store_leader(m, ctx, veh, collisions, events, i, ahead);
         // only a lane's front vehicle meets a line; behind it none holds (a vehicle that was at
         // the front until another came in ahead must not find its old line when it is again)
-        veh.hold[n] = k == 0 ? veh.x[n] + ahead.line : Road::kNoGap;
+        keep(veh.hold[n], k == 0 ? veh.x[n] + ahead.line : Road::kNoGap);
         if (with_platoons && veh.plat_id[n] >= 0) platoon_step(road, veh, platoons, i, ahead);
         // the lane's front vehicle slows down for a lower limit ahead (a turn) before it
         double limit = v_limit;
@@ -221,7 +229,7 @@ void find_leaders(const SimModel& m, const StepContext& ctx, const LaneState& la
         ClassId owner;
         const Situation s = situation_for(m, ctx, veh, platoons, i, ahead, limit, &owner);
         batches[owner.index()].push(i, s);
-        veh.update[n] = m.profile[owner.index()].update;
+        keep(veh.update[n], m.profile[owner.index()].update);
       }
     }
   };
