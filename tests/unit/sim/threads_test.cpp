@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
+#include <map>
 
 #include "io/sumo/scenario_reader.hpp"
 #include "run/from_sumo.hpp"
@@ -35,7 +36,10 @@ class StateDigest : public Observer {
     }
     fold(static_cast<double>(e.collisions()));
     fold(static_cast<double>(e.teleports()));
+    const auto& events = e.teleport_events();
+    for (std::size_t k = teleported.size(); k < events.size(); ++k) teleported.push_back({events[k].step, events[k].vehicle.value});
   }
+  std::vector<std::pair<Step, std::int32_t>> teleported;  // (step, vehicle) of each teleport, in order
 
  private:
   void fold(double x) {
@@ -48,6 +52,7 @@ class StateDigest : public Observer {
 struct Outcome {
   std::uint64_t digest;
   RunResult result;
+  std::vector<std::pair<Step, std::int32_t>> teleported;
 };
 
 Outcome run_on(const Scenario& s, int threads, double end) {
@@ -57,7 +62,7 @@ Outcome run_on(const Scenario& s, int threads, double end) {
   opt.end = end;
   StateDigest d;
   RunResult r = run_scenario(s, opt, {&d});
-  return {d.digest, std::move(r)};
+  return {d.digest, std::move(r), d.teleported};
 }
 
 void expect_same(const Outcome& a, const Outcome& b, const std::string& what) {
@@ -74,6 +79,7 @@ void expect_same(const Outcome& a, const Outcome& b, const std::string& what) {
   EXPECT_EQ(a.result.collisions, b.result.collisions) << what;
   EXPECT_EQ(a.result.lane_changes, b.result.lane_changes) << what;
   EXPECT_EQ(a.result.vehicle_updates, b.result.vehicle_updates) << what;
+  EXPECT_EQ(a.teleported, b.teleported) << what;
 }
 
 TEST(Threads, TheArterialIsTheSameOnOneTwoAndSevenThreads) {
@@ -93,6 +99,23 @@ TEST(Threads, ASumoNetworkWithJunctionsIsTheSameOnOneTwoAndSevenThreads) {
     for (int threads : {2, 7})
       expect_same(one, run_on(s, threads, -1.0), "spider at " + std::to_string(step) + " s, threads " + std::to_string(threads));
   }
+}
+
+TEST(Threads, TeleportsOfOneStepComeInLaneOrderOnAnyNumberOfThreads) {
+  // The arterial with SUMO's teleports after 2 s standing: the vehicles that stood that long are
+  // found in the integrate phase, whose parts on threads are ranges of vehicle ids; the queues
+  // at its red lights give many in one step, and they must be teleported in lane order, as on
+  // one thread.
+  Scenario s = load_scenario("arterial", {});
+  s.config.teleport = true;
+  s.config.gridlock_time = 2.0;
+  const Outcome one = run_on(s, 1, 600.0);
+  std::map<Step, int> per_step;
+  for (const auto& [step, vehicle] : one.teleported) ++per_step[step];
+  int most = 0;
+  for (const auto& [step, n] : per_step) most = std::max(most, n);
+  ASSERT_GE(most, 3) << "few teleports in one step: their order is hardly tested";
+  for (int threads : {2, 7}) expect_same(one, run_on(s, threads, 600.0), "arterial with teleports, threads " + std::to_string(threads));
 }
 
 TEST(Threads, LanesAreCutIntoPartsOfAboutEqualVehicleCounts) {
