@@ -41,15 +41,16 @@ def split_lane(lane):
 
 
 class ChangeCounter:
-    """Counts changes from per-step observations of (vehicle, lane, left state, right state),
-    the states as lists of words; `leads_to` maps a junction lane to the lane it leads into."""
+    """Counts changes from per-step observations of (vehicle, lane); `state(direction)` gives the
+    vehicle's state towards "L" or "R" as a list of words, and is asked only when the vehicle
+    has just changed lanes. `leads_to` maps a junction lane to the lane it leads into."""
 
     def __init__(self, leads_to=None):
         self.leads_to = leads_to or {}
         self.last = {}  # vehicle -> its lane one step before
         self.counts = collections.Counter()
 
-    def observe(self, vehicle, lane, left, right):
+    def observe(self, vehicle, lane, state):
         before = self.last.get(vehicle)
         self.last[vehicle] = lane
         if before is None or lane.startswith(":"):
@@ -59,7 +60,7 @@ class ChangeCounter:
         if e0 != e1 or i0 == i1:
             return
         d = "L" if i1 > i0 else "R"
-        reasons = [w for w in (left if d == "L" else right) if w not in BLOCKING]
+        reasons = [w for w in state(d) if w not in BLOCKING]
         self.counts[(e1, d, ", ".join(reasons))] += 1
 
     def rows(self):
@@ -103,15 +104,15 @@ def main():
                 if split_lane(link[0])[0] in edges:
                     leads_to[lane] = link[0]
     counter = ChangeCounter(leads_to)
+
+    def observe(v):
+        counter.observe(v, traci.vehicle.getLaneID(v),
+                        lambda d: traci.vehicle.getLaneChangeStatePretty(v, 1 if d == "L" else -1)[1])
+
     while traci.simulation.getTime() < a.end and traci.simulation.getMinExpectedNumber() > 0:
         traci.simulationStep()
         if traci.simulation.getTime() < a.begin:
             continue
-
-        def observe(v):
-            counter.observe(v, traci.vehicle.getLaneID(v), traci.vehicle.getLaneChangeStatePretty(v, 1)[1],
-                            traci.vehicle.getLaneChangeStatePretty(v, -1)[1])
-
         for e in edges:
             for v in traci.edge.getLastStepVehicleIDs(e):
                 observe(v)
