@@ -1,5 +1,6 @@
 #include "io/input_file.hpp"
 
+#include <sys/mman.h>
 #include <sys/stat.h>
 
 #include <algorithm>
@@ -7,34 +8,110 @@
 #include <cstring>
 #include <fmt/format.h>
 #include <fstream>
+#include <utility>
 
 #include "core/diag.hpp"
 
 namespace psim {
 
-std::string read_input_file(const std::string& path, const std::string& what) {
-  auto refuse = [&](const std::string& why) { return InputError(Diagnostic{path, 0, 0, "cannot read the " + what + ": " + why, ""}); };
+namespace {
+
+InputError refusal(const std::string& path, const std::string& what, const std::string& why) {
+  return InputError(Diagnostic{path, 0, 0, "cannot read the " + what + ": " + why, ""});
+}
+
+// The size of a readable regular file of at most kMaxInputBytes.
+std::size_t checked_size(const std::string& path, const std::string& what) {
   if (path.empty()) throw InputError(Diagnostic{"", 0, 0, "an empty path was given for the " + what, ""});
   struct stat st {};
-  if (::stat(path.c_str(), &st) != 0) throw refuse(std::strerror(errno));
-  if (S_ISDIR(st.st_mode)) throw refuse("it is a directory");
-  if (!S_ISREG(st.st_mode)) throw refuse("it is not a regular file (a device, a pipe or a socket)");
+  if (::stat(path.c_str(), &st) != 0) throw refusal(path, what, std::strerror(errno));
+  if (S_ISDIR(st.st_mode)) throw refusal(path, what, "it is a directory");
+  if (!S_ISREG(st.st_mode)) throw refusal(path, what, "it is not a regular file (a device, a pipe or a socket)");
   const auto size = static_cast<std::uintmax_t>(st.st_size);
   if (size > kMaxInputBytes)
-    throw refuse(fmt::format("it holds {} bytes; an input file may hold at most {} bytes", size, kMaxInputBytes));
+    throw refusal(path, what,
+                  fmt::format("it holds {} bytes; an input file may hold at most {} bytes", size, kMaxInputBytes));
+  return static_cast<std::size_t>(size);
+}
+
+// Reads the file's `size` bytes into `out`.
+void read_whole(const std::string& path, const std::string& what, char* out, std::size_t size) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw refuse(std::strerror(errno));
-  std::string text(static_cast<std::size_t>(size), '\0');
-  in.read(text.data(), static_cast<std::streamsize>(size));
-  if (static_cast<std::uintmax_t>(in.gcount()) != size) throw refuse("it could not be read whole");
-  // text files only: a NUL byte is named where it is (parsers would stop there and blame the end)
-  if (const std::size_t nul = text.find('\0'); nul != std::string::npos) {
-    const std::size_t line_start = text.rfind('\n', nul) == std::string::npos ? 0 : text.rfind('\n', nul) + 1;
-    const auto line = 1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(nul), '\n');
-    throw InputError(Diagnostic{path, static_cast<int>(line), static_cast<int>(nul - line_start + 1),
-                                "the file holds a NUL byte: the " + what + " must be text", ""});
-  }
+  if (!in) throw refusal(path, what, std::strerror(errno));
+  in.read(out, static_cast<std::streamsize>(size));
+  if (static_cast<std::size_t>(in.gcount()) != size) throw refusal(path, what, "it could not be read whole");
+}
+
+// Text files only: a NUL byte is named where it is (parsers would stop there and blame the end).
+void refuse_nul(const std::string& path, const std::string& what, const char* text, std::size_t size) {
+  const auto* const nul = static_cast<const char*>(std::memchr(text, '\0', size));
+  if (!nul) return;
+  const char* line_start = nul;
+  while (line_start != text && line_start[-1] != '\n') --line_start;
+  const auto line = 1 + std::count(text, nul, '\n');
+  throw InputError(Diagnostic{path, static_cast<int>(line), static_cast<int>(nul - line_start + 1),
+                              "the file holds a NUL byte: the " + what + " must be text", ""});
+}
+
+constexpr std::size_t kLargePage = std::size_t{2} << 20;
+constexpr std::size_t kLargeFile = std::size_t{1} << 20;  // files from here on get 2 MiB pages
+
+}  // namespace
+
+std::string read_input_file(const std::string& path, const std::string& what) {
+  const std::size_t size = checked_size(path, what);
+  std::string text(size, '\0');
+  read_whole(path, what, text.data(), size);
+  refuse_nul(path, what, text.data(), size);
   return text;
+}
+
+InputText::InputText(InputText&& o) noexcept
+    : map_(std::exchange(o.map_, nullptr)),
+      map_bytes_(std::exchange(o.map_bytes_, 0)),
+      data_(std::exchange(o.data_, nullptr)),
+      size_(std::exchange(o.size_, 0)) {}
+
+InputText& InputText::operator=(InputText&& o) noexcept {
+  if (this != &o) {
+    release();
+    map_ = std::exchange(o.map_, nullptr);
+    map_bytes_ = std::exchange(o.map_bytes_, 0);
+    data_ = std::exchange(o.data_, nullptr);
+    size_ = std::exchange(o.size_, 0);
+  }
+  return *this;
+}
+
+InputText::~InputText() { release(); }
+
+void InputText::release() {
+  if (map_) ::munmap(map_, map_bytes_);
+  map_ = nullptr;
+  map_bytes_ = 0;
+  data_ = nullptr;
+  size_ = 0;
+}
+
+InputText read_input_text(const std::string& path, const std::string& what) {
+  const std::size_t size = checked_size(path, what);
+  // An anonymous mapping, a large page longer than needed so that its start can be aligned to one.
+  const bool large = size >= kLargeFile;
+  const std::size_t used = large ? (size + 1 + kLargePage - 1) / kLargePage * kLargePage : size + 1;
+  InputText t;
+  t.map_bytes_ = large ? used + kLargePage : used;
+  void* const map = ::mmap(nullptr, t.map_bytes_, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+  if (map == MAP_FAILED)
+    throw refusal(path, what, fmt::format("no memory for its {} bytes ({})", size, std::strerror(errno)));
+  t.map_ = map;
+  const auto at = reinterpret_cast<std::uintptr_t>(map);
+  t.data_ = static_cast<char*>(map) + (large ? (kLargePage - at % kLargePage) % kLargePage : 0);
+  // Advice only: where the kernel has no large pages to give, small ones are used.
+  if (large) ::madvise(t.data_, used, MADV_HUGEPAGE);
+  read_whole(path, what, t.data_, size);
+  t.size_ = size;
+  refuse_nul(path, what, t.data_, size);
+  return t;
 }
 
 }  // namespace psim

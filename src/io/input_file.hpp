@@ -2,6 +2,7 @@
 // readable regular file of a sane size is an InputError that names the path and says what it
 // is: a missing file, a directory, a device such as /dev/zero, an over-long name.
 #pragma once
+#include <cstddef>
 #include <cstdint>
 #include <string>
 
@@ -11,5 +12,33 @@ inline constexpr std::uintmax_t kMaxInputBytes = std::uintmax_t{4} << 30;  // 4 
 
 // The bytes of `path`; `what` names the file's role in messages ("scenario file").
 std::string read_input_file(const std::string& path, const std::string& what);
+
+// A file's bytes in writable memory of their own, for parsers that work in place. A file of a
+// megabyte or more lies in memory that the kernel may back with 2 MiB pages, so that reading it
+// costs a page fault per 2 MiB rather than per 4 KiB (docs/performance.md, "Memory pages").
+class InputText {
+ public:
+  InputText() = default;
+  InputText(const InputText&) = delete;
+  InputText& operator=(const InputText&) = delete;
+  InputText(InputText&& o) noexcept;
+  InputText& operator=(InputText&& o) noexcept;
+  ~InputText();
+
+  char* data() { return data_; }
+  const char* data() const { return data_; }
+  std::size_t size() const { return size_; }
+
+ private:
+  friend InputText read_input_text(const std::string& path, const std::string& what);
+  void release();
+  void* map_ = nullptr;  // the whole mapping, for unmapping
+  std::size_t map_bytes_ = 0;
+  char* data_ = nullptr;  // the file's first byte; a NUL follows its last
+  std::size_t size_ = 0;
+};
+
+// The same checks and messages as read_input_file.
+InputText read_input_text(const std::string& path, const std::string& what);
 
 }  // namespace psim

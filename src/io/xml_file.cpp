@@ -13,7 +13,7 @@
 namespace psim {
 
 XmlFile::XmlFile(std::string path) : path_(std::move(path)) {
-  text_ = read_input_file(path_, "XML file");
+  text_ = read_input_text(path_, "XML file");
   line_starts_.push_back(0);
   const char* const begin = text_.data();
   const char* const end = begin + text_.size();

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/diag.hpp"
+#include "io/input_file.hpp"
 
 namespace psim {
 
@@ -27,7 +28,7 @@ class XmlFile {
  private:
   int line_at(std::size_t offset) const;
   std::string path_;
-  std::string text_;  // the file, which the document is parsed into
+  InputText text_;  // the file, which the document is parsed into
   pugi::xml_document doc_;
   std::vector<std::size_t> line_starts_;  // byte offset of each line's first character
 };
