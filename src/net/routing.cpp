@@ -1,9 +1,11 @@
 #include "net/routing.hpp"
 
 #include <algorithm>
+#include <array>
 #include <atomic>
+#include <bit>
 #include <cmath>
-#include <functional>
+#include <cstdint>
 #include <limits>
 #include <tuple>
 
@@ -11,8 +13,60 @@
 
 namespace psim {
 
+namespace {
+
+// A monotone priority queue on travel times (a radix heap): a time pushed is never less than
+// the last one popped, as in Dijkstra's search, so each entry sits in the bucket of the highest
+// bit in which its key differs from the last popped, and moves to lower buckets only when its
+// bucket is the lowest left. Keys are the times' bit patterns, which order non-negative doubles
+// as their values. Entries of equal time come out in no particular order, which changes no route
+// (every arc costs more than nothing: a link's predecessors are all settled before it is).
+class TimeQueue {
+ public:
+  bool empty() const { return size_ == 0; }
+  void push(double t, int link) {
+    const std::uint64_t k = std::bit_cast<std::uint64_t>(t);
+    buckets_[bucket(k)].push_back({k, link});
+    ++size_;
+  }
+  std::pair<double, int> pop() {
+    if (buckets_[0].empty()) {
+      std::size_t b = 1;
+      while (buckets_[b].empty()) ++b;
+      auto& from = buckets_[b];
+      last_ =
+          std::min_element(from.begin(), from.end(), [](const Entry& x, const Entry& y) { return x.key < y.key; })->key;
+      for (const Entry& e : from) buckets_[bucket(e.key)].push_back(e);
+      from.clear();
+    }
+    const Entry e = buckets_[0].back();
+    buckets_[0].pop_back();
+    --size_;
+    return {std::bit_cast<double>(e.key), e.link};
+  }
+  void clear() {
+    for (auto& b : buckets_) b.clear();
+    size_ = 0;
+    last_ = 0;
+  }
+
+ private:
+  struct Entry {
+    std::uint64_t key;
+    int link;
+  };
+  std::size_t bucket(std::uint64_t k) const {
+    return k == last_ ? 0 : 64 - static_cast<std::size_t>(std::countl_zero(k ^ last_));
+  }
+  std::array<std::vector<Entry>, 65> buckets_;
+  std::uint64_t last_ = 0;
+  std::size_t size_ = 0;
+};
+
+}  // namespace
+
 // The buffers of one search: distances and predecessors of every link (reset after each
-// search on the links it reached only), the heap, and the unsettled targets.
+// search on the links it reached only), the queue, and the unsettled targets.
 struct Router::Search {
   explicit Search(std::size_t links)
       : dist(links, std::numeric_limits<double>::infinity()), prev(links, -1), target(links, 0) {}
@@ -20,7 +74,7 @@ struct Router::Search {
   std::vector<int> prev;
   std::vector<std::int32_t> target;  // per link: how many of this search's trips end there, unsettled
   std::vector<int> touched;
-  std::vector<std::pair<double, int>> heap;  // min-heap on (cost, link)
+  TimeQueue queue;
 };
 
 Router::Router(const Network& net) : own_cost_(net.links.size(), 0.0) {
@@ -66,23 +120,16 @@ void Router::search(LinkId from, std::span<const std::pair<LinkId, std::size_t>>
   std::size_t left = 0;
   for (const auto& [to, _] : targets)
     if (s.target[to.index()]++ == 0) ++left;
-  const auto greater = std::greater<std::pair<double, int>>{};
-  auto push = [&](double d, int u) {
-    s.heap.emplace_back(d, u);
-    std::push_heap(s.heap.begin(), s.heap.end(), greater);
-  };
   auto reach = [&](int u) {
     if (std::isinf(s.dist[static_cast<std::size_t>(u)])) s.touched.push_back(u);
   };
   reach(from.value);
   s.dist[from.index()] = own_cost_[from.index()];
-  push(s.dist[from.index()], from.value);
+  s.queue.push(s.dist[from.index()], from.value);
   // Dijkstra's search; a target's route is taken when it is settled, when a search for it
   // alone would stop, so that it is the route shortest(from, to) finds.
-  while (!s.heap.empty() && left > 0) {
-    std::pop_heap(s.heap.begin(), s.heap.end(), greater);
-    const auto [d, u] = s.heap.back();
-    s.heap.pop_back();
+  while (!s.queue.empty() && left > 0) {
+    const auto [d, u] = s.queue.pop();
     const auto uu = static_cast<std::size_t>(u);
     if (d > s.dist[uu]) continue;
     if (s.target[uu] > 0) {
@@ -106,7 +153,7 @@ void Router::search(LinkId from, std::span<const std::pair<LinkId, std::size_t>>
         reach(static_cast<int>(v));
         s.dist[v] = nd;
         s.prev[v] = u;
-        push(nd, static_cast<int>(v));
+        s.queue.push(nd, static_cast<int>(v));
       }
     }
   }
@@ -117,7 +164,7 @@ void Router::search(LinkId from, std::span<const std::pair<LinkId, std::size_t>>
     s.prev[static_cast<std::size_t>(u)] = -1;
   }
   s.touched.clear();
-  s.heap.clear();
+  s.queue.clear();
 }
 
 Route Router::shortest(LinkId from, LinkId to) const {

@@ -265,6 +265,81 @@ TEST(Routing, ManyTripsAtOnceAreRoutedAsOneByOne) {
   }
 }
 
+// Of routes of equal cost, the router takes at each link the predecessor of the lowest index
+// among those on a cheapest route to it (routing.hpp). On a grid of equal blocks nearly every
+// trip has many such routes; the reference below finds the costs by the same sums in another
+// search (settling the cheapest link left, by a scan) and walks back by that rule.
+TEST(Routing, EqualCostRoutesGoThroughTheLowerLinkIndex) {
+  NetworkSpec s;
+  s.file = "grid";
+  constexpr int kN = 4;
+  for (int i = 0; i < kN; ++i)
+    for (int j = 0; j < kN; ++j)
+      s.nodes.push_back({fmt::format("n{}{}", i, j), 200.0 * i, 200.0 * j, NodeKind::kPriority, {}, 0.0, 0});
+  for (int i = 0; i < kN; ++i)
+    for (int j = 0; j < kN; ++j)
+      for (auto [k, l] : {std::pair{i + 1, j}, std::pair{i, j + 1}})
+        if (k < kN && l < kN) {
+          s.links.push_back({fmt::format("l{}{}_{}{}", i, j, k, l), fmt::format("n{}{}", i, j),
+                             fmt::format("n{}{}", k, l), 1, 10.0, -1.0, 0, 0.0, 0});
+          s.links.push_back({fmt::format("l{}{}_{}{}", k, l, i, j), fmt::format("n{}{}", k, l),
+                             fmt::format("n{}{}", i, j), 1, 10.0, -1.0, 0, 0.0, 0});
+        }
+  const BuiltNetwork b = build_network(s);
+  const Network& net = b.net;
+  const std::size_t n = net.links.size();
+  auto lane_time = [&](LaneId l) { return net.lane(l).length / net.lane(l).speed_limit; };
+  std::vector<double> own(n, INFINITY);
+  for (std::size_t k = 0; k < n; ++k)
+    for (LaneId l : net.links[k].lanes) own[k] = std::min(own[k], lane_time(l));
+  std::vector<std::vector<double>> arc(n, std::vector<double>(n, INFINITY));  // junction lane + next link
+  for (const Connection& c : net.connections) {
+    const std::size_t u = net.lane(c.from).link.index(), v = net.lane(c.to).link.index();
+    if (net.links[u].internal || net.links[v].internal) continue;
+    arc[u][v] = std::min(arc[u][v], (c.via.valid() ? lane_time(c.via) : 0.0) + own[v]);
+  }
+  std::vector<LinkId> links;
+  for (std::size_t k = 0; k < n; ++k)
+    if (!net.links[k].internal) links.push_back(LinkId(static_cast<int>(k)));
+  std::vector<std::pair<LinkId, LinkId>> trips;
+  for (LinkId a : links)
+    for (LinkId z : links) trips.emplace_back(a, z);
+  const Router router(net);
+  const std::vector<Route> routes = router.shortest(trips, 2);
+  int with_ties = 0;
+  for (std::size_t t = 0; t < trips.size(); ++t) {
+    const auto [a, z] = trips[t];
+    std::vector<double> d(n, INFINITY);
+    std::vector<char> done(n, 0);
+    d[a.index()] = own[a.index()];
+    for (;;) {
+      std::size_t u = n;
+      for (LinkId k : links)
+        if (!done[k.index()] && std::isfinite(d[k.index()]) && (u == n || d[k.index()] < d[u])) u = k.index();
+      if (u == n) break;
+      done[u] = 1;
+      for (LinkId v : links) d[v.index()] = std::min(d[v.index()], d[u] + arc[u][v.index()]);
+    }
+    ASSERT_TRUE(std::isfinite(d[z.index()]));
+    std::vector<LinkId> expected{z};
+    for (std::size_t v = z.index(); v != a.index();) {
+      int tight = 0;
+      std::size_t first = n;
+      for (LinkId u : links)
+        if (std::isfinite(d[u.index()]) && d[u.index()] + arc[u.index()][v] == d[v]) {
+          ++tight;
+          if (first == n) first = u.index();
+        }
+      ASSERT_GT(tight, 0);
+      if (tight > 1) ++with_ties;
+      v = first;
+      expected.insert(expected.begin(), LinkId(static_cast<int>(v)));
+    }
+    EXPECT_EQ(routes[t].links, expected) << net.link(a).id << " -> " << net.link(z).id;
+  }
+  EXPECT_GT(with_ties, 100);  // the rule was put to the test
+}
+
 // Bad scenario files: an error names the file and the line of the problem.
 void expect_error(const std::string& toml, int line, const std::string& part) {
   try {
