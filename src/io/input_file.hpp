@@ -15,7 +15,7 @@ std::string read_input_file(const std::string& path, const std::string& what);
 
 // A file's bytes in writable memory of their own, for parsers that work in place. A file of a
 // megabyte or more lies in memory that the kernel may back with 2 MiB pages, so that reading it
-// costs a page fault per 2 MiB rather than per 4 KiB (docs/performance.md, "Memory pages").
+// costs a page fault per 2 MiB rather than per 4 KiB (docs/performance.md, "XML in 2 MiB pages").
 class InputText {
  public:
   InputText() = default;
