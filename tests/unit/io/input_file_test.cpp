@@ -9,6 +9,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <system_error>
 
 #include "core/diag.hpp"
 
@@ -17,10 +18,18 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// One directory per test process, removed when the process ends (the large files are 7 MB).
 fs::path fresh_dir() {
-  const fs::path d = fs::temp_directory_path() / ("psim_input_" + std::to_string(::getpid()));
-  fs::create_directories(d);
-  return d;
+  struct Dir {
+    fs::path path = fs::temp_directory_path() / ("psim_input_" + std::to_string(::getpid()));
+    Dir() { fs::create_directories(path); }
+    ~Dir() {
+      std::error_code ignored;
+      fs::remove_all(path, ignored);
+    }
+  };
+  static const Dir dir;
+  return dir.path;
 }
 
 fs::path write(const std::string& name, const std::string& bytes) {
