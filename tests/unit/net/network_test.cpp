@@ -163,46 +163,62 @@ Route route_of(std::vector<LinkId> links) {
   return r;
 }
 
-// A route's free-flow cost as the router defines it (docs/scenarios.md): each link at its
-// fastest lane, each junction lane between two links at its speed limit.
+// Free-flow times as the router defines them (docs/scenarios.md): a lane at its speed limit, a
+// link at its fastest lane.
+double lane_time(const Network& net, LaneId l) { return net.lane(l).length / net.lane(l).speed_limit; }
+double link_time(const Network& net, LinkId k) {
+  double best = INFINITY;
+  for (LaneId l : net.link(k).lanes) best = std::min(best, lane_time(net, l));
+  return best;
+}
+
+// A route's free-flow cost: each link and each junction lane between two links at its time.
 double route_cost(const Network& net, const Route& rt) {
-  auto lane_time = [&](LaneId l) { return net.lane(l).length / net.lane(l).speed_limit; };
-  auto link_time = [&](LinkId k) {
-    double best = INFINITY;
-    for (LaneId l : net.link(k).lanes) best = std::min(best, lane_time(l));
-    return best;
-  };
-  double cost = link_time(rt.links.front());
+  double cost = link_time(net, rt.links.front());
   for (std::size_t p = 1; p < rt.links.size(); ++p) {
     double via = INFINITY;
     for (const Connection& c : net.connections)
       if (net.lane(c.from).link == rt.links[p - 1] && net.lane(c.to).link == rt.links[p])
-        via = std::min(via, c.via.valid() ? lane_time(c.via) : 0.0);
-    cost += via + link_time(rt.links[p]);
+        via = std::min(via, c.via.valid() ? lane_time(net, c.via) : 0.0);
+    cost += via + link_time(net, rt.links[p]);
   }
   return cost;
+}
+
+// A size x size grid of two-way links of one lane: junction (i, j) at xy(i, j), the two links
+// between it and each neighbour (i + 1, j) and (i, j + 1) at speed(i, j) m/s.
+template <class Xy, class Speed>
+NetworkSpec two_way_grid(int size, Xy xy, Speed speed) {
+  NetworkSpec s;
+  s.file = "grid";
+  for (int i = 0; i < size; ++i)
+    for (int j = 0; j < size; ++j) {
+      const auto [x, y] = xy(i, j);
+      s.nodes.push_back({fmt::format("n{}{}", i, j), x, y, NodeKind::kPriority, {}, 0.0, 0});
+    }
+  for (int i = 0; i < size; ++i)
+    for (int j = 0; j < size; ++j)
+      for (auto [k, l] : {std::pair{i + 1, j}, std::pair{i, j + 1}})
+        if (k < size && l < size) {
+          s.links.push_back({fmt::format("l{}{}_{}{}", i, j, k, l), fmt::format("n{}{}", i, j),
+                             fmt::format("n{}{}", k, l), 1, speed(i, j), -1.0, 0, 0.0, 0});
+          s.links.push_back({fmt::format("l{}{}_{}{}", k, l, i, j), fmt::format("n{}{}", k, l),
+                             fmt::format("n{}{}", i, j), 1, speed(i, j), -1.0, 0, 0.0, 0});
+        }
+  return s;
 }
 
 // Many trips routed at once (one search per origin, origins on threads) get the routes that
 // routing each alone gives, for any thread count, and each is as cheap as the cheapest route
 // found by relaxing every connection until nothing changes (Bellman and Ford).
 TEST(Routing, ManyTripsAtOnceAreRoutedAsOneByOne) {
-  NetworkSpec s;
-  s.file = "grid";
-  constexpr int kN = 4;
-  for (int i = 0; i < kN; ++i)  // blocks of unequal lengths, so that most routes are unique
-    for (int j = 0; j < kN; ++j)
-      s.nodes.push_back({fmt::format("n{}{}", i, j), 200.0 * i + 37.0 * ((i * j) % 3), 200.0 * j + 23.0 * (i % 2),
-                         NodeKind::kPriority, {}, 0.0, 0});
-  for (int i = 0; i < kN; ++i)
-    for (int j = 0; j < kN; ++j)
-      for (auto [k, l] : {std::pair{i + 1, j}, std::pair{i, j + 1}})
-        if (k < kN && l < kN) {
-          s.links.push_back({fmt::format("l{}{}_{}{}", i, j, k, l), fmt::format("n{}{}", i, j), fmt::format("n{}{}", k, l),
-                             1, 10.0 + i + j, -1.0, 0, 0.0, 0});
-          s.links.push_back({fmt::format("l{}{}_{}{}", k, l, i, j), fmt::format("n{}{}", k, l), fmt::format("n{}{}", i, j),
-                             1, 10.0 + i + j, -1.0, 0, 0.0, 0});
-        }
+  // blocks of unequal lengths, so that most routes are unique
+  NetworkSpec s = two_way_grid(
+      4,
+      [](int i, int j) {
+        return std::pair{200.0 * i + 37.0 * ((i * j) % 3), 200.0 * j + 23.0 * (i % 2)};
+      },
+      [](int i, int j) { return 10.0 + i + j; });
   s.nodes.push_back({"island", 2000.0, 2000.0, NodeKind::kPriority, {}, 0.0, 0});
   s.nodes.push_back({"island2", 2200.0, 2000.0, NodeKind::kPriority, {}, 0.0, 0});
   s.links.push_back({"iso", "island", "island2", 1, 10.0, -1.0, 0, 0.0, 0});
@@ -270,33 +286,21 @@ TEST(Routing, ManyTripsAtOnceAreRoutedAsOneByOne) {
 // trip has many such routes; the reference below finds the costs by the same sums in another
 // search (settling the cheapest link left, by a scan) and walks back by that rule.
 TEST(Routing, EqualCostRoutesGoThroughTheLowerLinkIndex) {
-  NetworkSpec s;
-  s.file = "grid";
-  constexpr int kN = 4;
-  for (int i = 0; i < kN; ++i)
-    for (int j = 0; j < kN; ++j)
-      s.nodes.push_back({fmt::format("n{}{}", i, j), 200.0 * i, 200.0 * j, NodeKind::kPriority, {}, 0.0, 0});
-  for (int i = 0; i < kN; ++i)
-    for (int j = 0; j < kN; ++j)
-      for (auto [k, l] : {std::pair{i + 1, j}, std::pair{i, j + 1}})
-        if (k < kN && l < kN) {
-          s.links.push_back({fmt::format("l{}{}_{}{}", i, j, k, l), fmt::format("n{}{}", i, j),
-                             fmt::format("n{}{}", k, l), 1, 10.0, -1.0, 0, 0.0, 0});
-          s.links.push_back({fmt::format("l{}{}_{}{}", k, l, i, j), fmt::format("n{}{}", k, l),
-                             fmt::format("n{}{}", i, j), 1, 10.0, -1.0, 0, 0.0, 0});
-        }
-  const BuiltNetwork b = build_network(s);
+  const BuiltNetwork b = build_network(two_way_grid(
+      4,
+      [](int i, int j) {
+        return std::pair{200.0 * i, 200.0 * j};
+      },
+      [](int, int) { return 10.0; }));
   const Network& net = b.net;
   const std::size_t n = net.links.size();
-  auto lane_time = [&](LaneId l) { return net.lane(l).length / net.lane(l).speed_limit; };
-  std::vector<double> own(n, INFINITY);
-  for (std::size_t k = 0; k < n; ++k)
-    for (LaneId l : net.links[k].lanes) own[k] = std::min(own[k], lane_time(l));
+  std::vector<double> own(n);
+  for (std::size_t k = 0; k < n; ++k) own[k] = link_time(net, LinkId(static_cast<int>(k)));
   std::vector<std::vector<double>> arc(n, std::vector<double>(n, INFINITY));  // junction lane + next link
   for (const Connection& c : net.connections) {
     const std::size_t u = net.lane(c.from).link.index(), v = net.lane(c.to).link.index();
     if (net.links[u].internal || net.links[v].internal) continue;
-    arc[u][v] = std::min(arc[u][v], (c.via.valid() ? lane_time(c.via) : 0.0) + own[v]);
+    arc[u][v] = std::min(arc[u][v], (c.via.valid() ? lane_time(net, c.via) : 0.0) + own[v]);
   }
   std::vector<LinkId> links;
   for (std::size_t k = 0; k < n; ++k)
