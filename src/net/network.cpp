@@ -50,7 +50,7 @@ LaneId Network::add_lane(LinkId link, double length, double speed_limit) {
   lane.index = static_cast<int>(l.lanes.size());
   lane.length = length;
   lane.speed_limit = speed_limit;
-  lanes.push_back(lane);
+  lanes.push_back(std::move(lane));
   l.lanes.push_back(id);
   return id;
 }

@@ -1,6 +1,7 @@
 #include "io/sumo/demand_reader.hpp"
 
 #include <cmath>
+#include <string_view>
 #include <fmt/format.h>
 #include "core/limits.hpp"
 #include "core/rng.hpp"
@@ -238,6 +239,13 @@ void read_sumo_demand(const XmlFile& f, SumoDemand& d, DiagnosticSink& sink, War
   };
   auto in_window = [&](double t) { return t >= d.begin && (d.end < 0.0 || t < d.end); };
 
+  // (the vehicles' table at its final size: a city's 50 000 were copied at each growth)
+  std::size_t listed = 0;
+  for (pugi::xml_node n : f.root().children()) {
+    const std::string_view name = n.name();
+    listed += name == "vehicle" || name == "trip" ? 1 : 0;
+  }
+  d.vehicles.reserve(d.vehicles.size() + listed);
   for (pugi::xml_node n : f.root().children()) {
     const std::string name = n.name();
     XmlAttrs a(f, n, sink);

@@ -5,6 +5,7 @@
 #include <charconv>
 #include <cmath>
 #include <map>
+#include <string_view>
 #include <unordered_set>
 
 #include "core/strings.hpp"
@@ -199,6 +200,24 @@ SumoNetwork read_sumo_net(const XmlFile& f, WarningLog& warnings) {
     if (from.empty() || from[0] != ':' || c.attribute("via").empty()) continue;
     internal_next[from + "_" + c.attribute("fromLane").value()] = c.attribute("via").value();
     second_stage.insert(c.attribute("via").value());
+  }
+
+  // The tables at their final sizes (grown by doubling, a city's lanes and connections were
+  // copied at each growth, into memory twice their size).
+  {
+    std::size_t edges = 0, lanes = 0, connections = 0;
+    for (pugi::xml_node n : root.children()) {
+      const std::string_view name = n.name();
+      if (name == "edge") {
+        ++edges;
+        for ([[maybe_unused]] pugi::xml_node l : n.children("lane")) ++lanes;
+      } else if (name == "connection") {
+        connections += n.attribute("via").empty() ? 1 : 2;
+      }
+    }
+    net.links.reserve(edges);
+    net.lanes.reserve(lanes);
+    net.connections.reserve(connections);
   }
 
   // Edges and lanes. Second-stage internal lanes are folded into the first stage below, so

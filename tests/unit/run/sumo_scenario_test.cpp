@@ -141,6 +141,13 @@ TEST(SumoScenario, BadInputNamesTheFileAndLine) {
       {"tiny.net.xml", "<edge id=\"b\" from=\"J1\"", "<edge id=\"b\" from=\"J1\" <", "tiny.net.xml:15: error: malformed XML"},
       {"tiny.rou.xml", "<route edges=\"a b\"/>", "<route edges=\"a x\"/>",
        "tiny.rou.xml:6: error: vehicle 'bus1': route edge 'x' does not exist"},
+      // a route's edges are found among the last edge's successors first: an edge that is not
+      // one of them is still found by its name, and a junction lane's name is not an edge
+      {"tiny.rou.xml", "<route edges=\"a b\"/>", "<route edges=\"b a\"/>",
+       "tiny.rou.xml:6: error: vehicle 'bus1' (vClass bus): route '!bus1': link 'b' has no connection to the next link "
+       "'a'"},
+      {"tiny.rou.xml", "<route edges=\"a b\"/>", "<route edges=\"a :J1_0 b\"/>",
+       "tiny.rou.xml:6: error: vehicle 'bus1': route edge ':J1_0' does not exist"},
       {"tiny.net.xml", "fromLane=\"1\" toLane=\"0\" via", "fromLane=\"1\" toLane=\"3\" via",
        "tiny.net.xml:29: error: connection a_1 -> b_3: that lane does not exist"},
       {"tiny.net.xml", "<phase duration=\"30\" state=\"rr\"/>", "<phase duration=\"30\" state=\"r\"/>",
