@@ -45,11 +45,11 @@ void register_approaches(const SimModel& m, const StepContext& ctx, const Signal
         // it waits at a wait point inside the junction first, or a stop line holds it
         if (c.wait >= 0.0 || road.stop_line_blocks(c, j, offset)) break;
         const LaneId next = c.next();
-        const Lane& nl = m.net.lane(next);
         if (!lanes.order[next.index()].empty()) break;  // the vehicles there come first
-        if (!m.net.link(nl.link).internal) ++pos;
-        offset += nl.length;
-        rest += nl.length;
+        if (!m.junction_lane[next.index()]) ++pos;
+        const double length = m.lane_length[next.index()];
+        offset += length;
+        rest += length;
         if (m.merging[next.index()]) found.push_back({next, {j, from, rest}, offset});
         lane = next;
       }

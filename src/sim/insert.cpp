@@ -165,15 +165,14 @@ double entry_speed(const SimModel& m, const VehicleTable& veh, const LaneState& 
     const VehicleId j = on.front();
     bool leaves = false;
     // a junction lane has one way out
-    if (!m.net.link(m.net.lane(from).link).internal &&
-        next_connection(m, veh, j, from, veh.route_pos[j.index()], &leaves) != into)
+    if (!m.junction_lane[from.index()] && next_connection(m, veh, j, from, veh.route_pos[j.index()], &leaves) != into)
       return true;
     return keeps_secure_gap(m, veh, j, before + m.net.lane(from).length - veh.x[j.index()], v, k);
   };
   for (ConnectionId ci : m.net.lane(lane).in) {
     const LaneId from = m.net.connection(ci).from;
     if (!clear_behind(from, ci, tail)) return -1.0;
-    if (!lanes.of(from).empty() || !m.net.link(m.net.lane(from).link).internal) continue;
+    if (!lanes.of(from).empty() || !m.junction_lane[from.index()]) continue;
     for (ConnectionId outer : m.net.lane(from).in)
       if (!clear_behind(m.net.connection(outer).from, outer, tail + m.net.lane(from).length)) return -1.0;
   }

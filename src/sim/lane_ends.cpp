@@ -61,7 +61,7 @@ void cross_lane_ends(const SimModel& m, const StepContext& ctx, VehicleTable& ve
         x -= len;
         from -= len;
         lane = c.next();
-        if (!m.net.link(m.net.lane(lane).link).internal && veh.route[n].valid()) ++veh.route_pos[n];
+        if (!m.junction_lane[lane.index()] && veh.route[n].valid()) ++veh.route_pos[n];
         // detectors on the lanes entered this step
         if (!m.detectors[lane.index()].empty())
           record_crossings(m, ctx, veh, i, lane, from, x, veh.v_prev[n], veh.a[n], detectors);

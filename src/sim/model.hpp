@@ -42,6 +42,9 @@ struct SimModel {
                                     // reads every lane's in every step; merges and the leaders too)
   std::vector<double> lane_speed_limit;  // m/s, and their speed limits (the integrate phase reads
                                          // them by vehicle)
+  std::vector<std::uint8_t> junction_lane;  // 1: a lane inside a junction (its link is internal);
+                                            // read by lane in every phase, where the network's
+                                            // lane and link records would be two cache misses
   std::vector<LaneId> changing_lanes;  // the lanes of links (not junction lanes) with two or more
                                        // lanes, ascending: where lane changes are considered
   std::vector<std::vector<std::size_t>> obstacles;  // obstacle indices, pos descending

@@ -90,7 +90,7 @@ bool Road::must_yield(const Connection& c, VehicleId i, double dist, double rest
     const std::size_t q = j.index();
     const RouteId r = veh.route[q];
     ConnectionId takes;
-    if (r.valid() && !m.net.link(m.net.lane(lane).link).internal) {
+    if (r.valid() && !m.junction_lane[lane.index()]) {
       const RoutePlan& plan = m.routes.plan(r);
       if (static_cast<std::size_t>(pos) >= plan.size()) return 0;
       takes = plan.at(static_cast<std::size_t>(pos))[static_cast<std::size_t>(m.net.lane(lane).index)].conn;

@@ -20,7 +20,7 @@ ConnectionId planned_connection(const SimModel& m, const VehicleTable& veh, Vehi
   const Lane& lane = m.net.lane(lane_id);
   const RouteId r = veh.route[i.index()];
   *leaves = false;
-  if (!r.valid() || m.net.link(lane.link).internal) {
+  if (!r.valid() || m.junction_lane[lane_id.index()]) {
     if (lane.out.empty()) *leaves = true;
     return lane.out.empty() ? ConnectionId() : lane.out.front();
   }
@@ -130,11 +130,11 @@ double Road::speed_ahead(VehicleId i, LaneId lane_id, double dist_to_end) const 
     const ConnectionId cid = next_connection(i, lane_id, pos, &leaves);
     if (!cid.valid()) break;
     lane_id = m.net.connection(cid).next();
-    const Lane& next = m.net.lane(lane_id);
-    if (!m.net.link(next.link).internal) ++pos;
-    const double u = next.speed_limit * factor;
+    const std::size_t next = lane_id.index();
+    if (!m.junction_lane[next]) ++pos;
+    const double u = m.lane_speed_limit[next] * factor;
     if (u < v) allowed = std::min(allowed, std::sqrt(u * u + 2.0 * b * offset));
-    offset += next.length;
+    offset += m.lane_length[next];
   }
   return allowed;
 }
@@ -217,15 +217,16 @@ Road::Ahead Road::leader_beyond(LaneId lane_id, VehicleId i, double dist_to_end)
   double offset = dist_to_end;  // distance from the front of i to the end of `lane_id`
   // on a junction lane: the vehicles merging from the others come first
   Ahead merging;
+  const bool on_junction = m.junction_lane[lane_id.index()] != 0;
   const Lane& here = m.net.lane(lane_id);
-  if (m.net.link(here.link).internal && !here.in.empty()) {
+  if (on_junction && !here.in.empty()) {
     // before the wait point of its movement inside the junction
     const Connection& outer = m.net.connection(here.in.front());
     const double to_wait = outer.wait - (here.length - dist_to_end);
     if (wait_point_blocks(outer, i, to_wait)) return {VehicleId(), to_wait + g_min, to_wait};
   }
-  if (m.net.link(here.link).internal) {
-    merge_leader(lane_id, i, dist_to_end - m.net.lane(lane_id).length, merging.gap, merging.leader);
+  if (on_junction) {
+    merge_leader(lane_id, i, dist_to_end - m.lane_length[lane_id.index()], merging.gap, merging.leader);
     if (merging.gap != kNoGap) return merging;  // the merge point comes before the lane after it
   }
   // A vehicle that merged from another junction lane may still have its tail behind the
@@ -276,8 +277,8 @@ Road::Ahead Road::leader_beyond(LaneId lane_id, VehicleId i, double dist_to_end)
     }
     if (offset > m.sight) return diverging;
     const LaneId next_id = c.next();
-    const Lane& next = m.net.lane(next_id);
-    if (!m.net.link(next.link).internal) ++pos;
+    const bool next_junction = m.junction_lane[next_id.index()] != 0;
+    if (!next_junction) ++pos;
     // the rearmost vehicle and the rearmost obstacle of the next lane
     double best = std::numeric_limits<double>::infinity();
     const auto& order = lanes.order[next_id.index()];
@@ -296,14 +297,14 @@ Road::Ahead Road::leader_beyond(LaneId lane_id, VehicleId i, double dist_to_end)
         who = VehicleId();
       }
     }
-    if (m.net.link(next.link).internal) merge_leader(next_id, i, offset, best, who);
-    if (veh.next_stop[i.index()] >= 0 && !m.net.link(next.link).internal) {
+    if (next_junction) merge_leader(next_id, i, offset, best, who);
+    if (veh.next_stop[i.index()] >= 0 && !next_junction) {
       Ahead s{who, best};
       stop_ahead(i, next_id, pos, offset, s);
       best = s.gap, who = s.leader;
     }
     if (std::isfinite(best)) return nearest({who, best});
-    offset += next.length;
+    offset += m.lane_length[next_id.index()];
     lane_id = next_id;
   }
   return diverging;

@@ -19,7 +19,7 @@ constexpr double kAtStop = 1.0;  // m, how far from the stop's position counts a
 void Road::stop_ahead(VehicleId i, LaneId lane, std::int32_t pos, double offset, Ahead& a) const {
   const std::size_t n = i.index();
   const VehicleStop& st = veh.stop_list[n][static_cast<std::size_t>(veh.next_stop[n])];
-  if (st.route_pos != pos || m.net.link(m.net.lane(lane).link).internal) return;
+  if (st.route_pos != pos || m.junction_lane[lane.index()]) return;
   const double to_stop = offset + std::min(st.pos, m.net.lane(lane).length);
   if (to_stop < -kAtStop) return;  // driven past: update_stops skips it
   // a virtual standing vehicle whose tail is g_min beyond the stop point (as a stop line)
@@ -45,7 +45,7 @@ void update_stops(const SimModel& m, const StepContext& ctx, VehicleTable& veh, 
       if (ctx.step + 1 >= veh.stop_until[n]) next();
     } else {
       const VehicleStop& st = stops[static_cast<std::size_t>(veh.next_stop[n])];
-      const bool internal = m.net.link(m.net.lane(veh.lane[n]).link).internal;
+      const bool internal = m.junction_lane[veh.lane[n].index()] != 0;
       const double d = std::min(st.pos, m.net.lane(veh.lane[n]).length) - veh.x[n];
       if (veh.route_pos[n] > st.route_pos || (veh.route_pos[n] == st.route_pos && internal) ||
           (veh.route_pos[n] == st.route_pos && d < -kAtStop)) {

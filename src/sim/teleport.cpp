@@ -34,7 +34,7 @@ void start_teleports(const SimModel& m, const StepContext& ctx, TeleportData& tp
     ++counters.teleports;
     // the next link of its route (on a junction lane, route_pos already names it); a vehicle
     // without a route leaves at the end of its lane
-    const bool internal = m.net.link(m.net.lane(veh.lane[n]).link).internal;
+    const bool internal = m.junction_lane[veh.lane[n].index()] != 0;
     const std::int32_t pos = veh.route_pos[n] + (internal ? 0 : 1);
     const bool routed = veh.route[n].valid();
     const Route* route = routed ? &m.routes.route(veh.route[n]) : nullptr;
