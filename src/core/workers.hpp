@@ -2,7 +2,13 @@
 // caller and size() - 1 helpers, started once. run(f) calls f(k) for every part k in
 // [0, size()) at once and returns when all have returned. Which thread runs a part does not
 // matter to the results: callers give each part its own output and merge the parts in order.
+// A step runs its parallel phases a fraction of a millisecond apart, and waking a sleeping
+// thread takes about as long in a virtual machine: so a helper first spins for its next part
+// (and the caller for the helpers) for up to kSpin before it sleeps; unless the team has more
+// threads than the machine has cores, where a spinning thread would keep the others waiting.
 #pragma once
+#include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <cstdint>
 #include <exception>
@@ -30,15 +36,20 @@ class Workers {
   void helper(int part);
   void call(int part);
 
+  static constexpr std::chrono::microseconds kSpin{2000};
+  std::chrono::microseconds spin_{0};  // kSpin, or 0 where the team outnumbers the cores
+
   std::vector<std::thread> helpers_;
   std::vector<std::exception_ptr> errors_;  // per part, of the current run
-  // Guarded by mutex_ (a mutex and condition variables: tools such as helgrind see the order).
+  // A run is published by a new generation_ (written under mutex_, so that a helper about to
+  // sleep sees it or is woken), and ends when pending_ reaches 0 (the last helper then takes
+  // mutex_ before it wakes the caller). job_ and errors_ are read and written between the two.
   std::mutex mutex_;
   std::condition_variable start_, done_;
   const std::function<void(int)>* job_ = nullptr;
-  std::uint64_t generation_ = 0;  // a new value starts a run (or the stop)
-  int pending_ = 0;               // helpers still in the current run
-  bool stop_ = false;
+  std::atomic<std::uint64_t> generation_{0};  // a new value starts a run (or the stop)
+  std::atomic<int> pending_{0};               // helpers still in the current run
+  std::atomic<bool> stop_{false};
 };
 
 // The default number of threads of a run: the machine's.
