@@ -1,5 +1,6 @@
 #include "io/sumo/demand_reader.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string_view>
 #include <fmt/format.h>
@@ -239,13 +240,15 @@ void read_sumo_demand(const XmlFile& f, SumoDemand& d, DiagnosticSink& sink, War
   };
   auto in_window = [&](double t) { return t >= d.begin && (d.end < 0.0 || t < d.end); };
 
-  // (the vehicles' table at its final size: a city's 50 000 were copied at each growth)
+  // (the vehicles' table at its final size: a city's 50 000 were copied at each growth; over
+  // several files it still grows by doubling at least)
   std::size_t listed = 0;
   for (pugi::xml_node n : f.root().children()) {
     const std::string_view name = n.name();
     listed += name == "vehicle" || name == "trip" ? 1 : 0;
   }
-  d.vehicles.reserve(d.vehicles.size() + listed);
+  if (d.vehicles.size() + listed > d.vehicles.capacity())
+    d.vehicles.reserve(std::max(d.vehicles.size() + listed, 2 * d.vehicles.capacity()));
   for (pugi::xml_node n : f.root().children()) {
     const std::string name = n.name();
     XmlAttrs a(f, n, sink);
