@@ -1,6 +1,7 @@
 // Shortest routes over the link graph by free-flow travel time (length / speed limit,
 // junction lanes included): OD demand becomes routes (docs/scenarios.md).
 #pragma once
+#include <cstdint>
 #include <span>
 #include <utility>
 #include <vector>
@@ -20,6 +21,10 @@ class Router {
   // one search per origin settles all of its destinations, and the origins are searched on
   // `threads` threads.
   std::vector<Route> shortest(std::span<const std::pair<LinkId, LinkId>> trips, int threads) const;
+  // The links a connection leads to from `from` (neither inside a junction), each once.
+  std::span<const std::int32_t> next_links(LinkId from) const {
+    return {arc_to_.data() + arc_begin_[from.index()], arc_to_.data() + arc_begin_[from.index() + 1]};
+  }
 
  private:
   struct Search;  // one search's buffers, reused

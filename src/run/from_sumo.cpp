@@ -304,7 +304,8 @@ Scenario sumo_scenario(SumoScenario raw, const SumoClasses& opt, int threads) {
     request_of[q] = it->second;
   }
   // (a load with any error stops below: the routes are those of the requests, in their order)
-  const std::vector<RouteProblem> problems = prepare_routes(s.net, planner, requests, threads, out.routes, out.plans);
+  const std::vector<RouteProblem> problems =
+      prepare_routes(s.net, router, planner, requests, threads, out.routes, out.plans);
   out.vehicles.reserve(order.size());  // (grown by doubling, its old buffers would stay unused)
   for (std::size_t q = 0; q < order.size(); ++q) {
     const SumoVehicle* v = order[q];

@@ -12,39 +12,15 @@ namespace psim {
 
 namespace {
 
-// The normal links each link's lanes lead to (each once), as one table: link l's at
-// [first[l], first[l + 1]). A route's next edge is nearly always among these few, found by
-// comparing names, without the hash look-up of the network's edge index.
-struct Successors {
-  std::vector<std::uint32_t> first;
-  std::vector<LinkId> next;
-
-  explicit Successors(const Network& net) {
-    first.reserve(net.links.size() + 1);
-    for (const Link& link : net.links) {
-      first.push_back(static_cast<std::uint32_t>(next.size()));
-      const std::size_t begin = next.size();
-      for (const LaneId l : link.lanes)
-        for (const ConnectionId c : net.lane(l).out) {
-          const LinkId to = net.lane(net.connection(c).to).link;
-          if (!net.link(to).internal &&
-              std::find(next.begin() + static_cast<std::ptrdiff_t>(begin), next.end(), to) == next.end())
-            next.push_back(to);
-        }
-    }
-    first.push_back(static_cast<std::uint32_t>(next.size()));
-  }
-
-  // The link named `name` that follows `prev` (invalid: none of its successors has that name).
-  LinkId named(const Network& net, LinkId prev, std::string_view name) const {
-    for (std::uint32_t k = first[prev.index()]; k < first[prev.index() + 1]; ++k)
-      if (net.link(next[k]).id == name) return next[k];
-    return LinkId();
-  }
-};
+// The link named `name` that a connection leads to from `prev` (invalid: none).
+LinkId next_named(const Network& net, const Router& router, LinkId prev, std::string_view name) {
+  for (const std::int32_t l : router.next_links(prev))
+    if (net.links[static_cast<std::size_t>(l)].id == name) return LinkId(l);
+  return LinkId();
+}
 
 // Request k into routes[k] and plans[k], or a problem.
-void prepare(const SumoNetwork& net, const Successors& successors, const RoutePlanner& planner, const RouteRequest& q,
+void prepare(const SumoNetwork& net, const Router& router, const RoutePlanner& planner, const RouteRequest& q,
              std::size_t k, Route& route, RoutePlan& plan, std::vector<RouteProblem>& problems) {
   route.id = q.id;
   route.vclass = q.vclass;
@@ -60,7 +36,7 @@ void prepare(const SumoNetwork& net, const Successors& successors, const RoutePl
     for_each_word(*q.text, [&](std::string_view e) {
       if (!missing.empty()) return;
       if (!route.links.empty())
-        if (const LinkId l = successors.named(net.net, route.links.back(), e); l.valid()) {
+        if (const LinkId l = next_named(net.net, router, route.links.back(), e); l.valid()) {
           route.links.push_back(l);
           return;
         }
@@ -84,7 +60,7 @@ void prepare(const SumoNetwork& net, const Successors& successors, const RoutePl
 
 }  // namespace
 
-std::vector<RouteProblem> prepare_routes(const SumoNetwork& net, const RoutePlanner& planner,
+std::vector<RouteProblem> prepare_routes(const SumoNetwork& net, const Router& router, const RoutePlanner& planner,
                                          std::span<const RouteRequest> requests, int threads,
                                          std::vector<Route>& routes, std::vector<RoutePlan>& plans) {
   routes.assign(requests.size(), Route{});
@@ -95,13 +71,12 @@ std::vector<RouteProblem> prepare_routes(const SumoNetwork& net, const RoutePlan
   const std::size_t blocks = (requests.size() + kBlock - 1) / kBlock;
   const std::size_t size = std::min(static_cast<std::size_t>(std::max(1, threads)), std::max<std::size_t>(1, blocks));
   std::vector<std::vector<RouteProblem>> found(size);
-  const Successors successors(net.net);
   Workers team(static_cast<int>(size));
   std::atomic<std::size_t> next{0};
   team.run([&](int part) {
     for (std::size_t b; (b = next.fetch_add(1)) < blocks;)
       for (std::size_t k = b * kBlock; k < std::min(requests.size(), (b + 1) * kBlock); ++k)
-        prepare(net, successors, planner, requests[k], k, routes[k], plans[k], found[static_cast<std::size_t>(part)]);
+        prepare(net, router, planner, requests[k], k, routes[k], plans[k], found[static_cast<std::size_t>(part)]);
   });
   std::vector<RouteProblem> problems;
   for (auto& f : found) problems.insert(problems.end(), std::make_move_iterator(f.begin()), std::make_move_iterator(f.end()));

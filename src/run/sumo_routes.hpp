@@ -8,6 +8,7 @@
 
 #include "io/sumo/net_reader.hpp"
 #include "net/route.hpp"
+#include "net/routing.hpp"
 
 namespace psim {
 
@@ -28,8 +29,9 @@ struct RouteProblem {
 };
 
 // routes[k] and plans[k] for request k; the problems in the requests' order (their routes
-// stay empty).
-std::vector<RouteProblem> prepare_routes(const SumoNetwork& net, const RoutePlanner& planner,
+// stay empty). A route's edges are looked up among the router's links after the last one
+// first (by name), then in the network's edge index.
+std::vector<RouteProblem> prepare_routes(const SumoNetwork& net, const Router& router, const RoutePlanner& planner,
                                          std::span<const RouteRequest> requests, int threads,
                                          std::vector<Route>& routes, std::vector<RoutePlan>& plans);
 
