@@ -49,8 +49,14 @@ class LaneChanger {
  public:
   LaneChanger(const SimModel& m, const StepContext& ctx, const SignalState& signals, const PlatoonData& platoons,
               VehicleTable& veh, LaneState& lanes, Counters& counters)
-      : m_(m), ctx_(ctx), platoons_(platoons), veh_(veh), lanes_(lanes), counters_(counters),
-        road_{m, ctx, veh, lanes, signals} {}
+      : m_(m),
+        ctx_(ctx),
+        platoons_(platoons),
+        veh_(veh),
+        lanes_(lanes),
+        counters_(counters),
+        road_{m, ctx, veh, lanes, signals},
+        round_(ctx.step / m.lc_every) {}
 
   // `k_hint`: i's place in its lane's order, if it has not moved since (checked)
   void consider(VehicleId i, std::size_t k_hint);
@@ -122,6 +128,7 @@ class LaneChanger {
   LaneState& lanes_;
   Counters& counters_;
   const Road road_;
+  const Step round_;  // this step's round of considerations (step / lc_every)
 };
 
 LaneNeed LaneChanger::lane_need(VehicleId i) const {
@@ -189,8 +196,8 @@ void LaneChanger::consider(VehicleId i, std::size_t k_hint) {
   if (veh_.stop_until[n] >= 0) return;      // standing at a stop
   const Lane& lane = m_.net.lane(veh_.lane[n]);
   // discretionary changes at every lc_discretionary_every-th consideration (staggered by id)
-  const bool discretionary = m_.lc_discretionary_every <= 1 ||
-                             (ctx_.step / m_.lc_every + static_cast<Step>(i.value)) % m_.lc_discretionary_every == 0;
+  const bool discretionary =
+      m_.lc_discretionary_every <= 1 || (round_ + static_cast<Step>(i.value)) % m_.lc_discretionary_every == 0;
   // without a discretionary turn, only a lane that leaves the route soon, while another lane
   // goes on farther, needs a look (lane_need's mandatory rule, on the plan's best run)
   const bool asked = veh_.lc_want[n] >= 0 && veh_.lc_want_until[n] > ctx_.step;  // a command (change_lane)
