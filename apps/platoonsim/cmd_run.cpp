@@ -18,6 +18,10 @@ namespace psim::app {
 
 namespace {
 
+// s of simulated time between two renumberings of the vehicles in lane order (docs/engine.md,
+// "Vehicles in lane order"; the interval measured in docs/performance.md)
+constexpr double kRenumberEvery = 20.0;
+
 struct RunCommand {
   ScenarioOptions scenario_options;
   std::string scenario, out;
@@ -88,6 +92,7 @@ int run(RunCommand& o) {
   opt.end = o.end;
   opt.keep_partial = true;
   opt.threads = threads;
+  opt.renumber_every = kRenumberEvery;
   const std::string class_warnings = sumo ? unused_class_flags(s, opt, o.scenario_options.classes) : "";
   std::cerr << class_warnings;
   std::unique_ptr<OutputDir> out;

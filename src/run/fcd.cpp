@@ -166,7 +166,10 @@ void FcdObserver::record(const Engine& e) {
   job.begin = rows_;
   if (named_.size() < vt.size()) named_.resize(vt.size(), 0);
   if (!current_) current_ = next_block();
-  for (std::size_t n = 0; n < vt.size(); ++n) {
+  // in the order of the vehicles' keys, each named by its key (its slot, unless the run
+  // renumbers the slots: sim/renumber.cpp)
+  for (std::size_t key = 0; key < vt.size(); ++key) {
+    const std::size_t n = vt.slot_of_key[key].index();
     if (!vt.active[n]) continue;
     if (current_->size == FcdBlock::kRows) {
       filled_.push_back(current_);
@@ -185,16 +188,16 @@ void FcdObserver::record(const Engine& e) {
     b.speed[r] = static_cast<float>(vt.v[n]);
     b.accel[r] = static_cast<float>(vt.a[n]);
     b.gap[r] = std::isfinite(vt.gap[n]) ? static_cast<float>(vt.gap[n]) : std::nanf("");
-    b.vehicle[r] = i.value;
+    b.vehicle[r] = static_cast<std::int32_t>(key);
     b.lane[r] = l.value;
-    b.leader[r] = vt.leader[n].valid() ? vt.leader[n].value : -1;
+    b.leader[r] = vt.leader[n].valid() ? vt.key[vt.leader[n].index()] : -1;
     b.cls[r] = static_cast<std::int16_t>(vt.cls[n].value);
     b.platoon[r] = vt.plat_id[n];
     b.role[r] = role_of(e, i);
     ++rows_;
-    if (xml_ && !named_[n]) {
-      named_[n] = 1;
-      job.ids.emplace_back(n, xml_escape(id_of(vt, n)));
+    if (xml_ && !named_[key]) {
+      named_[key] = 1;
+      job.ids.emplace_back(key, xml_escape(id_of(vt, n)));
     }
   }
   job.end = rows_;
@@ -210,7 +213,7 @@ void FcdObserver::record(const Engine& e) {
 
 // A vehicle's id: from the demand for a trip, its slot for a vehicle placed at t = 0.
 std::string FcdObserver::id_of(const VehicleTable& vt, std::size_t n) const {
-  return vt.trip[n] >= 0 ? name_(vt.trip[n], n) : std::to_string(n);
+  return vt.trip[n] >= 0 ? name_(vt.trip[n], n) : std::to_string(vt.key[n]);
 }
 
 void FcdObserver::push(Job job) {
@@ -317,7 +320,7 @@ void FcdObserver::write_npz(const Engine& e) {
   // the tables the index columns refer to
   const VehicleTable& vt = e.vehicles();
   std::vector<std::string> ids, lanes, classes, signals;
-  for (std::size_t n = 0; n < vt.size(); ++n) ids.push_back(id_of(vt, n));
+  for (std::size_t key = 0; key < vt.size(); ++key) ids.push_back(id_of(vt, vt.slot_of_key[key].index()));
   for (const Lane& l : e.network().lanes) lanes.push_back(l.id);
   for (const VehicleClass& c : e.classes().all()) classes.push_back(c.name);
   for (const SignalProgram& s : e.network().signals) signals.push_back(s.id);

@@ -90,7 +90,7 @@ class FcdObserver : public Observer {
   std::unique_ptr<SpilledColumns> columns_;
   std::vector<double> shape_length_;     // per lane, m
   std::vector<const char*> signal_was_;  // per signal, the state last recorded
-  std::vector<std::uint8_t> named_;      // per slot: its id was handed to the writer
+  std::vector<std::uint8_t> named_;      // per key: its id was handed to the writer
   std::vector<std::string> xml_lane_, xml_class_;  // escaped once
   std::vector<double> signal_t_;
   std::vector<std::int32_t> signal_id_;

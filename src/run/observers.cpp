@@ -44,7 +44,7 @@ void TripObserver::finish(const Engine& e, RunResult& r) {
   auto name = [&](VehicleId i) {
     if (!i.valid()) return std::string();
     const std::int32_t trip = vt.trip[i.index()];
-    return trip < 0 ? std::to_string(i.value) : demand_.name(trip);
+    return trip < 0 ? std::to_string(vt.key[i.index()]) : demand_.name(trip);
   };
   for (const CollisionEvent& c : e.collision_events())
     r.collision_records.push_back({c.t, name(c.vehicle), name(c.leader), net.lane(c.lane).id,
@@ -75,10 +75,11 @@ void CountObserver::finish(const Engine& e, RunResult& r) {
   r.sim_time = e.time();
   r.peak_vehicles = peak_;
   r.crossings = e.crossings();
+  const VehicleTable& vt = e.vehicles();
+  for (Crossing& c : r.crossings) c.vehicle = VehicleId(vt.key[c.vehicle.index()]);  // (by key in the outputs)
   for (const Node& nd : net.nodes) r.node_ids.push_back(nd.id);
   for (const Detector& d : net.detectors) r.detector_ids.push_back(d.id);
   // vehicles that entered each link: every link of the route up to the current one; and per class
-  const VehicleTable& vt = e.vehicles();
   std::vector<std::int64_t> entered(net.links.size(), 0), per_class(e.classes().size(), 0);
   for (std::size_t n = 0; n < vt.size(); ++n) {
     ++per_class[vt.cls[n].index()];
@@ -96,7 +97,8 @@ void TimeSpaceObserver::before_step(const Engine& e) {
   const Step s = e.context().step;
   if (s < path_.begin || s > path_.end || (s - path_.begin) % path_.every != 0) return;
   const VehicleTable& vt = e.vehicles();
-  for (std::size_t n = 0; n < vt.size(); ++n) {
+  for (std::size_t key = 0; key < vt.size(); ++key) {  // (in key order: the same whatever renumbers the slots)
+    const std::size_t n = vt.slot_of_key[key].index();
     if (!vt.active[n]) continue;
     const double off = path_.lane_offset[vt.lane[n].index()];
     if (std::isnan(off)) continue;

@@ -26,6 +26,10 @@ struct RunOptions {
   bool keep_partial = false;
   int threads = 1;  // of the engine's step (results are the same for any number)
   int part_vehicles = 2000;  // the fewest vehicles of a thread's part of the lanes (tests lower it)
+  // s of simulated time between two renumberings of the vehicles' slots in lane order (0: none;
+  // docs/engine.md, "Vehicles in lane order"). The results are the same; a caller that holds
+  // slots between steps (the Python API) leaves it at 0.
+  double renumber_every = 0.0;
 };
 
 // The class of every vehicle of the demand under the run's equipment (run/classes.hpp).

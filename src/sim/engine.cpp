@@ -35,6 +35,11 @@ void Engine::set_threads(int threads, int part_vehicles) {
   part_vehicles_ = part_vehicles;
 }
 
+void Engine::set_renumbering(Step every) {
+  if (every < 0) throw InputError(fmt::format("set_renumbering: {} steps; 0 (never) or more", every));
+  renumber_every_ = model_.cfg.platoons.enabled ? 0 : every;
+}
+
 void Engine::cut_lanes() {
   Scratch& s = data_.scratch;
   split_lanes(data_.lanes, workers_->size(), part_vehicles_, in_network(), s.lane_parts);

@@ -63,6 +63,12 @@ class Engine {
   // Results are the same for any number.
   // part_vehicles: the fewest vehicles a thread's part of the lanes gets (tests lower it).
   void set_threads(int threads, int part_vehicles = 2000);
+  // Every `every` steps (0: never, the default) the vehicles' slots are renumbered in lane
+  // order (docs/engine.md, "Vehicles in lane order"): results stay the same to the bit, but a
+  // VehicleId held from before names another vehicle after; vehicles().slot_of_key maps a
+  // vehicle's key (its slot when added) to its slot now. Not with platoon management (its
+  // events and crossings name vehicles by slot).
+  void set_renumbering(Step every);
 
   void step();             // one step of the phase list (step.cpp)
   void run(Step n);        // n steps, then the invariant check on the final state
@@ -119,6 +125,7 @@ class Engine {
   SimData data_;
   std::unique_ptr<Workers> workers_;
   int part_vehicles_ = 2000;  // the fewest vehicles of a part (sim/lane_parts.hpp)
+  Step renumber_every_ = 0;   // steps between two renumberings, 0: none
 };
 
 }  // namespace psim

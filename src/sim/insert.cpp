@@ -42,7 +42,7 @@ VehicleId place_vehicle(const SimModel& m, const StepContext& ctx, VehicleTable&
   veh.route[id.index()] = route;
   veh.update[id.index()] = m.profile[cls.index()].update;  // until its first leaders phase says which model it uses
   lead_own_platoon(m, ctx, veh, platoons, id);
-  veh.next_lane_change_check[id.index()] = ctx.step + id.value % m.lc_every;
+  veh.next_lane_change_check[id.index()] = ctx.step + veh.key[id.index()] % m.lc_every;
   settle_on_lane(m, veh, id);
   insert_sorted(lanes, veh, lane, id);
   return id;

@@ -63,8 +63,8 @@ void integrate(const SimModel& m, const StepContext& ctx, const LaneState& lanes
       // a negative speed or a non-finite position stops the run with the vehicle
       if (!(mo.v1 >= 0.0) || !std::isfinite(mo.dx))
         throw InvariantViolation(fmt::format(
-            "invalid motion at step {} (t = {:.2f} s): vehicle {} with v = {}, a = {} gives v' = {}, dx = {}",
-            ctx.step, ctx.t(), n, v0, a, mo.v1, mo.dx));
+            "invalid motion at step {} (t = {:.2f} s): vehicle {} with v = {}, a = {} gives v' = {}, dx = {}", ctx.step,
+            ctx.t(), veh.key[n], v0, a, mo.v1, mo.dx));
       const double x0 = x[n];
       // a lane's front vehicle does not pass a line that holds it (red, yield, wait point) in
       // this step: the kernel stops at it, and what the discrete step overshoots ends at the line

@@ -197,7 +197,7 @@ void LaneChanger::consider(VehicleId i, std::size_t k_hint) {
   const Lane& lane = m_.net.lane(veh_.lane[n]);
   // discretionary changes at every lc_discretionary_every-th consideration (staggered by id)
   const bool discretionary =
-      m_.lc_discretionary_every <= 1 || (round_ + static_cast<Step>(i.value)) % m_.lc_discretionary_every == 0;
+      m_.lc_discretionary_every <= 1 || (round_ + static_cast<Step>(veh_.key[n])) % m_.lc_discretionary_every == 0;
   // without a discretionary turn, only a lane that leaves the route soon, while another lane
   // goes on farther, needs a look (lane_need's mandatory rule, on the plan's best run)
   const bool asked = veh_.lc_want[n] >= 0 && veh_.lc_want_until[n] > ctx_.step;  // a command (change_lane)

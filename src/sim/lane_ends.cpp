@@ -45,9 +45,9 @@ void cross_lane_ends(const SimModel& m, const StepContext& ctx, VehicleTable& ve
           constexpr double kRounding = 1e-6;  // m
           const double overshoot = 0.5 + m.profile[veh.cls[n].index()].b_max * dt * dt;
           if (x - len > overshoot)
-            throw InvariantViolation(fmt::format(
-                "vehicle {} drove {:.6f} m past the end of lane '{}', which does not continue on its route",
-                i.value, x - len, m.net.lane(lane).id));
+            throw InvariantViolation(
+                fmt::format("vehicle {} drove {:.6f} m past the end of lane '{}', which does not continue on its route",
+                            veh.key[n], x - len, m.net.lane(lane).id));
           if (x - len > kRounding) {
             ++counters.wall_overshoots;
             veh.v[n] = 0.0;

@@ -28,14 +28,15 @@ template <class T>
 [[noreturn]] void collision(const SimModel& m, const StepContext& ctx, const VehicleTable& veh, VehicleId i,
                             VehicleId j, double gap) {
   const auto& c = m.classes[veh.cls[i.index()]];
-  std::string other = j.valid() ? fmt::format("vehicle {} (lane '{}', x = {:.6f} m, v = {:.6f} m/s)", j.value,
-                                              m.net.lane(veh.lane[j.index()]).id, veh.x[j.index()], veh.v[j.index()])
-                                : std::string("an obstacle or stop line");
-  throw InvariantViolation(fmt::format(
-      "collision at step {} (t = {:.2f} s): vehicle {} (class {}, lane '{}', x = {:.6f} m, v = {:.6f} m/s, "
-      "a = {:.6f} m/s^2) has gap {:.6f} m to {}",
-      ctx.step, ctx.t(), i.value, c.name, m.net.lane(veh.lane[i.index()]).id, veh.x[i.index()], veh.v[i.index()],
-      veh.a[i.index()], gap, other));
+  std::string other = j.valid()
+                          ? fmt::format("vehicle {} (lane '{}', x = {:.6f} m, v = {:.6f} m/s)", veh.key[j.index()],
+                                        m.net.lane(veh.lane[j.index()]).id, veh.x[j.index()], veh.v[j.index()])
+                          : std::string("an obstacle or stop line");
+  throw InvariantViolation(
+      fmt::format("collision at step {} (t = {:.2f} s): vehicle {} (class {}, lane '{}', x = {:.6f} m, v = {:.6f} m/s, "
+                  "a = {:.6f} m/s^2) has gap {:.6f} m to {}",
+                  ctx.step, ctx.t(), veh.key[i.index()], c.name, m.net.lane(veh.lane[i.index()]).id, veh.x[i.index()],
+                  veh.v[i.index()], veh.a[i.index()], gap, other));
 }
 
 CollisionEvent collision_event(const StepContext& ctx, const VehicleTable& veh, VehicleId i, const Road::Ahead& a) {
@@ -253,7 +254,8 @@ void accelerate(const SimModel& m, const StepContext& ctx, Scratch& scratch, Veh
     SituationBatch& b = scratch.batches[c];
     if (b.size() == 0) continue;
     if (m.profile[c].update == Update::kSpeed)
-      for (std::size_t k = 0; k < b.size(); ++k) b.xi[k] = step_draw(m.cfg.seed, b.vehicle[k].index(), ctx.step);
+      for (std::size_t k = 0; k < b.size(); ++k)
+        b.xi[k] = step_draw(m.cfg.seed, static_cast<std::uint64_t>(veh.key[b.vehicle[k].index()]), ctx.step);
     // a ballistic model's acceleration bounded to stay safe; Krauss keeps its own safe speed
     const double bound = m.profile[c].update == Update::kBallistic ? m.profile[c].b_max : 0.0;
     accel_batch(m.classes.all()[c].model, ctx.dt, b, veh.a.data(), bound);
@@ -267,8 +269,8 @@ void accelerate(const SimModel& m, const StepContext& ctx, Scratch& scratch, Veh
       throw InvariantViolation(fmt::format(
           "non-finite acceleration at step {} (t = {:.2f} s): vehicle {} (class {}, model of class {}) got a = {} "
           "from Situation{{v = {}, v_l = {}, g = {}, a_l = {}, v_limit = {}, has_leader = {}}}",
-          ctx.step, ctx.t(), n, m.classes[veh.cls[n]].name, m.classes.all()[c].name, veh.a[n], b.v[k], b.v_l[k],
-          b.g[k], b.a_l[k], b.v_limit[k], b.g[k] != Road::kNoGap));
+          ctx.step, ctx.t(), veh.key[n], m.classes[veh.cls[n]].name, m.classes.all()[c].name, veh.a[n], b.v[k],
+          b.v_l[k], b.g[k], b.a_l[k], b.v_limit[k], b.g[k] != Road::kNoGap));
     }
   }
 }

@@ -11,6 +11,10 @@
 
 namespace psim {
 
+// 0. renumbering (renumber.cpp), every so many steps when the run asks for it: the vehicles'
+// slots in lane order, and every slot kept anywhere mapped to the new one; the columns on the
+// workers.
+void renumber_vehicles(SimData& d, Workers& workers);
 // 1. insert (insert.cpp): vehicles whose departure step has come, if their entry point is free.
 void insert_departures(const SimModel& m, const StepContext& ctx, InsertionQueue& queue, VehicleTable& veh,
                        LaneState& lanes, PlatoonData& platoons, std::vector<VehicleId>& stopping, Counters& counters);

@@ -130,7 +130,8 @@ bool Road::must_yield(const Connection& c, VehicleId i, double dist, double rest
         const VehicleId j = order.front();
         const std::size_t q2 = j.index();
         const bool stopped_there = veh.stopped_at[q2] == f && from.length - veh.x[q2] < kAtLine;
-        if (stopped_there && (veh.standing[q2] > veh.standing[n] || (veh.standing[q2] == veh.standing[n] && j.value < i.value)))
+        if (stopped_there &&
+            (veh.standing[q2] > veh.standing[n] || (veh.standing[q2] == veh.standing[n] && veh.key[q2] < veh.key[n])))
           return true;
       }
       continue;

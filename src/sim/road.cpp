@@ -181,7 +181,7 @@ void Road::merge_leader(LaneId via, VehicleId i, double offset, double& best, Ve
       j = a.vehicle;
       theirs = m.net.lane(a.from).length - veh.x[j.index()] + a.rest;
     }
-    if (j == i || theirs > mine || (theirs == mine && j.value > i.value)) continue;
+    if (j == i || theirs > mine || (theirs == mine && veh.key[j.index()] > veh.key[i.index()])) continue;
     const double g = mine - theirs - veh.length[j.index()];
     if (g >= 0.0) {
       if (room(i, j, g) < room(i, who, best)) best = g, who = j;

@@ -1,4 +1,6 @@
 // One simulation step: the only place the update order lives (docs/engine.md, "One step").
+//   0. renumber     every renumber_every steps (set_renumbering; off by default): the vehicles'
+//                   slots in lane order (their keys stay)
 //   1. insert       vehicles whose departure step has come, if their entry point is free;
 //                   teleporting vehicles (SUMO runs) that find room ahead on their route
 //   2. signals      every signal program's state at t (actuated ones by gap control)
@@ -32,6 +34,7 @@ void Engine::step() {
   const SimModel& m = model_;
   SimData& d = data_;
   const StepContext& ctx = d.ctx;
+  if (renumber_every_ > 0 && ctx.step > 0 && ctx.step % renumber_every_ == 0) renumber_vehicles(d, *workers_);
   insert_departures(m, ctx, d.queue, d.veh, d.lanes, d.platoons, d.stopping, d.counters);
   if (!d.teleports.under_way.empty()) continue_teleports(m, ctx, d.teleports, d.veh, d.lanes, d.platoons, d.arrivals);
   update_signals(m, ctx, d.lanes, d.veh, d.detectors, d.signals);

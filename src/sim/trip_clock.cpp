@@ -19,7 +19,7 @@ namespace {
   throw Gridlock(fmt::format(
       "gridlock at t = {:.2f} s: vehicle {} (class {}, trip {}) has stood for {:.0f} s on lane '{}' at x = {:.2f} of "
       "{:.2f} m, before node '{}', {} vehicles queued on the lane",
-      ctx.t(), i.value, m.classes[veh.cls[n]].name, veh.trip[n], m.cfg.gridlock_time, lane.id, veh.x[n], lane.length,
+      ctx.t(), veh.key[n], m.classes[veh.cls[n]].name, veh.trip[n], m.cfg.gridlock_time, lane.id, veh.x[n], lane.length,
       node, lanes.order[veh.lane[n].index()].size()));
 }
 

@@ -1,7 +1,9 @@
-// Vehicle state as structure of arrays (docs/engine.md, "State"); the index is the VehicleId.
-// Every per-vehicle column lives here: kinematics, leader, route, trip statistics, lane
-// changing, platoon state and leader information, stops. Slots are never reused: a vehicle
-// that leaves stays in the table, inactive.
+// Vehicle state as structure of arrays (docs/engine.md, "State"); the index is the VehicleId,
+// the vehicle's slot. Every per-vehicle column lives here: kinematics, leader, route, trip
+// statistics, lane changing, platoon state and leader information, stops. Slots are never
+// reused: a vehicle that leaves stays in the table, inactive. A run may renumber the slots in
+// lane order (sim/renumber.cpp); `key` is the number a vehicle keeps for good, the order it
+// was added in, which its random draws and its place in outputs follow.
 #pragma once
 #include <cstdint>
 #include <limits>
@@ -119,7 +121,30 @@ struct VehicleTable {
   std::vector<Step> lc_want_until;    // the request holds while step < this
   std::vector<std::uint8_t> removed;  // 1: taken out of the network by a command (no trip record)
 
+  // The vehicle's own number (the slot it was added in) and, per number, its slot now: the
+  // same as long as nothing renumbers the slots.
+  std::vector<std::int32_t> key;
+  std::vector<VehicleId> slot_of_key;
+
   std::size_t size() const { return x.size(); }
+
+  // f(column) for every per-vehicle column (not the leader information rings, not
+  // slot_of_key): what renumbering permutes. A column added above must be added here
+  // (the test Renumbering.PermutesEveryColumnOfTheVehicleTable counts them).
+  template <class F>
+  void for_each_column(F&& f) {
+    f(x), f(x_prev), f(v), f(a), f(v_prev), f(length), f(lane), f(cls), f(update);
+    f(leader), f(gap), f(gap_last);
+    f(route), f(route_pos), f(wall), f(next_conn), f(hold), f(speed_factor);
+    f(active), f(trip), f(planned_depart), f(depart_step), f(arrive_step), f(distance), f(depart_lane), f(arrive_lane),
+        f(depart_pos), f(depart_speed), f(arrive_pos), f(arrive_speed), f(time_loss), f(waiting), f(stops), f(standing),
+        f(contact), f(stopped_at);
+    f(last_lane_change), f(lc_lookahead), f(next_lane_change_check);
+    f(stop_list), f(next_stop), f(stop_until), f(stop_time);
+    f(plat_state), f(plat_id), f(plat_since), f(plat_target), f(plat_hold);
+    f(max_speed), f(cmd_speed), f(cmd_from), f(cmd_start), f(cmd_end), f(lc_want), f(lc_want_until), f(removed);
+    f(key);
+  }
 
   VehicleId push(ClassId c, LaneId l, double pos, double speed, double len, Step now) {
     const VehicleId id(static_cast<std::int32_t>(x.size()));
@@ -180,6 +205,8 @@ struct VehicleTable {
     lc_want.push_back(-1);
     lc_want_until.push_back(-1);
     removed.push_back(0);
+    key.push_back(id.value);  // (slots are renumbered only among the vehicles already there)
+    slot_of_key.push_back(id);
     info_a.resize(info_a.size() + info_ring, 0.0);
     info_intent.resize(info_intent.size() + info_ring, Intent::kCruise);
     return id;

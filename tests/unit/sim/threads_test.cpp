@@ -3,41 +3,48 @@
 // in lane order; so a run gives the same numbers, bit for bit, for any number of threads.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <map>
 
+#include "../run/sumo_config.hpp"
 #include "io/sumo/scenario_reader.hpp"
 #include "run/from_sumo.hpp"
 #include "run/load.hpp"
 #include "run/pipeline.hpp"
+#include "sim/engine.hpp"
 #include "sim/lane_parts.hpp"
-#include "../run/sumo_config.hpp"
 
 namespace psim {
 namespace {
 
-// Every vehicle's state after every step, folded into one FNV-1a digest of the bits.
+// Every vehicle's state after every step, folded into one FNV-1a digest of the bits; vehicles
+// in the order of their keys and named by them (the same whether or not the slots are renumbered).
 class StateDigest : public Observer {
  public:
   std::uint64_t digest = 1469598103934665603ULL;
+  bool renumbered = false;  // a slot differed from its key after some step
   void after_step(const Engine& e) override {
     const VehicleTable& vt = e.vehicles();
-    for (std::size_t n = 0; n < vt.size(); ++n) {
+    for (std::size_t key = 0; key < vt.size(); ++key) {
+      const std::size_t n = vt.slot_of_key[key].index();
+      renumbered = renumbered || n != key;
       if (!vt.active[n]) continue;
       fold(vt.x[n]);
       fold(vt.v[n]);
       fold(vt.a[n]);
       fold(vt.gap[n]);
-      fold(static_cast<double>(vt.leader[n].value));
+      fold(static_cast<double>(vt.leader[n].valid() ? vt.key[vt.leader[n].index()] : -1));
       fold(static_cast<double>(vt.lane[n].value));
       fold(vt.time_loss[n]);
     }
     fold(static_cast<double>(e.collisions()));
     fold(static_cast<double>(e.teleports()));
     const auto& events = e.teleport_events();
-    for (std::size_t k = teleported.size(); k < events.size(); ++k) teleported.push_back({events[k].step, events[k].vehicle.value});
+    for (std::size_t k = teleported.size(); k < events.size(); ++k)
+      teleported.push_back({events[k].step, vt.key[events[k].vehicle.index()]});
   }
   std::vector<std::pair<Step, std::int32_t>> teleported;  // (step, vehicle) of each teleport, in order
 
@@ -53,16 +60,19 @@ struct Outcome {
   std::uint64_t digest;
   RunResult result;
   std::vector<std::pair<Step, std::int32_t>> teleported;
+  bool renumbered;
 };
 
-Outcome run_on(const Scenario& s, int threads, double end) {
+// renumber_every: s between two renumberings of the slots (0: none)
+Outcome run_on(const Scenario& s, int threads, double end, double renumber_every = 0.0) {
   RunOptions opt;
   opt.threads = threads;
+  opt.renumber_every = renumber_every;
   opt.part_vehicles = 1;  // as many parts as threads, even for a few vehicles
   opt.end = end;
   StateDigest d;
   RunResult r = run_scenario(s, opt, {&d});
-  return {d.digest, std::move(r), d.teleported};
+  return {d.digest, std::move(r), d.teleported, d.renumbered};
 }
 
 void expect_same(const Outcome& a, const Outcome& b, const std::string& what) {
@@ -116,6 +126,81 @@ TEST(Threads, TeleportsOfOneStepComeInLaneOrderOnAnyNumberOfThreads) {
   for (const auto& [step, n] : per_step) most = std::max(most, n);
   ASSERT_GE(most, 3) << "few teleports in one step: their order is hardly tested";
   for (int threads : {2, 7}) expect_same(one, run_on(s, threads, 600.0), "arterial with teleports, threads " + std::to_string(threads));
+}
+
+// Vehicles in lane order (sim/renumber.cpp): slots renumbered at every step, or every 20 s,
+// change nothing, on one thread or two: signals and lane changes (the arterial), junctions and
+// Krauss's random draws (the spider: SUMO's default vType, sigma 0.5), teleports.
+TEST(Renumbering, GivesTheSameRunToTheBit) {
+  const Scenario arterial = load_scenario("arterial", {});
+  const auto cfg = test::sumo_config("renumber_spider", "spider.net.xml", "spider.rou.xml", 1.0);
+  const Scenario spider = sumo_scenario(read_sumo_scenario(cfg.string()));
+  Scenario stuck = load_scenario("arterial", {});
+  stuck.config.teleport = true;
+  stuck.config.gridlock_time = 2.0;
+  const std::pair<const Scenario*, std::string> cases[] = {
+      {&arterial, "arterial"}, {&spider, "spider"}, {&stuck, "arterial with teleports"}};
+  for (const auto& [s, name] : cases) {
+    const Outcome plain = run_on(*s, 1, 600.0);
+    ASSERT_GT(plain.result.arrived, 100u) << name;
+    EXPECT_FALSE(plain.renumbered) << name;
+    for (const double every : {1.0, 20.0})
+      for (const int threads : {1, 2}) {
+        const std::string what =
+            name + ", renumbered every " + std::to_string(every) + " s, threads " + std::to_string(threads);
+        const Outcome r = run_on(*s, threads, 600.0, every);
+        EXPECT_TRUE(r.renumbered) << what;  // (the slots did move)
+        expect_same(plain, r, what);
+      }
+  }
+}
+
+TEST(Renumbering, PutsTheSlotsInLaneOrderAndKeepsTheKeys) {
+  // three lanes of one link; vehicles added in an order that is not the lanes'
+  Network net;
+  const LinkId link = net.add_link("road");
+  const LaneId lanes[] = {net.add_lane(link, 500.0, 15.0), net.add_lane(link, 500.0, 15.0),
+                          net.add_lane(link, 500.0, 15.0)};
+  SimConfig cfg = SimConfig::with_dt(1.0);
+  cfg.lane_change.enabled = false;
+  const ClassTable classes = build_class_table(default_class_specs(), "paper-table");
+  Engine e(net, classes, cfg);
+  const double xs[] = {100.0, 300.0, 200.0};
+  for (int k = 0; k < 9; ++k) e.add_vehicle(ClassId(0), lanes[k % 3], xs[(k / 3) % 3] + k, 10.0);
+  std::vector<double> x_of_key;
+  for (int k = 0; k < 9; ++k) x_of_key.push_back(e.vehicles().x[static_cast<std::size_t>(k)]);
+  e.set_renumbering(1);
+  e.step();  // (no renumbering before the first step)
+  e.step();
+  const VehicleTable& vt = e.vehicles();
+  // lane by lane, front first: slots 0, 1, 2, ...
+  std::int32_t next = 0;
+  for (const LaneId l : lanes)
+    for (const VehicleId i : e.lane_order(l)) EXPECT_EQ(i.value, next++);
+  EXPECT_EQ(next, 9);
+  // each vehicle found by its key, which it kept: it moved 10 m a step (at the speed limit... or
+  // less), never backwards, on the lane it started on
+  for (std::size_t key = 0; key < 9; ++key) {
+    const std::size_t n = vt.slot_of_key[key].index();
+    EXPECT_EQ(static_cast<std::size_t>(vt.key[n]), key);
+    EXPECT_EQ(vt.lane[n], lanes[key % 3]);
+    EXPECT_GT(vt.x[n], x_of_key[key] + 10.0);
+    EXPECT_LE(vt.x[n], x_of_key[key] + 2 * 15.0);
+    // its leader is the vehicle ahead on its lane
+    const auto& order = e.lane_order(vt.lane[n]);
+    const auto at = std::find(order.begin(), order.end(), VehicleId(static_cast<std::int32_t>(n))) - order.begin();
+    EXPECT_EQ(vt.leader[n], at == 0 ? VehicleId() : order[static_cast<std::size_t>(at - 1)]);
+  }
+}
+
+TEST(Renumbering, PermutesEveryColumnOfTheVehicleTable) {
+  // for_each_column must name every per-vehicle column: all of the table's members are vectors
+  // of the same size but info_ring, and renumbering permutes all of them but slot_of_key and the
+  // two leader information rings (permuted in blocks)
+  VehicleTable t;
+  std::size_t columns = 0;
+  t.for_each_column([&](auto&) { ++columns; });
+  EXPECT_EQ(sizeof(VehicleTable), (columns + 3) * sizeof(std::vector<double>) + sizeof(std::size_t));
 }
 
 TEST(Threads, LanesAreCutIntoPartsOfAboutEqualVehicleCounts) {
