@@ -43,7 +43,7 @@ RunSession::RunSession(const Scenario& s, const RunOptions& opt, const std::vect
     : s_(s), opt_(opt), engine_(s.net, s.classes, run_config(s, opt)), demand_(s, {}) {
   // The routes, the initial vehicles and the demand with its classes.
   engine_.set_threads(opt.threads, opt.part_vehicles);
-  if (opt.renumber_every > 0.0) engine_.set_renumbering(std::max<Step>(1, engine_.context().steps(opt.renumber_every)));
+  if (opt.renumber_every > 0.0) engine_.set_renumbering(std::max<Step>(1, engine_.context().steps(opt.renumber_every)), opt.renumber_from);
   engine_.share_routes(s.routes, s.plans);
   for (const InitialVehicle& v : s.initial) engine_.add_vehicle(v.cls, v.lane, v.x, v.v, v.route);
   const std::vector<ClassChoice> classes = vehicle_classes(s, opt.equipment);

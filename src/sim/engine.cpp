@@ -35,9 +35,10 @@ void Engine::set_threads(int threads, int part_vehicles) {
   part_vehicles_ = part_vehicles;
 }
 
-void Engine::set_renumbering(Step every) {
+void Engine::set_renumbering(Step every, std::size_t from_vehicles) {
   if (every < 0) throw InputError(fmt::format("set_renumbering: {} steps; 0 (never) or more", every));
   renumber_every_ = model_.cfg.platoons.enabled ? 0 : every;
+  renumber_from_ = from_vehicles;
 }
 
 void Engine::cut_lanes() {

@@ -68,7 +68,10 @@ class Engine {
   // VehicleId held from before names another vehicle after; vehicles().slot_of_key maps a
   // vehicle's key (its slot when added) to its slot now. Not with platoon management (its
   // events and crossings name vehicles by slot).
-  void set_renumbering(Step every);
+  // from_vehicles: a renumbering waits for that many vehicles in the network (with fewer, the
+  // columns the phases read fit in a core's cache anyway, and permuting them costs more than it
+  // saves; tests lower it).
+  void set_renumbering(Step every, std::size_t from_vehicles = 8192);
 
   void step();             // one step of the phase list (step.cpp)
   void run(Step n);        // n steps, then the invariant check on the final state
@@ -126,6 +129,7 @@ class Engine {
   std::unique_ptr<Workers> workers_;
   int part_vehicles_ = 2000;  // the fewest vehicles of a part (sim/lane_parts.hpp)
   Step renumber_every_ = 0;   // steps between two renumberings, 0: none
+  std::size_t renumber_from_ = 8192;  // vehicles in the network for a renumbering
 };
 
 }  // namespace psim

@@ -1,6 +1,7 @@
 // Phase 0, renumbering (docs/engine.md, "Vehicles in lane order"): the vehicles' slots are
-// numbered anew in lane order, lane by lane and front first, then those off the lanes (left,
-// teleporting) in the order of their slots. The phases visit the vehicles in lane order, so that
+// numbered anew: first those that have left for good (arrived or removed), in the order of their
+// slots, so that those of earlier renumberings keep theirs and only the rest is moved; then the
+// vehicles on the lanes, lane by lane and front first; last the teleporting ones. The phases visit the vehicles in lane order, so that
 // they then read and write each column in sequence, and the parts of the lanes on threads
 // (sim/lane_parts.hpp) hold ranges of slots. Every stored slot is mapped to the new one; what a
 // vehicle draws and where it stands in outputs follow its key, which does not change (so the
@@ -14,25 +15,15 @@ namespace psim {
 
 namespace {
 
-// col[k] = old[perm[k]], into storage with the same capacity (the column keeps growing by push_back).
+// col[k] = old col[perm[k]] for k >= first (perm is the identity below `first`), for a column
+// of `ring` entries per vehicle (1, or the leader information's ring).
 template <class T>
-void permute(std::vector<T>& col, const std::vector<std::int32_t>& perm) {
-  std::vector<T> out;
-  out.reserve(col.capacity());
-  for (const std::int32_t from : perm) out.push_back(std::move(col[static_cast<std::size_t>(from)]));
-  col.swap(out);
-}
-
-// The same for a column of `ring` entries per vehicle (the leader information).
-template <class T>
-void permute_rings(std::vector<T>& col, std::size_t ring, const std::vector<std::int32_t>& perm) {
-  std::vector<T> out;
-  out.reserve(col.capacity());
-  for (const std::int32_t from : perm) {
-    const auto at = col.begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(from) * ring);
-    out.insert(out.end(), at, at + static_cast<std::ptrdiff_t>(ring));
-  }
-  col.swap(out);
+void permute(std::vector<T>& col, const std::vector<std::int32_t>& perm, std::size_t first, std::size_t ring = 1) {
+  std::vector<T> old(std::make_move_iterator(col.begin() + static_cast<std::ptrdiff_t>(first * ring)),
+                     std::make_move_iterator(col.end()));
+  for (std::size_t k = first; k < perm.size(); ++k)
+    for (std::size_t r = 0; r < ring; ++r)
+      col[k * ring + r] = std::move(old[(static_cast<std::size_t>(perm[k]) - first) * ring + r]);
 }
 
 }  // namespace
@@ -44,33 +35,36 @@ void renumber_vehicles(SimData& d, Workers& workers) {
   std::vector<std::int32_t> perm;
   perm.reserve(n);
   std::vector<std::int32_t> renamed(n, -1);
-  for (const auto& order : d.lanes.order)
-    for (const VehicleId i : order) {
-      renamed[i.index()] = static_cast<std::int32_t>(perm.size());
-      perm.push_back(i.value);
-    }
+  auto take = [&](std::size_t k) {
+    renamed[k] = static_cast<std::int32_t>(perm.size());
+    perm.push_back(static_cast<std::int32_t>(k));
+  };
   for (std::size_t k = 0; k < n; ++k)
-    if (renamed[k] < 0) {
-      renamed[k] = static_cast<std::int32_t>(perm.size());
-      perm.push_back(static_cast<std::int32_t>(k));
-    }
+    if (!veh.active[k] && (veh.arrive_step[k] >= 0 || veh.removed[k])) take(k);
+  for (const auto& order : d.lanes.order)
+    for (const VehicleId i : order) take(i.index());
+  for (std::size_t k = 0; k < n; ++k)
+    if (renamed[k] < 0) take(k);
+  std::size_t first = 0;  // slots below it stay
+  while (first < n && perm[first] == static_cast<std::int32_t>(first)) ++first;
+  if (first == n) return;
   // the columns, shared out among the threads
   const int parts = workers.size();
   workers.run([&](int p) {
     int c = 0;
     veh.for_each_column([&](auto& col) {
-      if (c++ % parts == p) permute(col, perm);
+      if (c++ % parts == p) permute(col, perm, first);
     });
     if (c % parts == p) {
-      permute_rings(veh.info_a, veh.info_ring, perm);
-      permute_rings(veh.info_intent, veh.info_ring, perm);
+      permute(veh.info_a, perm, first, veh.info_ring);
+      permute(veh.info_intent, perm, first, veh.info_ring);
     }
   });
   // every slot kept anywhere
   auto rename = [&](VehicleId& i) {
     if (i.valid()) i = VehicleId(renamed[i.index()]);
   };
-  for (std::size_t k = 0; k < n; ++k)
+  for (std::size_t k = first; k < n; ++k)
     veh.slot_of_key[static_cast<std::size_t>(veh.key[k])] = VehicleId(static_cast<std::int32_t>(k));
   for (VehicleId& i : veh.leader) rename(i);
   for (VehicleId& i : veh.plat_target) rename(i);

@@ -34,7 +34,8 @@ void Engine::step() {
   const SimModel& m = model_;
   SimData& d = data_;
   const StepContext& ctx = d.ctx;
-  if (renumber_every_ > 0 && ctx.step > 0 && ctx.step % renumber_every_ == 0) renumber_vehicles(d, *workers_);
+  if (renumber_every_ > 0 && ctx.step > 0 && ctx.step % renumber_every_ == 0 && in_network() >= renumber_from_)
+    renumber_vehicles(d, *workers_);
   insert_departures(m, ctx, d.queue, d.veh, d.lanes, d.platoons, d.stopping, d.counters);
   if (!d.teleports.under_way.empty()) continue_teleports(m, ctx, d.teleports, d.veh, d.lanes, d.platoons, d.arrivals);
   update_signals(m, ctx, d.lanes, d.veh, d.detectors, d.signals);

@@ -68,6 +68,7 @@ Outcome run_on(const Scenario& s, int threads, double end, double renumber_every
   RunOptions opt;
   opt.threads = threads;
   opt.renumber_every = renumber_every;
+  opt.renumber_from = 1;  // (a few hundred vehicles here)
   opt.part_vehicles = 1;  // as many parts as threads, even for a few vehicles
   opt.end = end;
   StateDigest d;
@@ -169,7 +170,7 @@ TEST(Renumbering, PutsTheSlotsInLaneOrderAndKeepsTheKeys) {
   for (int k = 0; k < 9; ++k) e.add_vehicle(ClassId(0), lanes[k % 3], xs[(k / 3) % 3] + k, 10.0);
   std::vector<double> x_of_key;
   for (int k = 0; k < 9; ++k) x_of_key.push_back(e.vehicles().x[static_cast<std::size_t>(k)]);
-  e.set_renumbering(1);
+  e.set_renumbering(1, 1);
   e.step();  // (no renumbering before the first step)
   e.step();
   const VehicleTable& vt = e.vehicles();
