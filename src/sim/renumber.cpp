@@ -1,13 +1,15 @@
 // Phase 0, renumbering (docs/engine.md, "Vehicles in lane order"): the vehicles' slots are
 // numbered anew: first those that have left for good (arrived or removed), in the order of their
 // slots, so that those of earlier renumberings keep theirs and only the rest is moved; then the
-// vehicles on the lanes, lane by lane and front first; last the teleporting ones. The phases visit the vehicles in lane order, so that
-// they then read and write each column in sequence, and the parts of the lanes on threads
-// (sim/lane_parts.hpp) hold ranges of slots. Every stored slot is mapped to the new one; what a
-// vehicle draws and where it stands in outputs follow its key, which does not change (so the
-// results are those of the run without renumbering, to the bit).
-#include <numeric>
-#include <type_traits>
+// vehicles on the lanes, lane by lane and front first; last the teleporting ones. The phases
+// visit the vehicles in lane order, so that they then read and write each column in sequence,
+// and the parts of the lanes on threads (sim/lane_parts.hpp) hold ranges of slots. Every stored
+// slot is mapped to the new one; what a vehicle draws and where it stands in outputs follow its
+// key, which does not change (so the results are those of the run without renumbering, to the
+// bit).
+#include <cstdint>
+#include <iterator>
+#include <vector>
 
 #include "sim/phases.hpp"
 
