@@ -13,6 +13,7 @@
 #include "run/demand.hpp"
 #include "run/observer.hpp"
 #include "run/scenario.hpp"
+#include "sim/engine.hpp"
 
 namespace psim {
 
@@ -30,7 +31,7 @@ struct RunOptions {
   // docs/engine.md, "Vehicles in lane order"). The results are the same; a caller that holds
   // slots between steps (the Python API) leaves it at 0.
   double renumber_every = 0.0;
-  std::size_t renumber_from = 8192;  // vehicles in the network, at least, for a renumbering (tests lower it)
+  std::size_t renumber_from = Engine::kRenumberFrom;  // vehicles in the network for a renumbering (tests lower it)
 };
 
 // The class of every vehicle of the demand under the run's equipment (run/classes.hpp).

@@ -71,7 +71,8 @@ class Engine {
   // from_vehicles: a renumbering waits for that many vehicles in the network (with fewer, the
   // columns the phases read fit in a core's cache anyway, and permuting them costs more than it
   // saves; tests lower it).
-  void set_renumbering(Step every, std::size_t from_vehicles = 8192);
+  static constexpr std::size_t kRenumberFrom = 8192;
+  void set_renumbering(Step every, std::size_t from_vehicles = kRenumberFrom);
 
   void step();             // one step of the phase list (step.cpp)
   void run(Step n);        // n steps, then the invariant check on the final state
@@ -129,7 +130,7 @@ class Engine {
   std::unique_ptr<Workers> workers_;
   int part_vehicles_ = 2000;  // the fewest vehicles of a part (sim/lane_parts.hpp)
   Step renumber_every_ = 0;   // steps between two renumberings, 0: none
-  std::size_t renumber_from_ = 8192;  // vehicles in the network for a renumbering
+  std::size_t renumber_from_ = kRenumberFrom;  // vehicles in the network for a renumbering
 };
 
 }  // namespace psim
