@@ -348,6 +348,16 @@ bool LaneChanger::try_change(VehicleId i, std::size_t k, int target, bool mandat
   const std::size_t ahead = static_cast<std::size_t>(
       std::partition_point(order_t.begin(), order_t.end(), [&](VehicleId j) { return veh_.x[j.index()] > x_t; }) -
       order_t.begin());
+  // A discretionary change into a place where the changer would overlap a vehicle of the target
+  // lane is refused before any look ahead (the gap checks below refuse it too; a refused
+  // discretionary change does nothing else).
+  if (!mandatory) {
+    if (ahead > 0) {
+      const std::size_t j = order_t[ahead - 1].index();
+      if (!(veh_.x[j] - veh_.length[j] - x_t > 0.0)) return false;
+    }
+    if (ahead < order_t.size() && !(x_t - len - veh_.x[order_t[ahead].index()] > 0.0)) return false;
+  }
 
   // room ahead and behind on the target lane
   const Road::Ahead lead_after = road_.ahead_at(to, x_t, i, ahead, road_.wall_on(i, to));
@@ -365,13 +375,12 @@ bool LaneChanger::try_change(VehicleId i, std::size_t k, int target, bool mandat
     return false;
   }
   VehicleId follower;
-  Road::Ahead follower_now;
+  LaneId follower_up;  // the lane feeding the target lane that the follower is on (invalid: the target lane)
   double follower_gap = Road::kNoGap;
   double follower_limit = tl.speed_limit;
   if (ahead < order_t.size()) {
     follower = order_t[ahead];
     follower_gap = x_t - len - veh_.x[follower.index()];
-    follower_now = road_.ahead_at(to, veh_.x[follower.index()], follower, ahead, veh_.wall[follower.index()]);
   } else {
     for (const ConnectionId cid : tl.in) {  // the first vehicle of a lane feeding the target lane
       const LaneId up = m_.net.connection(cid).from;
@@ -382,7 +391,7 @@ bool LaneChanger::try_change(VehicleId i, std::size_t k, int target, bool mandat
       if (g < follower_gap) {
         follower = u;
         follower_gap = g;
-        follower_now = road_.nearest_ahead(up.index(), 0);
+        follower_up = up;
         follower_limit = m_.net.lane(up).speed_limit;
       }
     }
@@ -440,7 +449,12 @@ bool LaneChanger::try_change(VehicleId i, std::size_t k, int target, bool mandat
     behind_leader();
     return false;
   }
-  if (follower.valid()) acc.new_follower_now = accel_behind(follower, follower_now, follower_limit);
+  if (follower.valid()) {
+    const std::size_t f = follower.index();
+    const Road::Ahead follower_now = follower_up.valid() ? road_.nearest_ahead(follower_up.index(), 0)
+                                                         : road_.ahead_at(to, veh_.x[f], follower, ahead, veh_.wall[f]);
+    acc.new_follower_now = accel_behind(follower, follower_now, follower_limit);
+  }
   const auto& order = lanes_.order[cur.index()];
   const VehicleId o = k + 1 < order.size() ? order[k + 1] : VehicleId();
   if (o.valid()) acc.old_follower_now = accel_behind(o, {i, x - len - veh_.x[o.index()]}, lane.speed_limit);
