@@ -119,7 +119,7 @@ int run(RunCommand& o) {
   if (fcd) extra.push_back(fcd.get());
   const RunResult r = run_scenario(s, opt, extra);
   if (out) {
-    write_network_outputs(*out, r, s.reports);
+    write_network_outputs(*out, r, s.reports, threads);
     if (sumo) out->write("warnings.txt", s.warnings.format() + class_warnings);
     out->commit(r.status);
   }

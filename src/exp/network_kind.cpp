@@ -136,10 +136,10 @@ RunOutput run(const RunParams& p, const RunContext& ctx) {
     out.files.emplace_back("trips.csv", trips_csv(r));
     out.files.emplace_back("summary.json", network_summary_json(r).dump(2) + "\n");
     if (r.platoons)
-      for (auto& f : platoon_files(r)) out.files.push_back(std::move(f));
+      for (auto& f : contents(platoon_files(r))) out.files.push_back(std::move(f));
   }
   if (ctx.save_trajectories)
-    for (auto& f : time_space_files(r)) out.files.push_back(std::move(f));
+    for (auto& f : contents(time_space_files(r))) out.files.push_back(std::move(f));
   return out;
 }
 

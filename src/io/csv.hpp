@@ -4,6 +4,7 @@
 #pragma once
 #include <cmath>
 #include <fmt/format.h>
+#include <iterator>
 #include <ostream>
 #include <string>
 #include <string_view>
@@ -28,33 +29,49 @@ class CsvWriter {
     return s;
   }
 
+  // One line, formatted into a buffer kept from row to row and written at once (files of a
+  // city's trips have hundreds of thousands of rows).
   template <class... T>
   void row(const T&... values) {
+    line_.clear();
     bool first = true;
-    ((out_ << (first ? "" : ",") << field(values), first = false), ...);
-    out_ << '\n';
+    ((first ? void() : line_.push_back(','), append(line_, values), first = false), ...);
+    line_ += '\n';
+    out_.write(line_.data(), static_cast<std::streamsize>(line_.size()));
   }
 
-  static std::string field(double v) {
-    if (std::isnan(v)) return "";
-    return fmt::format("{}", v);
-  }
-  static std::string field(const std::string& s) { return quote(s); }
-  static std::string field(std::string_view s) { return quote(std::string(s)); }
-  static std::string field(const char* s) { return quote(s); }
-  template <class I, std::enable_if_t<std::is_integral_v<I>, int> = 0>
-  static std::string field(I v) {
-    return fmt::format("{}", v);
+  template <class T>
+  static std::string field(const T& v) {
+    std::string s;
+    append(s, v);
+    return s;
   }
 
  private:
-  static std::string quote(const std::string& s) {
-    if (s.find_first_of(",\"\n") == std::string::npos) return s;
-    std::string q = "\"";
-    for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
-    return q + "\"";
+  static void append(std::string& s, double v) {
+    if (!std::isnan(v)) fmt::format_to(std::back_inserter(s), "{}", v);
   }
+  static void append(std::string& s, std::string_view v) {
+    if (v.find_first_of(",\"\n") == std::string_view::npos) {
+      s += v;
+      return;
+    }
+    s += '"';
+    for (char c : v) {
+      if (c == '"') s += '"';
+      s += c;
+    }
+    s += '"';
+  }
+  static void append(std::string& s, const std::string& v) { append(s, std::string_view(v)); }
+  static void append(std::string& s, const char* v) { append(s, std::string_view(v)); }
+  template <class I, std::enable_if_t<std::is_integral_v<I>, int> = 0>
+  static void append(std::string& s, I v) {
+    fmt::format_to(std::back_inserter(s), "{}", v);
+  }
+
   std::ostream& out_;
+  std::string line_;
 };
 
 // The rows of CSV text as written above (quoted fields with "" for a quote), header included.

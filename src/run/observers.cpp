@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace psim {
 
@@ -10,7 +11,12 @@ void TripObserver::finish(const Engine& e, RunResult& r) {
   const Network& net = e.network();
   const double dt = e.context().dt;
   auto seconds = [&](Step s) { return std::round(static_cast<double>(s) * dt * 1e6) / 1e6; };
-  for (const VehicleId i : e.arrivals()) {
+  // the arrived vehicles by trip number (each arrives once), then their records in that order
+  std::vector<VehicleId> arrived(e.arrivals().begin(), e.arrivals().end());
+  std::sort(arrived.begin(), arrived.end(),
+            [&](VehicleId a, VehicleId b) { return vt.trip[a.index()] < vt.trip[b.index()]; });
+  r.trips.reserve(r.trips.size() + arrived.size());
+  for (const VehicleId i : arrived) {
     const std::size_t n = i.index();
     const ScenarioVehicle& v = demand_[vt.trip[n]];
     TripRecord t;
@@ -39,7 +45,6 @@ void TripObserver::finish(const Engine& e, RunResult& r) {
     t.stop_time = vt.stop_time[n];
     r.trips.push_back(std::move(t));
   }
-  std::sort(r.trips.begin(), r.trips.end(), [](const TripRecord& a, const TripRecord& b) { return a.trip < b.trip; });
   // the collisions, their vehicles by input id (the trip number for generated trips)
   auto name = [&](VehicleId i) {
     if (!i.valid()) return std::string();

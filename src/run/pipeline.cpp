@@ -45,6 +45,7 @@ RunSession::RunSession(const Scenario& s, const RunOptions& opt, const std::vect
   engine_.set_threads(opt.threads, opt.part_vehicles);
   if (opt.renumber_every > 0.0) engine_.set_renumbering(std::max<Step>(1, engine_.context().steps(opt.renumber_every)), opt.renumber_from);
   engine_.share_routes(s.routes, s.plans);
+  engine_.reserve_vehicles(s.initial.size() + s.vehicles.size());
   for (const InitialVehicle& v : s.initial) engine_.add_vehicle(v.cls, v.lane, v.x, v.v, v.route);
   const std::vector<ClassChoice> classes = vehicle_classes(s, opt.equipment);
   std::vector<char> equipped(classes.size(), 0);

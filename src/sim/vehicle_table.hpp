@@ -146,6 +146,12 @@ struct VehicleTable {
     f(key);
   }
 
+  // Room for n vehicles in every column, so that adding up to n moves none of them.
+  void reserve(std::size_t n) {
+    for_each_column([n](auto& column) { column.reserve(n); });
+    slot_of_key.reserve(n);
+  }
+
   VehicleId push(ClassId c, LaneId l, double pos, double speed, double len, Step now) {
     const VehicleId id(static_cast<std::int32_t>(x.size()));
     constexpr double kInf = std::numeric_limits<double>::infinity();

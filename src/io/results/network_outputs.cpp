@@ -1,5 +1,7 @@
 #include "io/results/network_outputs.hpp"
 
+#include <algorithm>
+#include <atomic>
 #include <charconv>
 #include <cmath>
 #include <fmt/format.h>
@@ -7,6 +9,7 @@
 #include <map>
 #include <sstream>
 
+#include "core/workers.hpp"
 #include "io/csv.hpp"
 #include "io/xml_file.hpp"
 
@@ -96,22 +99,26 @@ nlohmann::json network_summary_json(const RunResult& r) {
   return j;
 }
 
-std::string trips_csv(const RunResult& r) {
-  std::ostringstream os;
+void write_trips_csv(std::ostream& os, const RunResult& r) {
   CsvWriter w(os);
   w.header({"id", "class", "equipped", "origin", "destination", "route", "depart_planned", "depart", "arrival",
             "travel_time", "route_length", "time_loss", "waiting_time", "stops"});
   for (const TripRecord& t : r.trips)
     w.row(t.name.empty() ? std::to_string(t.trip) : t.name, t.cls, t.equipped ? 1 : 0, t.origin, t.destination, t.route, t.depart_planned, t.depart, t.arrival,
           t.travel_time, t.route_length, t.time_loss, t.waiting, t.stops);
+}
+
+std::string trips_csv(const RunResult& r) {
+  std::ostringstream os;
+  write_trips_csv(os, r);
   return os.str();
 }
 
-std::string tripinfo_xml(const RunResult& r) {
-  // written directly (no document in memory), numbers with std::to_chars to 2 decimals (as
-  // printf's %.2f, which SUMO uses): tens of thousands of trips stay cheap
-  std::string out = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<tripinfos>\n";
-  out.reserve(r.trips.size() * 420 + 64);
+void write_tripinfo_xml(std::ostream& os, const RunResult& r) {
+  // each element built in one buffer and written at once, numbers with std::to_chars to 2
+  // decimals (as printf's %.2f, which SUMO uses): tens of thousands of trips stay cheap
+  os << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<tripinfos>\n";
+  std::string out;
   auto attr = [&](const char* name, std::string_view v) {
     out += ' ';
     out += name;
@@ -125,6 +132,7 @@ std::string tripinfo_xml(const RunResult& r) {
     attr(name, std::string_view(buf, static_cast<std::size_t>(res.ptr - buf)));
   };
   for (const TripRecord& t : r.trips) {
+    out.clear();
     const std::string id = xml_escape(t.name.empty() ? std::to_string(t.trip) : t.name);
     out += "    <tripinfo";
     attr("id", id);
@@ -149,9 +157,15 @@ std::string tripinfo_xml(const RunResult& r) {
     num("speedFactor", t.speed_factor);
     attr("vaporized", "");
     out += "/>\n";
+    os.write(out.data(), static_cast<std::streamsize>(out.size()));
   }
-  out += "</tripinfos>\n";
-  return out;
+  os << "</tripinfos>\n";
+}
+
+std::string tripinfo_xml(const RunResult& r) {
+  std::ostringstream os;
+  write_tripinfo_xml(os, r);
+  return os.str();
 }
 
 std::vector<NodeCrossings> crossings_by_node(const RunResult& r) {
@@ -183,106 +197,110 @@ void write_platoon_sizes(std::ostream& os, const RunResult& r) {
 
 namespace {
 
-// The content of a CSV file made by `fill` with a writer.
+// A CSV file named `name` whose rows `fill` gives a writer.
 template <class Fill>
-std::string csv_text(Fill fill) {
-  std::ostringstream os;
-  CsvWriter w(os);
-  fill(w);
-  return os.str();
+OutputFile csv_file(std::string name, Fill fill) {
+  return {std::move(name), [fill](std::ostream& os) {
+            CsvWriter w(os);
+            fill(w);
+          }};
 }
 
 }  // namespace
 
-NamedFiles platoon_files(const RunResult& r) {
-  NamedFiles files;
-  files.emplace_back("platoon_events.csv", csv_text([&](CsvWriter& w) {
-                       w.header({"t", "event", "cause", "vehicle", "platoon", "size_ahead", "size_behind"});
-                       for (const PlatoonEvent& e : r.platoon_events)
-                         w.row(e.t, e.event, e.cause, e.vehicle.value, e.platoon, e.size_ahead, e.size_behind);
-                     }));
-  std::ostringstream sizes;
-  write_platoon_sizes(sizes, r);
-  files.emplace_back("platoon_sizes.csv", sizes.str());
-  files.emplace_back("platoon_crossings.csv", csv_text([&](CsvWriter& w) {
-                       w.header({"node", "vehicles", "in_platoon", "share"});
-                       for (const NodeCrossings& c : crossings_by_node(r))
-                         w.row(c.node, c.vehicles, c.in_platoon,
-                               c.vehicles ? static_cast<double>(c.in_platoon) / static_cast<double>(c.vehicles) : 0.0);
-                     }));
-  return files;
-}
-
-NamedFiles time_space_files(const RunResult& r) {
-  NamedFiles files;
-  if (r.trajectories.empty()) return files;
-  files.emplace_back("trajectories.csv", csv_text([&](CsvWriter& w) {
-                       w.header({"t", "trip", "class", "pos", "v"});
-                       for (const TrajectoryPoint& p : r.trajectories) w.row(p.t, p.trip, p.cls, p.pos, p.v);
-                     }));
-  files.emplace_back("signals.csv", csv_text([&](CsvWriter& w) {
-                       w.header({"t", "node", "pos", "state"});
-                       for (const SignalSample& g : r.signals) w.row(g.t, g.node, g.pos, std::string(1, g.state));
-                     }));
-  return files;
-}
-
-NamedFiles network_files(const RunResult& r, const std::vector<ReportSpec>& reports) {
-  NamedFiles files;
-  files.emplace_back("trips.csv", trips_csv(r));
-  files.emplace_back("tripinfo.xml", tripinfo_xml(r));
-  // per route and per class
-  std::map<std::string, std::vector<double>> by_route, by_class;
-  for (const TripRecord& t : r.trips) {
-    by_route[t.route].push_back(t.travel_time);
-    by_class[t.cls].push_back(t.travel_time);
+NamedFiles contents(const OutputFiles& files) {
+  NamedFiles named;
+  for (const OutputFile& f : files) {
+    std::ostringstream os;
+    f.write(os);
+    named.emplace_back(f.name, os.str());
   }
-  for (const auto& group : {std::pair{"route_stats.csv", &by_route}, {"class_stats.csv", &by_class}})
-    files.emplace_back(group.first, csv_text([&](CsvWriter& w) {
-                         w.header({group.first == std::string("route_stats.csv") ? "route" : "class", "trips", "mtt", "std"});
-                         for (const auto& [k, v] : *group.second) {
-                           const TravelStats st = travel_stats(v);
-                           w.row(k, st.trips, st.mtt, st.std);
-                         }
-                       }));
-  files.emplace_back("reports.csv", csv_text([&](CsvWriter& w) {
-                       w.header({"report", "from", "to", "class", "trips", "mtt", "std"});
-                       for (const ReportSpec& rep : reports) {
-                         const GroupStats g = group_stats(r, rep.from, rep.to);
-                         for (const auto& [name, st] : {std::pair{"ordinary", g.ordinary}, {"equipped", g.equipped}, {"all", g.all}})
-                           w.row(rep.name, rep.from, rep.to, name, st.trips, st.mtt, st.std);
-                       }
-                     }));
-  files.emplace_back("detectors.csv", csv_text([&](CsvWriter& w) {
-                       w.header({"detector", "t", "vehicle", "speed"});
-                       for (const Crossing& c : r.crossings)
-                         w.row(r.detector_ids[c.detector.index()], c.t, c.vehicle.value, c.speed);
-                     }));
-  files.emplace_back("detector_counts.csv", csv_text([&](CsvWriter& w) {
-                       std::vector<std::int64_t> count(r.detector_ids.size(), 0);
-                       for (const Crossing& c : r.crossings) ++count[c.detector.index()];
-                       w.header({"detector", "vehicles"});
-                       for (std::size_t k = 0; k < count.size(); ++k) w.row(r.detector_ids[k], count[k]);
-                     }));
-  files.emplace_back("collisions.csv", csv_text([&](CsvWriter& w) {
-                       w.header({"t", "vehicle", "lane", "speed", "leader", "leader_lane", "leader_speed", "gap", "cause"});
-                       for (const CollisionRecord& c : r.collision_records)
-                         w.row(c.t, c.vehicle, c.lane, c.speed, c.leader, c.leader_lane, c.leader_speed, c.gap, c.cause);
-                     }));
-  files.emplace_back("teleports.csv", csv_text([&](CsvWriter& w) {
-                       w.header({"t", "vehicle", "lane", "pos", "waited", "leader", "gap"});
-                       for (const TeleportRecord& t : r.teleport_records)
-                         w.row(t.t, t.vehicle, t.lane, t.pos, t.waited, t.leader,
-                               std::isfinite(t.gap) ? t.gap : std::numeric_limits<double>::quiet_NaN());
-                     }));
-  files.emplace_back("link_counts.csv", csv_text([&](CsvWriter& w) {
-                       w.header({"link", "vehicles"});
-                       for (const auto& [k, v] : r.link_counts) w.row(k, v);
-                     }));
+  return named;
+}
+
+OutputFiles platoon_files(const RunResult& r) {
+  OutputFiles files;
+  files.push_back(csv_file("platoon_events.csv", [&r](CsvWriter& w) {
+    w.header({"t", "event", "cause", "vehicle", "platoon", "size_ahead", "size_behind"});
+    for (const PlatoonEvent& e : r.platoon_events)
+      w.row(e.t, e.event, e.cause, e.vehicle.value, e.platoon, e.size_ahead, e.size_behind);
+  }));
+  files.push_back({"platoon_sizes.csv", [&r](std::ostream& os) { write_platoon_sizes(os, r); }});
+  files.push_back(csv_file("platoon_crossings.csv", [&r](CsvWriter& w) {
+    w.header({"node", "vehicles", "in_platoon", "share"});
+    for (const NodeCrossings& c : crossings_by_node(r))
+      w.row(c.node, c.vehicles, c.in_platoon,
+            c.vehicles ? static_cast<double>(c.in_platoon) / static_cast<double>(c.vehicles) : 0.0);
+  }));
+  return files;
+}
+
+OutputFiles time_space_files(const RunResult& r) {
+  OutputFiles files;
+  if (r.trajectories.empty()) return files;
+  files.push_back(csv_file("trajectories.csv", [&r](CsvWriter& w) {
+    w.header({"t", "trip", "class", "pos", "v"});
+    for (const TrajectoryPoint& p : r.trajectories) w.row(p.t, p.trip, p.cls, p.pos, p.v);
+  }));
+  files.push_back(csv_file("signals.csv", [&r](CsvWriter& w) {
+    w.header({"t", "node", "pos", "state"});
+    for (const SignalSample& g : r.signals) w.row(g.t, g.node, g.pos, std::string(1, g.state));
+  }));
+  return files;
+}
+
+OutputFiles network_output_files(const RunResult& r, const std::vector<ReportSpec>& reports) {
+  OutputFiles files;
+  files.push_back({"trips.csv", [&r](std::ostream& os) { write_trips_csv(os, r); }});
+  files.push_back({"tripinfo.xml", [&r](std::ostream& os) { write_tripinfo_xml(os, r); }});
+  // per route and per class
+  for (const bool by_route : {true, false})
+    files.push_back(csv_file(by_route ? "route_stats.csv" : "class_stats.csv", [&r, by_route](CsvWriter& w) {
+      std::map<std::string, std::vector<double>> groups;
+      for (const TripRecord& t : r.trips) groups[by_route ? t.route : t.cls].push_back(t.travel_time);
+      w.header({by_route ? "route" : "class", "trips", "mtt", "std"});
+      for (const auto& [k, v] : groups) {
+        const TravelStats st = travel_stats(v);
+        w.row(k, st.trips, st.mtt, st.std);
+      }
+    }));
+  files.push_back(csv_file("reports.csv", [&r, &reports](CsvWriter& w) {
+    w.header({"report", "from", "to", "class", "trips", "mtt", "std"});
+    for (const ReportSpec& rep : reports) {
+      const GroupStats g = group_stats(r, rep.from, rep.to);
+      for (const auto& [name, st] : {std::pair{"ordinary", g.ordinary}, {"equipped", g.equipped}, {"all", g.all}})
+        w.row(rep.name, rep.from, rep.to, name, st.trips, st.mtt, st.std);
+    }
+  }));
+  files.push_back(csv_file("detectors.csv", [&r](CsvWriter& w) {
+    w.header({"detector", "t", "vehicle", "speed"});
+    for (const Crossing& c : r.crossings) w.row(r.detector_ids[c.detector.index()], c.t, c.vehicle.value, c.speed);
+  }));
+  files.push_back(csv_file("detector_counts.csv", [&r](CsvWriter& w) {
+    std::vector<std::int64_t> count(r.detector_ids.size(), 0);
+    for (const Crossing& c : r.crossings) ++count[c.detector.index()];
+    w.header({"detector", "vehicles"});
+    for (std::size_t k = 0; k < count.size(); ++k) w.row(r.detector_ids[k], count[k]);
+  }));
+  files.push_back(csv_file("collisions.csv", [&r](CsvWriter& w) {
+    w.header({"t", "vehicle", "lane", "speed", "leader", "leader_lane", "leader_speed", "gap", "cause"});
+    for (const CollisionRecord& c : r.collision_records)
+      w.row(c.t, c.vehicle, c.lane, c.speed, c.leader, c.leader_lane, c.leader_speed, c.gap, c.cause);
+  }));
+  files.push_back(csv_file("teleports.csv", [&r](CsvWriter& w) {
+    w.header({"t", "vehicle", "lane", "pos", "waited", "leader", "gap"});
+    for (const TeleportRecord& t : r.teleport_records)
+      w.row(t.t, t.vehicle, t.lane, t.pos, t.waited, t.leader,
+            std::isfinite(t.gap) ? t.gap : std::numeric_limits<double>::quiet_NaN());
+  }));
+  files.push_back(csv_file("link_counts.csv", [&r](CsvWriter& w) {
+    w.header({"link", "vehicles"});
+    for (const auto& [k, v] : r.link_counts) w.row(k, v);
+  }));
   for (auto& f : time_space_files(r)) files.push_back(std::move(f));
   if (r.platoons)
     for (auto& f : platoon_files(r)) files.push_back(std::move(f));
-  files.emplace_back("summary.json", network_summary_json(r).dump(2) + "\n");
+  files.push_back({"summary.json", [&r](std::ostream& os) { os << network_summary_json(r).dump(2) << '\n'; }});
   return files;
 }
 
@@ -291,15 +309,31 @@ std::vector<std::string> network_file_names() {
   all.trajectories.push_back({0.0, 0, "", 0.0, 0.0});
   all.platoons = true;
   std::vector<std::string> names;
-  for (const auto& f : network_files(all, {})) names.push_back(f.first);
+  for (const OutputFile& f : network_output_files(all, {})) names.push_back(f.name);
   for (const char* n : {"fcd.xml", "fcd.npz", "network.json", "warnings.txt", "view.html"}) names.emplace_back(n);
   for (const char* figure : {"plot_timespace", "plot_travel_times", "plot_platoon_sizes"})
     for (const char* ext : {".png", ".svg"}) names.push_back(std::string(figure) + ext);
   return names;
 }
 
-void write_network_outputs(OutputDir& out, const RunResult& r, const std::vector<ReportSpec>& reports) {
-  for (const auto& [name, content] : network_files(r, reports)) out.write(name, content);
+void write_network_outputs(OutputDir& out, const RunResult& r, const std::vector<ReportSpec>& reports, int threads) {
+  // the files are opened in order, then each is written whole by whichever thread takes it
+  // next (trips.csv and tripinfo.xml, mostly the largest, first); each has its own stream, so
+  // the bytes do not depend on the threads
+  const OutputFiles files = network_output_files(r, reports);
+  std::vector<std::ostream*> streams;
+  for (const OutputFile& f : files) streams.push_back(&out.open(f.name));
+  std::atomic<std::size_t> next{0};
+  auto write_some = [&](int) {
+    for (std::size_t k; (k = next.fetch_add(1)) < files.size();) files[k].write(*streams[k]);
+  };
+  const int size = std::clamp(threads, 1, static_cast<int>(files.size()));
+  if (size == 1) {
+    write_some(0);
+    return;
+  }
+  Workers team(size);
+  team.run(write_some);
 }
 
 }  // namespace psim

@@ -2,7 +2,9 @@
 // and per-class travel-time statistics, report groups, detector crossings, link counts, the
 // time-space record and a summary object.
 #pragma once
+#include <functional>
 #include <nlohmann/json.hpp>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -35,20 +37,32 @@ nlohmann::json network_summary_json(const RunResult& r);
 
 // Files by name and content.
 using NamedFiles = std::vector<std::pair<std::string, std::string>>;
+// A file of a run's folder: its name, and what writes its content (from a RunResult it refers
+// to, which must outlive it).
+struct OutputFile {
+  std::string name;
+  std::function<void(std::ostream&)> write;
+};
+using OutputFiles = std::vector<OutputFile>;
+// Their contents, in memory.
+NamedFiles contents(const OutputFiles& files);
 
 // trips.csv, tripinfo.xml, route_stats.csv, class_stats.csv, reports.csv, detectors.csv,
-// detector_counts.csv, link_counts.csv, trajectories.csv and signals.csv (when recorded), the
-// platoon files (when platoons were on), summary.json.
-NamedFiles network_files(const RunResult& r, const std::vector<ReportSpec>& reports);
-void write_network_outputs(OutputDir& out, const RunResult& r, const std::vector<ReportSpec>& reports);
-// Every name a run's folder may hold: network_files' (all of them, whatever the run recorded),
-// the FCD output's, warnings.txt, and the files `view` and `plot` add.
+// detector_counts.csv, collisions.csv, teleports.csv, link_counts.csv, trajectories.csv and
+// signals.csv (when recorded), the platoon files (when platoons were on), summary.json.
+OutputFiles network_output_files(const RunResult& r, const std::vector<ReportSpec>& reports);
+// Those files into `out`, written by up to `threads` threads (the same bytes for any number).
+void write_network_outputs(OutputDir& out, const RunResult& r, const std::vector<ReportSpec>& reports, int threads = 1);
+// Every name a run's folder may hold: network_output_files' (all of them, whatever the run
+// recorded), the FCD output's, warnings.txt, and the files `view` and `plot` add.
 std::vector<std::string> network_file_names();
 // trajectories.csv and signals.csv: the time-space record (none when nothing was recorded).
-NamedFiles time_space_files(const RunResult& r);
+OutputFiles time_space_files(const RunResult& r);
+void write_trips_csv(std::ostream& os, const RunResult& r);
 std::string trips_csv(const RunResult& r);
 // SUMO's tripinfo output (element <tripinfo>, SUMO's attribute names and units), so that
 // SUMO's own analysis tools read it unchanged. Arrived trips, by trip id.
+void write_tripinfo_xml(std::ostream& os, const RunResult& r);
 std::string tripinfo_xml(const RunResult& r);
 void write_platoon_sizes(std::ostream& os, const RunResult& r);
 // Per junction (node id): vehicles through its stop lines and how many inside a platoon.
@@ -58,6 +72,6 @@ struct NodeCrossings {
 };
 std::vector<NodeCrossings> crossings_by_node(const RunResult& r);
 // platoon_events.csv, platoon_sizes.csv, platoon_crossings.csv (runs with platoons on).
-NamedFiles platoon_files(const RunResult& r);
+OutputFiles platoon_files(const RunResult& r);
 
 }  // namespace psim
