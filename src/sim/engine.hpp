@@ -34,9 +34,12 @@ class Engine {
   void share_routes(const std::vector<Route>& routes, const std::vector<RoutePlan>& plans);
   // Insert a vehicle at its departure step, or later if its entry point is occupied.
   void schedule(const Departure& d);
-  // Room for n vehicles in the vehicle table (the demand's size): the columns then do not
-  // grow, and move, as vehicles enter. Results do not depend on it.
-  void reserve_vehicles(std::size_t n) { data_.veh.reserve(n); }
+  // Room for n vehicles (the demand's size) in the queue of departures and the vehicle table:
+  // neither then grows, and moves, as vehicles are scheduled and enter. Results do not depend on it.
+  void reserve_vehicles(std::size_t n) {
+    data_.queue.pending.reserve(data_.queue.pending.size() + n);
+    data_.veh.reserve(n);
+  }
 
   // Signal s shows `phase` from now for `duration` s (the phase's own duration when < 0), then
   // runs its phases in order from there (sim/phases.hpp, switch_signal). Throws InputError.
