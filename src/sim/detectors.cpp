@@ -1,6 +1,7 @@
 // Phase 7, point detectors (the paper's stop-bar detector): a crossing is recorded when a
 // vehicle's front moves from x0 <= p to x1 > p within a step, with the time interpolated
 // inside the step on the same motion law the integrator used.
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -33,9 +34,13 @@ void record_crossings(const SimModel& m, const StepContext& ctx, const VehicleTa
 void detect(const SimModel& m, const StepContext& ctx, const LaneState& lanes, const VehicleTable& veh,
             DetectorLog& log) {
   for (const LaneId lane : m.detector_lanes) {
+    // a vehicle whose front is not beyond the lane's first detector crossed none
+    double first = std::numeric_limits<double>::infinity();
+    for (const DetectorId d : m.detectors[lane.index()]) first = std::min(first, m.net.detectors[d.index()].pos);
     for (const VehicleId i : lanes.order[lane.index()]) {
       const std::size_t n = i.index();
-      record_crossings(m, ctx, veh, i, lane, veh.x_prev[n], veh.x[n], veh.v_prev[n], veh.a[n], log);
+      if (veh.x[n] > first)
+        record_crossings(m, ctx, veh, i, lane, veh.x_prev[n], veh.x[n], veh.v_prev[n], veh.a[n], log);
     }
   }
 }
