@@ -24,6 +24,9 @@ class XmlFile {
   Diagnostic at(const pugi::xml_node& n, std::string message, std::string hint = "") const {
     return {path_, line_of(n), 0, std::move(message), std::move(hint)};
   }
+  // The file's text, into which the document's strings point, for keeping them after the
+  // document goes (the file is of no use afterwards).
+  InputText take_text() && { return std::move(text_); }
 
  private:
   int line_at(std::size_t offset) const;

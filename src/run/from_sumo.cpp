@@ -233,7 +233,7 @@ Scenario sumo_scenario(SumoScenario raw, const SumoClasses& opt, int threads) {
   // Route ids as SUMO names them (TraCI's getRouteID): a named route's id (the first in order of
   // names when two list the same edges), else "!" and the id of the first vehicle that drives it;
   // a second route of the same edges for another vClass adds "#" and the vClass.
-  std::map<std::string, std::string> route_name;
+  std::map<std::string_view, std::string> route_name;
   for (const auto& [name, text] : s.demand.routes)
     if (auto [it, fresh] = route_name.try_emplace(text, name); !fresh && name < it->second) it->second = name;
   std::set<std::string> route_ids;
@@ -270,8 +270,8 @@ Scenario sumo_scenario(SumoScenario raw, const SumoClasses& opt, int threads) {
   std::unordered_map<std::pair<std::string_view, VClassMask>, std::size_t, RouteKeyHash> by_text;
   std::map<std::pair<std::size_t, VClassMask>, std::size_t> by_trip;
   auto request = [&](const SumoVehicle& v, const SumoVType& vt, const std::vector<LinkId>* links,
-                     const std::string* text) {
-    const auto known = text ? route_name.find(*text) : route_name.end();
+                     std::string_view text) {
+    const auto known = links && text.empty() ? route_name.end() : route_name.find(text);
     std::string id = known != route_name.end() ? known->second : "!" + v.id;
     if (!route_ids.insert(id).second) {
       id += "#" + vt.vclass_name;
@@ -284,22 +284,22 @@ Scenario sumo_scenario(SumoScenario raw, const SumoClasses& opt, int threads) {
   for (std::size_t q = 0; q < order.size(); ++q) {
     const SumoVehicle* v = order[q];
     const SumoVType& vt = s.demand.types[vtype[q]];
-    const std::string* edges = &v->edges;
+    std::string_view edges = v->edges;
     const std::vector<LinkId>* links = nullptr;
-    if (edges->empty()) {
+    if (edges.empty()) {
       if (!s.net.edge(v->from) || !s.net.edge(v->to)) continue;
       const std::size_t od = trip_index.at({v->from, v->to});
       if (trip_found[od].links.empty()) continue;
       links = &trip_found[od].links;
       if (!any_written) {
         const auto [it, fresh] = by_trip.try_emplace({od, vt.vclass}, requests.size());
-        if (fresh) request(*v, vt, links, nullptr);
+        if (fresh) request(*v, vt, links, {});
         request_of[q] = it->second;
         continue;
       }
-      edges = &trip_text[od];
+      edges = trip_text[od];
     }
-    const auto [it, fresh] = by_text.try_emplace({std::string_view(*edges), vt.vclass}, requests.size());
+    const auto [it, fresh] = by_text.try_emplace({edges, vt.vclass}, requests.size());
     if (fresh) request(*v, vt, links, edges);
     request_of[q] = it->second;
   }

@@ -30,10 +30,10 @@ void prepare(const SumoNetwork& net, const Router& router, const RoutePlanner& p
     // each edge among the last one's successors first, else by the network's index (a route
     // with a gap, which the planner then reports)
     std::size_t words = 0;
-    for_each_word(*q.text, [&](std::string_view) { ++words; });
+    for_each_word(q.text, [&](std::string_view) { ++words; });
     route.links.reserve(words);
     std::string_view missing;
-    for_each_word(*q.text, [&](std::string_view e) {
+    for_each_word(q.text, [&](std::string_view e) {
       if (!missing.empty()) return;
       if (!route.links.empty())
         if (const LinkId l = next_named(net.net, router, route.links.back(), e); l.valid()) {

@@ -4,6 +4,7 @@
 #pragma once
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "io/sumo/net_reader.hpp"
@@ -16,7 +17,7 @@ namespace psim {
 struct RouteRequest {
   std::string id;
   const std::vector<LinkId>* links = nullptr;
-  const std::string* text = nullptr;  // edge ids, by white space (read when links is null)
+  std::string_view text;  // edge ids, by white space (read when links is null)
   VClassMask vclass = kAllVClasses;
 };
 

@@ -206,7 +206,7 @@ void read_sumo_demand(const XmlFile& f, SumoDemand& d, DiagnosticSink& sink, War
   auto route_of = [&](pugi::xml_node n, SumoVehicle& v) {
     XmlAttrs a(f, n, sink);
     if (pugi::xml_node r = n.child("route")) {
-      v.edges = r.attribute("edges").value();
+      v.edges = r.attribute("edges").value();  // (a view into the file's text)
       if (!has_words(v.edges)) sink.error(f.at(r, "<route> has no edges"));
     } else if (a.has("route")) {
       const std::string id = a.str("route");
@@ -276,7 +276,7 @@ void read_sumo_demand(const XmlFile& f, SumoDemand& d, DiagnosticSink& sink, War
       d.distributions[id] = std::move(members);
     } else if (name == "route") {
       const std::string id = a.str("id");
-      d.routes[id] = a.str("edges");
+      d.routes[id] = n.attribute("edges").value();
       if (!has_words(d.routes[id])) sink.error(f.at(n, fmt::format("route '{}' has no edges", id)));
     } else if (name == "vehicle" || name == "trip") {
       SumoVehicle v;

@@ -4,7 +4,9 @@
 // simulated (stops, persons, containers, ...) are warned about with their place.
 #pragma once
 #include <map>
+#include <memory>
 #include <string>
+#include <string_view>
 #include <unordered_map>
 #include <vector>
 
@@ -51,7 +53,8 @@ struct SumoVehicle {
   std::string id;
   std::string type;                 // a vType or a vTypeDistribution id
   double depart = 0.0;              // s
-  std::string edges;                // the route's edge ids as written (space-separated); "" for a trip
+  std::string_view edges;           // the route's edge ids as written (space-separated), in the
+                                    // file's text (SumoDemand::texts); "" for a trip
   std::string from, to;
   int depart_lane = -1;             // lane index; -1: chosen as lane_choice says; -2: "first"
   DepartLane lane_choice = DepartLane::kBest;  // "best" is SUMO's default here
@@ -72,15 +75,20 @@ struct SumoDemand {
   std::unordered_map<std::string, std::size_t> type_index;
   // vTypeDistribution id -> (vType index, probability)
   std::unordered_map<std::string, std::vector<std::pair<std::size_t, double>>> distributions;
-  std::unordered_map<std::string, std::string> routes;  // named routes: their edge lists as written
+  std::unordered_map<std::string, std::string_view> routes;  // named routes: their edge lists as written
   std::vector<SumoVehicle> vehicles;
   double begin = 0.0, end = -1.0;  // s, the simulation window flows are cut to (end < 0: none)
   std::uint64_t seed = 0;          // stream key of flows with a probability
   std::uint64_t read = 0;          // vehicles read so far, in the window or not
+  // The text of the files read, which the edge lists above point into (not copied: a city's
+  // routes are most of its route file).
+  std::vector<std::shared_ptr<const InputText>> texts;
 };
 
 // Reads every demand element of `file` (a route or an additional file) into `demand`;
-// other elements of additional files are left to their readers (`handled` says which).
+// other elements of additional files are left to their readers (`handled` says which). The
+// edge lists point into the file's text: the caller moves it into demand.texts
+// (XmlFile::take_text) before the file goes.
 void read_sumo_demand(const XmlFile& file, SumoDemand& demand, DiagnosticSink& sink, WarningLog& warnings);
 // Whether read_sumo_demand reads elements of this name.
 bool is_sumo_demand_element(const std::string& name);

@@ -84,10 +84,10 @@ SumoScenario read_sumo_scenario(const std::string& sumocfg, const SumoReadOption
   // is reported before a bad other file, as one thread would meet them.
   std::vector<std::string> others = s.config.additionals;
   others.insert(others.end(), s.config.routes.begin(), s.config.routes.end());
-  std::vector<std::unique_ptr<const XmlFile>> parsed(others.size());
+  std::vector<std::unique_ptr<XmlFile>> parsed(others.size());
   auto read_net = [&] { s.net = read_sumo_net(XmlFile(s.config.net), s.warnings); };
   auto parse_others = [&] {
-    for (std::size_t k = 0; k < others.size(); ++k) parsed[k] = std::make_unique<const XmlFile>(others[k]);
+    for (std::size_t k = 0; k < others.size(); ++k) parsed[k] = std::make_unique<XmlFile>(others[k]);
   };
   if (opt.threads >= 2 && !others.empty()) {
     Workers team(2);
@@ -106,6 +106,7 @@ SumoScenario read_sumo_scenario(const std::string& sumocfg, const SumoReadOption
     const XmlFile& f = *parsed[k];
     read_additional(f, s, sink, s.warnings);
     read_sumo_demand(f, s.demand, sink, s.warnings);
+    s.demand.texts.push_back(std::make_shared<const InputText>(std::move(*parsed[k]).take_text()));
     parsed[k].reset();
   }
   for (std::size_t k = n_additional; k < parsed.size(); ++k) {
@@ -115,6 +116,7 @@ SumoScenario read_sumo_scenario(const std::string& sumocfg, const SumoReadOption
       if (!is_sumo_demand_element(n.name()) && *n.name())
         s.warnings.warn(std::string("element ") + n.name(),
                         f.at(n, fmt::format("<{}> in a route file is not simulated", n.name())));
+    s.demand.texts.push_back(std::make_shared<const InputText>(std::move(*parsed[k]).take_text()));
     parsed[k].reset();
   }
   sink.throw_if_any();
