@@ -271,7 +271,7 @@ Scenario sumo_scenario(SumoScenario raw, const SumoClasses& opt, int threads) {
   std::map<std::pair<std::size_t, VClassMask>, std::size_t> by_trip;
   auto request = [&](const SumoVehicle& v, const SumoVType& vt, const std::vector<LinkId>* links,
                      std::string_view text) {
-    const auto known = links && text.empty() ? route_name.end() : route_name.find(text);
+    const auto known = text.empty() ? route_name.end() : route_name.find(text);  // (empty: a trip without texts)
     std::string id = known != route_name.end() ? known->second : "!" + v.id;
     if (!route_ids.insert(id).second) {
       id += "#" + vt.vclass_name;
