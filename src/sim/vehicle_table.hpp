@@ -146,10 +146,13 @@ struct VehicleTable {
     f(key);
   }
 
-  // Room for n vehicles in every column, so that adding up to n moves none of them.
+  // Room for n vehicles in every column and leader information ring, so that adding up to n
+  // moves none of them.
   void reserve(std::size_t n) {
     for_each_column([n](auto& column) { column.reserve(n); });
     slot_of_key.reserve(n);
+    info_a.reserve(n * info_ring);
+    info_intent.reserve(n * info_ring);
   }
 
   VehicleId push(ClassId c, LaneId l, double pos, double speed, double len, Step now) {

@@ -327,12 +327,7 @@ void write_network_outputs(OutputDir& out, const RunResult& r, const std::vector
   auto write_some = [&](int) {
     for (std::size_t k; (k = next.fetch_add(1)) < files.size();) files[k].write(*streams[k]);
   };
-  const int size = std::clamp(threads, 1, static_cast<int>(files.size()));
-  if (size == 1) {
-    write_some(0);
-    return;
-  }
-  Workers team(size);
+  Workers team(std::clamp(threads, 1, static_cast<int>(files.size())));  // (one: no thread is started)
   team.run(write_some);
 }
 
