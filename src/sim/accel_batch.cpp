@@ -11,14 +11,17 @@ void SituationBatch::grow() {
   for (auto* col : {&v, &v_l, &g, &a_l, &v_limit, &xi}) col->resize(cap);
 }
 
-void SituationBatch::append(const SituationBatch& o) {
-  while (n_ + o.n_ > vehicle.size()) grow();
-  const auto at = static_cast<std::ptrdiff_t>(n_);
-  std::copy_n(o.vehicle.begin(), o.n_, vehicle.begin() + at);
+void SituationBatch::resize(std::size_t n) {
+  while (n > vehicle.size()) grow();
+  n_ = n;
+}
+
+void SituationBatch::place(const SituationBatch& o, std::size_t at) {
+  const auto to_row = static_cast<std::ptrdiff_t>(at);
+  std::copy_n(o.vehicle.begin(), o.n_, vehicle.begin() + to_row);
   const std::vector<double>* from[] = {&o.v, &o.v_l, &o.g, &o.a_l, &o.v_limit, &o.xi};
   std::vector<double>* to[] = {&v, &v_l, &g, &a_l, &v_limit, &xi};
-  for (std::size_t c = 0; c < 6; ++c) std::copy_n(from[c]->begin(), o.n_, to[c]->begin() + at);
-  n_ += o.n_;
+  for (std::size_t c = 0; c < 6; ++c) std::copy_n(from[c]->begin(), o.n_, to[c]->begin() + to_row);
 }
 
 namespace {
@@ -58,11 +61,14 @@ PSIM_CLONES void batch(const Model& m, double dt, std::size_t n, const double* v
 
 }  // namespace
 
-void accel_batch(const CarFollowingModel& m, double dt, const SituationBatch& b, double* a_out, double b_max) {
+void accel_batch(const CarFollowingModel& m, double dt, const SituationBatch& b, std::size_t first, std::size_t end,
+                 double* a_out, double b_max) {
+  if (end <= first) return;
+  const std::size_t k = first;
   std::visit(
       [&](const auto& model) {
-        batch(model, dt, b.size(), b.v.data(), b.v_l.data(), b.g.data(), b.a_l.data(), b.v_limit.data(), b.xi.data(),
-              b.vehicle.data(), a_out, b_max);
+        batch(model, dt, end - first, b.v.data() + k, b.v_l.data() + k, b.g.data() + k, b.a_l.data() + k,
+              b.v_limit.data() + k, b.xi.data() + k, b.vehicle.data() + k, a_out, b_max);
       },
       m);
 }

@@ -23,8 +23,11 @@ struct SituationBatch {
 
   std::size_t size() const { return n_; }
   void clear() { n_ = 0; }
-  // o's situations after these (the parts of a phase on threads, merged in lane order).
-  void append(const SituationBatch& o);
+  // n rows, those below the old size kept (the rest to be written by place()).
+  void resize(std::size_t n);
+  // o's situations at rows [at, at + o.size()) (the parts of a phase on threads, merged in lane
+  // order); the rows must exist (resize).
+  void place(const SituationBatch& o, std::size_t at);
   void push(VehicleId id, const Situation& s) {  // s.has_leader must be s.g < infinity
     if (n_ == vehicle.size()) grow();
     columns().put(n_, id, s);
@@ -95,8 +98,11 @@ inline double safe_accel(double v, double g, double v_l, double b_l, double b, d
   return c > 0.0 ? (u - v) * inv_dt : stop;
 }
 
-// a_out[vehicle k] = accel(m, situation k) for every k of b, with time step dt; with
-// b_max > 0 bounded by safe_accel (leader and vehicle braking at b_max).
-void accel_batch(const CarFollowingModel& m, double dt, const SituationBatch& b, double* a_out, double b_max = 0.0);
+// a_out[vehicle k] = accel(m, situation k) for every k of b in [first, end), with time step dt;
+// with b_max > 0 bounded by safe_accel (leader and vehicle braking at b_max). A row goes through
+// the vector loop or its scalar tail by its place in the rows given, so a batch cut into ranges
+// at multiples of 64 rows gets the same results as in one call (the tail is the last range's).
+void accel_batch(const CarFollowingModel& m, double dt, const SituationBatch& b, std::size_t first, std::size_t end,
+                 double* a_out, double b_max = 0.0);
 
 }  // namespace psim

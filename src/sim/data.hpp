@@ -4,6 +4,7 @@
 #pragma once
 #include <cstdint>
 #include <limits>
+#include <utility>
 #include <vector>
 
 #include "core/ids.hpp"
@@ -156,8 +157,9 @@ struct ApproachFound {
 };
 
 // What one part of the lanes produces in a phase on threads (sim/lane_parts.hpp), beside its
-// vehicles' columns; merged in part order, which is lane order, after the phase.
-struct PartBuffers {
+// vehicles' columns; merged in part order, which is lane order, after the phase. Each starts a
+// cache line: each is written by one thread.
+struct alignas(64) PartBuffers {
   std::vector<ApproachFound> approaches;         // (approaches)
   std::vector<SituationBatch> batches;           // per class (leaders)
   std::int64_t collisions = 0;                   // (leaders)
@@ -180,6 +182,9 @@ struct Scratch {
                                         // the leaders phase part 0 writes straight into batches
                                         // and the counters)
   LaneParts lane_parts;                 // this step's cut (Engine::step)
+  int batch_parts = 1;                  // the parts whose situations the leaders phase left
+  std::vector<std::size_t> batch_rows;  // per class, where each part's rows start (accelerate)
+  std::vector<std::pair<std::size_t, std::size_t>> batch_bad;    // per part, its first non-finite (class, row)
   std::vector<std::pair<VehicleId, std::size_t>> lc_candidates;  // with each one's place in its lane
   std::vector<VehicleId> moving;        // vehicles past a lane end
 };

@@ -3,7 +3,10 @@
 // its platoon state machine, the model it uses now and its situation, gathered per model;
 // then every model's kernel over its vehicles at once (accel_batch.cpp) into `a`: nothing
 // moves before every vehicle has its acceleration (synchronous update).
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <utility>
 #include <fmt/format.h>
 
 #include "core/diag.hpp"
@@ -235,10 +238,9 @@ void find_leaders(const SimModel& m, const StepContext& ctx, const LaneState& la
     }
   };
   for_lane_parts(workers, cut, part);
-  // the parts in lane order: the batches as one serial pass would have filled them
+  scratch.batch_parts = parts;  // the situations of parts 1.. are merged by accelerate
   for (int p = 1; p < parts; ++p) {
     PartBuffers& own = scratch.parts[static_cast<std::size_t>(p)];
-    for (std::size_t c = 0; c < scratch.batches.size(); ++c) scratch.batches[c].append(own.batches[c]);
     counters.collisions += own.collisions;
     counters.collision_events.insert(counters.collision_events.end(), own.collision_events.begin(),
                                      own.collision_events.end());
@@ -247,32 +249,68 @@ void find_leaders(const SimModel& m, const StepContext& ctx, const LaneState& la
   if (with_platoons) check_platoons(m, veh, platoons);
 }
 
-void accelerate(const SimModel& m, const StepContext& ctx, Scratch& scratch, VehicleTable& veh) {
+void accelerate(const SimModel& m, const StepContext& ctx, Scratch& scratch, VehicleTable& veh, Workers& workers) {
+  const int parts = scratch.batch_parts;
+  const std::size_t classes = scratch.batches.size();
+  // The parts' situations after part 0's, in lane order, each copied by its own thread: the
+  // batches as one serial pass would have filled them (part 0 wrote straight into them).
+  auto own = [&](int p, std::size_t c) -> const SituationBatch& {
+    return scratch.parts[static_cast<std::size_t>(p)].batches[c];
+  };
+  std::vector<std::size_t>& at = scratch.batch_rows;  // class c's part p from row(c, p), its end at row(c, parts)
+  at.assign(classes * static_cast<std::size_t>(parts + 1), 0);
+  const auto row = [&](std::size_t c, int p) -> std::size_t& {
+    return at[c * static_cast<std::size_t>(parts + 1) + static_cast<std::size_t>(p)];
+  };
+  for (std::size_t c = 0; c < classes; ++c) {
+    row(c, 1) = scratch.batches[c].size();
+    for (int p = 1; p < parts; ++p) row(c, p + 1) = row(c, p) + own(p, c).size();
+    scratch.batches[c].resize(row(c, parts));
+  }
+  if (parts > 1)
+    workers.run([&](int p) {
+      if (p == 0 || p >= parts) return;
+      for (std::size_t c = 0; c < classes; ++c) scratch.batches[c].place(own(p, c), row(c, p));
+    });
   // Every model over its vehicles at once (vectorized), straight into `a`; a stochastic
-  // (speed-based) model gets each vehicle's draw of this step.
-  for (std::size_t c = 0; c < scratch.batches.size(); ++c) {
-    SituationBatch& b = scratch.batches[c];
-    if (b.size() == 0) continue;
-    if (m.profile[c].update == Update::kSpeed)
-      for (std::size_t k = 0; k < b.size(); ++k)
-        b.xi[k] = step_draw(m.cfg.seed, static_cast<std::uint64_t>(veh.key[b.vehicle[k].index()]), ctx.step);
-    // a ballistic model's acceleration bounded to stay safe; Krauss keeps its own safe speed
-    const double bound = m.profile[c].update == Update::kBallistic ? m.profile[c].b_max : 0.0;
-    accel_batch(m.classes.all()[c].model, ctx.dt, b, veh.a.data(), bound);
-  }
-  // A NaN or infinite acceleration stops the run with the vehicle and its inputs.
-  for (std::size_t c = 0; c < scratch.batches.size(); ++c) {
-    const SituationBatch& b = scratch.batches[c];
-    for (std::size_t k = 0; k < b.size(); ++k) {
-      const std::size_t n = b.vehicle[k].index();
-      if (std::isfinite(veh.a[n])) continue;
-      throw InvariantViolation(fmt::format(
-          "non-finite acceleration at step {} (t = {:.2f} s): vehicle {} (class {}, model of class {}) got a = {} "
-          "from Situation{{v = {}, v_l = {}, g = {}, a_l = {}, v_limit = {}, has_leader = {}}}",
-          ctx.step, ctx.t(), veh.key[n], m.classes[veh.cls[n]].name, m.classes.all()[c].name, veh.a[n], b.v[k],
-          b.v_l[k], b.g[k], b.a_l[k], b.v_limit[k], b.g[k] != Road::kNoGap));
+  // (speed-based) model gets each vehicle's draw of this step. Thread p takes the rows from its
+  // part's first down to a multiple of 64: a row goes through the vector loop or its tail as in
+  // one pass over the batch (accel_batch). Each notes its first non-finite acceleration.
+  constexpr auto kNone = std::pair<std::size_t, std::size_t>{SIZE_MAX, SIZE_MAX};
+  std::vector<std::pair<std::size_t, std::size_t>>& bad = scratch.batch_bad;  // per part: (class, row)
+  bad.assign(static_cast<std::size_t>(parts), kNone);
+  auto kernels = [&](int p) {
+    if (p >= parts) return;
+    for (std::size_t c = 0; c < classes; ++c) {
+      SituationBatch& b = scratch.batches[c];
+      const std::size_t first = p == 0 ? 0 : row(c, p) / 64 * 64;
+      const std::size_t end = p + 1 == parts ? b.size() : row(c, p + 1) / 64 * 64;
+      if (end <= first) continue;
+      if (m.profile[c].update == Update::kSpeed)
+        for (std::size_t k = first; k < end; ++k)
+          b.xi[k] = step_draw(m.cfg.seed, static_cast<std::uint64_t>(veh.key[b.vehicle[k].index()]), ctx.step);
+      // a ballistic model's acceleration bounded to stay safe; Krauss keeps its own safe speed
+      const double bound = m.profile[c].update == Update::kBallistic ? m.profile[c].b_max : 0.0;
+      accel_batch(m.classes.all()[c].model, ctx.dt, b, first, end, veh.a.data(), bound);
+      for (std::size_t k = first; k < end && bad[static_cast<std::size_t>(p)] == kNone; ++k)
+        if (!std::isfinite(veh.a[b.vehicle[k].index()])) bad[static_cast<std::size_t>(p)] = {c, k};
     }
-  }
+  };
+  if (parts > 1)
+    workers.run(kernels);
+  else
+    kernels(0);
+  // A NaN or infinite acceleration stops the run with the vehicle and its inputs: the first in
+  // the batches' order.
+  const auto [c, k] = *std::min_element(bad.begin(), bad.end());
+  if (c == SIZE_MAX) return;
+  const SituationBatch& b = scratch.batches[c];
+  const std::size_t n = b.vehicle[k].index();
+  throw InvariantViolation(fmt::format(
+      "non-finite acceleration at step {} (t = {:.2f} s): vehicle {} (class {}, model of class {}) got a = {} "
+      "from Situation{{v = {}, v_l = {}, g = {}, a_l = {}, v_limit = {}, has_leader = {}}}",
+      ctx.step, ctx.t(), veh.key[n], m.classes[veh.cls[n]].name, m.classes.all()[c].name, veh.a[n], b.v[k], b.v_l[k],
+      b.g[k], b.a_l[k], b.v_limit[k], b.g[k] != Road::kNoGap));
 }
 
 void store_leaders(const SimModel& m, const StepContext& ctx, const LaneState& lanes, const SignalState& signals,

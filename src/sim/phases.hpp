@@ -54,8 +54,9 @@ void manage_platoons(const SimModel& m, const StepContext& ctx, VehicleTable& ve
 // On the workers (sim/lane_parts.hpp) without platoon management.
 void find_leaders(const SimModel& m, const StepContext& ctx, const LaneState& lanes, const SignalState& signals,
                   VehicleTable& veh, PlatoonData& platoons, Counters& counters, Scratch& scratch, Workers& workers);
-// 5. accelerate (leaders.cpp): each model's kernel over its batch, into veh.a; checks finiteness.
-void accelerate(const SimModel& m, const StepContext& ctx, Scratch& scratch, VehicleTable& veh);
+// 5. accelerate (leaders.cpp): the leaders phase's parts merged, each model's kernel over its
+// batch, into veh.a; checks finiteness. On the workers when the leaders phase was.
+void accelerate(const SimModel& m, const StepContext& ctx, Scratch& scratch, VehicleTable& veh, Workers& workers);
 // 5b. commands (commands.cpp): a vehicle under a speed command gets the acceleration that
 // drives it there (within its limits and the safe bound) instead of its model's.
 void apply_speed_commands(const SimModel& m, const StepContext& ctx, VehicleTable& veh,

@@ -44,7 +44,7 @@ void Engine::step() {
   change_lanes(m, ctx, d.signals, d.platoons, d.veh, d.lanes, d.counters, d.scratch);
   if (m.cfg.platoons.enabled) manage_platoons(m, ctx, d.veh, d.platoons);
   find_leaders(m, ctx, d.lanes, d.signals, d.veh, d.platoons, d.counters, d.scratch, *workers_);
-  accelerate(m, ctx, d.scratch, d.veh);
+  accelerate(m, ctx, d.scratch, d.veh, *workers_);
   if (!d.commanded.empty()) apply_speed_commands(m, ctx, d.veh, d.commanded);
   if (!d.lanes.slow_downs.empty()) slow_down_for_lane_changes(m, ctx, d.lanes, d.veh);
   integrate(m, ctx, d.lanes, d.veh, d.counters, d.teleports, d.scratch, *workers_);

@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
+#include <utility>
 
 #include "core/rng.hpp"
 #include "model/cf/registry.hpp"
@@ -35,13 +37,47 @@ TEST(AccelBatch, MatchesTheScalarKernelForEveryModel) {
         b.push(VehicleId(static_cast<int>(k)), s);
       }
       std::vector<double> a(n, std::nan(""));
-      accel_batch(m, 0.05, b, a.data());
+      accel_batch(m, 0.05, b, 0, b.size(), a.data());
       for (std::size_t k = 0; k < n; ++k) {
         const double want = accel(m, cases[k]);
         EXPECT_NEAR(a[k], want, 1e-9 * std::max(1.0, std::abs(want)))
             << spec.name << " n=" << n << " v=" << cases[k].v << " v_l=" << cases[k].v_l << " g=" << cases[k].g;
       }
     }
+  }
+}
+
+// The leaders phase's parts are merged into one batch and its rows cut among the threads at
+// multiples of 64 (sim/leaders.cpp, accelerate): every row must get the bits one call over the
+// whole batch gives it, the rows of the vector loop's tail included.
+TEST(AccelBatch, RangesCutAtMultiplesOf64GiveTheBitsOfOneCall) {
+  RandomStream rng("accel-batch-ranges", 0);
+  for (const auto& spec : model_registry()) {
+    const CarFollowingModel m = spec.make(spec.defaults());
+    const std::size_t n = 64 * 5 + 13;  // the last range ends in the scalar tail
+    SituationBatch whole, part0, part1;
+    for (std::size_t k = 0; k < n; ++k) {
+      Situation s;
+      s.v = 25.0 * rng.uniform();
+      s.v_l = 25.0 * rng.uniform();
+      s.g = 0.5 + 60.0 * rng.uniform();
+      s.a_l = -3.0 + 5.0 * rng.uniform();
+      s.v_limit = 20.0;
+      s.dt = 0.1;
+      s.xi = rng.uniform();
+      s.has_leader = true;
+      whole.push(VehicleId(static_cast<int>(k)), s);
+      (k < 150 ? part0 : part1).push(VehicleId(static_cast<int>(k)), s);
+    }
+    // the parts merged as accelerate merges them: part 0 in place, part 1 placed after it
+    part0.resize(n);
+    part0.place(part1, 150);
+    std::vector<double> one(n), cut(n);
+    accel_batch(m, 0.1, whole, 0, n, one.data());
+    for (auto [first, end] : {std::pair<std::size_t, std::size_t>{0, 128}, {128, 192}, {192, n}})
+      accel_batch(m, 0.1, part0, first, end, cut.data());
+    for (std::size_t k = 0; k < n; ++k)
+      EXPECT_EQ(std::memcmp(&one[k], &cut[k], sizeof(double)), 0) << spec.name << " row " << k;
   }
 }
 
