@@ -1,17 +1,36 @@
 // platoonsim: the command-line program (apps/platoonsim/cli.cpp).
-#include <cstdlib>
+#include <string_view>
 
 #include "command.hpp"
 
 #if PSIM_HAVE_MIMALLOC
 #include <mimalloc.h>
+
+namespace {
+
+// 2 MiB pages for the whole heap, its first segment included, unless MIMALLOC_LARGE_OS_PAGES
+// or MIMALLOC_EAGER_COMMIT_DELAY say otherwise (docs/performance.md, "Memory pages"): where the
+// kernel has none to give, small pages are used. mimalloc reads its options once, before the
+// first allocation, and a scenario of a few thousand vehicles lives in its first segment, so
+// they are set before any shared library starts (the executable's pre-initialization, which
+// runs before them and allocates nothing here; the C library's getenv is not ready yet, so the
+// environment is read as passed).
+bool in_environment(char** envp, std::string_view name) {
+  for (char** e = envp; e && *e; ++e) {
+    const std::string_view entry(*e);
+    if (entry.size() > name.size() && entry.substr(0, name.size()) == name && entry[name.size()] == '=') return true;
+  }
+  return false;
+}
+
+void large_pages(int, char**, char** envp) {
+  if (!in_environment(envp, "MIMALLOC_LARGE_OS_PAGES")) mi_option_set(mi_option_large_os_pages, 1);
+  if (!in_environment(envp, "MIMALLOC_EAGER_COMMIT_DELAY")) mi_option_set(mi_option_eager_commit_delay, 0);
+}
+
+[[gnu::section(".preinit_array"), gnu::used]] void (*const preinit_large_pages)(int, char**, char**) = large_pages;
+
+}  // namespace
 #endif
 
-int main(int argc, char** argv) {
-#if PSIM_HAVE_MIMALLOC
-  // 2 MiB pages for the heap unless MIMALLOC_LARGE_OS_PAGES says otherwise (docs/performance.md,
-  // "Memory pages"): where the kernel has none to give, small pages are used.
-  if (!std::getenv("MIMALLOC_LARGE_OS_PAGES")) mi_option_set(mi_option_large_os_pages, 1);
-#endif
-  return psim::app::run_cli(argc, argv).status;
-}
+int main(int argc, char** argv) { return psim::app::run_cli(argc, argv).status; }
