@@ -291,9 +291,15 @@ void accelerate(const SimModel& m, const StepContext& ctx, Scratch& scratch, Veh
           b.xi[k] = step_draw(m.cfg.seed, static_cast<std::uint64_t>(veh.key[b.vehicle[k].index()]), ctx.step);
       // a ballistic model's acceleration bounded to stay safe; Krauss keeps its own safe speed
       const double bound = m.profile[c].update == Update::kBallistic ? m.profile[c].b_max : 0.0;
-      accel_batch(m.classes.all()[c].model, ctx.dt, b, first, end, veh.a.data(), bound);
-      for (std::size_t k = first; k < end && bad[static_cast<std::size_t>(p)] == kNone; ++k)
-        if (!std::isfinite(veh.a[b.vehicle[k].index()])) bad[static_cast<std::size_t>(p)] = {c, k};
+      double* a = veh.a.data();
+      accel_batch(m.classes.all()[c].model, ctx.dt, b, first, end, a, bound);
+      if (bad[static_cast<std::size_t>(p)] != kNone) continue;
+      const VehicleId* vehicle = b.vehicle.data();
+      for (std::size_t k = first; k < end; ++k)
+        if (!std::isfinite(a[vehicle[k].index()])) {
+          bad[static_cast<std::size_t>(p)] = {c, k};
+          break;
+        }
     }
   };
   if (parts > 1)
