@@ -9,8 +9,9 @@
 namespace {
 
 // 2 MiB pages for the whole heap, its first segment included, unless MIMALLOC_LARGE_OS_PAGES
-// or MIMALLOC_EAGER_COMMIT_DELAY say otherwise (docs/performance.md, "Memory pages"): where the
-// kernel has none to give, small pages are used. mimalloc reads its options once, before the
+// or MIMALLOC_EAGER_COMMIT_DELAY say otherwise (docs/performance.md, "Memory pages and reading"
+// and "The heap's first segment in 2 MiB pages"): where the kernel has none to give, small
+// pages are used. mimalloc reads its options once, before the
 // first allocation, and a scenario of a few thousand vehicles lives in its first segment, so
 // they are set before any shared library starts (the executable's pre-initialization, which
 // runs before them and allocates nothing here; the C library's getenv is not ready yet, so the
