@@ -63,6 +63,20 @@ void read_additional(const XmlFile& f, SumoScenario& s, DiagnosticSink& sink, Wa
   }
 }
 
+// A read file's text is kept with the demand (SumoDemand::texts) only if an edge list of the
+// demand lies in it: a file of trips (from/to) or of vTypes alone holds none, and its text goes
+// with the document (the 200k grid's trips are 16 MB).
+void keep_text_if_used(XmlFile&& f, std::size_t first_vehicle, SumoDemand& d) {
+  auto text = std::make_shared<const InputText>(std::move(f).take_text());
+  const char* begin = text->data();
+  const char* end = begin + text->size();
+  auto inside = [&](std::string_view v) { return !v.empty() && v.data() >= begin && v.data() < end; };
+  const bool used = std::any_of(d.vehicles.begin() + static_cast<std::ptrdiff_t>(first_vehicle), d.vehicles.end(),
+                                [&](const SumoVehicle& v) { return inside(v.edges); }) ||
+                    std::any_of(d.routes.begin(), d.routes.end(), [&](const auto& r) { return inside(r.second); });
+  if (used) d.texts.push_back(std::move(text));
+}
+
 }  // namespace
 
 SumoScenario read_sumo_scenario(const std::string& sumocfg, const SumoReadOptions& opt) {
@@ -105,18 +119,20 @@ SumoScenario read_sumo_scenario(const std::string& sumocfg, const SumoReadOption
   for (std::size_t k = 0; k < n_additional; ++k) {
     const XmlFile& f = *parsed[k];
     read_additional(f, s, sink, s.warnings);
+    const std::size_t first = s.demand.vehicles.size();
     read_sumo_demand(f, s.demand, sink, s.warnings);
-    s.demand.texts.push_back(std::make_shared<const InputText>(std::move(*parsed[k]).take_text()));
+    keep_text_if_used(std::move(*parsed[k]), first, s.demand);
     parsed[k].reset();
   }
   for (std::size_t k = n_additional; k < parsed.size(); ++k) {
     const XmlFile& f = *parsed[k];
+    const std::size_t first = s.demand.vehicles.size();
     read_sumo_demand(f, s.demand, sink, s.warnings);
     for (pugi::xml_node n : f.root().children())
       if (!is_sumo_demand_element(n.name()) && *n.name())
         s.warnings.warn(std::string("element ") + n.name(),
                         f.at(n, fmt::format("<{}> in a route file is not simulated", n.name())));
-    s.demand.texts.push_back(std::make_shared<const InputText>(std::move(*parsed[k]).take_text()));
+    keep_text_if_used(std::move(*parsed[k]), first, s.demand);
     parsed[k].reset();
   }
   sink.throw_if_any();

@@ -419,5 +419,31 @@ TEST(SumoScenario, RoutesAreTheSameOnAnyThreadCount) {
   EXPECT_EQ(error_of(7), errors);
 }
 
+// The text of a route file is kept for the run only if an edge list lies in it (the routes are
+// read as views into it): not for a file of trips, nor for one whose vehicles name routes of
+// another file; the edge lists read from the kept texts plan the same routes.
+TEST(SumoScenario, KeepsTheTextOfOnlyTheFilesItsEdgeListsLieIn) {
+  const fs::path dir = test::scratch("kept_texts");
+  fs::create_directories(dir);
+  std::ofstream(dir / "tiny.net.xml") << slurp(kData / "tiny.net.xml");
+  std::ofstream(dir / "trips.rou.xml") << "<routes><vType id=\"car\" sigma=\"0\"/>"
+                                          "<trip id=\"t\" type=\"car\" depart=\"0\" from=\"a\" to=\"b\"/></routes>";
+  std::ofstream(dir / "inline.rou.xml")
+      << "<routes><vehicle id=\"v\" type=\"car\" depart=\"1\"><route edges=\"a b\"/></vehicle></routes>";
+  std::ofstream(dir / "named.rou.xml") << "<routes><route id=\"r\" edges=\"a  b\"/></routes>";
+  std::ofstream(dir / "uses.rou.xml") << "<routes><vehicle id=\"u\" type=\"car\" depart=\"2\" route=\"r\"/></routes>";
+  std::ofstream(dir / "run.sumocfg") << "<configuration><input><net-file value=\"tiny.net.xml\"/><route-files "
+                                        "value=\"trips.rou.xml,inline.rou.xml,named.rou.xml,uses.rou.xml\"/></input>"
+                                        "</configuration>";
+  SumoScenario raw = read_sumo_scenario((dir / "run.sumocfg").string());
+  ASSERT_EQ(raw.demand.texts.size(), 2u);  // inline.rou.xml and named.rou.xml
+  ASSERT_EQ(raw.demand.vehicles.size(), 3u);
+  EXPECT_EQ(raw.demand.vehicles[1].edges, "a b");
+  EXPECT_EQ(raw.demand.vehicles[2].edges, "a  b");
+  const Scenario s = sumo_scenario(std::move(raw));
+  ASSERT_EQ(s.vehicles.size(), 3u);
+  for (const auto& v : s.vehicles) EXPECT_EQ(s.routes[v.departure.route.index()].links.size(), 2u);
+}
+
 }  // namespace
 }  // namespace psim
