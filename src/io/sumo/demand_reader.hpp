@@ -87,7 +87,7 @@ struct SumoDemand {
 
 // Reads every demand element of `file` (a route or an additional file) into `demand`;
 // other elements of additional files are left to their readers (`handled` says which). The
-// edge lists point into the file's text: the caller moves it into demand.texts
+// edge lists point into the file's text: when any does, the caller moves it into demand.texts
 // (XmlFile::take_text) before the file goes.
 void read_sumo_demand(const XmlFile& file, SumoDemand& demand, DiagnosticSink& sink, WarningLog& warnings);
 // Whether read_sumo_demand reads elements of this name.

@@ -67,14 +67,14 @@ void read_additional(const XmlFile& f, SumoScenario& s, DiagnosticSink& sink, Wa
 // demand lies in it: a file of trips (from/to) or of vTypes alone holds none, and its text goes
 // with the document (the 200k grid's trips are 16 MB).
 void keep_text_if_used(XmlFile&& f, std::size_t first_vehicle, SumoDemand& d) {
-  auto text = std::make_shared<const InputText>(std::move(f).take_text());
-  const char* begin = text->data();
-  const char* end = begin + text->size();
+  InputText text = std::move(f).take_text();
+  const char* begin = text.data();
+  const char* end = begin + text.size();
   auto inside = [&](std::string_view v) { return !v.empty() && v.data() >= begin && v.data() < end; };
   const bool used = std::any_of(d.vehicles.begin() + static_cast<std::ptrdiff_t>(first_vehicle), d.vehicles.end(),
                                 [&](const SumoVehicle& v) { return inside(v.edges); }) ||
                     std::any_of(d.routes.begin(), d.routes.end(), [&](const auto& r) { return inside(r.second); });
-  if (used) d.texts.push_back(std::move(text));
+  if (used) d.texts.push_back(std::make_shared<const InputText>(std::move(text)));
 }
 
 }  // namespace
