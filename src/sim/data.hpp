@@ -187,6 +187,7 @@ struct Scratch {
   std::vector<std::pair<std::size_t, std::size_t>> batch_bad;    // per part, its first non-finite (class, row)
   std::vector<std::pair<VehicleId, std::size_t>> lc_candidates;  // with each one's place in its lane
   std::vector<VehicleId> moving;        // vehicles past a lane end
+  std::vector<VehicleId> settling;      // vehicles moved onto another lane in the lane ends phase
 };
 
 struct SimData {

@@ -1,7 +1,9 @@
 // Phase 8, lane ends: the front vehicles of each lane that passed its end move on along the
 // connection their route takes, or leave the network at the end of their route. Lanes are
 // handled one by one; a vehicle moved onto a later lane is not moved twice because it enters
-// behind that lane's vehicles and its position is lane-local.
+// behind that lane's vehicles and its position is lane-local. Each moved vehicle's connection
+// at the end of its new lane is looked up after all have moved (nothing in between reads it),
+// in one loop whose route-plan look-ups, cache misses each, overlap.
 #include <fmt/format.h>
 
 #include "core/diag.hpp"
@@ -16,6 +18,8 @@ void cross_lane_ends(const SimModel& m, const StepContext& ctx, VehicleTable& ve
                      Counters& counters, Scratch& scratch) {
   const double dt = ctx.dt;
   auto& moving = scratch.moving;
+  auto& settling = scratch.settling;
+  settling.clear();
   for (std::size_t l = 0; l < lanes.order.size(); ++l) {
     auto& order = lanes.order[l];
     std::size_t passed = 0;
@@ -77,10 +81,11 @@ void cross_lane_ends(const SimModel& m, const StepContext& ctx, VehicleTable& ve
       }
       veh.x[n] = x;
       veh.lane[n] = lane;
-      settle_on_lane(m, veh, i);
       insert_sorted(lanes, veh, lane, i);
+      settling.push_back(i);
     }
   }
+  for (const VehicleId i : settling) settle_on_lane(m, veh, i);
 }
 
 }  // namespace psim
