@@ -33,6 +33,7 @@ struct RunCommand {
   std::string fcd_format = "both";
   double end = -1.0;
   int threads = 0;  // 0: the machine's
+  bool phase_times = false;
   const CLI::Option* fcd_period_option = nullptr;
   const CLI::Option* fcd_begin_option = nullptr;
   const CLI::Option* fcd_end_option = nullptr;
@@ -93,6 +94,7 @@ int run(RunCommand& o) {
   opt.keep_partial = true;
   opt.threads = threads;
   opt.renumber_every = kRenumberEvery;
+  opt.phase_times = o.phase_times;
   const std::string class_warnings = sumo ? unused_class_flags(s, opt, o.scenario_options.classes) : "";
   std::cerr << class_warnings;
   std::unique_ptr<OutputDir> out;
@@ -195,6 +197,8 @@ Handler setup_run(CLI::App& sub) {
                  "threads of the step and of routing trips (default: all cores); the outputs are the same for any number "
                  "(docs/engine.md)")
       ->check(whole_in(1, 1024));
+  sub.add_flag("--phase-times", o->phase_times,
+               "add the step loop's wall time per phase of the step to summary.json (phase_s; docs/scenarios.md)");
   return [o] { return run(*o); };
 }
 

@@ -44,6 +44,7 @@ RunSession::RunSession(const Scenario& s, const RunOptions& opt, const std::vect
   // The routes, the initial vehicles and the demand with its classes.
   engine_.set_threads(opt.threads, opt.part_vehicles);
   if (opt.renumber_every > 0.0) engine_.set_renumbering(std::max<Step>(1, engine_.context().steps(opt.renumber_every)), opt.renumber_from);
+  if (opt.phase_times) engine_.time_phases();
   engine_.share_routes(s.routes, s.plans);
   engine_.reserve_vehicles(s.initial.size() + s.vehicles.size());
   for (const InitialVehicle& v : s.initial) engine_.add_vehicle(v.cls, v.lane, v.x, v.v, v.route);
@@ -109,6 +110,9 @@ RunResult RunSession::collect() {
   res.equipped_class = opt_.equipment.text.empty() ? s_.equipped_text : opt_.equipment.text;
   res.share = s_.mixes.empty() ? 0.0 : apply(s_.mixes.front(), opt_.equipment).share;
   res.demand = demand_.size();
+  if (engine_.phase_clock().on())
+    for (std::size_t p = 0; p < PhaseClock::kCount; ++p)
+      res.phase_s.emplace_back(PhaseClock::kNames[p], engine_.phase_clock().seconds()[p]);
   for (Observer* o : observers_) o->finish(engine_, res);
   return res;
 }

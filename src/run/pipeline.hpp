@@ -32,6 +32,7 @@ struct RunOptions {
   // slots between steps (the Python API) leaves it at 0.
   double renumber_every = 0.0;
   std::size_t renumber_from = Engine::kRenumberFrom;  // vehicles in the network for a renumbering (tests lower it)
+  bool phase_times = false;  // the step's wall time per phase (RunResult::phase_s; --phase-times)
 };
 
 // The class of every vehicle of the demand under the run's equipment (run/classes.hpp).

@@ -9,6 +9,7 @@
 #include "core/workers.hpp"
 #include "sim/data.hpp"
 #include "sim/model.hpp"
+#include "sim/phase_clock.hpp"
 
 namespace psim {
 
@@ -110,6 +111,9 @@ class Engine {
   const std::vector<CollisionEvent>& collision_events() const { return data_.counters.collision_events; }
   const std::vector<TeleportEvent>& teleport_events() const { return data_.counters.teleport_events; }
   std::int64_t teleports() const { return data_.counters.teleports; }
+  // The wall time of each phase of the step, summed over the steps from now on (sim/phase_clock.hpp).
+  void time_phases() { phase_clock_.enable(); }
+  const PhaseClock& phase_clock() const { return phase_clock_; }
   // Departures that are due but wait for room at their entry, and those not yet due.
   std::size_t waiting() const { return data_.queue.waiting.size(); }
   std::size_t not_yet_due() const { return data_.queue.not_yet_due(); }
@@ -137,6 +141,7 @@ class Engine {
   int part_vehicles_ = 2000;  // the fewest vehicles of a part (sim/lane_parts.hpp)
   Step renumber_every_ = 0;   // steps between two renumberings, 0: none
   std::size_t renumber_from_ = kRenumberFrom;  // vehicles in the network for a renumbering
+  PhaseClock phase_clock_;                     // off unless time_phases()
 };
 
 }  // namespace psim

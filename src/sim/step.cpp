@@ -23,6 +23,7 @@
 //   9. stops        the dwell of vehicles at their scheduled stops
 //  10. teleports    vehicles due leave their lanes
 //  11. ++step       t = step * dt is computed, never accumulated
+// With the phase clock on (Engine::time_phases), each phase's wall time is summed.
 // Invariants are checked on the way: a negative gap (phase 4, and after the last step), a NaN
 // or infinite acceleration (phase 5), a negative speed or non-finite position (phase 6).
 #include "sim/engine.hpp"
@@ -34,24 +35,37 @@ void Engine::step() {
   const SimModel& m = model_;
   SimData& d = data_;
   const StepContext& ctx = d.ctx;
+  PhaseClock& clock = phase_clock_;
+  clock.start();
   if (renumber_every_ > 0 && ctx.step > 0 && ctx.step % renumber_every_ == 0 && in_network() >= renumber_from_)
     renumber_vehicles(d, *workers_);
+  clock.lap(PhaseClock::kRenumber);
   insert_departures(m, ctx, d.queue, d.veh, d.lanes, d.platoons, d.stopping, d.counters);
   if (!d.teleports.under_way.empty()) continue_teleports(m, ctx, d.teleports, d.veh, d.lanes, d.platoons, d.arrivals);
+  clock.lap(PhaseClock::kInsert);
   update_signals(m, ctx, d.lanes, d.veh, d.detectors, d.signals);
+  clock.lap(PhaseClock::kSignals);
   cut_lanes();
   register_approaches(m, ctx, d.signals, d.veh, d.lanes, d.scratch, *workers_);
+  clock.lap(PhaseClock::kApproaches);
   change_lanes(m, ctx, d.signals, d.platoons, d.veh, d.lanes, d.counters, d.scratch);
   if (m.cfg.platoons.enabled) manage_platoons(m, ctx, d.veh, d.platoons);
+  clock.lap(PhaseClock::kLaneChange);
   find_leaders(m, ctx, d.lanes, d.signals, d.veh, d.platoons, d.counters, d.scratch, *workers_);
+  clock.lap(PhaseClock::kLeaders);
   accelerate(m, ctx, d.scratch, d.veh, *workers_);
   if (!d.commanded.empty()) apply_speed_commands(m, ctx, d.veh, d.commanded);
   if (!d.lanes.slow_downs.empty()) slow_down_for_lane_changes(m, ctx, d.lanes, d.veh);
+  clock.lap(PhaseClock::kAccelerate);
   integrate(m, ctx, d.lanes, d.veh, d.counters, d.teleports, d.scratch, *workers_);
+  clock.lap(PhaseClock::kIntegrate);
   detect(m, ctx, d.lanes, d.veh, d.detectors);
+  clock.lap(PhaseClock::kDetect);
   cross_lane_ends(m, ctx, d.veh, d.lanes, d.platoons, d.detectors, d.arrivals, d.counters, d.scratch);
+  clock.lap(PhaseClock::kLaneEnds);
   if (!d.stopping.empty()) update_stops(m, ctx, d.veh, d.stopping);
   if (!d.teleports.due.empty()) start_teleports(m, ctx, d.teleports, d.veh, d.lanes, d.platoons, d.counters);
+  clock.lap(PhaseClock::kStops);
   ++d.ctx.step;
 }
 

@@ -116,3 +116,37 @@ TEST(Cli, RunSeedDrawsTheDemand) {
 }
 
 }  // namespace
+
+namespace {
+
+using namespace psim::test;
+
+// run --phase-times: summary.json gets the step loop's time per phase, which sums to no more
+// than the loop's wall time; the trips are those of a run without it.
+TEST(Cli, RunPhaseTimesSplitTheStepLoopAndChangeNoResult) {
+  const std::string junction = std::string(PSIM_SOURCE_DIR) + "/tests/data/networks/junction.toml";
+  const fs::path timed = scratch("phase_timed"), plain = scratch("phase_plain");
+  const CmdResult a = run_cli("run " + junction + " --phase-times --out " + timed.string());
+  const CmdResult b = run_cli("run " + junction + " --out " + plain.string());
+  ASSERT_EQ(a.status, 0) << a.err;
+  ASSERT_EQ(b.status, 0) << b.err;
+  EXPECT_EQ(slurp(timed / "trips.csv"), slurp(plain / "trips.csv"));
+  const nlohmann::json j = nlohmann::json::parse(slurp(timed / "summary.json"));
+  EXPECT_FALSE(nlohmann::json::parse(slurp(plain / "summary.json")).contains("phase_s"));
+  ASSERT_TRUE(j.contains("phase_s"));
+  const std::vector<std::string> names = {"renumber",   "insert",    "signals", "approaches", "lane_change", "leaders",
+                                          "accelerate", "integrate", "detect",  "lane_ends",  "stops"};
+  EXPECT_EQ(j["phase_s"].size(), names.size());
+  double sum = 0.0;
+  for (const std::string& n : names) {
+    ASSERT_TRUE(j["phase_s"].contains(n)) << n;
+    const double s = j["phase_s"][n].get<double>();
+    EXPECT_GE(s, 0.0) << n;
+    sum += s;
+  }
+  EXPECT_GT(j["phase_s"]["leaders"].get<double>(), 0.0);
+  EXPECT_GT(sum, 0.0);
+  EXPECT_LE(sum, j["wall_s"].get<double>());
+}
+
+}  // namespace

@@ -94,6 +94,11 @@ nlohmann::json network_summary_json(const RunResult& r) {
           {"vehicle_updates", r.vehicle_updates},
           {"wall_s", r.wall_s},
           {"updates_per_s", r.wall_s > 0.0 ? static_cast<double>(r.vehicle_updates) / r.wall_s : 0.0}};
+  if (!r.phase_s.empty()) {
+    nlohmann::json phases = nlohmann::json::object();
+    for (const auto& [name, seconds] : r.phase_s) phases[name] = seconds;
+    j["phase_s"] = phases;
+  }
   if (r.removed > 0) j["removed"] = r.removed;
   if (!r.stop_message.empty()) j["stop_message"] = r.stop_message;
   return j;

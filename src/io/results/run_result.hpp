@@ -78,6 +78,9 @@ struct RunResult {
   std::int64_t delayed_insertions = 0, lane_changes = 0, wall_overshoots = 0, collisions = 0, teleports = 0,
                vehicle_updates = 0, steps = 0;
   double sim_time = 0.0, wall_s = 0.0;
+  // With RunOptions::phase_times: the step loop's wall time per phase of the step (name, s),
+  // in the step's order; empty otherwise.
+  std::vector<std::pair<std::string, double>> phase_s;
   // Vehicles inserted per class (name, count), in the class table's order.
   std::vector<std::pair<std::string, std::int64_t>> class_counts;
   std::vector<std::string> detector_ids;
