@@ -3,6 +3,7 @@
 // Each phase (sim/phases.hpp) takes the parts it writes by reference and the rest as const.
 #pragma once
 #include <cstdint>
+#include <exception>
 #include <limits>
 #include <utility>
 #include <vector>
@@ -156,6 +157,15 @@ struct ApproachFound {
   double offset;  // m
 };
 
+// A detector crossing found while a vehicle moved on at a lane end, recorded after the moves
+// (sim/lane_ends.cpp): i's front moved over [from, to) on `lane`, from v0 at acceleration a, to
+// v1 at the end of the step.
+struct PendingCrossing {
+  VehicleId vehicle;
+  LaneId lane;
+  double from, to, v0, a, v1;
+};
+
 // What one part of the lanes produces in a phase on threads (sim/lane_parts.hpp), beside its
 // vehicles' columns; merged in part order, which is lane order, after the phase. Each starts a
 // cache line: each is written by one thread.
@@ -166,6 +176,13 @@ struct alignas(64) PartBuffers {
   std::vector<CollisionEvent> collision_events;  // (leaders)
   std::int64_t vehicle_updates = 0;              // (integrate)
   std::vector<VehicleId> stood;                  // stood for the gridlock time (integrate)
+  std::vector<VehicleId> passed;                 // a lane's vehicles past its end (lane ends)
+  std::vector<VehicleId> moved;                  // moved onto another lane, in lane order (lane ends)
+  std::vector<VehicleId> arrived;                // left the network, in lane order (lane ends)
+  std::vector<PendingCrossing> crossings;        // (lane ends)
+  std::vector<VehicleId> settling;               // come onto this part's lanes (lane ends)
+  std::int64_t wall_overshoots = 0;              // (lane ends)
+  std::exception_ptr error;                      // what stopped this part's moves (lane ends)
 };
 
 // The lanes cut into parts for the phases on threads (sim/lane_parts.hpp): part p is lanes

@@ -11,7 +11,7 @@
 namespace psim {
 
 void record_crossings(const SimModel& m, const StepContext& ctx, const VehicleTable& veh, VehicleId i, LaneId lane,
-                      double from, double to, double v0, double a, DetectorLog& log) {
+                      double from, double to, double v0, double a, double v1, DetectorLog& log) {
   const std::size_t n = i.index();
   const bool speed_model = veh.update[n] == Update::kSpeed;
   for (const DetectorId d : m.detectors[lane.index()]) {
@@ -19,7 +19,7 @@ void record_crossings(const SimModel& m, const StepContext& ctx, const VehicleTa
     if (!(from <= p && p < to)) continue;
     const double tau = time_to_cover(v0, a, p - from, ctx.dt, speed_model);
     const double t = ctx.t() + tau;
-    const double speed = speed_model ? veh.v[n] : v0 + a * tau;
+    const double speed = speed_model ? v1 : v0 + a * tau;
     double& last = log.last_crossing_t[d.index()];
     const double headway = std::isnan(last) ? std::numeric_limits<double>::quiet_NaN() : t - last;
     last = t;
@@ -40,7 +40,7 @@ void detect(const SimModel& m, const StepContext& ctx, const LaneState& lanes, c
     for (const VehicleId i : lanes.order[lane.index()]) {
       const std::size_t n = i.index();
       if (veh.x[n] > first)
-        record_crossings(m, ctx, veh, i, lane, veh.x_prev[n], veh.x[n], veh.v_prev[n], veh.a[n], log);
+        record_crossings(m, ctx, veh, i, lane, veh.x_prev[n], veh.x[n], veh.v_prev[n], veh.a[n], veh.v[n], log);
     }
   }
 }

@@ -73,10 +73,11 @@ void integrate(const SimModel& m, const StepContext& ctx, const LaneState& lanes
 void detect(const SimModel& m, const StepContext& ctx, const LaneState& lanes, const VehicleTable& veh,
             DetectorLog& detectors);
 // 8. lane ends (lane_ends.cpp): vehicles past a lane end move on along the connection their
-// route takes (detectors and platoon crossings on the way), or leave the network.
+// route takes (detectors and platoon crossings on the way), or leave the network; on the
+// threads by this step's parts of the lanes.
 void cross_lane_ends(const SimModel& m, const StepContext& ctx, VehicleTable& veh, LaneState& lanes,
                      PlatoonData& platoons, DetectorLog& detectors, std::vector<VehicleId>& arrivals,
-                     Counters& counters, Scratch& scratch);
+                     Counters& counters, Scratch& scratch, Workers& workers);
 // 9. stops (stops.cpp): the dwell at scheduled stops.
 void update_stops(const SimModel& m, const StepContext& ctx, VehicleTable& veh, std::vector<VehicleId>& stopping);
 // 10. teleports (teleport.cpp): the vehicles due leave their lanes (and their platoons).
@@ -98,9 +99,10 @@ double entry_speed(const SimModel& m, const VehicleTable& veh, const LaneState& 
                    double x, double want, bool adapt, bool inside);
 // Inserts i into its lane's order at its place (front first).
 void insert_sorted(LaneState& lanes, const VehicleTable& veh, LaneId lane, VehicleId i);
-// The detector crossings of i's front moving over [from, to) on `lane` (detectors.cpp).
+// The detector crossings of i's front moving over [from, to) on `lane` in this step, from
+// speed v0 at acceleration a to v1 (detectors.cpp).
 void record_crossings(const SimModel& m, const StepContext& ctx, const VehicleTable& veh, VehicleId i, LaneId lane,
-                      double from, double to, double v0, double a, DetectorLog& detectors);
+                      double from, double to, double v0, double a, double v1, DetectorLog& detectors);
 // The leader table for the current state, with the no-collision check (leaders.cpp); the
 // check on a run's final state.
 void store_leaders(const SimModel& m, const StepContext& ctx, const LaneState& lanes, const SignalState& signals,

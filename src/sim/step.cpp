@@ -61,7 +61,7 @@ void Engine::step() {
   clock.lap(PhaseClock::kIntegrate);
   detect(m, ctx, d.lanes, d.veh, d.detectors);
   clock.lap(PhaseClock::kDetect);
-  cross_lane_ends(m, ctx, d.veh, d.lanes, d.platoons, d.detectors, d.arrivals, d.counters, d.scratch);
+  cross_lane_ends(m, ctx, d.veh, d.lanes, d.platoons, d.detectors, d.arrivals, d.counters, d.scratch, *workers_);
   clock.lap(PhaseClock::kLaneEnds);
   if (!d.stopping.empty()) update_stops(m, ctx, d.veh, d.stopping);
   if (!d.teleports.due.empty()) start_teleports(m, ctx, d.teleports, d.veh, d.lanes, d.platoons, d.counters);

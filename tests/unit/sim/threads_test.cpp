@@ -112,6 +112,36 @@ TEST(Threads, ASumoNetworkWithJunctionsIsTheSameOnOneTwoAndSevenThreads) {
   }
 }
 
+// The lane ends phase on threads: each part moves its own lanes' passed vehicles, then puts
+// those that came onto its lanes in place; the detector crossings found on the way are
+// recorded after the moves. Detectors 0.2 m into every lane are crossed during those moves
+// (the front comes onto the lane beyond them), and the crossings, with their headways at each
+// detector, must come in the order and with the bits of one thread.
+TEST(Threads, CrossingsFoundAtLaneEndsAreTheSameOnOneTwoAndSevenThreads) {
+  Scenario s = load_scenario(std::string(PSIM_SOURCE_DIR) + "/tests/data/networks/junction.toml", {});
+  const std::size_t lanes = s.net.lanes.size();
+  for (std::size_t l = 0; l < lanes; ++l)
+    if (!s.net.link(s.net.lanes[l].link).internal)
+      s.net.add_detector("start" + std::to_string(l), LaneId(static_cast<int>(l)), 0.2);
+  const Outcome one = run_on(s, 1, 900.0);
+  ASSERT_GT(one.result.arrived, 100u);
+  ASSERT_GT(one.result.crossings.size(), 300u);
+  for (int threads : {2, 7}) {
+    const Outcome many = run_on(s, threads, 900.0);
+    const std::string what = "junction with lane-start detectors, threads " + std::to_string(threads);
+    expect_same(one, many, what);
+    ASSERT_EQ(one.result.crossings.size(), many.result.crossings.size()) << what;
+    for (std::size_t k = 0; k < one.result.crossings.size(); ++k) {
+      const Crossing &a = one.result.crossings[k], &b = many.result.crossings[k];
+      EXPECT_EQ(a.detector, b.detector) << what << " crossing " << k;
+      EXPECT_EQ(a.step, b.step) << what << " crossing " << k;
+      EXPECT_EQ(std::memcmp(&a.t, &b.t, sizeof a.t), 0) << what << " crossing " << k;
+      EXPECT_EQ(std::memcmp(&a.headway, &b.headway, sizeof a.headway), 0) << what << " crossing " << k;
+      EXPECT_EQ(std::memcmp(&a.speed, &b.speed, sizeof a.speed), 0) << what << " crossing " << k;
+    }
+  }
+}
+
 TEST(Threads, TeleportsOfOneStepComeInLaneOrderOnAnyNumberOfThreads) {
   // The arterial with SUMO's teleports after 2 s standing: the vehicles that stood that long are
   // found in the integrate phase, whose parts on threads are ranges of vehicle ids; the queues
