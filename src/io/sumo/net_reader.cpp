@@ -6,7 +6,9 @@
 #include <cmath>
 #include <map>
 #include <string_view>
+#include <unordered_map>
 #include <unordered_set>
+#include <vector>
 
 #include "core/strings.hpp"
 #include "io/sumo/vclass.hpp"
@@ -42,6 +44,33 @@ std::string junction_of(const std::string& internal_edge) {
   const auto p = internal_edge.rfind('_');
   if (internal_edge.size() < 2 || internal_edge[0] != ':' || p == 0) return "";
   return internal_edge.substr(1, p == std::string::npos ? std::string::npos : p - 1);
+}
+
+// The edges in the order their lanes are numbered: each edge that is not internal in the
+// file's order, each followed by the internal edges of the junction it ends at when that
+// junction comes up first (the rest, of junctions no edge ends at, last). A network file lists
+// all internal edges first; numbered in that order, all junction lanes would lie in the first
+// of the lane ranges the step's phases share out to the threads (docs/engine.md, "Threads"), and
+// nearly every vehicle crossing a junction would move from one thread's lanes to the other's.
+std::vector<pugi::xml_node> edges_in_lane_order(pugi::xml_node root) {
+  std::unordered_map<std::string, std::vector<pugi::xml_node>> internal_of;  // by junction
+  std::vector<pugi::xml_node> order;
+  for (pugi::xml_node e : root.children("edge"))
+    if (std::string_view(e.attribute("function").value()) == "internal")
+      internal_of[junction_of(e.attribute("id").value())].push_back(e);
+  for (pugi::xml_node e : root.children("edge")) {
+    if (std::string_view(e.attribute("function").value()) == "internal") continue;
+    order.push_back(e);
+    const auto it = internal_of.find(e.attribute("to").value());
+    if (it == internal_of.end()) continue;
+    order.insert(order.end(), it->second.begin(), it->second.end());
+    internal_of.erase(it);
+  }
+  for (pugi::xml_node e : root.children("edge"))
+    if (std::string_view(e.attribute("function").value()) == "internal" &&
+        internal_of.count(junction_of(e.attribute("id").value())))
+      order.push_back(e);
+  return order;
 }
 
 SignalProgram parse_program(const XmlFile& f, pugi::xml_node tl, DiagnosticSink& sink, WarningLog& warnings) {
@@ -220,10 +249,10 @@ SumoNetwork read_sumo_net(const XmlFile& f, WarningLog& warnings) {
     net.connections.reserve(connections);
   }
 
-  // Edges and lanes. Second-stage internal lanes are folded into the first stage below, so
-  // they are not made lanes here.
+  // Edges and lanes, each junction's after the edge into it that comes first. Second-stage
+  // internal lanes are folded into the first stage below, so they are not made lanes here.
   std::unordered_map<std::string, double> internal_length;  // every internal lane's own length
-  for (pugi::xml_node e : root.children("edge")) {
+  for (pugi::xml_node e : edges_in_lane_order(root)) {
     XmlAttrs a(f, e, sink);
     const std::string id = a.str("id");
     const std::string function = a.str_or("function", "normal");

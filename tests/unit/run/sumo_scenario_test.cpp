@@ -2,9 +2,11 @@
 // permissions, and the errors that name the file and line.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -14,6 +16,7 @@
 #include "run/fcd.hpp"
 #include "run/observers.hpp"
 #include "run/pipeline.hpp"
+#include "sumo_config.hpp"
 
 namespace psim {
 namespace {
@@ -91,6 +94,32 @@ TEST(SumoScenario, ReadsTheNetworkAsWritten) {
   EXPECT_EQ(bus->stops[0].lane, "b_0");
   EXPECT_DOUBLE_EQ(bus->stops[0].end_pos, 100.0);
   EXPECT_DOUBLE_EQ(bus->stops[0].duration, 20.0);
+}
+
+// The lanes are numbered with each junction's lanes in one block right after the lanes of the
+// first edge (in the file's order) into that junction, not all junction lanes first as the file
+// lists them (docs/engine.md, "Threads": the threads' parts are lane ranges).
+TEST(SumoScenario, NumbersEachJunctionsLanesAfterTheFirstEdgeIntoIt) {
+  const auto cfg = test::sumo_config("lane_numbering", "spider.net.xml", "spider.rou.xml", 1.0);
+  const SumoScenario s = read_sumo_scenario(cfg.string());
+  const Network& net = s.net.net;
+  std::map<int, std::vector<std::size_t>> junction_lanes;  // by node: its junction lanes' indices
+  std::map<int, LinkId> first_in;                          // by node: the first normal link into it
+  for (std::size_t k = 0; k < net.links.size(); ++k) {
+    const Link& link = net.links[k];
+    if (link.internal)
+      for (LaneId l : link.lanes) junction_lanes[link.to.value].push_back(l.index());
+    else if (!first_in.count(link.to.value))
+      first_in[link.to.value] = LinkId(static_cast<int>(k));
+  }
+  ASSERT_GE(junction_lanes.size(), 9u);
+  for (auto& [node, lanes] : junction_lanes) {
+    std::sort(lanes.begin(), lanes.end());
+    EXPECT_EQ(lanes.back() - lanes.front() + 1, lanes.size()) << "junction lanes of node " << node << " in one block";
+    ASSERT_TRUE(first_in.count(node)) << node;
+    const Link& before = net.link(first_in[node]);
+    EXPECT_EQ(before.lanes.back().index() + 1, lanes.front()) << "node " << node;
+  }
 }
 
 TEST(SumoScenario, RunsEveryVehicleAndKeepsCarsOffTheBusLane) {
