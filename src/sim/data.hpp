@@ -180,7 +180,7 @@ struct alignas(64) PartBuffers {
   std::vector<VehicleId> moved;                  // moved onto another lane, in lane order (lane ends)
   std::vector<VehicleId> arrived;                // left the network, in lane order (lane ends)
   std::vector<PendingCrossing> crossings;        // (lane ends)
-  std::vector<VehicleId> settling;               // come onto this part's lanes (lane ends)
+  std::vector<VehicleId> settling;               // come onto this part's lanes (lane ends; one part: all moved)
   std::int64_t wall_overshoots = 0;              // (lane ends)
   std::exception_ptr error;                      // what stopped this part's moves (lane ends)
 };
@@ -203,8 +203,6 @@ struct Scratch {
   std::vector<std::size_t> batch_rows;  // per class, where each part's rows start (accelerate)
   std::vector<std::pair<std::size_t, std::size_t>> batch_bad;    // per part, its first non-finite (class, row)
   std::vector<std::pair<VehicleId, std::size_t>> lc_candidates;  // with each one's place in its lane
-  std::vector<VehicleId> moving;        // vehicles past a lane end
-  std::vector<VehicleId> settling;      // vehicles moved onto another lane in the lane ends phase
 };
 
 struct SimData {

@@ -83,14 +83,20 @@ Walk walk(const SimModel& m, VehicleTable& veh, VehicleId i, std::size_t l, doub
   return Walk::kMoved;
 }
 
-// The passed front vehicles of lane l, taken off it, into `passed`.
-void take_passed(const SimModel& m, const VehicleTable& veh, LaneState& lanes, std::size_t l,
-                 std::vector<VehicleId>& passed) {
-  auto& order = lanes.order[l];
-  std::size_t k = 0;
-  while (k < order.size() && veh.x[order[k].index()] > m.lane_length[l]) ++k;
-  passed.assign(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(k));
-  order.erase(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(k));
+// f(l, i) for each vehicle i past the end of a lane l of [first, end), front first, taken off
+// the lane (into `passed`) before any of that lane's is handed over.
+template <class F>
+void each_passed(const SimModel& m, const VehicleTable& veh, LaneState& lanes, std::size_t first, std::size_t end,
+                 std::vector<VehicleId>& passed, F&& f) {
+  for (std::size_t l = first; l < end; ++l) {
+    auto& order = lanes.order[l];
+    std::size_t k = 0;
+    while (k < order.size() && veh.x[order[k].index()] > m.lane_length[l]) ++k;
+    if (k == 0) continue;
+    passed.assign(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(k));
+    order.erase(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(k));
+    for (const VehicleId i : passed) f(l, i);
+  }
 }
 
 void arrive(const StepContext& ctx, VehicleTable& veh, VehicleId i, std::vector<VehicleId>& arrivals) {
@@ -107,28 +113,23 @@ void cross_lane_ends(const SimModel& m, const StepContext& ctx, VehicleTable& ve
   const LaneParts& cut = scratch.lane_parts;
   const int parts = m.cfg.platoons.enabled ? 1 : cut.count;
   if (parts == 1) {
-    auto& moving = scratch.moving;
-    auto& settling = scratch.settling;
-    settling.clear();
-    for (std::size_t l = 0; l < lanes.order.size(); ++l) {
-      if (lanes.order[l].empty() || !(veh.x[lanes.order[l].front().index()] > m.lane_length[l])) continue;
-      take_passed(m, veh, lanes, l, moving);
-      for (const VehicleId i : moving) {
-        auto cross = [&](LaneId lane, double from, double x, double v) {
-          record_crossings(m, ctx, veh, i, lane, from, x, veh.v_prev[i.index()], veh.a[i.index()], v, detectors);
-        };
-        auto platoon = [&](const Connection& c) {
-          if (m.cfg.platoons.enabled && c.stop) platoon_crossing(m, ctx, veh, platoons, i, c);
-        };
-        if (walk(m, veh, i, l, dt, counters.wall_overshoots, cross, platoon) == Walk::kArrived) {
-          arrive(ctx, veh, i, arrivals);
-          continue;
-        }
-        insert_sorted(lanes, veh, veh.lane[i.index()], i);
-        settling.push_back(i);
+    PartBuffers& own = scratch.parts[0];
+    own.settling.clear();
+    each_passed(m, veh, lanes, 0, lanes.order.size(), own.passed, [&](std::size_t l, VehicleId i) {
+      auto cross = [&](LaneId lane, double from, double x, double v) {
+        record_crossings(m, ctx, veh, i, lane, from, x, veh.v_prev[i.index()], veh.a[i.index()], v, detectors);
+      };
+      auto platoon = [&](const Connection& c) {
+        if (m.cfg.platoons.enabled && c.stop) platoon_crossing(m, ctx, veh, platoons, i, c);
+      };
+      if (walk(m, veh, i, l, dt, counters.wall_overshoots, cross, platoon) == Walk::kArrived) {
+        arrive(ctx, veh, i, arrivals);
+        return;
       }
-    }
-    for (const VehicleId i : settling) settle_on_lane(m, veh, i);
+      insert_sorted(lanes, veh, veh.lane[i.index()], i);
+      own.settling.push_back(i);
+    });
+    for (const VehicleId i : own.settling) settle_on_lane(m, veh, i);
     return;
   }
 
@@ -142,21 +143,17 @@ void cross_lane_ends(const SimModel& m, const StepContext& ctx, VehicleTable& ve
     own.wall_overshoots = 0;
     own.error = nullptr;
     try {
-      for (std::size_t l = cut.bounds[static_cast<std::size_t>(p)]; l < cut.bounds[static_cast<std::size_t>(p) + 1];
-           ++l) {
-        if (lanes.order[l].empty() || !(veh.x[lanes.order[l].front().index()] > m.lane_length[l])) continue;
-        take_passed(m, veh, lanes, l, own.passed);
-        for (const VehicleId i : own.passed) {
-          auto cross = [&](LaneId lane, double from, double x, double v) {
-            own.crossings.push_back({i, lane, from, x, veh.v_prev[i.index()], veh.a[i.index()], v});
-          };
-          auto no_platoon = [](const Connection&) {};
-          if (walk(m, veh, i, l, dt, own.wall_overshoots, cross, no_platoon) == Walk::kArrived)
-            own.arrived.push_back(i);
-          else
-            own.moved.push_back(i);
-        }
-      }
+      const auto part = static_cast<std::size_t>(p);
+      each_passed(m, veh, lanes, cut.bounds[part], cut.bounds[part + 1], own.passed, [&](std::size_t l, VehicleId i) {
+        auto cross = [&](LaneId lane, double from, double x, double v) {
+          own.crossings.push_back({i, lane, from, x, veh.v_prev[i.index()], veh.a[i.index()], v});
+        };
+        auto no_platoon = [](const Connection&) {};
+        if (walk(m, veh, i, l, dt, own.wall_overshoots, cross, no_platoon) == Walk::kArrived)
+          own.arrived.push_back(i);
+        else
+          own.moved.push_back(i);
+      });
     } catch (...) {
       // kept for after the merge of what it did before, as one part would have stopped there
       own.error = std::current_exception();
