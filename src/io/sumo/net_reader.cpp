@@ -46,30 +46,54 @@ std::string junction_of(const std::string& internal_edge) {
   return internal_edge.substr(1, p == std::string::npos ? std::string::npos : p - 1);
 }
 
+// The network's top-level elements of each kind, in the file's order, found in one walk over
+// the root's children (each later pass reads its own list, not every element of the file).
+struct NetElements {
+  std::vector<pugi::xml_node> edges, junctions, connections, tl_logics;
+  std::vector<std::uint8_t> internal;  // per edge: function="internal"
+};
+
+NetElements net_elements(pugi::xml_node root) {
+  NetElements el;
+  for (pugi::xml_node n : root.children()) {
+    const std::string_view name = n.name();
+    if (name == "edge") {
+      el.edges.push_back(n);
+      el.internal.push_back(std::string_view(n.attribute("function").value()) == "internal");
+    } else if (name == "junction") {
+      el.junctions.push_back(n);
+    } else if (name == "connection") {
+      el.connections.push_back(n);
+    } else if (name == "tlLogic") {
+      el.tl_logics.push_back(n);
+    }
+  }
+  return el;
+}
+
 // The edges in the order their lanes are numbered: each edge that is not internal in the
 // file's order, each followed by the internal edges of the junction it ends at when that
 // junction comes up first (the rest, of junctions no edge ends at, last). A network file lists
 // all internal edges first; numbered in that order, all junction lanes would lie in the first
 // of the lane ranges the step's phases share out to the threads (docs/engine.md, "Threads"), and
 // nearly every vehicle crossing a junction would move from one thread's lanes to the other's.
-std::vector<pugi::xml_node> edges_in_lane_order(pugi::xml_node root) {
+std::vector<pugi::xml_node> edges_in_lane_order(const NetElements& el) {
   std::unordered_map<std::string, std::vector<pugi::xml_node>> internal_of;  // by junction
   std::vector<pugi::xml_node> order;
-  for (pugi::xml_node e : root.children("edge"))
-    if (std::string_view(e.attribute("function").value()) == "internal")
-      internal_of[junction_of(e.attribute("id").value())].push_back(e);
-  for (pugi::xml_node e : root.children("edge")) {
-    if (std::string_view(e.attribute("function").value()) == "internal") continue;
-    order.push_back(e);
-    const auto it = internal_of.find(e.attribute("to").value());
+  order.reserve(el.edges.size());
+  for (std::size_t k = 0; k < el.edges.size(); ++k)
+    if (el.internal[k]) internal_of[junction_of(el.edges[k].attribute("id").value())].push_back(el.edges[k]);
+  for (std::size_t k = 0; k < el.edges.size(); ++k) {
+    if (el.internal[k]) continue;
+    order.push_back(el.edges[k]);
+    const auto it = internal_of.find(el.edges[k].attribute("to").value());
     if (it == internal_of.end()) continue;
     order.insert(order.end(), it->second.begin(), it->second.end());
     internal_of.erase(it);
   }
-  for (pugi::xml_node e : root.children("edge"))
-    if (std::string_view(e.attribute("function").value()) == "internal" &&
-        internal_of.count(junction_of(e.attribute("id").value())))
-      order.push_back(e);
+  for (std::size_t k = 0; k < el.edges.size(); ++k)
+    if (el.internal[k] && internal_of.count(junction_of(el.edges[k].attribute("id").value())))
+      order.push_back(el.edges[k]);
   return order;
 }
 
@@ -199,11 +223,12 @@ SumoNetwork read_sumo_net(const XmlFile& f, WarningLog& warnings) {
   const pugi::xml_node root = f.root();
   if (std::string(root.name()) != "net")
     throw InputError(f.at(root, fmt::format("the root element is <{}>, not a SUMO network's <net>", root.name())));
+  const NetElements el = net_elements(root);
 
   // Junctions become nodes.
   std::unordered_map<std::string, NodeId> nodes;
   std::vector<std::uint8_t> without_internal;  // per node: 1 if written without internal lanes
-  for (pugi::xml_node j : root.children("junction")) {
+  for (pugi::xml_node j : el.junctions) {
     XmlAttrs a(f, j, sink);
     const std::string type = a.str_or("type", "priority");
     if (type == "internal") continue;
@@ -224,7 +249,7 @@ SumoNetwork read_sumo_net(const XmlFile& f, WarningLog& warnings) {
   // a first-stage junction lane to its second stage.
   std::unordered_map<std::string, std::string> internal_next;  // first-stage lane -> second-stage lane
   std::unordered_set<std::string> second_stage;
-  for (pugi::xml_node c : root.children("connection")) {
+  for (pugi::xml_node c : el.connections) {
     const std::string from = c.attribute("from").value();
     if (from.empty() || from[0] != ':' || c.attribute("via").empty()) continue;
     internal_next[from + "_" + c.attribute("fromLane").value()] = c.attribute("via").value();
@@ -234,17 +259,11 @@ SumoNetwork read_sumo_net(const XmlFile& f, WarningLog& warnings) {
   // The tables at their final sizes (grown by doubling, a city's lanes and connections were
   // copied at each growth, into memory twice their size).
   {
-    std::size_t edges = 0, lanes = 0, connections = 0;
-    for (pugi::xml_node n : root.children()) {
-      const std::string_view name = n.name();
-      if (name == "edge") {
-        ++edges;
-        for ([[maybe_unused]] pugi::xml_node l : n.children("lane")) ++lanes;
-      } else if (name == "connection") {
-        connections += n.attribute("via").empty() ? 1 : 2;
-      }
-    }
-    net.links.reserve(edges);
+    std::size_t lanes = 0, connections = 0;
+    for (pugi::xml_node e : el.edges)
+      for ([[maybe_unused]] pugi::xml_node l : e.children("lane")) ++lanes;
+    for (pugi::xml_node c : el.connections) connections += c.attribute("via").empty() ? 1 : 2;
+    net.links.reserve(el.edges.size());
     net.lanes.reserve(lanes);
     net.connections.reserve(connections);
   }
@@ -252,7 +271,7 @@ SumoNetwork read_sumo_net(const XmlFile& f, WarningLog& warnings) {
   // Edges and lanes, each junction's after the edge into it that comes first. Second-stage
   // internal lanes are folded into the first stage below, so they are not made lanes here.
   std::unordered_map<std::string, double> internal_length;  // every internal lane's own length
-  for (pugi::xml_node e : edges_in_lane_order(root)) {
+  for (pugi::xml_node e : edges_in_lane_order(el)) {
     XmlAttrs a(f, e, sink);
     const std::string id = a.str("id");
     const std::string function = a.str_or("function", "normal");
@@ -306,7 +325,7 @@ SumoNetwork read_sumo_net(const XmlFile& f, WarningLog& warnings) {
   }
 
   // Signal programs of the network.
-  for (pugi::xml_node tl : root.children("tlLogic")) {
+  for (pugi::xml_node tl : el.tl_logics) {
     SignalProgram p = parse_program(f, tl, sink, warnings);
     const std::string id = p.id;
     if (sn.signals.count(id)) continue;  // another program of the same signal: the first is started
@@ -316,7 +335,7 @@ SumoNetwork read_sumo_net(const XmlFile& f, WarningLog& warnings) {
 
   // Connections between normal edges; their junction lanes, through both stages.
   std::unordered_map<std::string, ConnectionId> by_via;  // first-stage junction lane -> connection
-  for (pugi::xml_node c : root.children("connection")) {
+  for (pugi::xml_node c : el.connections) {
     XmlAttrs a(f, c, sink);
     const std::string from = a.str("from"), to = a.str("to");
     if (from.empty() || to.empty() || from[0] == ':') continue;
@@ -390,7 +409,7 @@ SumoNetwork read_sumo_net(const XmlFile& f, WarningLog& warnings) {
   // without internal lanes, the k-th connection leaving its incoming lanes, in the order of
   // `incLanes` and, per lane, of the file. Response bit j (written from the last link to the
   // first) says it yields to link j.
-  for (pugi::xml_node j : root.children("junction")) {
+  for (pugi::xml_node j : el.junctions) {
     if (std::string(j.attribute("type").value()) == "internal") continue;
     std::vector<ConnectionId> links;
     const std::vector<std::string> internal = split_words(j.attribute("intLanes").value());
