@@ -30,6 +30,11 @@ static std::string join_messages(const std::vector<Diagnostic>& diags) {
 InputError::InputError(std::vector<Diagnostic> diags)
     : std::runtime_error(join_messages(diags)), diags_(std::move(diags)) {}
 
+void DiagnosticSink::append(DiagnosticSink&& other) {
+  for (Diagnostic& d : other.diags_) diags_.push_back(std::move(d));
+  other.diags_.clear();
+}
+
 void DiagnosticSink::collapse_repeats() {
   std::vector<Diagnostic> kept;
   std::vector<std::size_t> more;
@@ -99,6 +104,15 @@ void WarningLog::warn(const std::string& kind, Diagnostic d) {
       return;
     }
   entries_.push_back({kind, std::move(d), 1});
+}
+
+void WarningLog::merge(WarningLog&& other) {
+  for (Entry& o : other.entries_) {
+    const auto same = std::find_if(entries_.begin(), entries_.end(), [&](const Entry& e) { return e.kind == o.kind; });
+    if (same != entries_.end()) same->count += o.count;
+    else entries_.push_back(std::move(o));
+  }
+  other.entries_.clear();
 }
 
 std::string WarningLog::format() const {

@@ -35,6 +35,8 @@ class DiagnosticSink {
  public:
   void error(Diagnostic d) { diags_.push_back(std::move(d)); }
   bool empty() const { return diags_.empty(); }
+  // Another sink's diagnostics after this one's, as if they had been recorded here.
+  void append(DiagnosticSink&& other);
   void throw_if_any() const {
     if (!diags_.empty()) throw InputError(diags_);
   }
@@ -57,6 +59,8 @@ class WarningLog {
     std::size_t count = 0;
   };
   void warn(const std::string& kind, Diagnostic d);
+  // Another log's warnings after this one's, as if they had been warned here.
+  void merge(WarningLog&& other);
   const std::vector<Entry>& entries() const { return entries_; }
   // "file:line: warning: message" per kind, with "(N times)" when it occurred more than once.
   std::string format() const;

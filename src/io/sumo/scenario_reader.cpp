@@ -66,12 +66,13 @@ void read_additional(const XmlFile& f, SumoScenario& s, DiagnosticSink& sink, Wa
 // A read file's text is kept with the demand (SumoDemand::texts) only if an edge list of the
 // demand lies in it: a file of trips (from/to) or of vTypes alone holds none, and its text goes
 // with the document (the 200k grid's trips are 16 MB).
-void keep_text_if_used(XmlFile&& f, std::size_t first_vehicle, SumoDemand& d) {
+void keep_text_if_used(XmlFile&& f, std::size_t first_vehicle, std::size_t last_vehicle, SumoDemand& d) {
   InputText text = std::move(f).take_text();
   const char* begin = text.data();
   const char* end = begin + text.size();
   auto inside = [&](std::string_view v) { return !v.empty() && v.data() >= begin && v.data() < end; };
-  const bool used = std::any_of(d.vehicles.begin() + static_cast<std::ptrdiff_t>(first_vehicle), d.vehicles.end(),
+  const bool used = std::any_of(d.vehicles.begin() + static_cast<std::ptrdiff_t>(first_vehicle),
+                                d.vehicles.begin() + static_cast<std::ptrdiff_t>(last_vehicle),
                                 [&](const SumoVehicle& v) { return inside(v.edges); }) ||
                     std::any_of(d.routes.begin(), d.routes.end(), [&](const auto& r) { return inside(r.second); });
   if (used) d.texts.push_back(std::make_shared<const InputText>(std::move(text)));
@@ -93,47 +94,55 @@ SumoScenario read_sumo_scenario(const std::string& sumocfg, const SumoReadOption
     if (!e.empty()) throw InputError(e);
     s.config.step_length = *opt.step_length;
   }
-  // The network is read on this thread while the additional and route files are parsed on
-  // another (with threads >= 2); their elements are read below, in SUMO's order. A bad network
-  // is reported before a bad other file, as one thread would meet them.
-  std::vector<std::string> others = s.config.additionals;
-  others.insert(others.end(), s.config.routes.begin(), s.config.routes.end());
-  std::vector<std::unique_ptr<XmlFile>> parsed(others.size());
-  auto read_net = [&] { s.net = read_sumo_net(XmlFile(s.config.net), s.warnings); };
-  auto parse_others = [&] {
-    for (std::size_t k = 0; k < others.size(); ++k) parsed[k] = std::make_unique<XmlFile>(others[k]);
-  };
-  if (opt.threads >= 2 && !others.empty()) {
-    Workers team(2);
-    team.run([&](int part) { part == 0 ? read_net() : parse_others(); });
-  } else {
-    read_net();
-    parse_others();
-  }
-  DiagnosticSink sink;
+  // The network is read on this thread while the additional and route files are parsed and
+  // their demand read on another (with threads >= 2; the demand needs nothing of the network).
+  // Each file's demand keeps its own errors and warnings, merged below in SUMO's order with the
+  // elements that need the network, so that messages come as one thread would meet them; a
+  // bad network is reported before a bad other file.
   s.demand.begin = s.config.begin;
   s.demand.end = s.config.end;
   s.demand.seed = s.config.seed;
-  // SUMO's order: additional files (vTypes may be there), then route files
-  const std::size_t n_additional = s.config.additionals.size();
-  for (std::size_t k = 0; k < n_additional; ++k) {
-    const XmlFile& f = *parsed[k];
-    read_additional(f, s, sink, s.warnings);
-    const std::size_t first = s.demand.vehicles.size();
-    read_sumo_demand(f, s.demand, sink, s.warnings);
-    keep_text_if_used(std::move(*parsed[k]), first, s.demand);
-    parsed[k].reset();
+  std::vector<std::string> others = s.config.additionals;
+  others.insert(others.end(), s.config.routes.begin(), s.config.routes.end());
+  struct FileDemand {
+    std::unique_ptr<XmlFile> file;
+    std::size_t first = 0, last = 0;  // its vehicles in s.demand.vehicles
+    DiagnosticSink sink;
+    WarningLog warnings;
+  };
+  std::vector<FileDemand> files(others.size());
+  auto read_net = [&] { s.net = read_sumo_net(XmlFile(s.config.net), s.warnings); };
+  auto read_others = [&] {
+    for (std::size_t k = 0; k < others.size(); ++k) files[k].file = std::make_unique<XmlFile>(others[k]);
+    for (FileDemand& fd : files) {
+      fd.first = s.demand.vehicles.size();
+      read_sumo_demand(*fd.file, s.demand, fd.sink, fd.warnings);
+      fd.last = s.demand.vehicles.size();
+    }
+  };
+  if (opt.threads >= 2 && !others.empty()) {
+    Workers team(2);
+    team.run([&](int part) { part == 0 ? read_net() : read_others(); });
+  } else {
+    read_net();
+    read_others();
   }
-  for (std::size_t k = n_additional; k < parsed.size(); ++k) {
-    const XmlFile& f = *parsed[k];
-    const std::size_t first = s.demand.vehicles.size();
-    read_sumo_demand(f, s.demand, sink, s.warnings);
-    for (pugi::xml_node n : f.root().children())
-      if (!is_sumo_demand_element(n.name()) && *n.name())
-        s.warnings.warn(std::string("element ") + n.name(),
-                        f.at(n, fmt::format("<{}> in a route file is not simulated", n.name())));
-    keep_text_if_used(std::move(*parsed[k]), first, s.demand);
-    parsed[k].reset();
+  // SUMO's order: additional files (vTypes may be there), then route files
+  DiagnosticSink sink;
+  const std::size_t n_additional = s.config.additionals.size();
+  for (std::size_t k = 0; k < files.size(); ++k) {
+    FileDemand& fd = files[k];
+    const XmlFile& f = *fd.file;
+    if (k < n_additional) read_additional(f, s, sink, s.warnings);
+    sink.append(std::move(fd.sink));
+    s.warnings.merge(std::move(fd.warnings));
+    if (k >= n_additional)
+      for (pugi::xml_node n : f.root().children())
+        if (!is_sumo_demand_element(n.name()) && *n.name())
+          s.warnings.warn(std::string("element ") + n.name(),
+                          f.at(n, fmt::format("<{}> in a route file is not simulated", n.name())));
+    keep_text_if_used(std::move(*fd.file), fd.first, fd.last, s.demand);
+    fd.file.reset();
   }
   sink.throw_if_any();
   place_signal_detectors(s.net.net);
