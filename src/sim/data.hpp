@@ -84,10 +84,25 @@ struct DetectorLog {
 struct InsertionQueue {
   std::vector<Departure> pending;  // sorted by step; [next_pending, end) not yet due
   std::size_t next_pending = 0;
-  std::vector<Departure> waiting;  // due, waiting for room, in order
-  std::vector<char> blocked;  // per entry point (Departure::entry): this step's refusals (all 0 between steps)
+  // Due, waiting for room, in order, and beside them their entry points (Departure::lane, or
+  // the route's first link numbered after the lanes: -1 once the departure has entered) and
+  // their insertion attempts so far; those that entered are dropped in batches.
+  std::vector<Departure> waiting;
+  std::vector<std::int32_t> entry;
+  std::vector<std::uint32_t> attempts;
+  std::size_t entered = 0;    // how many of `waiting` have entered
+  std::vector<char> blocked;  // per entry point: this step's refusals (all 0 between steps)
+  // (insert.cpp, the dry tries on the threads) per waiting departure: its dry try failed; the
+  // first departure at each entry point, the part of the lanes each lies in, and the firsts
+  // by part; per entry point: a vehicle put in this step changed what a try there reads (all 0
+  // between steps), and which those are
+  std::vector<char> dry_fails;
+  std::vector<std::size_t> firsts, part_of, part_first, next_of_part, by_part;
+  std::vector<char> touched;
+  std::vector<std::int32_t> touched_list;
 
   std::size_t not_yet_due() const { return pending.size() - next_pending; }
+  std::size_t still_waiting() const { return waiting.size() - entered; }
 };
 
 // The platoons by id (emptied ones stay: ids are never reused), the events and the

@@ -49,10 +49,7 @@ struct Departure {
   DepartPos pos = DepartPos::kBase;
   DepartSpeed speed = DepartSpeed::kMax;
   std::uint64_t draw_key = 0;  // the random lane, position and speed: one stream per attempt
-  std::uint32_t attempts = 0;  // insertion attempts so far
-  // (set by insertion when it is due) its entry point: `lane`, or the route's first link
-  // numbered after the lanes; first come, first served at each
-  std::int32_t entry = -1;
+                               // (insertion keeps the attempts and the entry point: sim/data.hpp)
 };
 
 }  // namespace psim

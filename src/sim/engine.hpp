@@ -2,6 +2,7 @@
 // (sim/data.hpp), set up before a run and stepped by step(), the one list of phases
 // (sim/step.cpp, sim/phases.hpp). Readers and experiments use this interface only.
 #pragma once
+#include <algorithm>
 #include <memory>
 #include <vector>
 
@@ -115,7 +116,7 @@ class Engine {
   void time_phases() { phase_clock_.enable(); }
   const PhaseClock& phase_clock() const { return phase_clock_; }
   // Departures that are due but wait for room at their entry, and those not yet due.
-  std::size_t waiting() const { return data_.queue.waiting.size(); }
+  std::size_t waiting() const { return data_.queue.still_waiting(); }
   std::size_t not_yet_due() const { return data_.queue.not_yet_due(); }
   std::size_t inserted() const { return data_.veh.size(); }
   std::size_t arrived() const { return data_.arrivals.size(); }
@@ -139,6 +140,9 @@ class Engine {
   SimData data_;
   std::unique_ptr<Workers> workers_;
   int part_vehicles_ = 2000;  // the fewest vehicles of a part (sim/lane_parts.hpp)
+  // Insertion's dry tries on the threads (sim/insert.cpp) from this many first departures at
+  // their entry points: 256, or fewer where parts may be smaller (tests).
+  std::size_t dry_tries_from() const { return static_cast<std::size_t>(std::min(256, part_vehicles_)); }
   Step renumber_every_ = 0;   // steps between two renumberings, 0: none
   std::size_t renumber_from_ = kRenumberFrom;  // vehicles in the network for a renumbering
   PhaseClock phase_clock_;                     // off unless time_phases()

@@ -57,10 +57,11 @@ constexpr double kPositionEps = 0.1;  // m, kept clear between a found gap's end
 // and among those the one with the most room at its start. As in SUMO, lanes that go on to the
 // route's end continue equally far, whatever their junction lanes' lengths, and so do lanes
 // that go on for 3000 m or more.
-LaneId best_lane(const SimModel& m, const VehicleTable& veh, const LaneState& lanes, const Departure& d) {
+LaneId best_lane(const SimModel& m, const VehicleTable& veh, const LaneState& lanes, const Departure& d,
+                 std::int32_t entry) {
   // the route's first link is the entry point (insert_departures): a link of one lane needs no
   // look at the route's plan (a city's waiting vehicles are tried every step)
-  const Link& link = m.net.links[static_cast<std::size_t>(d.entry) - m.net.lanes.size()];
+  const Link& link = m.net.links[static_cast<std::size_t>(entry) - m.net.lanes.size()];
   if (link.lanes.size() == 1) return link.lanes.front();
   const auto first = m.routes.plan(d.route).at(0);
   LaneId lane;
@@ -84,8 +85,8 @@ LaneId best_lane(const SimModel& m, const VehicleTable& veh, const LaneState& la
 
 // The lane chosen as `d.lane_choice` says (d.lane not given); invalid if none allows the class.
 LaneId choose_lane(const SimModel& m, const VehicleTable& veh, const LaneState& lanes, const Departure& d,
-                   RandomStream& draw) {
-  if (d.lane_choice == DepartLane::kBest) return best_lane(m, veh, lanes, d);
+                   std::int32_t entry, RandomStream& draw) {
+  if (d.lane_choice == DepartLane::kBest) return best_lane(m, veh, lanes, d, entry);
   const Route& route = m.routes.route(d.route);
   std::vector<LaneId> allowed;
   for (LaneId l : m.net.link(route.links.front()).lanes)
@@ -181,9 +182,17 @@ double entry_speed(const SimModel& m, const VehicleTable& veh, const LaneState& 
 
 namespace {
 
-// Places the vehicle as `d` says on `lane` if it may enter there now; false if not.
-bool try_position(const SimModel& m, const StepContext& ctx, const Departure& d, VehicleTable& veh, LaneState& lanes,
-                  PlatoonData& platoons, std::vector<VehicleId>& stopping, LaneId lane, RandomStream& draw) {
+// Where a try puts the vehicle that may enter; none: a dry try, which only says whether it may.
+struct Placement {
+  VehicleTable& veh;
+  LaneState& lanes;
+  PlatoonData& platoons;
+  std::vector<VehicleId>& stopping;
+};
+
+// Whether the vehicle may enter `lane` now as `d` says, and (with `place`) puts it there.
+bool try_position(const SimModel& m, const StepContext& ctx, const Departure& d, const VehicleTable& veh,
+                  const LaneState& lanes, Placement* place, LaneId lane, RandomStream& draw) {
   const VehicleClass& cls = m.classes[d.cls];
   const ClassProfile& k = m.of(d.cls);
   const Lane& l = m.net.lane(lane);
@@ -202,15 +211,17 @@ bool try_position(const SimModel& m, const StepContext& ctx, const Departure& d,
   auto enter_at = [&](double x) {
     const double v = entry_speed(m, veh, lanes, d.cls, lane, x, want, adapt, d.pos != DepartPos::kBase);
     if (v < 0.0) return false;
-    const VehicleId id = place_vehicle(m, ctx, veh, lanes, platoons, d.cls, lane, x, v, d.route);
-    veh.trip[id.index()] = d.trip;
+    if (!place) return true;
+    VehicleTable& out = place->veh;
+    const VehicleId id = place_vehicle(m, ctx, out, place->lanes, place->platoons, d.cls, lane, x, v, d.route);
+    out.trip[id.index()] = d.trip;
     if (!d.stops.empty()) {
-      veh.stop_list[id.index()] = d.stops;
-      veh.next_stop[id.index()] = 0;
-      stopping.push_back(id);
+      out.stop_list[id.index()] = d.stops;
+      out.next_stop[id.index()] = 0;
+      place->stopping.push_back(id);
     }
-    veh.speed_factor[id.index()] = d.speed_factor;
-    veh.planned_depart[id.index()] = d.step;
+    out.speed_factor[id.index()] = d.speed_factor;
+    out.planned_depart[id.index()] = d.step;
     return true;
   };
   // the first gap from the lane start that fits the vehicle: behind the last one, then in
@@ -250,44 +261,142 @@ bool try_position(const SimModel& m, const StepContext& ctx, const Departure& d,
   return false;
 }
 
-bool try_insert(const SimModel& m, const StepContext& ctx, Departure& d, VehicleTable& veh, LaneState& lanes,
-                PlatoonData& platoons, std::vector<VehicleId>& stopping) {
-  RandomStream draw(d.draw_key ^ mix64(d.attempts++));
-  const LaneId lane = d.lane.valid() ? d.lane : choose_lane(m, veh, lanes, d, draw);
-  return lane.valid() && try_position(m, ctx, d, veh, lanes, platoons, stopping, lane, draw);
+// Attempt `attempt` of `d`, at entry point `entry` (its random draws are that attempt's stream).
+bool try_insert(const SimModel& m, const StepContext& ctx, const Departure& d, std::int32_t entry,
+                std::uint32_t attempt, const VehicleTable& veh, const LaneState& lanes, Placement* place) {
+  RandomStream draw(d.draw_key ^ mix64(attempt));
+  const LaneId lane = d.lane.valid() ? d.lane : choose_lane(m, veh, lanes, d, entry, draw);
+  return lane.valid() && try_position(m, ctx, d, veh, lanes, place, lane, draw);
+}
+
+// A vehicle put on `lane` changes what a try reads at these entry points: the lane's own and
+// its link's, and those of the lanes it leads into, over one junction lane (entry_speed looks
+// for the vehicle behind there, and choose_lane at every lane of the first link).
+void mark_touched(const SimModel& m, InsertionQueue& q, LaneId lane) {
+  auto mark = [&](LaneId l) {
+    for (const std::size_t e : {l.index(), m.net.lanes.size() + m.net.lane(l).link.index()})
+      if (!q.touched[e]) q.touched[e] = 1, q.touched_list.push_back(static_cast<std::int32_t>(e));
+  };
+  mark(lane);
+  for (ConnectionId c : m.net.lane(lane).out) {
+    const LaneId next = m.net.connection(c).to;
+    mark(next);
+    if (m.junction_lane[next.index()])
+      for (ConnectionId c2 : m.net.lane(next).out) mark(m.net.connection(c2).to);
+  }
+}
+
+// With threads and many waiting, the first departure at each entry point is tried dry on the
+// part of the lanes its entry lies in (the cut of the step before, so that each thread mostly
+// reads what it wrote), against the state at the phase's start. One that fails there fails in
+// the serial loop too, unless a vehicle put in before it changed what it reads (mark_touched);
+// so the loop takes that result instead of trying again, and every result is the one a serial
+// loop gives, for any number of threads. (The waiting departures are not written while they
+// wait: their entry points and attempts are kept beside them, so that the other thread's
+// reads of them stay in its cache.)
+void try_dry(const SimModel& m, const StepContext& ctx, const VehicleTable& veh, const LaneState& lanes,
+             const LaneParts& parts, std::size_t dry_from, InsertionQueue& q, Workers& workers) {
+  q.firsts.clear();
+  for (std::size_t k = 0; k < q.waiting.size(); ++k) {
+    if (q.entry[k] < 0) continue;
+    char& seen = q.blocked[static_cast<std::size_t>(q.entry[k])];
+    if (!seen) seen = 1, q.firsts.push_back(k);
+  }
+  for (std::size_t k : q.firsts) q.blocked[static_cast<std::size_t>(q.entry[k])] = 0;
+  if (q.firsts.size() < dry_from) return;
+  // the firsts by part, each part's in order
+  const std::size_t count = static_cast<std::size_t>(parts.count);
+  const auto inner = parts.bounds.begin() + 1;  // the bounds between parts
+  auto part_of = [&](std::int32_t entry) {
+    const std::size_t e = static_cast<std::size_t>(entry);
+    const LaneId lane = e < m.net.lanes.size() ? LaneId(entry) : m.net.links[e - m.net.lanes.size()].lanes.front();
+    return static_cast<std::size_t>(
+        std::upper_bound(inner, inner + static_cast<std::ptrdiff_t>(count - 1), lane.index()) - inner);
+  };
+  q.part_first.assign(count + 1, 0);
+  q.part_of.resize(q.firsts.size());
+  for (std::size_t f = 0; f < q.firsts.size(); ++f) ++q.part_first[(q.part_of[f] = part_of(q.entry[q.firsts[f]])) + 1];
+  for (std::size_t p = 0; p < count; ++p) q.part_first[p + 1] += q.part_first[p];
+  q.by_part.resize(q.firsts.size());
+  q.next_of_part.assign(q.part_first.begin(), q.part_first.end() - 1);
+  for (std::size_t f = 0; f < q.firsts.size(); ++f) q.by_part[q.next_of_part[q.part_of[f]]++] = q.firsts[f];
+  q.dry_fails.assign(q.waiting.size(), 0);
+  workers.run([&](int part) {
+    const std::size_t p = static_cast<std::size_t>(part);
+    if (p >= count) return;
+    for (std::size_t f = q.part_first[p]; f < q.part_first[p + 1]; ++f) {
+      const std::size_t k = q.by_part[f];
+      q.dry_fails[k] = !try_insert(m, ctx, q.waiting[k], q.entry[k], q.attempts[k], veh, lanes, nullptr);
+    }
+  });
 }
 
 }  // namespace
 
 void insert_departures(const SimModel& m, const StepContext& ctx, InsertionQueue& q, VehicleTable& veh,
-                       LaneState& lanes, PlatoonData& platoons, std::vector<VehicleId>& stopping, Counters& counters) {
+                       LaneState& lanes, PlatoonData& platoons, std::vector<VehicleId>& stopping, Counters& counters,
+                       const LaneParts& parts, std::size_t dry_from, Workers& workers) {
   // the ones already waiting first, then those due now, each in order, with their entry point
+  const std::size_t first_due_now = q.waiting.size();
   while (q.next_pending < q.pending.size() && q.pending[q.next_pending].step <= ctx.step) {
-    Departure& d = q.waiting.emplace_back(std::move(q.pending[q.next_pending++]));
-    d.entry = d.lane.valid() ? d.lane.value
-                             : static_cast<std::int32_t>(m.net.lanes.size()) + m.routes.route(d.route).links.front().value;
+    const Departure& d = q.waiting.emplace_back(std::move(q.pending[q.next_pending++]));
+    q.entry.push_back(d.lane.valid() ? d.lane.value
+                                     : static_cast<std::int32_t>(m.net.lanes.size()) +
+                                           m.routes.route(d.route).links.front().value);
+    q.attempts.push_back(0);
   }
   if (q.next_pending == q.pending.size() && q.next_pending > 0) {
     q.pending.clear();
     q.next_pending = 0;
   }
-  if (q.waiting.empty()) return;
+  if (q.still_waiting() == 0) return;
   // entry points that refused a vehicle this step (per lane, or per first link); the flags
   // are kept between steps and cleared behind use
   q.blocked.resize(m.net.lanes.size() + m.net.links.size(), 0);
-  auto flag = [&](const Departure& d) -> char& { return q.blocked[static_cast<std::size_t>(d.entry)]; };
+  q.dry_fails.clear();
+  if (workers.size() > 1 && parts.count > 1 && q.still_waiting() >= dry_from) {
+    q.touched.resize(q.blocked.size(), 0);
+    try_dry(m, ctx, veh, lanes, parts, dry_from, q, workers);
+  }
+  const bool dry = !q.dry_fails.empty();
+  Placement place{veh, lanes, platoons, stopping};
+  for (std::size_t k = 0; k < q.waiting.size(); ++k) {
+    const std::int32_t e = q.entry[k];
+    if (e < 0) continue;
+    char& blocked = q.blocked[static_cast<std::size_t>(e)];
+    if (!blocked) {
+      if (dry && q.dry_fails[k] && !q.touched[static_cast<std::size_t>(e)]) {
+        ++q.attempts[k];  // the attempt its dry try made
+      } else if (try_insert(m, ctx, q.waiting[k], e, q.attempts[k]++, veh, lanes, &place)) {
+        q.entry[k] = -1;
+        ++q.entered;
+        if (dry) mark_touched(m, q, veh.lane.back());
+        continue;
+      }
+    }
+    if (k >= first_due_now && q.waiting[k].step == ctx.step) ++counters.delayed_insertions;
+    blocked = 1;
+  }
+  for (const std::int32_t e : q.entry)
+    if (e >= 0) q.blocked[static_cast<std::size_t>(e)] = 0;
+  for (const std::int32_t e : q.touched_list) q.touched[static_cast<std::size_t>(e)] = 0;
+  q.touched_list.clear();
+  // those that entered leave the list once they are a quarter of it
+  if (q.entered * 4 < q.waiting.size()) return;
   std::size_t kept = 0;
   for (std::size_t k = 0; k < q.waiting.size(); ++k) {
-    Departure& d = q.waiting[k];
-    char& blocked = flag(d);
-    if (!blocked && try_insert(m, ctx, d, veh, lanes, platoons, stopping)) continue;
-    if (d.step == ctx.step) ++counters.delayed_insertions;
-    blocked = 1;
-    if (kept != k) q.waiting[kept] = std::move(d);
+    if (q.entry[k] < 0) continue;
+    if (kept != k) {
+      q.waiting[kept] = std::move(q.waiting[k]);
+      q.entry[kept] = q.entry[k];
+      q.attempts[kept] = q.attempts[k];
+    }
     ++kept;
   }
   q.waiting.resize(kept);
-  for (const Departure& d : q.waiting) flag(d) = 0;
+  q.entry.resize(kept);
+  q.attempts.resize(kept);
+  q.entered = 0;
 }
 
 }  // namespace psim

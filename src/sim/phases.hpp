@@ -15,9 +15,12 @@ namespace psim {
 // slots in lane order, and every slot kept anywhere mapped to the new one; the columns on the
 // workers.
 void renumber_vehicles(SimData& d, Workers& workers);
-// 1. insert (insert.cpp): vehicles whose departure step has come, if their entry point is free.
+// 1. insert (insert.cpp): vehicles whose departure step has come, if their entry point is free;
+// when the first departures at their entry points are at least `dry_from`, the tries that fail
+// are found first on the parts of the lanes (`parts`: the cut of the step before).
 void insert_departures(const SimModel& m, const StepContext& ctx, InsertionQueue& queue, VehicleTable& veh,
-                       LaneState& lanes, PlatoonData& platoons, std::vector<VehicleId>& stopping, Counters& counters);
+                       LaneState& lanes, PlatoonData& platoons, std::vector<VehicleId>& stopping, Counters& counters,
+                       const LaneParts& parts, std::size_t dry_from, Workers& workers);
 // 1b. teleporting vehicles (teleport.cpp) that find room ahead on their route re-enter, or arrive.
 void continue_teleports(const SimModel& m, const StepContext& ctx, TeleportData& teleports, VehicleTable& veh,
                         LaneState& lanes, PlatoonData& platoons, std::vector<VehicleId>& arrivals);

@@ -40,7 +40,8 @@ void Engine::step() {
   if (renumber_every_ > 0 && ctx.step > 0 && ctx.step % renumber_every_ == 0 && in_network() >= renumber_from_)
     renumber_vehicles(d, *workers_);
   clock.lap(PhaseClock::kRenumber);
-  insert_departures(m, ctx, d.queue, d.veh, d.lanes, d.platoons, d.stopping, d.counters);
+  insert_departures(m, ctx, d.queue, d.veh, d.lanes, d.platoons, d.stopping, d.counters, d.scratch.lane_parts,
+                    dry_tries_from(), *workers_);
   if (!d.teleports.under_way.empty()) continue_teleports(m, ctx, d.teleports, d.veh, d.lanes, d.platoons, d.arrivals);
   clock.lap(PhaseClock::kInsert);
   update_signals(m, ctx, d.lanes, d.veh, d.detectors, d.signals);

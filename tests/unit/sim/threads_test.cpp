@@ -7,9 +7,11 @@
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <map>
 
 #include "../run/sumo_config.hpp"
+#include "io/sumo/net_reader.hpp"
 #include "io/sumo/scenario_reader.hpp"
 #include "run/from_sumo.hpp"
 #include "run/load.hpp"
@@ -140,6 +142,53 @@ TEST(Threads, CrossingsFoundAtLaneEndsAreTheSameOnOneTwoAndSevenThreads) {
       EXPECT_EQ(std::memcmp(&a.speed, &b.speed, sizeof a.speed), 0) << what << " crossing " << k;
     }
   }
+}
+
+// Insertion's dry tries (sim/insert.cpp): with threads, the first departure at each entry point
+// is tried against the state at the phase's start, and a failure stands unless a vehicle put in
+// before it changed what that try reads. A choice of lane can turn a failure into a success:
+// a vehicle put onto the least occupied lane makes another lane the least occupied one. So
+// entry points of both kinds (a given lane, and a link whose lane is chosen) share the lanes
+// of a two-lane grid, with every way of choosing the lane, the place and the speed, and far more
+// vehicles than the entries let in; the runs on two and seven threads must be those of one.
+TEST(Threads, InsertionsWithEveryDepartureRuleAreTheSameOnOneTwoAndSevenThreads) {
+  const auto dir = test::scratch("threads_insertions");
+  std::filesystem::create_directories(dir);
+  WarningLog warnings;
+  const SumoNetwork net = read_sumo_net(XmlFile((test::kSumoData / "grid4_two_lanes.net.xml").string()), warnings);
+  std::vector<std::string> edges;
+  for (const auto& [id, link] : net.edges) edges.push_back(id);
+  std::sort(edges.begin(), edges.end());
+  ASSERT_GT(edges.size(), 40u);
+  const char* lanes[] = {"free", "0", "best", "1", "random", "first"};
+  const char* places[] = {"base", "free", "random_free", "last", "random"};
+  const char* speeds[] = {"max", "0", "random", "desired"};
+  {
+    std::ofstream r(dir / "routes.rou.xml");
+    r << "<routes>\n";
+    std::uint64_t draw = 12345;
+    auto next = [&](std::size_t n) {
+      return static_cast<std::size_t>((draw = draw * 6364136223846793005ULL + 1442695040888963407ULL) >> 33) % n;
+    };
+    for (int k = 0; k < 3000; ++k) {
+      const std::size_t from = next(edges.size());
+      std::size_t to = next(edges.size());
+      if (to == from) to = (to + 1) % edges.size();
+      r << "  <trip id=\"v" << k << "\" depart=\"" << 0.02 * k << "\" from=\"" << edges[from] << "\" to=\"" << edges[to]
+        << "\" departLane=\"" << lanes[k % 6] << "\" departPos=\"" << places[(k / 6) % 5] << "\" departSpeed=\""
+        << speeds[(k / 30) % 4] << "\"/>\n";
+    }
+    r << "</routes>\n";
+  }
+  std::ofstream(dir / "run.sumocfg") << "<configuration><input><net-file value=\""
+                                     << (test::kSumoData / "grid4_two_lanes.net.xml").string()
+                                     << "\"/><route-files value=\"routes.rou.xml\"/></input></configuration>\n";
+  const Scenario s = sumo_scenario(read_sumo_scenario((dir / "run.sumocfg").string()));
+  const Outcome one = run_on(s, 1, 300.0);
+  ASSERT_GT(one.result.delayed_insertions, 1000) << "few vehicles waited: the dry tries are hardly tested";
+  for (int threads : {2, 7})
+    expect_same(one, run_on(s, threads, 300.0),
+                "a two-lane grid, every departure rule, threads " + std::to_string(threads));
 }
 
 TEST(Threads, TeleportsOfOneStepComeInLaneOrderOnAnyNumberOfThreads) {
