@@ -11,6 +11,7 @@ endif()
 
 option(PSIM_WERROR "Treat warnings as errors" OFF)
 option(PSIM_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(PSIM_TSAN "Build with ThreadSanitizer (make test-tsan)" OFF)
 option(PSIM_BUILD_TESTS "Build the test suite" ON)
 option(PSIM_BUILD_BENCH "Build the benchmarks" ON)
 option(PSIM_FUZZ "Build the fuzz targets with libFuzzer (clang; make fuzz)" OFF)
@@ -25,6 +26,10 @@ endif()
 if(PSIM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(PSIM_TSAN)
+  add_compile_options(-fsanitize=thread)
+  add_link_options(-fsanitize=thread)
 endif()
 if(PSIM_FUZZ)
   # everything instrumented for coverage and checked by ASan and UBSan; the targets link libFuzzer
@@ -86,6 +91,12 @@ endif()
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64")
   target_link_libraries(platoonsim_core PUBLIC mvec)
 endif()
+# Its kernels are cloned per instruction set and picked by a resolver that the loader runs
+# before ThreadSanitizer's runtime is up: that file stays uninstrumented (it starts no threads
+# and shares nothing; its callers are checked).
+if(PSIM_TSAN)
+  set_property(SOURCE src/sim/accel_batch.cpp APPEND PROPERTY COMPILE_OPTIONS "-fno-sanitize=thread")
+endif()
 
 # The command line as a library (run_cli), so that the command-line fuzz target runs it too.
 file(GLOB PSIM_APP_SOURCES CONFIGURE_DEPENDS apps/platoonsim/*.cpp)
@@ -102,10 +113,10 @@ target_link_libraries(platoonsim PRIVATE platoonsim_cli)
 # page faults and TLB misses (docs/performance.md, "Memory pages"). Only the program links it;
 # the library and the Python module keep the allocator of the process that loads them.
 option(PSIM_WITH_MIMALLOC "Link the platoonsim program with mimalloc" ON)
-if(PSIM_WITH_MIMALLOC AND NOT PSIM_SANITIZE AND NOT PSIM_FUZZ)
+if(PSIM_WITH_MIMALLOC AND NOT PSIM_SANITIZE AND NOT PSIM_TSAN AND NOT PSIM_FUZZ)
   find_package(mimalloc 2.0 QUIET)
 endif()
-if(PSIM_WITH_MIMALLOC AND mimalloc_FOUND AND NOT PSIM_SANITIZE AND NOT PSIM_FUZZ)
+if(PSIM_WITH_MIMALLOC AND mimalloc_FOUND AND NOT PSIM_SANITIZE AND NOT PSIM_TSAN AND NOT PSIM_FUZZ)
   target_link_libraries(platoonsim PRIVATE mimalloc)
   target_compile_definitions(platoonsim PRIVATE PSIM_HAVE_MIMALLOC=1)
   message(STATUS "platoonsim: mimalloc enabled")

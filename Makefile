@@ -3,7 +3,7 @@ BUILD ?= build
 JOBS ?= 2
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 
-.PHONY: deps configure build test test-all test-asan fuzz reproduce bench clean
+.PHONY: deps configure build test test-all test-asan test-tsan fuzz reproduce bench clean
 
 deps:
 	@bash scripts/install_deps.sh
@@ -26,6 +26,12 @@ test-all: build
 test-asan: deps
 	@cmake --preset debug-asan > /dev/null && cmake --build --preset debug-asan
 	@ctest --preset debug-asan -j$(JOBS) --output-on-failure
+
+# The tests of the step and the reading on threads under ThreadSanitizer (about 6 minutes to
+# build here, 4 to run).
+test-tsan: deps
+	@cmake --preset tsan > /dev/null && cmake --build --preset tsan
+	@ctest --preset tsan -j$(JOBS) --output-on-failure
 
 # libFuzzer on every input reader (clang, ASan + UBSan), FUZZ_SECONDS per target, two at a
 # time; corpora and crash inputs in build-fuzz/ (docs/reliability.md).

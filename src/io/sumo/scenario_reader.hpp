@@ -33,7 +33,7 @@ struct SumoReadOptions {
   std::optional<std::uint64_t> seed;  // replaces the random seed (flows with a probability draw from it)
   std::uint64_t seed_offset = 0;      // added to the seed
   std::optional<double> step_length;  // s, replaces the step length
-  int threads = 1;  // >= 2: the additional and route files are parsed while the network is read
+  int threads = 1;  // >= 2: the additional and route files are parsed, and their demand read, while the network is read
 };
 
 // Reads a .sumocfg and every file it names. Throws InputError (file:line) for bad input.
