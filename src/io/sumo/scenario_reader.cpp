@@ -111,13 +111,25 @@ SumoScenario read_sumo_scenario(const std::string& sumocfg, const SumoReadOption
     WarningLog warnings;
   };
   std::vector<FileDemand> files(others.size());
+  const std::size_t n_additional = s.config.additionals.size();
   auto read_net = [&] { s.net = read_sumo_net(XmlFile(s.config.net), s.warnings); };
+  // each file read as it is parsed; a route file's document goes at once (nothing else reads
+  // it), an additional file's is kept for its elements that need the network
   auto read_others = [&] {
-    for (std::size_t k = 0; k < others.size(); ++k) files[k].file = std::make_unique<XmlFile>(others[k]);
-    for (FileDemand& fd : files) {
+    for (std::size_t k = 0; k < others.size(); ++k) {
+      FileDemand& fd = files[k];
+      fd.file = std::make_unique<XmlFile>(others[k]);
+      const XmlFile& f = *fd.file;
       fd.first = s.demand.vehicles.size();
-      read_sumo_demand(*fd.file, s.demand, fd.sink, fd.warnings);
+      read_sumo_demand(f, s.demand, fd.sink, fd.warnings);
       fd.last = s.demand.vehicles.size();
+      if (k < n_additional) continue;
+      for (pugi::xml_node n : f.root().children())
+        if (!is_sumo_demand_element(n.name()) && *n.name())
+          fd.warnings.warn(std::string("element ") + n.name(),
+                           f.at(n, fmt::format("<{}> in a route file is not simulated", n.name())));
+      keep_text_if_used(std::move(*fd.file), fd.first, fd.last, s.demand);
+      fd.file.reset();
     }
   };
   if (opt.threads >= 2 && !others.empty()) {
@@ -129,18 +141,12 @@ SumoScenario read_sumo_scenario(const std::string& sumocfg, const SumoReadOption
   }
   // SUMO's order: additional files (vTypes may be there), then route files
   DiagnosticSink sink;
-  const std::size_t n_additional = s.config.additionals.size();
   for (std::size_t k = 0; k < files.size(); ++k) {
     FileDemand& fd = files[k];
-    const XmlFile& f = *fd.file;
-    if (k < n_additional) read_additional(f, s, sink, s.warnings);
+    if (k < n_additional) read_additional(*fd.file, s, sink, s.warnings);
     sink.append(std::move(fd.sink));
     s.warnings.merge(std::move(fd.warnings));
-    if (k >= n_additional)
-      for (pugi::xml_node n : f.root().children())
-        if (!is_sumo_demand_element(n.name()) && *n.name())
-          s.warnings.warn(std::string("element ") + n.name(),
-                          f.at(n, fmt::format("<{}> in a route file is not simulated", n.name())));
+    if (!fd.file) continue;
     keep_text_if_used(std::move(*fd.file), fd.first, fd.last, s.demand);
     fd.file.reset();
   }
