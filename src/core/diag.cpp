@@ -97,22 +97,19 @@ Diagnostic unknown_name(const std::string& what, const std::string& name,
   return d;
 }
 
-void WarningLog::warn(const std::string& kind, Diagnostic d) {
-  for (Entry& e : entries_)
-    if (e.kind == kind) {
-      ++e.count;
-      return;
-    }
-  entries_.push_back({kind, std::move(d), 1});
-}
+void WarningLog::warn(const std::string& kind, Diagnostic d) { add({kind, std::move(d), 1}); }
 
 void WarningLog::merge(WarningLog&& other) {
-  for (Entry& o : other.entries_) {
-    const auto same = std::find_if(entries_.begin(), entries_.end(), [&](const Entry& e) { return e.kind == o.kind; });
-    if (same != entries_.end()) same->count += o.count;
-    else entries_.push_back(std::move(o));
-  }
+  for (Entry& o : other.entries_) add(std::move(o));
   other.entries_.clear();
+}
+
+void WarningLog::add(Entry e) {
+  const auto same = std::find_if(entries_.begin(), entries_.end(), [&](const Entry& x) { return x.kind == e.kind; });
+  if (same != entries_.end())
+    same->count += e.count;
+  else
+    entries_.push_back(std::move(e));
 }
 
 std::string WarningLog::format() const {

@@ -66,6 +66,7 @@ class WarningLog {
   std::string format() const;
 
  private:
+  void add(Entry e);  // its count to the entry of its kind, or a new entry at the end
   std::vector<Entry> entries_;
 };
 
