@@ -40,10 +40,10 @@ std::string parse_shape(const std::string& s, std::vector<Point>& pts) {
 }
 
 // SUMO's junction of an internal edge ":J_k" is "J" ("" for an id that is not of that form).
-std::string junction_of(const std::string& internal_edge) {
+std::string_view junction_of(std::string_view internal_edge) {
   const auto p = internal_edge.rfind('_');
   if (internal_edge.size() < 2 || internal_edge[0] != ':' || p == 0) return "";
-  return internal_edge.substr(1, p == std::string::npos ? std::string::npos : p - 1);
+  return internal_edge.substr(1, p == std::string_view::npos ? std::string_view::npos : p - 1);
 }
 
 // The network's top-level elements of each kind, in the file's order, found in one walk over
@@ -78,7 +78,8 @@ NetElements net_elements(pugi::xml_node root) {
 // of the lane ranges the step's phases share out to the threads (docs/engine.md, "Threads"), and
 // nearly every vehicle crossing a junction would move from one thread's lanes to the other's.
 std::vector<pugi::xml_node> edges_in_lane_order(const NetElements& el) {
-  std::unordered_map<std::string, std::vector<pugi::xml_node>> internal_of;  // by junction
+  // by junction (ids in the file's text)
+  std::unordered_map<std::string_view, std::vector<pugi::xml_node>> internal_of;
   std::vector<pugi::xml_node> order;
   order.reserve(el.edges.size());
   for (std::size_t k = 0; k < el.edges.size(); ++k)
@@ -226,7 +227,9 @@ SumoNetwork read_sumo_net(const XmlFile& f, WarningLog& warnings) {
   const NetElements el = net_elements(root);
 
   // Junctions become nodes.
-  std::unordered_map<std::string, NodeId> nodes;
+  // (the local tables below are keyed by ids in the document's text, which outlives them)
+  std::unordered_map<std::string_view, NodeId> nodes;
+  nodes.reserve(el.junctions.size());
   std::vector<std::uint8_t> without_internal;  // per node: 1 if written without internal lanes
   for (pugi::xml_node j : el.junctions) {
     XmlAttrs a(f, j, sink);
@@ -234,7 +237,7 @@ SumoNetwork read_sumo_net(const XmlFile& f, WarningLog& warnings) {
     if (type == "internal") continue;
     const std::string id = a.str("id");
     const NodeId n = net.add_node(id, a.num_or("x", 0.0), a.num_or("y", 0.0));
-    nodes[id] = n;
+    nodes[j.attribute("id").value()] = n;
     without_internal.resize(static_cast<std::size_t>(n.index()) + 1, 0);
     without_internal[n.index()] = std::string(j.attribute("intLanes").value()).empty();
     if (type.rfind("traffic_light", 0) == 0) net.nodes[n.index()].kind = NodeKind::kTrafficLight;
@@ -247,12 +250,13 @@ SumoNetwork read_sumo_net(const XmlFile& f, WarningLog& warnings) {
 
   // Internal junctions: a connection that starts on an internal lane and has a via leads from
   // a first-stage junction lane to its second stage.
-  std::unordered_map<std::string, std::string> internal_next;  // first-stage lane -> second-stage lane
-  std::unordered_set<std::string> second_stage;
+  // first-stage lane -> second-stage lane
+  std::unordered_map<std::string, std::string_view, StringHash, std::equal_to<>> internal_next;
+  std::unordered_set<std::string_view> second_stage;
   for (pugi::xml_node c : el.connections) {
-    const std::string from = c.attribute("from").value();
+    const std::string_view from = c.attribute("from").value();
     if (from.empty() || from[0] != ':' || c.attribute("via").empty()) continue;
-    internal_next[from + "_" + c.attribute("fromLane").value()] = c.attribute("via").value();
+    internal_next[fmt::format("{}_{}", from, c.attribute("fromLane").value())] = c.attribute("via").value();
     second_stage.insert(c.attribute("via").value());
   }
 
@@ -266,11 +270,14 @@ SumoNetwork read_sumo_net(const XmlFile& f, WarningLog& warnings) {
     net.links.reserve(el.edges.size());
     net.lanes.reserve(lanes);
     net.connections.reserve(connections);
+    sn.edges.reserve(el.edges.size());
+    sn.lanes.reserve(lanes);
   }
 
   // Edges and lanes, each junction's after the edge into it that comes first. Second-stage
   // internal lanes are folded into the first stage below, so they are not made lanes here.
-  std::unordered_map<std::string, double> internal_length;  // every internal lane's own length
+  std::unordered_map<std::string_view, double> internal_length;  // every lane's own length (internal ones are read)
+  internal_length.reserve(net.lanes.capacity());
   for (pugi::xml_node e : edges_in_lane_order(el)) {
     XmlAttrs a(f, e, sink);
     const std::string id = a.str("id");
@@ -334,7 +341,8 @@ SumoNetwork read_sumo_net(const XmlFile& f, WarningLog& warnings) {
   }
 
   // Connections between normal edges; their junction lanes, through both stages.
-  std::unordered_map<std::string, ConnectionId> by_via;  // first-stage junction lane -> connection
+  std::unordered_map<std::string_view, ConnectionId> by_via;  // first-stage junction lane -> connection
+  by_via.reserve(el.connections.size());
   for (pugi::xml_node c : el.connections) {
     XmlAttrs a(f, c, sink);
     const std::string from = a.str("from"), to = a.str("to");
@@ -371,8 +379,9 @@ SumoNetwork read_sumo_net(const XmlFile& f, WarningLog& warnings) {
       via = it->second;
       // the second stage, if any, adds its length; minor vehicles wait where it begins
       if (const auto nx = internal_next.find(via_id); nx != internal_next.end() && internal_length.count(nx->second)) {
-        wait = internal_length[via_id];
-        net.lane(via).length += internal_length[nx->second];
+        const auto first_stage = internal_length.find(via_id);
+        wait = first_stage != internal_length.end() ? first_stage->second : 0.0;
+        net.lane(via).length += internal_length.find(nx->second)->second;
       }
     }
     if (via_id.empty() && junction.valid() && without_internal[junction.index()])
@@ -398,7 +407,7 @@ SumoNetwork read_sumo_net(const XmlFile& f, WarningLog& warnings) {
     if (stop) sn.signal_links[stop->signal.index()].push_back(cid);
     if (via.valid()) {
       // the junction's request table names the lane after an internal junction, if any
-      by_via[via_id] = cid;
+      by_via[c.attribute("via").value()] = cid;
       if (const auto nx = internal_next.find(via_id); nx != internal_next.end()) by_via[nx->second] = cid;
     }
   }
