@@ -120,6 +120,10 @@ struct Connection {
   // m along the junction lane where a minor vehicle waits for its foes (SUMO's internal
   // junction, where left turners wait inside the junction); < 0: it waits at the stop line.
   double wait = -1.0;
+  // m before its line (and before its wait point) from which a vehicle sees its foes (SUMO's
+  // foe visibility distance: the connection's `visibility`, 4.5 m by default); farther away a
+  // vehicle on a minor movement approaches as if to stop there (SimConfig::minor_visibility).
+  double visibility = 4.5;
   LaneId next() const { return via.valid() ? via : to; }
 };
 

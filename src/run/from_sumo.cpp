@@ -203,6 +203,7 @@ Scenario sumo_scenario(SumoScenario raw, const SumoClasses& opt, int threads) {
   cfg.gridlock_time = cfg.teleport ? s.config.time_to_teleport : 1e9;
   cfg.on_collision = SimConfig::OnCollision::kCount;  // as SUMO, which warns and goes on
   cfg.signals_switch_early = true;                     // fixed-time phases on SUMO's steps
+  cfg.minor_visibility = true;                         // minor movements approached as SUMO's
   // lane changes: strategic ones from 400 m before the lane leaves the route, considered
   // every step; discretionary ones (MOBIL) every 2 s, as LC2013 wants a lasting speed gain;
   // the vehicle behind on the target lane lets an urgent changer in (LC2013's cooperation)

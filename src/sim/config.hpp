@@ -78,6 +78,13 @@ struct SimConfig {
   // motion SUMO records at that time is under the new phase (true; a switch at 8.7 s shows in
   // the step from 7 to 8 s with 1 s steps; sim/phases.hpp).
   bool signals_switch_early = false;
+  // Minor movements as SUMO drives them (true for SUMO files; sim/right_of_way.cpp): a vehicle
+  // that can stop approaches the line of a minor movement, and its wait point inside the
+  // junction, as if to stop there until it is within the connection's visibility distance,
+  // whatever its foes do; and it counts its time to clear the junction as SUMO's leave time,
+  // from the speed it will have after one step of acceleration to the mean of its speeds
+  // entering and leaving (false: the time to cover the way at full acceleration from now).
+  bool minor_visibility = false;
 
   static SimConfig with_dt(double dt) {
     SimConfig c;

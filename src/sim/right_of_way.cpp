@@ -51,6 +51,8 @@ bool Road::wait_point_blocks(const Connection& c, VehicleId i, double dist) cons
   } else if (!minor_now(c)) {
     return false;
   }
+  // seen from farther than the visibility distance: as if to stop (SimConfig::minor_visibility)
+  if (m.cfg.minor_visibility && dist > c.visibility && brake_distance(i) <= dist) return true;
   return (brake_distance(i) <= dist || still_held(i, dist)) &&
          must_yield(c, i, dist, m.net.lane(c.via).length - c.wait);
 }
@@ -81,8 +83,21 @@ bool Road::must_yield(const Connection& c, VehicleId i, double dist, double rest
     return t_top + (d - d_top) / std::max(v_top, 0.1);
   };
   const double v_in = c.via.valid() ? m.net.lane(c.via).speed_limit : m.net.lane(c.from).speed_limit;
-  const double t_clear = time_to(dist + rest + veh.length[n], veh.v[n], me.a_max,
-                                 std::min(v_in * veh.speed_factor[n], me.v_max));
+  const double v_top = std::min(v_in * veh.speed_factor[n], me.v_max);
+  // i's time to clear the junction: SUMO's leave time (SimConfig::minor_visibility), the time
+  // to the point from its speed after one step of acceleration, then the way beyond and its own
+  // length at the mean of its speeds entering and leaving; else all of it at full acceleration
+  // from its speed now
+  double t_clear = 0.0;
+  if (m.cfg.minor_visibility) {
+    const double d = std::max(dist, 0.0);
+    const double v_next = std::min(veh.v[n] + me.a_max * ctx.dt, std::max(v_top, veh.v[n]));
+    const double v_arrive = std::min(std::sqrt(v_next * v_next + 2.0 * me.a_max * d), std::max(v_top, v_next));
+    const double v_leave = std::min(std::max(v_top, v_arrive), std::sqrt(v_arrive * v_arrive + 2.0 * me.a_max * rest));
+    t_clear = time_to(d, v_next, me.a_max, v_top) + (rest + veh.length[n]) / std::max(0.5 * (v_arrive + v_leave), 1e-3);
+  } else {
+    t_clear = time_to(dist + rest + veh.length[n], veh.v[n], me.a_max, v_top);
+  }
   // vehicle j, d m before the foe's line on `lane` at route position `pos`: 0 if it does not
   // take foe movement f; else 1 if it would be there too soon, -1 if not (nor would the
   // vehicles behind it)

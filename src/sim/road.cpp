@@ -94,6 +94,8 @@ bool Road::stop_line_blocks(const Connection& c, VehicleId i, double dist_to_lin
   // after it has no room for this vehicle behind a slow rearmost vehicle
   if (m.cfg.keep_clear && c.via.valid() && exit_blocked(c, i)) return true;
   if (c.foes.empty()) return false;
+  // a minor movement, seen from farther than its visibility distance: as if to stop
+  if (m.cfg.minor_visibility && dist_to_line > c.visibility && minor_now(c)) return true;
   // a minor movement that waits at the line: for the foes
   return c.wait < 0.0 && minor_now(c) &&
          must_yield(c, i, dist_to_line, c.via.valid() ? m.net.lane(c.via).length : 0.0);

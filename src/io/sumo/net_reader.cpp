@@ -404,6 +404,9 @@ SumoNetwork read_sumo_net(const XmlFile& f, WarningLog& warnings) {
     const std::string state = a.str_or("state", "M");
     net.connections[cid.index()].state = state.empty() ? 'M' : state[0];
     net.connections[cid.index()].wait = wait;
+    // (SUMO's default where the network gives none, or a negative one)
+    if (const double visibility = a.num_or("visibility", -1.0); visibility >= 0.0)
+      net.connections[cid.index()].visibility = visibility;
     if (stop) sn.signal_links[stop->signal.index()].push_back(cid);
     if (via.valid()) {
       // the junction's request table names the lane after an internal junction, if any

@@ -1,0 +1,64 @@
+// Left turns that wait inside the junction for oncoming through traffic, beside SUMO 1.15
+// (docs/engine.md, "Junctions"; docs/sumo.md, "Left turns against oncoming traffic"). The
+// junction is tools/sumo/left_turn_capacity.py's (tests/data/sumo/left_turn_junction.net.xml,
+// made by its netconvert call): 1000 left turns an hour asked of one lane, against 600 or 900
+// oncoming through vehicles an hour, Krauss with dawdling 0.5 (Bologna's passenger cars).
+// SUMO 1.15 turned left, in the hour, at 1 / 0.5 / 0.1 s steps (means of seeds 1-8, measured
+// with that tool on 2026-12-24): 530 / 579 / 670 against 600 an hour, 327 / 349 / 392 against
+// 900. Before SUMO's cautious approach to minor movements and its leave time, platoonsim took
+// 13 % fewer at 1 s against 900 an hour and 11-24 % more at 0.5 and 0.1 s (this test failed in
+// four of its six cases); with them 1-7 % more or fewer.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "io/sumo/scenario_reader.hpp"
+#include "run/from_sumo.hpp"
+#include "run/pipeline.hpp"
+#include "sumo_config.hpp"
+
+namespace psim {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Left turns that arrived in the hour, over seeds 1-3.
+double left_turns(double oncoming, double step) {
+  const fs::path dir = test::scratch("minor_link_" + std::to_string(oncoming) + "_" + std::to_string(step));
+  fs::create_directories(dir);
+  std::ofstream(dir / "demand.rou.xml")
+      << "<routes>\n"
+         "  <vType id=\"car\" accel=\"2.6\" decel=\"4.5\" sigma=\"0.5\" length=\"5\" minGap=\"1.5\" maxSpeed=\"70\"/>\n"
+         "  <flow id=\"left\" type=\"car\" begin=\"0\" end=\"3600\" vehsPerHour=\"1000\" from=\"sc\" to=\"cw\" "
+         "departSpeed=\"max\"/>\n"
+         "  <flow id=\"through\" type=\"car\" begin=\"0\" end=\"3600\" vehsPerHour=\""
+      << oncoming << "\" from=\"nc\" to=\"cs\" departSpeed=\"max\"/>\n</routes>\n";
+  std::ofstream(dir / "run.sumocfg") << "<configuration><input><net-file value=\""
+                                     << (test::kSumoData / "left_turn_junction.net.xml").string()
+                                     << "\"/><route-files value=\"demand.rou.xml\"/></input><time><begin value=\"0\"/>"
+                                     << "<end value=\"3600\"/><step-length value=\"" << step
+                                     << "\"/></time></configuration>\n";
+  double total = 0.0;
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    SumoReadOptions opt;
+    opt.seed = seed;
+    const RunResult r = run_scenario(sumo_scenario(read_sumo_scenario((dir / "run.sumocfg").string(), opt)), {});
+    EXPECT_EQ(r.collisions, 0) << oncoming << " an hour, " << step << " s, seed " << seed;
+    for (const TripRecord& t : r.trips) total += t.origin == "sc" ? 1.0 : 0.0;
+  }
+  return total / 3.0;
+}
+
+TEST(MinorLink, LeftTurnsTakeTheGapsInOncomingTrafficThatSumoTakes) {
+  struct Case {
+    double oncoming, step, sumo;
+  };
+  for (const Case c : {Case{600, 1.0, 530}, Case{600, 0.5, 579}, Case{600, 0.1, 670}, Case{900, 1.0, 327},
+                       Case{900, 0.5, 349}, Case{900, 0.1, 392}})
+    EXPECT_NEAR(left_turns(c.oncoming, c.step), c.sumo, 0.12 * c.sumo) << c.oncoming << " an hour, " << c.step << " s";
+}
+
+}  // namespace
+}  // namespace psim
