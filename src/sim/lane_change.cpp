@@ -413,11 +413,18 @@ bool LaneChanger::try_change(VehicleId i, std::size_t k, int target, bool mandat
   // harder than its new follower counts on: Krauss's safe speed assumes a leader braking at
   // most b), and its new follower can stop behind it at its emergency deceleration (a Krauss
   // follower at its b: its safe speed counts on no more, and one that had to brake at b_max
-  // was rear-ended in turn on Bologna's pasubio).
+  // was rear-ended in turn on Bologna's pasubio). A speed model's follower (Krauss) must also
+  // get through its first step behind the changer: it covers up to its speed times dt while
+  // the changer, braking at its b, covers at least max(v - b dt, 0) dt (Krauss's safe speed
+  // keeps the stopping points apart, not the positions after one step: an 11 m/s follower let
+  // a changer in 1.6 m ahead, and ran into it when it braked at once).
   constexpr double kSafetyMargin = 0.5;  // m
   auto can_stop_behind = [&](VehicleId back, double v_front, double gap, double decel) {
     const double v = veh_.v[back.index()];
     return gap >= (v * v - v_front * v_front) / (2.0 * decel) + kSafetyMargin;
+  };
+  auto first_step_safe = [&](VehicleId back, double v_front, double b_front, double gap) {
+    return gap >= (veh_.v[back.index()] - std::max(v_front - b_front * ctx_.dt, 0.0)) * ctx_.dt;
   };
   const ClassProfile& mine = m_.profile[veh_.cls[n].index()];
   const double v_lead = lead_after.leader.valid() ? veh_.v[lead_after.leader.index()] : 0.0;
@@ -426,8 +433,9 @@ bool LaneChanger::try_change(VehicleId i, std::size_t k, int target, bool mandat
     return false;
   }
   const ClassProfile& theirs = follower.valid() ? m_.profile[veh_.cls[follower.index()].index()] : mine;
-  if (follower.valid() && !can_stop_behind(follower, veh_.v[n], follower_gap,
-                                           theirs.update == Update::kSpeed ? theirs.b : theirs.b_max)) {
+  if (follower.valid() &&
+      (!can_stop_behind(follower, veh_.v[n], follower_gap, theirs.update == Update::kSpeed ? theirs.b : theirs.b_max) ||
+       (theirs.update == Update::kSpeed && !first_step_safe(follower, veh_.v[n], mine.b, follower_gap)))) {
     if (forced) request_room(to, x_t - len);
     behind_follower();
     return false;
