@@ -51,10 +51,10 @@ bool Road::wait_point_blocks(const Connection& c, VehicleId i, double dist) cons
   } else if (!minor_now(c)) {
     return false;
   }
+  const bool can_stop = brake_distance(i) <= dist;
   // seen from farther than the visibility distance: as if to stop (SimConfig::minor_visibility)
-  if (m.cfg.minor_visibility && dist > c.visibility && brake_distance(i) <= dist) return true;
-  return (brake_distance(i) <= dist || still_held(i, dist)) &&
-         must_yield(c, i, dist, m.net.lane(c.via).length - c.wait);
+  if (m.cfg.minor_visibility && dist > c.visibility && can_stop) return true;
+  return (can_stop || still_held(i, dist)) && must_yield(c, i, dist, m.net.lane(c.via).length - c.wait);
 }
 
 // Gap acceptance (a simplification of SUMO's approach windows): i waits while a foe vehicle

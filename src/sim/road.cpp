@@ -93,12 +93,11 @@ bool Road::stop_line_blocks(const Connection& c, VehicleId i, double dist_to_lin
   // keep the junction clear (SUMO's junction blocking rule): do not enter it while the lane
   // after it has no room for this vehicle behind a slow rearmost vehicle
   if (m.cfg.keep_clear && c.via.valid() && exit_blocked(c, i)) return true;
-  if (c.foes.empty()) return false;
+  if (!minor_now(c)) return false;  // (no foes, or it has priority now)
   // a minor movement, seen from farther than its visibility distance: as if to stop
-  if (m.cfg.minor_visibility && dist_to_line > c.visibility && minor_now(c)) return true;
+  if (m.cfg.minor_visibility && dist_to_line > c.visibility) return true;
   // a minor movement that waits at the line: for the foes
-  return c.wait < 0.0 && minor_now(c) &&
-         must_yield(c, i, dist_to_line, c.via.valid() ? m.net.lane(c.via).length : 0.0);
+  return c.wait < 0.0 && must_yield(c, i, dist_to_line, c.via.valid() ? m.net.lane(c.via).length : 0.0);
 }
 
 bool Road::held_by_signal(VehicleId i) const {
