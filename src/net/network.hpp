@@ -122,7 +122,8 @@ struct Connection {
   double wait = -1.0;
   // m before its line (and before its wait point) from which a vehicle sees its foes (SUMO's
   // foe visibility distance: the connection's `visibility`, 4.5 m by default); farther away a
-  // vehicle on a minor movement approaches as if to stop there (SimConfig::minor_visibility).
+  // vehicle on a minor movement keeps to a speed from which it can stop there
+  // (SimConfig::minor_visibility).
   double visibility = 4.5;
   LaneId next() const { return via.valid() ? via : to; }
 };

@@ -78,12 +78,15 @@ struct SimConfig {
   // motion SUMO records at that time is under the new phase (true; a switch at 8.7 s shows in
   // the step from 7 to 8 s with 1 s steps; sim/phases.hpp).
   bool signals_switch_early = false;
-  // Minor movements as SUMO drives them (true for SUMO files; sim/right_of_way.cpp): a vehicle
-  // that can stop approaches the line of a minor movement, and its wait point inside the
-  // junction, as if to stop there until it is within the connection's visibility distance,
-  // whatever its foes do; and it counts its time to clear the junction as SUMO's leave time,
-  // from the speed it will have after one step of acceleration to the mean of its speeds
-  // entering and leaving (false: the time to cover the way at full acceleration from now).
+  // Minor movements as SUMO drives them (true for SUMO files; docs/engine.md, "Junctions"): a
+  // vehicle that can stop approaches the line of a minor movement, and its wait point inside
+  // the junction, at a speed from which it can still stop there (Road::speed_ahead); its foes
+  // count once it is within the connection's visibility distance or at its last chance to stop
+  // (Road::foes_in_sight), and it then stops for them at up to b_max; it counts its time to
+  // clear the junction as SUMO's leave time, from the speed it will have after one step of
+  // acceleration to the mean of its speeds entering and leaving (false: the time to cover the
+  // way at full acceleration from now); and a foe's arrival time as SUMO's, up to the foe's
+  // own desired speed, with SUMO's rule against unsafe merge speeds.
   bool minor_visibility = false;
 
   static SimConfig with_dt(double dt) {

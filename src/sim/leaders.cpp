@@ -206,9 +206,10 @@ void find_leaders(const SimModel& m, const StepContext& ctx, const LaneState& la
       if (order.empty()) continue;
       const double v_limit = m.net.lanes[l].speed_limit;
       const bool yielding = lanes.yield_until[l] > ctx.step;
-      // A plain lane (no obstacle, not merging, nobody yielding, no platoons): most vehicles
-      // behind the front one follow the vehicle ahead and nothing else, taken by follow_plain.
-      const bool plain = !with_platoons && !yielding && m.obstacles[l].empty() && !m.merging[l];
+      // A plain lane (no obstacle, not merging, no wait point, nobody yielding, no platoons):
+      // most vehicles behind the front one follow the vehicle ahead and nothing else, taken by
+      // follow_plain.
+      const bool plain = !with_platoons && !yielding && m.obstacles[l].empty() && !m.merging[l] && m.lane_wait[l] < 0.0;
       const bool diverging = m.net.lanes[l].out.size() > 1;
       for (std::size_t k = 0; k < order.size(); ++k) {
         if (plain && k > 0) {
@@ -224,9 +225,11 @@ void find_leaders(const SimModel& m, const StepContext& ctx, const LaneState& la
         // the front until another came in ahead must not find its old line when it is again)
         keep(veh.hold[n], k == 0 ? veh.x[n] + ahead.line : Road::kNoGap);
         if (with_platoons && veh.plat_id[n] >= 0) platoon_step(road, veh, platoons, i, ahead);
-        // the lane's front vehicle slows down for a lower limit ahead (a turn) before it
+        // the lane's front vehicle slows down for a lower limit ahead (a turn) before it, and
+        // approaches a minor movement cautiously (SUMO files); so does one behind it on a
+        // junction lane before the wait point there
         double limit = v_limit;
-        if (k == 0) {
+        if (k == 0 || (m.cfg.minor_visibility && m.lane_wait[l] > veh.x[n])) {
           const double allowed = road.speed_ahead(i, LaneId(static_cast<int>(l)), m.net.lanes[l].length - veh.x[n]);
           limit = std::min(limit, allowed / veh.speed_factor[n]);
         }

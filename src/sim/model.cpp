@@ -60,6 +60,7 @@ SimModel::SimModel(const Network& network, const ClassTable& class_table, SimCon
     lane_length.push_back(lane.length);
     lane_speed_limit.push_back(lane.speed_limit);
     junction_lane.push_back(net.link(lane.link).internal ? 1 : 0);
+    lane_wait.push_back(net.link(lane.link).internal && !lane.in.empty() ? net.connection(lane.in.front()).wait : -1.0);
     if (!net.link(lane.link).internal && net.link(lane.link).lanes.size() >= 2)
       changing_lanes.push_back(LaneId(static_cast<int>(l)));
     if (net.link(lane.link).internal && !lane.out.empty())

@@ -45,6 +45,8 @@ struct SimModel {
   std::vector<std::uint8_t> junction_lane;  // 1: a lane inside a junction (its link is internal);
                                             // read by lane in every phase, where the network's
                                             // lane and link records would be two cache misses
+  std::vector<double> lane_wait;            // m along a junction lane where its movement waits for foes
+                                            // (Connection::wait of the connection into it; < 0: none)
   std::vector<LaneId> changing_lanes;  // the lanes of links (not junction lanes) with two or more
                                        // lanes, ascending: where lane changes are considered
   std::vector<std::vector<std::size_t>> obstacles;  // obstacle indices, pos descending

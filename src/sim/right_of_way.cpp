@@ -18,6 +18,30 @@ bool Road::minor_now(const Connection& c) const {
   return c.state != 'M' && c.state != 'O';
 }
 
+bool Road::minor_at_wait_point(const Connection& c) const {
+  if (c.foes.empty()) return false;
+  if (c.stop) {
+    const char s = signals.at(c.stop->signal, c.stop->link_index);
+    return s != 'G' && s != 'O';
+  }
+  return minor_now(c);
+}
+
+bool Road::foes_in_sight(const Connection& c, VehicleId i, double dist) const {
+  if (dist <= c.visibility) return true;
+  // the last chance to stop: after this step's acceleration it could not stop at b_max before
+  // the point any more
+  const std::size_t n = i.index();
+  const ClassProfile& p = m.profile[veh.cls[n].index()];
+  const double v = veh.v[n] + p.a_max * ctx.dt;
+  double stop = v * v / (2.0 * p.b_max);
+  if (veh.update[n] != Update::kBallistic) {
+    const double bb = p.b_max * ctx.dt, k = std::floor(v / bb);
+    stop = ctx.dt * (k * v - bb * k * (k + 1.0) / 2.0);
+  }
+  return dist - v * ctx.dt <= stop;
+}
+
 bool Road::must_stop_first(const Connection& c, VehicleId i) const {
   if (c.stop || (c.state != 's' && c.state != 'w')) return false;
   return veh.stopped_at[i.index()] != ConnectionId(static_cast<int>(&c - m.net.connections.data()));
@@ -45,15 +69,14 @@ bool Road::wait_point_blocks(const Connection& c, VehicleId i, double dist) cons
   // past its line, a vehicle still yields at its wait point when its signal has turned yellow
   // or red (SUMO's internal junction has no signal): only a major green ('G', or 'O' when the
   // signal is off) lets it go unheeded
-  if (c.stop) {
-    const char s = signals.at(c.stop->signal, c.stop->link_index);
-    if (s == 'G' || s == 'O') return false;
-  } else if (!minor_now(c)) {
-    return false;
+  if (!minor_at_wait_point(c)) return false;
+  bool can_stop = brake_distance(i) <= dist;
+  if (m.cfg.minor_visibility) {
+    // SUMO's way (SimConfig::minor_visibility): its foes count once they are in sight, and it
+    // can stop for them at b_max (its cautious approach kept it able to, Road::speed_ahead)
+    if (!foes_in_sight(c, i, dist)) return false;
+    can_stop = brake_distance(i, m.profile[veh.cls[i.index()].index()].b_max) <= dist;
   }
-  const bool can_stop = brake_distance(i) <= dist;
-  // seen from farther than the visibility distance: as if to stop (SimConfig::minor_visibility)
-  if (m.cfg.minor_visibility && dist > c.visibility && can_stop) return true;
   return (can_stop || still_held(i, dist)) && must_yield(c, i, dist, m.net.lane(c.via).length - c.wait);
 }
 
@@ -68,6 +91,7 @@ bool Road::wait_point_blocks(const Connection& c, VehicleId i, double dist) cons
 // vehicles inside the junction and to those standing at their lines for longer.
 bool Road::must_yield(const Connection& c, VehicleId i, double dist, double rest) const {
   constexpr double kAtLine = 2.0;      // m, a vehicle this near its line stands at it
+  constexpr double kAtPoint = 1e-6;    // m, a vehicle held at its wait point stands on it up to rounding
   constexpr double kMargin = 1.0;      // s, accepted gap beyond the time to clear
   constexpr double kHorizon = 150.0;   // m, foe vehicles farther from their line are ignored
   constexpr int kPerLane = 3;          // the first vehicles of each lane are looked at
@@ -88,12 +112,12 @@ bool Road::must_yield(const Connection& c, VehicleId i, double dist, double rest
   // to the point from its speed after one step of acceleration, then the way beyond and its own
   // length at the mean of its speeds entering and leaving; else all of it at full acceleration
   // from its speed now
-  double t_clear = 0.0;
+  double t_clear = 0.0, v_leave = v_top;
   if (m.cfg.minor_visibility) {
     const double d = std::max(dist, 0.0);
     const double v_next = std::min(veh.v[n] + me.a_max * ctx.dt, std::max(v_top, veh.v[n]));
     const double v_arrive = std::min(std::sqrt(v_next * v_next + 2.0 * me.a_max * d), std::max(v_top, v_next));
-    const double v_leave = std::min(std::max(v_top, v_arrive), std::sqrt(v_arrive * v_arrive + 2.0 * me.a_max * rest));
+    v_leave = std::min(std::max(v_top, v_arrive), std::sqrt(v_arrive * v_arrive + 2.0 * me.a_max * rest));
     t_clear = time_to(d, v_next, me.a_max, v_top) + (rest + veh.length[n]) / std::max(0.5 * (v_arrive + v_leave), 1e-3);
   } else {
     t_clear = time_to(dist + rest + veh.length[n], veh.v[n], me.a_max, v_top);
@@ -118,8 +142,18 @@ bool Road::must_yield(const Connection& c, VehicleId i, double dist, double rest
     const double vj = veh.v[q];
     if (vj < 0.5 && veh.gap_last[q] < 5.0) return -1;  // held behind its leader
     if (impatience > 0.0 && vj * vj < 2.0 * impatience * foe.b * d) return -1;
-    const double t = time_to(d, vj, foe.a_max, m.net.lane(lane).speed_limit);
-    return t < t_clear + kMargin ? 1 : -1;
+    if (!m.cfg.minor_visibility)
+      return time_to(d, vj, foe.a_max, m.net.lane(lane).speed_limit) < t_clear + kMargin ? 1 : -1;
+    // SUMO's arrival time: up to the foe's own desired speed; and into the same lane, i may
+    // not go first where the foe, braking at its b from now, would reach the merge faster than
+    // i could stop from its speed leaving (SUMO's unsafe merge speeds)
+    const double v_own = std::min(m.net.lane(lane).speed_limit * veh.speed_factor[q], foe.v_max);
+    if (time_to(d, vj, foe.a_max, v_own) < t_clear + kMargin) return 1;
+    if (m.net.connection(f).to == c.to) {
+      const double v_brake2 = std::max(0.0, vj * vj - 2.0 * foe.b * d);
+      if (v_brake2 / foe.b > v_leave * v_leave / me.b) return 1;
+    }
+    return -1;
   };
   const bool allway = !c.stop && c.state == 'w';
   for (std::size_t q = 0; q < c.foes.size(); ++q) {
@@ -132,10 +166,17 @@ bool Road::must_yield(const Connection& c, VehicleId i, double dist, double rest
     if (!c.foe_always.empty() && !c.foe_always[q] && minor_now(fc)) continue;
     if (fc.via.valid() && !lanes.order[fc.via.index()].empty()) {
       // a foe inside the junction blocks, unless i has waited long and the foes there stand
-      // (jammed: impatient drivers squeeze past them, and nobody could move otherwise)
-      bool all_stand = impatience >= 0.5;
-      for (const VehicleId j : lanes.order[fc.via.index()]) all_stand = all_stand && veh.v[j.index()] < 0.1;
-      if (!all_stand) return true;
+      // (jammed: impatient drivers squeeze past them, and nobody could move otherwise); one
+      // that stands at or before the wait point of its own movement has not reached the
+      // conflict (it waits there for its own foes)
+      bool all_stand = impatience >= 0.5, any = false;
+      for (const VehicleId j : lanes.order[fc.via.index()]) {
+        const std::size_t q2 = j.index();
+        if (fc.wait >= 0.0 && veh.v[q2] < 0.1 && veh.x[q2] <= fc.wait + kAtPoint) continue;
+        any = true;
+        all_stand = all_stand && veh.v[q2] < 0.1;
+      }
+      if (any && !all_stand) return true;
     }
     const Lane& from = m.net.lane(fc.from);
     const auto& order = lanes.order[fc.from.index()];

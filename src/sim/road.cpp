@@ -75,7 +75,7 @@ bool Road::still_held(VehicleId i, double dist) const {
 }
 
 bool Road::stop_line_blocks(const Connection& c, VehicleId i, double dist_to_line) const {
-  const bool can_stop = brake_distance(i) <= dist_to_line;
+  bool can_stop = brake_distance(i) <= dist_to_line;
   if (c.stop) {
     const char s = signals.at(c.stop->signal, c.stop->link_index);
     // yellow and red: stop if the line can be reached at max(min(yellow_min_decel, b_max), b),
@@ -87,6 +87,10 @@ bool Road::stop_line_blocks(const Connection& c, VehicleId i, double dist_to_lin
              still_held(i, dist_to_line);
     }
   }
+  // a minor movement whose foes are in sight (SimConfig::minor_visibility): it can stop for
+  // them at b_max (its cautious approach kept it able to, Road::speed_ahead)
+  const bool sees_foes = m.cfg.minor_visibility && minor_now(c) && foes_in_sight(c, i, dist_to_line);
+  if (!can_stop && sees_foes) can_stop = brake_distance(i, m.profile[veh.cls[i.index()].index()].b_max) <= dist_to_line;
   if (!can_stop) return false;
   // a stop sign or an all-way stop: stop at the line first (sim/right_of_way.cpp)
   if (must_stop_first(c, i)) return true;
@@ -94,8 +98,7 @@ bool Road::stop_line_blocks(const Connection& c, VehicleId i, double dist_to_lin
   // after it has no room for this vehicle behind a slow rearmost vehicle
   if (m.cfg.keep_clear && c.via.valid() && exit_blocked(c, i)) return true;
   if (!minor_now(c)) return false;  // (no foes, or it has priority now)
-  // a minor movement, seen from farther than its visibility distance: as if to stop
-  if (m.cfg.minor_visibility && dist_to_line > c.visibility) return true;
+  if (m.cfg.minor_visibility && !sees_foes) return false;  // its foes are not in sight yet
   // a minor movement that waits at the line: for the foes
   return c.wait < 0.0 && must_yield(c, i, dist_to_line, c.via.valid() ? m.net.lane(c.via).length : 0.0);
 }
@@ -126,6 +129,20 @@ double Road::speed_ahead(VehicleId i, LaneId lane_id, double dist_to_end) const 
   const double horizon = v * v / (2.0 * b) + v * ctx.dt;  // farther on, nothing binds yet
   std::int32_t pos = veh.route_pos[n];
   double allowed = kNoGap, offset = dist_to_end;
+  // SUMO's cautious approach to a minor movement (SimConfig::minor_visibility): a vehicle that
+  // can stop before its line, or its wait point, d ahead and farther than the visibility
+  // distance keeps to sqrt(2 b d), from which it could still stop there when it sees its
+  // foes (SUMO: a speed it can slow from to the stopping speed for the visibility distance)
+  const bool cautious = m.cfg.minor_visibility && m.has_foes;
+  const double stop_dist = cautious ? brake_distance(i) : 0.0;
+  auto cap = [&](const Connection& c, double d) {
+    if (d > c.visibility && stop_dist <= d) allowed = std::min(allowed, std::sqrt(2.0 * b * d));
+  };
+  if (cautious && m.lane_wait[lane_id.index()] >= 0.0) {  // its own wait point on a junction lane
+    const Connection& outer = m.net.connection(m.net.lane(lane_id).in.front());
+    const double d = dist_to_end - (m.lane_length[lane_id.index()] - outer.wait);
+    if (d > 0.0 && minor_at_wait_point(outer)) cap(outer, d);
+  }
   for (int hops = 0; hops < 16 && offset < horizon; ++hops) {
     bool leaves = false;
     const ConnectionId cid = next_connection(i, lane_id, pos, &leaves);
@@ -135,6 +152,11 @@ double Road::speed_ahead(VehicleId i, LaneId lane_id, double dist_to_end) const 
     if (!m.junction_lane[next]) ++pos;
     const double u = m.lane_speed_limit[next] * factor;
     if (u < v) allowed = std::min(allowed, std::sqrt(u * u + 2.0 * b * offset));
+    if (cautious) {
+      const Connection& c = m.net.connection(cid);
+      if (minor_now(c)) cap(c, offset);
+      if (c.wait >= 0.0 && minor_at_wait_point(c)) cap(c, offset + c.wait);
+    }
     offset += m.lane_length[next];
   }
   return allowed;
@@ -210,6 +232,14 @@ void Road::tail_beyond(const Connection& c, VehicleId i, double offset, Ahead& a
   // vehicle turning off ahead would make i brake as for a wall)
   const double g = offset + veh.x[j.index()] - veh.length[j.index()];
   if (room(i, j, g) < room(i, a.leader, a.gap)) a = {j, g, a.line};
+}
+
+void Road::wait_behind(std::size_t l, VehicleId i, double x, Ahead& a) const {
+  const Connection& outer = m.net.connection(m.net.lanes[l].in.front());
+  const double to_wait = outer.wait - x;
+  if (!wait_point_blocks(outer, i, to_wait)) return;
+  const double g = to_wait + m.profile[veh.cls[i.index()].index()].g_min;
+  if (g < room(i, a.leader, a.gap)) a = {VehicleId(), g, to_wait};
 }
 
 Road::Ahead Road::leader_beyond(LaneId lane_id, VehicleId i, double dist_to_end) const {

@@ -50,6 +50,9 @@ struct Road {
     const double g = dist_to_wall + p.g_min;
     if (g < room(i, a.leader, a.gap)) a = {VehicleId(), g, a.line};
   }
+  // For i at x on junction lane l, before its wait point and behind a vehicle that has passed
+  // it: the wait point replaces the vehicle ahead in `a` when it blocks i and is nearer.
+  void wait_behind(std::size_t l, VehicleId i, double x, Ahead& a) const;
   double wall_on(VehicleId i, LaneId l) const { return psim::wall_on(m, veh, i, l); }
   ConnectionId next_connection(VehicleId i, LaneId lane, std::int32_t pos, bool* leaves) const {
     return psim::next_connection(m, veh, i, lane, pos, leaves);
@@ -83,6 +86,13 @@ struct Road {
   // that point; whether the lane after c's junction lane lacks room for i (behind a slow
   // rearmost vehicle); whether i, `dist` before c's wait point inside the junction, stops there.
   bool minor_now(const Connection& c) const;
+  // Whether a vehicle past c's line yields at c's wait point inside the junction: unless its
+  // signal shows a major green ('G', or 'O' when off), or c has priority now without one.
+  bool minor_at_wait_point(const Connection& c) const;
+  // Whether i, `dist` before c's line or wait point, has its foes in sight (SUMO's visibility,
+  // SimConfig::minor_visibility): within c.visibility, or at its last chance to stop there
+  // (after this step's acceleration it could not stop at b_max before it any more).
+  bool foes_in_sight(const Connection& c, VehicleId i, double dist) const;
   // Whether c is a stop sign or all-way stop ('s', 'w') at which i has not stopped yet.
   bool must_stop_first(const Connection& c, VehicleId i) const;
   bool must_yield(const Connection& c, VehicleId i, double dist, double rest) const;
@@ -135,6 +145,8 @@ struct Road {
     const double g = vt.x[j.index()] - vt.length[j.index()] - x;
     if (a.gap == kNoGap || room(i, j, g) <= a.gap) a = {j, g};
     if (vt.wall[n] != kNoGap) apply_wall(a, i, vt.wall[n] - x);
+    // on a junction lane with a wait point that the vehicle ahead has passed: i yields there too
+    if (mo.lane_wait[l] > x && vt.x[j.index()] > mo.lane_wait[l]) wait_behind(l, i, x, a);
     // on a junction lane that merges into another: the vehicles merging from the others too
     if (mo.merging[l]) merge_leader(LaneId(static_cast<int>(l)), i, -x, a.gap, a.leader);
     // the vehicle ahead leaves the lane by another connection: what is beyond the lane end on
@@ -159,6 +171,7 @@ inline Road::Ahead Road::ahead_at(LaneId l, double x, VehicleId i, std::size_t f
     const double g = vt.x[j.index()] - vt.length[j.index()] - x;
     if (a.gap == kNoGap || room(i, j, g) <= a.gap) a = {j, g};
     if (wall != kNoGap) apply_wall(a, i, wall - x);
+    if (mo.lane_wait[l.index()] > x && vt.x[j.index()] > mo.lane_wait[l.index()]) wait_behind(l.index(), i, x, a);
   } else if (a.gap == kNoGap) {
     a = leader_beyond(l, i, mo.net.lane(l).length - x);
   } else if (wall != kNoGap) {

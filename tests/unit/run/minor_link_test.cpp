@@ -5,9 +5,12 @@
 // oncoming through vehicles an hour, Krauss with dawdling 0.5 (Bologna's passenger cars).
 // SUMO 1.15 turned left, in the hour, at 1 / 0.5 / 0.1 s steps (means of seeds 1-8, measured
 // with that tool on 2026-12-24): 530 / 579 / 670 against 600 an hour, 327 / 349 / 392 against
-// 900. Before SUMO's cautious approach to minor movements and its leave time, platoonsim took
-// 13 % fewer at 1 s against 900 an hour and 11-24 % more at 0.5 and 0.1 s (this test failed in
-// four of its six cases); with them 1-7 % more or fewer.
+// 900. Before SUMO's leave time and an approach as if to stop, platoonsim took 13 % fewer at 1 s
+// against 900 an hour and 11-24 % more at 0.5 and 0.1 s; with them 7-8 % off at 0.1 and 0.5 s;
+// with the follower's yield at the wait point too, up to 22 % fewer at 0.1 s (three of the six
+// cases outside 8 %). With SUMO's cautious approach as a bound on the speed, foes counted once
+// in sight and their arrival up to their own desired speed (docs/engine.md, "Junctions"): 1.4-
+// 6.6 % more.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -57,7 +60,7 @@ TEST(MinorLink, LeftTurnsTakeTheGapsInOncomingTrafficThatSumoTakes) {
   };
   for (const Case c : {Case{600, 1.0, 530}, Case{600, 0.5, 579}, Case{600, 0.1, 670}, Case{900, 1.0, 327},
                        Case{900, 0.5, 349}, Case{900, 0.1, 392}})
-    EXPECT_NEAR(left_turns(c.oncoming, c.step), c.sumo, 0.12 * c.sumo) << c.oncoming << " an hour, " << c.step << " s";
+    EXPECT_NEAR(left_turns(c.oncoming, c.step), c.sumo, 0.08 * c.sumo) << c.oncoming << " an hour, " << c.step << " s";
 }
 
 }  // namespace

@@ -68,7 +68,9 @@ TEST(LaneChangeSafety, AKraussFollowerGetsRoomForItsFirstStepBehindAChanger) {
     // 4.5) = 2.5 m), and while both drive at 15 m/s the 3 m between them stay less than that
     // (4.5 m): it falls in behind the follower at its lane's end. At 0.5 and 0.1 s the follower
     // reacts sooner and it may go at once.
-    if (c.ahead) EXPECT_GE(c.gap, c.needed) << dt;
+    if (c.ahead) {
+      EXPECT_GE(c.gap, c.needed) << dt;
+    }
     EXPECT_EQ(c.collisions, 0) << dt;
   }
 }
