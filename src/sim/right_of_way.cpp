@@ -34,12 +34,7 @@ bool Road::foes_in_sight(const Connection& c, VehicleId i, double dist) const {
   const std::size_t n = i.index();
   const ClassProfile& p = m.profile[veh.cls[n].index()];
   const double v = veh.v[n] + p.a_max * ctx.dt;
-  double stop = v * v / (2.0 * p.b_max);
-  if (veh.update[n] != Update::kBallistic) {
-    const double bb = p.b_max * ctx.dt, k = std::floor(v / bb);
-    stop = ctx.dt * (k * v - bb * k * (k + 1.0) / 2.0);
-  }
-  return dist - v * ctx.dt <= stop;
+  return dist - v * ctx.dt <= stop_distance(v, p.b_max, ctx.dt, veh.update[n]);
 }
 
 bool Road::must_stop_first(const Connection& c, VehicleId i) const {
@@ -70,13 +65,11 @@ bool Road::wait_point_blocks(const Connection& c, VehicleId i, double dist) cons
   // or red (SUMO's internal junction has no signal): only a major green ('G', or 'O' when the
   // signal is off) lets it go unheeded
   if (!minor_at_wait_point(c)) return false;
-  bool can_stop = brake_distance(i) <= dist;
-  if (m.cfg.minor_visibility) {
-    // SUMO's way (SimConfig::minor_visibility): its foes count once they are in sight, and it
-    // can stop for them at b_max (its cautious approach kept it able to, Road::speed_ahead)
-    if (!foes_in_sight(c, i, dist)) return false;
-    can_stop = brake_distance(i, m.profile[veh.cls[i.index()].index()].b_max) <= dist;
-  }
+  // SUMO's way (SimConfig::minor_visibility): its foes count once they are in sight, and it
+  // can stop for them at b_max (its cautious approach kept it able to, Road::speed_ahead)
+  if (m.cfg.minor_visibility && !foes_in_sight(c, i, dist)) return false;
+  const ClassProfile& p = m.profile[veh.cls[i.index()].index()];
+  const bool can_stop = brake_distance(i, m.cfg.minor_visibility ? p.b_max : p.b) <= dist;
   return (can_stop || still_held(i, dist)) && must_yield(c, i, dist, m.net.lane(c.via).length - c.wait);
 }
 

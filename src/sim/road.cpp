@@ -57,13 +57,16 @@ double wall_on(const SimModel& m, const VehicleTable& veh, VehicleId i, LaneId l
   return c.valid() || leaves ? Road::kNoGap : m.net.lane(l).length;
 }
 
+double stop_distance(double v, double b, double dt, Update update) {
+  if (update == Update::kBallistic) return v * v / (2.0 * b);
+  // a speed model (Krauss) moves v(t + dt) dt per step: braking by b dt a step covers less
+  const double bb = b * dt, k = std::floor(v / bb);
+  return dt * (k * v - bb * k * (k + 1.0) / 2.0);
+}
+
 double Road::brake_distance(VehicleId i, double b) const {
   const std::size_t n = i.index();
-  const double v = veh.v[n];
-  if (veh.update[n] == Update::kBallistic) return v * v / (2.0 * b);
-  // a speed model (Krauss) moves v(t + dt) dt per step: braking by b dt a step covers less
-  const double dt = ctx.dt, bb = b * dt, k = std::floor(v / bb);
-  return dt * (k * v - bb * k * (k + 1.0) / 2.0);
+  return stop_distance(veh.v[n], b, ctx.dt, veh.update[n]);
 }
 
 bool Road::still_held(VehicleId i, double dist) const {
@@ -89,7 +92,8 @@ bool Road::stop_line_blocks(const Connection& c, VehicleId i, double dist_to_lin
   }
   // a minor movement whose foes are in sight (SimConfig::minor_visibility): it can stop for
   // them at b_max (its cautious approach kept it able to, Road::speed_ahead)
-  const bool sees_foes = m.cfg.minor_visibility && minor_now(c) && foes_in_sight(c, i, dist_to_line);
+  const bool minor = minor_now(c);  // (no foes, or it has priority now: false)
+  const bool sees_foes = m.cfg.minor_visibility && minor && foes_in_sight(c, i, dist_to_line);
   if (!can_stop && sees_foes) can_stop = brake_distance(i, m.profile[veh.cls[i.index()].index()].b_max) <= dist_to_line;
   if (!can_stop) return false;
   // a stop sign or an all-way stop: stop at the line first (sim/right_of_way.cpp)
@@ -97,7 +101,7 @@ bool Road::stop_line_blocks(const Connection& c, VehicleId i, double dist_to_lin
   // keep the junction clear (SUMO's junction blocking rule): do not enter it while the lane
   // after it has no room for this vehicle behind a slow rearmost vehicle
   if (m.cfg.keep_clear && c.via.valid() && exit_blocked(c, i)) return true;
-  if (!minor_now(c)) return false;  // (no foes, or it has priority now)
+  if (!minor) return false;
   if (m.cfg.minor_visibility && !sees_foes) return false;  // its foes are not in sight yet
   // a minor movement that waits at the line: for the foes
   return c.wait < 0.0 && must_yield(c, i, dist_to_line, c.via.valid() ? m.net.lane(c.via).length : 0.0);
@@ -234,10 +238,17 @@ void Road::tail_beyond(const Connection& c, VehicleId i, double offset, Ahead& a
   if (room(i, j, g) < room(i, a.leader, a.gap)) a = {j, g, a.line};
 }
 
-void Road::wait_behind(std::size_t l, VehicleId i, double x, Ahead& a) const {
-  const Connection& outer = m.net.connection(m.net.lanes[l].in.front());
+double Road::wait_point_hold(LaneId l, VehicleId i, double x) const {
+  const Lane& lane = m.net.lane(l);
+  if (lane.in.empty()) return kNoGap;
+  const Connection& outer = m.net.connection(lane.in.front());
   const double to_wait = outer.wait - x;
-  if (!wait_point_blocks(outer, i, to_wait)) return;
+  return wait_point_blocks(outer, i, to_wait) ? to_wait : kNoGap;
+}
+
+void Road::wait_behind(std::size_t l, VehicleId i, double x, Ahead& a) const {
+  const double to_wait = wait_point_hold(LaneId(static_cast<int>(l)), i, x);
+  if (to_wait == kNoGap) return;
   const double g = to_wait + m.profile[veh.cls[i.index()].index()].g_min;
   if (g < room(i, a.leader, a.gap)) a = {VehicleId(), g, to_wait};
 }
@@ -249,12 +260,10 @@ Road::Ahead Road::leader_beyond(LaneId lane_id, VehicleId i, double dist_to_end)
   // on a junction lane: the vehicles merging from the others come first
   Ahead merging;
   const bool on_junction = m.junction_lane[lane_id.index()] != 0;
-  const Lane& here = m.net.lane(lane_id);
-  if (on_junction && !here.in.empty()) {
+  if (on_junction) {
     // before the wait point of its movement inside the junction
-    const Connection& outer = m.net.connection(here.in.front());
-    const double to_wait = outer.wait - (here.length - dist_to_end);
-    if (wait_point_blocks(outer, i, to_wait)) return {VehicleId(), to_wait + g_min, to_wait};
+    const double to_wait = wait_point_hold(lane_id, i, m.net.lane(lane_id).length - dist_to_end);
+    if (to_wait != kNoGap) return {VehicleId(), to_wait + g_min, to_wait};
   }
   if (on_junction) {
     merge_leader(lane_id, i, dist_to_end - m.lane_length[lane_id.index()], merging.gap, merging.leader);

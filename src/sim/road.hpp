@@ -14,6 +14,9 @@ namespace psim {
 // invalid: none (`leaves` tells whether it leaves the network there or must change lanes).
 ConnectionId next_connection(const SimModel& m, const VehicleTable& veh, VehicleId i, LaneId lane, std::int32_t pos,
                              bool* leaves);
+// How far a vehicle at speed v travels braking at `decel` (the Euler sum with steps of dt for a
+// speed model, as Krauss moves; v^2 / 2 decel for a ballistic one).
+double stop_distance(double v, double decel, double dt, Update update);
 // Lane-local x of l's end if i must leave l (a lane change is due), else infinity.
 double wall_on(const SimModel& m, const VehicleTable& veh, VehicleId i, LaneId l);
 // After i's lane, route or route position changed: its connection at the end of its lane
@@ -53,6 +56,9 @@ struct Road {
   // For i at x on junction lane l, before its wait point and behind a vehicle that has passed
   // it: the wait point replaces the vehicle ahead in `a` when it blocks i and is nearer.
   void wait_behind(std::size_t l, VehicleId i, double x, Ahead& a) const;
+  // The distance from i, at x on junction lane l, to the wait point there when it holds i
+  // (kNoGap: it has none, or it lets i go).
+  double wait_point_hold(LaneId l, VehicleId i, double x) const;
   double wall_on(VehicleId i, LaneId l) const { return psim::wall_on(m, veh, i, l); }
   ConnectionId next_connection(VehicleId i, LaneId lane, std::int32_t pos, bool* leaves) const {
     return psim::next_connection(m, veh, i, lane, pos, leaves);
