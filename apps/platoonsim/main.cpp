@@ -27,6 +27,10 @@ bool in_environment(char** envp, std::string_view name) {
 void large_pages(int, char**, char** envp) {
   if (!in_environment(envp, "MIMALLOC_LARGE_OS_PAGES")) mi_option_set(mi_option_large_os_pages, 1);
   if (!in_environment(envp, "MIMALLOC_EAGER_COMMIT_DELAY")) mi_option_set(mi_option_eager_commit_delay, 0);
+  // 1 GiB of address space set aside for the heap (touched only as used): what is freed there,
+  // the input files' texts and documents, is used again for what is built after, where memory
+  // given back to the kernel would have to be zeroed anew (docs/performance.md, "Fresh memory")
+  if (!in_environment(envp, "MIMALLOC_RESERVE_OS_MEMORY")) mi_option_set(mi_option_reserve_os_memory, 1L << 20);
 }
 
 [[gnu::section(".preinit_array"), gnu::used]] void (*const preinit_large_pages)(int, char**, char**) = large_pages;

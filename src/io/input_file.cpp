@@ -1,12 +1,13 @@
 #include "io/input_file.hpp"
 
+#include <fmt/format.h>
 #include <sys/mman.h>
 #include <sys/stat.h>
 
 #include <algorithm>
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
-#include <fmt/format.h>
 #include <fstream>
 #include <utility>
 
@@ -67,18 +68,16 @@ std::string read_input_file(const std::string& path, const std::string& what) {
 }
 
 InputText::InputText(InputText&& o) noexcept
-    : map_(std::exchange(o.map_, nullptr)),
-      map_bytes_(std::exchange(o.map_bytes_, 0)),
-      data_(std::exchange(o.data_, nullptr)),
-      size_(std::exchange(o.size_, 0)) {}
+    : data_(std::exchange(o.data_, nullptr)),
+      size_(std::exchange(o.size_, 0)),
+      capacity_(std::exchange(o.capacity_, 0)) {}
 
 InputText& InputText::operator=(InputText&& o) noexcept {
   if (this != &o) {
     release();
-    map_ = std::exchange(o.map_, nullptr);
-    map_bytes_ = std::exchange(o.map_bytes_, 0);
     data_ = std::exchange(o.data_, nullptr);
     size_ = std::exchange(o.size_, 0);
+    capacity_ = std::exchange(o.capacity_, 0);
   }
   return *this;
 }
@@ -86,29 +85,32 @@ InputText& InputText::operator=(InputText&& o) noexcept {
 InputText::~InputText() { release(); }
 
 void InputText::release() {
-  if (map_) ::munmap(map_, map_bytes_);
-  map_ = nullptr;
-  map_bytes_ = 0;
+  std::free(data_);
   data_ = nullptr;
   size_ = 0;
+  capacity_ = 0;
 }
 
-InputText read_input_text(const std::string& path, const std::string& what) {
+InputText read_input_text(const std::string& path, const std::string& what, InputText spare, std::size_t capacity) {
   const std::size_t size = checked_size(path, what);
-  // An anonymous mapping, a large page longer than needed so that its start can be aligned to one.
-  const bool large = size >= kLargeFile;
-  const std::size_t used = large ? (size + 1 + kLargePage - 1) / kLargePage * kLargePage : size + 1;
   InputText t;
-  t.map_bytes_ = large ? used + kLargePage : used;
-  void* const map = ::mmap(nullptr, t.map_bytes_, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
-  if (map == MAP_FAILED)
-    throw refusal(path, what, fmt::format("no memory for its {} bytes ({})", size, std::strerror(errno)));
-  t.map_ = map;
-  const auto at = reinterpret_cast<std::uintptr_t>(map);
-  t.data_ = static_cast<char*>(map) + (large ? (kLargePage - at % kLargePage) % kLargePage : 0);
-  // Advice only: where the kernel has no large pages to give, small ones are used.
-  if (large) ::madvise(t.data_, used, MADV_HUGEPAGE);
+  if (spare.data_ && spare.capacity_ >= size + 1) {
+    t = std::move(spare);
+  } else {
+    spare.release();
+    // From the program's allocator (freed, the memory goes back to it for what is built later,
+    // not to the kernel), a large file's text aligned to a large page.
+    const std::size_t bytes = std::max(size + 1, capacity);
+    const std::size_t align = bytes >= kLargeFile ? kLargePage : alignof(std::max_align_t);
+    const std::size_t used = (bytes + align - 1) / align * align;
+    t.data_ = static_cast<char*>(std::aligned_alloc(align, used));
+    if (!t.data_) throw refusal(path, what, fmt::format("no memory for its {} bytes", size));
+    t.capacity_ = used;
+    // Advice only: where the kernel has no large pages to give, small ones are used.
+    if (align == kLargePage) ::madvise(t.data_, used, MADV_HUGEPAGE);
+  }
   read_whole(path, what, t.data_, size);
+  t.data_[size] = '\0';
   t.size_ = size;
   refuse_nul(path, what, t.data_, size);
   return t;

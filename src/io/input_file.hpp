@@ -28,17 +28,23 @@ class InputText {
   char* data() { return data_; }
   const char* data() const { return data_; }
   std::size_t size() const { return size_; }
+  // The bytes a text may hold here, its NUL after it included.
+  std::size_t capacity() const { return capacity_; }
 
  private:
-  friend InputText read_input_text(const std::string& path, const std::string& what);
+  friend InputText read_input_text(const std::string& path, const std::string& what, InputText spare,
+                                   std::size_t capacity);
   void release();
-  void* map_ = nullptr;  // the whole mapping, for unmapping
-  std::size_t map_bytes_ = 0;
   char* data_ = nullptr;  // the file's first byte; a NUL follows its last
   std::size_t size_ = 0;
+  std::size_t capacity_ = 0;  // bytes at data_
 };
 
-// The same checks and messages as read_input_file.
-InputText read_input_text(const std::string& path, const std::string& what);
+// The same checks and messages as read_input_file. The text goes into the memory of `spare` (a
+// text no longer needed) where that holds it: its pages are already the program's, and fresh
+// memory costs the kernel's zeroing (docs/performance.md, "Fresh memory"). `capacity` bytes at
+// least are set aside, for a later file to take this one's memory as its spare.
+InputText read_input_text(const std::string& path, const std::string& what, InputText spare = {},
+                          std::size_t capacity = 0);
 
 }  // namespace psim

@@ -12,8 +12,8 @@
 
 namespace psim {
 
-XmlFile::XmlFile(std::string path) : path_(std::move(path)) {
-  text_ = read_input_text(path_, "XML file");
+XmlFile::XmlFile(std::string path, InputText spare, std::size_t capacity) : path_(std::move(path)) {
+  text_ = read_input_text(path_, "XML file", std::move(spare), capacity);
   line_starts_.push_back(0);
   const char* const begin = text_.data();
   const char* const end = begin + text_.size();

@@ -13,8 +13,10 @@ namespace psim {
 
 class XmlFile {
  public:
-  // Throws InputError (file:line) if the file cannot be read or is not well-formed XML.
-  explicit XmlFile(std::string path);
+  // Throws InputError (file:line) if the file cannot be read or is not well-formed XML. The
+  // text goes into `spare`'s memory where that holds it, and sets aside `capacity` bytes at
+  // least (read_input_text).
+  explicit XmlFile(std::string path, InputText spare = {}, std::size_t capacity = 0);
   XmlFile(const XmlFile&) = delete;
   XmlFile& operator=(const XmlFile&) = delete;
 

@@ -225,7 +225,7 @@ Scenario sumo_scenario(SumoScenario raw, const SumoClasses& opt, int threads) {
   DiagnosticSink sink;
   const Router router(net);
   const RoutePlanner planner(net);
-  // (routes are keyed by views into the demand's own edge texts: `raw` outlives the map)
+  // (routes are keyed by views into the demand's own edge texts, until those go below)
   struct RouteKeyHash {
     std::size_t operator()(const std::pair<std::string_view, VClassMask>& k) const {
       return std::hash<std::string_view>{}(k.first) ^ (std::hash<VClassMask>{}(k.second) * 0x9e3779b97f4a7c15ULL);
@@ -305,8 +305,13 @@ Scenario sumo_scenario(SumoScenario raw, const SumoClasses& opt, int threads) {
     request_of[q] = it->second;
   }
   // (a load with any error stops below: the routes are those of the requests, in their order)
-  const std::vector<RouteProblem> problems =
-      prepare_routes(s.net, router, planner, requests, threads, out.routes, out.plans);
+  std::vector<RouteProblem> problems = read_routes(s.net, router, requests, threads, out.routes);
+  // The files' texts go before the plans are made, which then take the memory the network's
+  // document left (docs/performance.md, "Fresh memory"): nothing reads the edges' texts after.
+  by_text.clear();
+  route_name.clear();
+  raw.demand.texts.clear();
+  plan_routes(planner, out.routes, threads, out.plans, problems);
   out.vehicles.reserve(order.size());  // (grown by doubling, its old buffers would stay unused)
   for (std::size_t q = 0; q < order.size(); ++q) {
     const SumoVehicle* v = order[q];

@@ -29,11 +29,15 @@ struct RouteProblem {
   std::string plan_error;
 };
 
-// routes[k] and plans[k] for request k; the problems in the requests' order (their routes
-// stay empty). A route's edges are looked up among the router's links after the last one
-// first (by name), then in the network's edge index.
-std::vector<RouteProblem> prepare_routes(const SumoNetwork& net, const Router& router, const RoutePlanner& planner,
-                                         std::span<const RouteRequest> requests, int threads,
-                                         std::vector<Route>& routes, std::vector<RoutePlan>& plans);
+// routes[k] for request k; the problems in the requests' order (their routes stay empty). A
+// route's edges are looked up among the router's links after the last one first (by name),
+// then in the network's edge index. The requests' texts are not read afterwards.
+std::vector<RouteProblem> read_routes(const SumoNetwork& net, const Router& router,
+                                      std::span<const RouteRequest> requests, int threads, std::vector<Route>& routes);
+
+// plans[k] for each route k that read_routes gave no problem, with the planner's problems
+// added to `problems` in the requests' order.
+void plan_routes(const RoutePlanner& planner, const std::vector<Route>& routes, int threads,
+                 std::vector<RoutePlan>& plans, std::vector<RouteProblem>& problems);
 
 }  // namespace psim

@@ -1,7 +1,9 @@
 #include "io/sumo/scenario_reader.hpp"
 
-#include <algorithm>
 #include <fmt/format.h>
+
+#include <algorithm>
+#include <filesystem>
 #include <memory>
 
 #include "core/limits.hpp"
@@ -64,9 +66,9 @@ void read_additional(const XmlFile& f, SumoScenario& s, DiagnosticSink& sink, Wa
 }
 
 // A read file's text is kept with the demand (SumoDemand::texts) only if an edge list of the
-// demand lies in it: a file of trips (from/to) or of vTypes alone holds none, and its text goes
-// with the document (the 200k grid's trips are 16 MB).
-void keep_text_if_used(XmlFile&& f, std::size_t first_vehicle, std::size_t last_vehicle, SumoDemand& d) {
+// demand lies in it: a file of trips (from/to) or of vTypes alone holds none, and its text is
+// given back, for the next file to be read into its memory (the 200k grid's trips are 16 MB).
+InputText keep_text_if_used(XmlFile&& f, std::size_t first_vehicle, std::size_t last_vehicle, SumoDemand& d) {
   InputText text = std::move(f).take_text();
   const char* begin = text.data();
   const char* end = begin + text.size();
@@ -75,7 +77,20 @@ void keep_text_if_used(XmlFile&& f, std::size_t first_vehicle, std::size_t last_
                                 d.vehicles.begin() + static_cast<std::ptrdiff_t>(last_vehicle),
                                 [&](const SumoVehicle& v) { return inside(v.edges); }) ||
                     std::any_of(d.routes.begin(), d.routes.end(), [&](const auto& r) { return inside(r.second); });
-  if (used) d.texts.push_back(std::make_shared<const InputText>(std::move(text)));
+  if (!used) return text;
+  d.texts.push_back(std::make_shared<const InputText>(std::move(text)));
+  return {};
+}
+
+// The size of the largest of these files (0 for one that cannot be read: its reading says why).
+std::size_t largest_file(const std::vector<std::string>& paths) {
+  std::size_t largest = 0;
+  for (const std::string& p : paths) {
+    std::error_code e;
+    const auto size = std::filesystem::file_size(p, e);
+    if (!e) largest = std::max(largest, static_cast<std::size_t>(size));
+  }
+  return largest;
 }
 
 }  // namespace
@@ -112,13 +127,19 @@ SumoScenario read_sumo_scenario(const std::string& sumocfg, const SumoReadOption
   };
   std::vector<FileDemand> files(others.size());
   const std::size_t n_additional = s.config.additionals.size();
-  auto read_net = [&] { s.net = read_sumo_net(XmlFile(s.config.net), s.warnings); };
-  // each file read as it is parsed; a route file's document goes at once (nothing else reads
-  // it), an additional file's is kept for its elements that need the network
-  auto read_others = [&] {
+  // (the network's text is given back, with `capacity` bytes at least)
+  auto read_net = [&](std::size_t capacity) {
+    XmlFile f(s.config.net, {}, capacity);
+    s.net = read_sumo_net(f, s.warnings);
+    return std::move(f).take_text();
+  };
+  // each file read as it is parsed, into the memory of the text before it where that is not
+  // kept; a route file's document goes at once (nothing else reads it), an additional file's
+  // is kept for its elements that need the network
+  auto read_others = [&](InputText spare) {
     for (std::size_t k = 0; k < others.size(); ++k) {
       FileDemand& fd = files[k];
-      fd.file = std::make_unique<XmlFile>(others[k]);
+      fd.file = std::make_unique<XmlFile>(others[k], std::move(spare));
       const XmlFile& f = *fd.file;
       fd.first = s.demand.vehicles.size();
       read_sumo_demand(f, s.demand, fd.sink, fd.warnings);
@@ -128,16 +149,16 @@ SumoScenario read_sumo_scenario(const std::string& sumocfg, const SumoReadOption
         if (!is_sumo_demand_element(n.name()) && *n.name())
           fd.warnings.warn(std::string("element ") + n.name(),
                            f.at(n, fmt::format("<{}> in a route file is not simulated", n.name())));
-      keep_text_if_used(std::move(*fd.file), fd.first, fd.last, s.demand);
+      spare = keep_text_if_used(std::move(*fd.file), fd.first, fd.last, s.demand);
       fd.file.reset();
     }
   };
   if (opt.threads >= 2 && !others.empty()) {
     Workers team(2);
-    team.run([&](int part) { part == 0 ? read_net() : read_others(); });
+    team.run([&](int part) { part == 0 ? static_cast<void>(read_net(0)) : read_others({}); });
   } else {
-    read_net();
-    read_others();
+    // one after the other, the other files' texts in the memory of the network's
+    read_others(read_net(largest_file(others) + 1));
   }
   // SUMO's order: additional files (vTypes may be there), then route files
   DiagnosticSink sink;

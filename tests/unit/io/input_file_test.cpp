@@ -1,5 +1,6 @@
 // Input files read whole: a large file lies in memory aligned to 2 MiB pages with every byte as
-// on disk, a small one too, and the same refusals as for any input file.
+// on disk, a small one too, a file read into the memory of one before it too, and the same
+// refusals as for any input file.
 #include "io/input_file.hpp"
 
 #include <gtest/gtest.h>
@@ -81,6 +82,32 @@ TEST(InputText, MovingHandsTheBytesOver) {
   InputText c;
   c = std::move(b);
   EXPECT_EQ(c.data(), bytes);
+}
+
+// A text no longer needed lends its memory to the next file where that fits, with the new
+// file's bytes and a NUL after them (whatever the old text held past them); where it does not
+// fit, the next file gets memory of its own. A capacity sets room aside for a later file.
+TEST(InputText, TheNextFileIsReadIntoASpareThatHoldsIt) {
+  const std::string big = lines(std::size_t{3} << 20), small = lines(std::size_t{1} << 20);
+  InputText first = read_input_text(write("first.xml", small).string(), "XML file", {}, big.size() + 1);
+  EXPECT_GE(first.capacity(), big.size() + 1);
+  const char* const memory = first.data();
+  const InputText second = read_input_text(write("second.xml", big).string(), "XML file", std::move(first));
+  EXPECT_EQ(second.data(), memory);
+  ASSERT_EQ(second.size(), big.size());
+  EXPECT_EQ(std::memcmp(second.data(), big.data(), big.size()), 0);
+  EXPECT_EQ(second.data()[second.size()], '\0');
+
+  InputText longer = read_input_text(write("longer.xml", big).string(), "XML file");
+  const InputText shorter = read_input_text(write("shorter.xml", small).string(), "XML file", std::move(longer));
+  EXPECT_EQ(std::string(shorter.data(), shorter.size()), small);
+  EXPECT_EQ(shorter.data()[shorter.size()], '\0');
+
+  InputText tight = read_input_text(write("tight.xml", small).string(), "XML file");
+  const InputText grown = read_input_text(write("grown.xml", big).string(), "XML file", std::move(tight));
+  ASSERT_EQ(grown.size(), big.size());
+  EXPECT_EQ(std::memcmp(grown.data(), big.data(), big.size()), 0);
+  EXPECT_EQ(reinterpret_cast<std::uintptr_t>(grown.data()) % (std::uintptr_t{2} << 20), 0u);
 }
 
 TEST(InputText, RefusesWhatIsNotAReadableTextFile) {
