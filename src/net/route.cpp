@@ -27,19 +27,29 @@ RoutePlan RoutePlanner::plan(const Route& route) const {
   const Network& net = net_;
   if (route.links.empty()) throw InputError(fmt::format("route '{}' has no links", route.id));
   const std::size_t n = route.links.size();
-  // The flat table first (position p's lanes at [first[p], first[p + 1])), then filled
-  // backwards from the destination: a lane's run is its own length plus the best run it can
-  // reach through one of its connections onto the next link of the route.
+  // The flat table first (position p's lanes at [first[p], first[p + 1]), or at p times the
+  // width where all links have as many lanes), then filled backwards from the destination: a
+  // lane's run is its own length plus the best run it can reach through one of its
+  // connections onto the next link of the route.
   RoutePlan plan;
-  plan.first.resize(n + 1);
+  plan.positions = static_cast<std::uint32_t>(n);
+  const std::size_t width = net.link(route.links[0]).lanes.size();
+  const bool uniform = width > 0 && std::all_of(route.links.begin(), route.links.end(),
+                                                [&](LinkId l) { return net.link(l).lanes.size() == width; });
   std::uint32_t total = 0;
-  for (std::size_t p = 0; p < n; ++p) {
-    plan.first[p] = total;
-    total += static_cast<std::uint32_t>(net.link(route.links[p]).lanes.size());
+  if (uniform) {
+    plan.width = static_cast<std::uint32_t>(width);
+    total = static_cast<std::uint32_t>(n * width);
+  } else {
+    plan.first.resize(n + 1);
+    for (std::size_t p = 0; p < n; ++p) {
+      plan.first[p] = total;
+      total += static_cast<std::uint32_t>(net.link(route.links[p]).lanes.size());
+    }
+    plan.first[n] = total;
   }
-  plan.first[n] = total;
   plan.lanes.resize(total);
-  auto at = [&](std::size_t p) { return plan.lanes.data() + plan.first[p]; };
+  auto at = [&](std::size_t p) { return plan.lanes.data() + (uniform ? p * width : plan.first[p]); };
   // a lane the route's class may not use never continues (its run is hugely negative)
   constexpr double kClosed = -1e18;
   auto lane = [&](LaneId l) -> const LaneRow& { return lanes_[l.index()]; };

@@ -30,14 +30,23 @@ static_assert(sizeof(LanePlan) == 16, "a lane plan is two words");
 
 // One flat table per route: the lanes of every route position, position after position, so that
 // the per-step look-ups (next_connection, lane changes) read one array, not a vector per link.
+// Where every link of the route has the same number of lanes (a grid of one lane a direction),
+// position p's lanes start at p times that number and no index is kept: 4 bytes a position, a
+// quarter of a city's plans.
 struct RoutePlan {
-  std::vector<LanePlan> lanes;       // position p's lanes at [first[p], first[p + 1]), by lane index
-  std::vector<std::uint32_t> first;  // per route position, and one past the last
+  std::vector<LanePlan> lanes;       // the positions' lanes, position after position, by lane index
+  std::vector<std::uint32_t> first;  // per route position, and one past the last: where its lanes
+                                     // start (empty where `width` is not 0)
+  std::uint32_t positions = 0;       // route positions
+  std::uint32_t width = 0;           // lanes of every position where that is one number, else 0
   double length = 0.0;               // m along the route's best lanes, junction lanes included
 
-  std::size_t size() const { return first.empty() ? 0 : first.size() - 1; }
+  std::size_t size() const { return positions; }
   // The lanes of route position p, by lane index within the link.
-  std::span<const LanePlan> at(std::size_t p) const { return {lanes.data() + first[p], first[p + 1] - first[p]}; }
+  std::span<const LanePlan> at(std::size_t p) const {
+    if (width != 0) return {lanes.data() + p * width, width};
+    return {lanes.data() + first[p], first[p + 1] - first[p]};
+  }
   // The largest run of route position p's lanes (a few lanes: not kept, 8 bytes a position
   // on a city's routes).
   double best_run(std::size_t p) const {

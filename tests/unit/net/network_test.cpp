@@ -148,6 +148,38 @@ TEST(Routing, ShortestRouteOnAGrid) {
   EXPECT_NO_THROW(plan_route(b.net, rt));
 }
 
+// A route over links of one lane each is planned position by position without an index: each
+// position holds its lane's connection onto the next link of the route (none at the last), and
+// the lane's run is what is left of the route from its start, junction lanes included.
+TEST(Routing, APlanOverLinksOfOneLaneNeedsNoIndex) {
+  const BuiltNetwork b = build_network(grid(false));
+  const Router r(b.net);
+  const Route rt = r.shortest(b.find("l00_10")->first, b.find("l21_22")->last);
+  const RoutePlan plan = plan_route(b.net, rt);
+  ASSERT_EQ(plan.size(), rt.links.size());
+  EXPECT_EQ(plan.width, 1u);
+  EXPECT_TRUE(plan.first.empty());
+  EXPECT_EQ(plan.lanes.size(), rt.links.size());
+  double left = 0.0;  // the route from position p's lane start
+  for (std::size_t p = rt.links.size(); p-- > 0;) {
+    const LaneId lane = b.net.link(rt.links[p]).lanes.front();
+    ASSERT_EQ(plan.at(p).size(), 1u);
+    const LanePlan& lp = plan.at(p)[0];
+    if (p + 1 == rt.links.size()) {
+      EXPECT_FALSE(lp.conn.valid());
+    } else {
+      ASSERT_TRUE(lp.conn.valid());
+      const Connection& c = b.net.connection(lp.conn);
+      EXPECT_EQ(c.from, lane);
+      EXPECT_EQ(b.net.lane(c.to).link, rt.links[p + 1]);
+      if (c.via.valid()) left += b.net.lane(c.via).length;
+    }
+    left += b.net.lane(lane).length;
+    EXPECT_DOUBLE_EQ(lp.run, left) << "position " << p;
+  }
+  EXPECT_DOUBLE_EQ(plan.length, left);
+}
+
 TEST(Routing, UnreachableDestinationIsEmpty) {
   NetworkSpec s = grid(false);
   s.nodes.push_back({"island", 1000.0, 1000.0, NodeKind::kPriority, {}, 0.0, 0});

@@ -32,6 +32,8 @@ TEST(MandatoryLaneChange, TheRoutePlanCountsTheLanesToCross) {
     const auto ab = plan.at(0), bc = plan.at(1);
     ASSERT_EQ(ab.size(), 2u);
     ASSERT_EQ(bc.size(), 3u);
+    EXPECT_EQ(plan.width, 0u);  // links of 2, 3 and 1 lanes: the positions are indexed
+    EXPECT_EQ(plan.first.size(), 4u);
     EXPECT_EQ(bc[0].cross, 2);
     EXPECT_EQ(bc[1].cross, 1);
     EXPECT_EQ(bc[2].cross, 0);
