@@ -8,10 +8,15 @@
 // 1 / 0.5 / 0.1 s (SUMO 4.1 / 2.8 / 3.5 s), measured 2026-12-16.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
+#include <fstream>
+#include <limits>
+#include <string>
 
 #include "io/sumo/scenario_reader.hpp"
 #include "run/from_sumo.hpp"
+#include "run/observer.hpp"
 #include "run/pipeline.hpp"
 #include "sumo_config.hpp"
 
@@ -52,6 +57,87 @@ TEST(JunctionWaitPoint, AUTurnKeepsWaitingThroughTheYellow) {
     double duration = 0.0;
     for (const TripRecord& t : r.trips) duration += t.travel_time;
     EXPECT_NEAR(duration / static_cast<double>(r.trips.size()), sumo[k++], 0.15 * 101.13) << step;
+  }
+}
+
+// A left turner right behind another yields at the wait point that its leader has just passed:
+// the gap the leader took in the oncoming stream is too short for both (SUMO's internal
+// junction; docs/engine.md, "Junctions"). On tools/sumo/left_turn_capacity.py's junction
+// (tests/data/sumo/left_turn_junction.net.xml), L1 and L2 stand 8 m apart near the line from
+// the south; from the north come through vehicles at 13.89 m/s, 3 s apart but for one gap of 7
+// s after the third; Krauss without dawdling or speed spread. SUMO 1.15 at 1 / 0.5 / 0.1 / 0.05
+// s: L1 passes its wait point in the gap, at 13.0 / 12.5 / 11.9 / 11.9 s; L2, on the junction
+// lane behind it, stops before the wait point and passes at 29.0 / 28.5 / 27.9 / 27.9 s, after
+// the last of them. Following its leader through unasked, L2 went at 15.0 s at 0.5 s steps.
+struct LeftTurnPair : Observer {
+  LaneId turn, turn_exit, oncoming_exit;  // the left turn's junction lane and the lane after it, the lane after T's
+  double wait = -1.0;                     // m along `turn`
+  std::int32_t l1 = -1, l2 = -1, after_gap = -1;                 // trip indices (the through vehicle after the gap)
+  double l1_passed = -1.0, l2_passed = -1.0, gap_closed = -1.0;  // s
+  double l2_slowest = std::numeric_limits<double>::infinity();   // m/s, before its wait point on `turn`
+  void after_step(const Engine& e) override {
+    const VehicleTable& veh = e.vehicles();
+    for (std::size_t i = 0; i < veh.size(); ++i) {
+      if (!veh.active[i]) continue;
+      const bool past = (veh.lane[i] == turn && veh.x[i] > wait) || veh.lane[i] == turn_exit;
+      if (veh.trip[i] == l1 && l1_passed < 0.0 && past) l1_passed = e.time();
+      if (veh.trip[i] == l2) {
+        if (l2_passed < 0.0 && past) l2_passed = e.time();
+        if (veh.lane[i] == turn && veh.x[i] <= wait) l2_slowest = std::min(l2_slowest, veh.v[i]);
+      }
+      if (veh.trip[i] == after_gap && gap_closed < 0.0 && veh.lane[i] == oncoming_exit) gap_closed = e.time();
+    }
+  }
+};
+
+TEST(JunctionWaitPoint, ALeftTurnerBehindAnotherYieldsWhereItsLeaderPassed) {
+  const double sumo[] = {29.0, 28.5, 27.9, 27.9};
+  int k = 0;
+  for (double step : {1.0, 0.5, 0.1, 0.05}) {
+    const fs::path dir = test::scratch("turner_behind_turner_" + std::to_string(step));
+    fs::create_directories(dir);
+    std::ofstream rou(dir / "demand.rou.xml");
+    rou << "<routes>\n  <vType id=\"car\" accel=\"2.6\" decel=\"4.5\" sigma=\"0\" speedDev=\"0\" length=\"5\" "
+           "minGap=\"2.5\" maxSpeed=\"70\"/>\n"
+           "  <trip id=\"L1\" type=\"car\" depart=\"0\" departPos=\"380\" departSpeed=\"0\" from=\"sc\" to=\"cw\"/>\n"
+           "  <trip id=\"L2\" type=\"car\" depart=\"0\" departPos=\"372\" departSpeed=\"0\" from=\"sc\" to=\"cw\"/>\n";
+    for (const char* pos : {"330.00", "288.33", "246.66", "149.43", "107.76", "66.09", "24.42"})
+      rou << "  <trip id=\"T" << pos << "\" type=\"car\" depart=\"0\" departPos=\"" << pos
+          << "\" departSpeed=\"13.89\" from=\"nc\" to=\"cs\"/>\n";
+    rou << "</routes>\n";
+    rou.close();
+    std::ofstream(dir / "run.sumocfg")
+        << "<configuration><input><net-file value=\"" << (test::kSumoData / "left_turn_junction.net.xml").string()
+        << "\"/><route-files value=\"demand.rou.xml\"/></input><time><begin value=\"0\"/>"
+        << "<end value=\"120\"/><step-length value=\"" << step << "\"/></time></configuration>\n";
+    const Scenario s = sumo_scenario(read_sumo_scenario((dir / "run.sumocfg").string()));
+    LeftTurnPair seen;
+    for (std::size_t q = 0; q < s.net.lanes.size(); ++q) {
+      const std::string& id = s.net.lanes[q].id;
+      const LaneId lane(static_cast<int>(q));
+      if (id == ":C_3_0") seen.turn = lane;
+      if (id == "cw_0") seen.turn_exit = lane;
+      if (id == "cs_0") seen.oncoming_exit = lane;
+    }
+    ASSERT_TRUE(seen.turn.valid() && seen.turn_exit.valid() && seen.oncoming_exit.valid());
+    seen.wait = s.net.connection(s.net.lane(seen.turn).in.front()).wait;
+    ASSERT_GT(seen.wait, 0.0);  // the left turn waits inside the junction
+    for (std::size_t q = 0; q < s.vehicles.size(); ++q) {
+      const std::string& id = s.vehicles[q].id;
+      if (id == "L1") seen.l1 = static_cast<std::int32_t>(q);
+      if (id == "L2") seen.l2 = static_cast<std::int32_t>(q);
+      if (id == "T149.43") seen.after_gap = static_cast<std::int32_t>(q);
+    }
+    const RunResult r = run_scenario(s, {}, {&seen});
+    EXPECT_EQ(r.collisions, 0) << step;
+    ASSERT_EQ(r.arrived, 9u) << step;
+    // the leader takes the gap, the follower stands before the wait point and goes only after
+    // the stream has closed it, when SUMO's does
+    EXPECT_GT(seen.l1_passed, 0.0) << step;
+    EXPECT_LT(seen.l1_passed, seen.gap_closed) << step;
+    EXPECT_LT(seen.l2_slowest, 0.1) << step;
+    EXPECT_GT(seen.l2_passed, seen.gap_closed) << step;
+    EXPECT_NEAR(seen.l2_passed, sumo[k++], 1.0) << step;
   }
 }
 
