@@ -116,11 +116,12 @@ double secure_gap(const ClassProfile& k, double v, double v_l, double b_l) {
 }
 
 // Whether vehicle j, `gap` behind a new vehicle of profile k entering at v, keeps its minimal
-// gap plus its secure gap should the new one brake at its b_max.
+// gap plus its secure gap should the new one brake at its b (its decel, which the followers'
+// models count on, as SUMO's insertion does: docs/engine.md, "Insertion").
 bool keeps_secure_gap(const SimModel& m, const VehicleTable& veh, VehicleId j, double gap, double v,
                       const ClassProfile& k) {
   const ClassProfile& kj = m.of(veh.cls[j.index()]);
-  return gap >= kj.g_min + secure_gap(kj, veh.v[j.index()], v, k.b_max);
+  return gap >= kj.g_min + secure_gap(kj, veh.v[j.index()], v, k.b);
 }
 
 }  // namespace
@@ -233,7 +234,7 @@ bool try_position(const SimModel& m, const StepContext& ctx, const Departure& d,
       const std::size_t j = order[r].index();
       const ClassProfile& kj = m.of(veh.cls[j]);
       const double v = adapt && r > 0 ? std::min(want, veh.v[order[r - 1].index()]) : want;
-      const double x = veh.x[j] + kj.g_min + secure_gap(kj, veh.v[j], v, k.b_max) + cls.length + kPositionEps;
+      const double x = veh.x[j] + kj.g_min + secure_gap(kj, veh.v[j], v, k.b) + cls.length + kPositionEps;
       if (x > l.length) break;
       if (enter_at(x)) return true;
     }
@@ -254,7 +255,7 @@ bool try_position(const SimModel& m, const StepContext& ctx, const Departure& d,
       const std::size_t j = order.back().index();
       const double v = adapt ? std::min(want, veh.v[j]) : want;
       const double x =
-          veh.x[j] - veh.length[j] - k.g_min - secure_gap(k, v, veh.v[j], m.of(veh.cls[j]).b_max) - kPositionEps;
+          veh.x[j] - veh.length[j] - k.g_min - secure_gap(k, v, veh.v[j], m.of(veh.cls[j]).b) - kPositionEps;
       return x >= 0.0 && enter_at(x);
     }
   }

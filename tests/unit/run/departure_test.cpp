@@ -1,6 +1,7 @@
 // Departures from SUMO demand (docs/sumo.md, "Departures"): departLane, departPos and
 // departSpeed on the tiny network (edge a: 200 m, a_0 for buses only, a_1 for all, 13.89 m/s;
 // the Krauss car of sigma 0 accelerates at 2.6 m/s^2, is 5 m long with a 2.5 m minimal gap).
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -109,6 +110,26 @@ TEST(Departure, AGivenSpeedWaitsUntilItIsSafeWhereMaxAdapts) {
   EXPECT_DOUBLE_EQ(d2.depart_speed, 13.89);
   EXPECT_DOUBLE_EQ(d2.depart - d2.depart_planned, 1.0);
   EXPECT_EQ(mx.collisions + ds.collisions, 0);
+}
+
+TEST(Departure, AGivenPlaceAheadOfAVehicleIsTakenWhereTheOneBehindKeepsItsSecureGap) {
+  // a car at 13.89 m/s with its front at 100 m, and one given a place ahead of it at the same
+  // speed: the one behind needs its minimal gap plus 13.89 m/s x 1 s + 13.89^2 / (2 x 4.5) -
+  // 13.89^2 / (2 x 4.5) = 16.39 m should the new one brake at its decel, as SUMO counts it.
+  // 20 m is enough and the car enters at once; 15 m is not, and it waits. (Counting on the new
+  // one's emergency deceleration, 9 m/s^2, the one behind would need 27.11 m.)
+  auto delay = [](const std::string& name, double gap) {
+    const RunResult r = run(scene(name, fmt::format(R"(
+      <vehicle id="behind" type="car" depart="0" departPos="100" departSpeed="13.89"><route edges="a b"/></vehicle>
+      <vehicle id="ahead" type="car" depart="0" departPos="{}" departSpeed="13.89"><route edges="a b"/></vehicle>
+    )",
+                                                    100.0 + 5.0 + gap)));
+    EXPECT_EQ(r.collisions, 0) << gap;
+    EXPECT_EQ(r.arrived, 2u) << gap;
+    return trip(r, "ahead").depart - trip(r, "ahead").depart_planned;
+  };
+  EXPECT_DOUBLE_EQ(delay("ahead20", 20.0), 0.0);
+  EXPECT_GT(delay("ahead15", 15.0), 0.0);
 }
 
 TEST(Departure, RandomPositionsSpreadOverTheLane) {
