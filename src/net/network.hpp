@@ -145,6 +145,15 @@ struct Detector {
   LaneId serves = LaneId();      // of a signal's detector: the lane before the stop line it watches
 };
 
+// A junction lane that holds two of SUMO's internal lanes, the second after an internal
+// junction (where a minor movement waits): the second's id, and where it begins on the lane.
+// Outputs name positions beyond `from` as SUMO does, on the second lane (docs/outputs.md).
+struct SecondStage {
+  LaneId lane;
+  double from = 0.0;  // m along the lane
+  std::string id;
+};
+
 struct Network {
   std::vector<Node> nodes;
   std::vector<Link> links;
@@ -153,6 +162,7 @@ struct Network {
   std::vector<SignalProgram> signals;
   std::vector<Obstacle> obstacles;
   std::vector<Detector> detectors;
+  std::vector<SecondStage> second_stages;  // by lane (SUMO networks)
 
   NodeId add_node(std::string id, double x, double y);
   LinkId add_link(std::string id, NodeId from = NodeId(), NodeId to = NodeId(), bool internal = false);
@@ -171,6 +181,8 @@ struct Network {
   const Connection& connection(ConnectionId id) const { return connections[id.index()]; }
   // The link's length (its lanes' longest), m.
   double link_length(LinkId id) const;
+  // The second of SUMO's internal lanes that lane l holds, or null.
+  const SecondStage* second_stage(LaneId l) const;
 };
 
 // Checks every reference and value; throws InputError with all problems found.

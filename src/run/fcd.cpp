@@ -1,14 +1,15 @@
 #include "run/fcd.hpp"
 
+#include <fmt/format.h>
 #include <sys/mman.h>
 
 #include <charconv>
-#include <cstdlib>
-#include <new>
-#include <utility>
 #include <cmath>
-#include <fmt/format.h>
+#include <cstdlib>
+#include <limits>
+#include <new>
 #include <nlohmann/json.hpp>
+#include <utility>
 
 #include "io/npz/npz.hpp"
 #include "io/xml_file.hpp"
@@ -115,6 +116,12 @@ void FcdObserver::start(const Engine& e) {
   record_signals(e);
   std::lock_guard<std::mutex> lock(mu_);  // the writer reads these once the first job comes
   for (const Lane& l : e.network().lanes) xml_lane_.push_back(xml_escape(l.id));
+  second_from_.assign(e.network().lanes.size(), std::numeric_limits<float>::infinity());
+  xml_second_.resize(e.network().lanes.size());
+  for (const SecondStage& st : e.network().second_stages) {
+    second_from_[st.lane.index()] = static_cast<float>(st.from);
+    xml_second_[st.lane.index()] = xml_escape(st.id);
+  }
   for (const VehicleClass& c : e.classes().all()) xml_class_.push_back(xml_escape(c.name));
 }
 
@@ -292,9 +299,12 @@ void FcdObserver::write_xml(const Job& job, std::vector<std::string>& ids, std::
     buf += " type=\"";
     buf += xml_class_[static_cast<std::size_t>(b.cls[r])];
     num("\" speed=\"", b.speed[r]);
-    num(" pos=\"", b.pos[r]);
+    // beyond an internal junction, on SUMO's second internal lane
+    const auto lane = static_cast<std::size_t>(b.lane[r]);
+    const bool second = b.pos[r] > second_from_[lane];
+    num(" pos=\"", second ? b.pos[r] - second_from_[lane] : b.pos[r]);
     buf += " lane=\"";
-    buf += xml_lane_[static_cast<std::size_t>(b.lane[r])];
+    buf += second ? xml_second_[lane] : xml_lane_[lane];
     buf += "\" slope=\"0.00\"/>\n";
   }
   buf += "    </timestep>\n";

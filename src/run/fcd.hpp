@@ -92,6 +92,10 @@ class FcdObserver : public Observer {
   std::vector<const char*> signal_was_;  // per signal, the state last recorded
   std::vector<std::uint8_t> named_;      // per key: its id was handed to the writer
   std::vector<std::string> xml_lane_, xml_class_;  // escaped once
+  // per lane: where the second of SUMO's internal lanes it holds begins (inf: none), and that
+  // lane's escaped id (fcd.xml names positions beyond it there, as SUMO does)
+  std::vector<float> second_from_;
+  std::vector<std::string> xml_second_;
   std::vector<double> signal_t_;
   std::vector<std::int32_t> signal_id_;
   std::vector<std::string> signal_state_;

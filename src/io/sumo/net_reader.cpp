@@ -278,6 +278,7 @@ SumoNetwork read_sumo_net(const XmlFile& f, WarningLog& warnings) {
   // internal lanes are folded into the first stage below, so they are not made lanes here.
   std::unordered_map<std::string_view, double> internal_length;  // every lane's own length (internal ones are read)
   internal_length.reserve(net.lanes.capacity());
+  std::unordered_map<std::string_view, pugi::xml_node> second_shape;  // second-stage lanes, for their shapes
   for (pugi::xml_node e : edges_in_lane_order(el)) {
     XmlAttrs a(f, e, sink);
     const std::string id = a.str("id");
@@ -289,7 +290,10 @@ SumoNetwork read_sumo_net(const XmlFile& f, WarningLog& warnings) {
     }
     const bool internal = function == "internal";
     for (pugi::xml_node l : e.children("lane")) internal_length[l.attribute("id").value()] = l.attribute("length").as_double();
-    if (internal && e.child("lane") && second_stage.count(e.child("lane").attribute("id").value())) continue;
+    if (internal && e.child("lane") && second_stage.count(e.child("lane").attribute("id").value())) {
+      second_shape[e.child("lane").attribute("id").value()] = e.child("lane");
+      continue;
+    }
     NodeId from, to;
     if (internal) {
       const auto it = nodes.find(junction_of(id));
@@ -381,7 +385,18 @@ SumoNetwork read_sumo_net(const XmlFile& f, WarningLog& warnings) {
       if (const auto nx = internal_next.find(via_id); nx != internal_next.end() && internal_length.count(nx->second)) {
         const auto first_stage = internal_length.find(via_id);
         wait = first_stage != internal_length.end() ? first_stage->second : 0.0;
-        net.lane(via).length += internal_length.find(nx->second)->second;
+        Lane& lane = net.lane(via);
+        // the second stage's length, its shape after the first's, and its name (for outputs)
+        net.second_stages.push_back({via, lane.length, std::string(nx->second)});
+        lane.length += internal_length.find(nx->second)->second;
+        if (const auto sh = second_shape.find(nx->second); sh != second_shape.end() && !lane.shape.empty()) {
+          std::vector<Point> more;
+          if (parse_shape(sh->second.attribute("shape").value(), more).empty())
+            lane.shape.insert(lane.shape.end(),
+                              more.begin() + (!more.empty() && more.front().x == lane.shape.back().x &&
+                                              more.front().y == lane.shape.back().y),
+                              more.end());
+        }
       }
     }
     if (via_id.empty() && junction.valid() && without_internal[junction.index()])
@@ -414,6 +429,8 @@ SumoNetwork read_sumo_net(const XmlFile& f, WarningLog& warnings) {
       if (const auto nx = internal_next.find(via_id); nx != internal_next.end()) by_via[nx->second] = cid;
     }
   }
+  std::sort(net.second_stages.begin(), net.second_stages.end(),
+            [](const SecondStage& a, const SecondStage& b) { return a.lane < b.lane; });
   for (const auto& [id, s] : sn.signals) check_link_indices(f, root, sn, s, sink);
 
   // Right of way: request k of a junction is the connection through its k-th internal lane

@@ -3,18 +3,23 @@
 // free-road term is 0 and the gap term is too (the gap is far above s* = g_min + v tau), so both
 // keep x(t) = x0 + v t; on the map that is x = r + x(t) (the lane starts the node radius r east
 // of node a), y = 0 (a one-way lane is centred on its nodes' line), heading east (90 degrees).
+#include "run/fcd.hpp"
+
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <map>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "../../cli/cli_util.hpp"
 #include "io/class_file.hpp"
 #include "io/npz/npz.hpp"
 #include "io/scenario_file.hpp"
-#include "run/fcd.hpp"
 #include "run/demand.hpp"
 #include "run/from_toml.hpp"
 #include "run/load.hpp"
@@ -110,6 +115,68 @@ TEST(Fcd, TwoVehiclesAtTheSpeedLimitFollowTheirClosedForm) {
     }
   }
   EXPECT_EQ(npz.at("signal_t").size, 0u);  // no signal
+}
+
+// Distance from (x, y) to the polyline of SUMO shape text "x,y x,y ...".
+double off_shape(const std::string& shape, double x, double y) {
+  std::vector<std::pair<double, double>> p;
+  std::istringstream in(shape);
+  for (std::string w; in >> w;)
+    p.emplace_back(std::stod(w.substr(0, w.find(','))), std::stod(w.substr(w.find(',') + 1)));
+  double best = 1e9;
+  for (std::size_t k = 0; k + 1 < p.size(); ++k) {
+    const double dx = p[k + 1].first - p[k].first, dy = p[k + 1].second - p[k].second;
+    const double u = std::clamp(((x - p[k].first) * dx + (y - p[k].second) * dy) / (dx * dx + dy * dy), 0.0, 1.0);
+    best = std::min(best, std::hypot(x - p[k].first - u * dx, y - p[k].second - u * dy));
+  }
+  return best;
+}
+
+// A left turn over an internal junction (tests/data/sumo/left_turn_junction.net.xml: :C_3_0,
+// 4.07 m, then :C_6_0, 10.13 m, after the point where it waits) is one junction lane here;
+// fcd.xml names its records as SUMO does: on :C_6_0 from its start beyond the internal
+// junction, each position within its lane and the map point on that lane's shape.
+TEST(Fcd, BeyondAnInternalJunctionTheRecordIsOnSumosSecondInternalLane) {
+  const fs::path dir = test::scratch("fcd_internal_junction");
+  fs::create_directories(dir);
+  std::ofstream(dir / "demand.rou.xml")
+      << "<routes><vType id=\"car\" sigma=\"0\" speedDev=\"0\"/>"
+         "<trip id=\"left\" type=\"car\" depart=\"0\" departPos=\"300\" from=\"sc\" to=\"cw\"/></routes>\n";
+  std::ofstream(dir / "run.sumocfg")
+      << "<configuration><input><net-file value=\""
+      << (fs::path(PSIM_SOURCE_DIR) / "tests/data/sumo/left_turn_junction.net.xml").string()
+      << "\"/><route-files value=\"demand.rou.xml\"/></input><time><begin value=\"0\"/>"
+      << "<end value=\"60\"/><step-length value=\"0.1\"/></time></configuration>\n";
+  const Scenario s = load_scenario((dir / "run.sumocfg").string(), {});
+  std::ostringstream xml;
+  {
+    FcdOptions every_step;
+    every_step.period = 0.1;
+    FcdObserver fcd(
+        &xml, nullptr, [](std::int32_t, std::size_t) { return std::string("left"); }, every_step);
+    run_scenario(s, {}, {&fcd});
+  }
+  const std::map<std::string, std::pair<double, std::string>> lanes = {
+      {":C_3_0", {4.07, "401.60,392.80 401.05,396.65 400.96,396.80"}},
+      {":C_6_0", {10.13, "400.96,396.80 399.40,399.40 396.65,401.05 392.80,401.60"}}};
+  std::map<std::string, int> records;
+  std::istringstream in(xml.str());
+  for (std::string line; std::getline(in, line);) {
+    auto attr = [&](const std::string& name) {
+      const std::size_t at = line.find(" " + name + "=\"") + name.size() + 3;
+      return line.substr(at, line.find('"', at) - at);
+    };
+    if (line.find("<vehicle ") == std::string::npos) continue;
+    const auto lane = lanes.find(attr("lane"));
+    if (lane == lanes.end()) continue;
+    ++records[lane->first];
+    const double pos = std::stod(attr("pos"));
+    EXPECT_GE(pos, 0.0) << line;
+    EXPECT_LE(pos, lane->second.first + 0.01) << line;
+    EXPECT_LT(off_shape(lane->second.second, std::stod(attr("x")), std::stod(attr("y"))), 0.02) << line;
+  }
+  EXPECT_GE(records[":C_3_0"], 2);
+  EXPECT_GE(records[":C_6_0"], 5);
 }
 
 // The arterial's first 900 s: about 250 000 records, several blocks of rows spilled and reused
