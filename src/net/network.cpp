@@ -77,12 +77,6 @@ double Network::link_length(LinkId id) const {
   return len;
 }
 
-const SecondStage* Network::second_stage(LaneId l) const {
-  const auto it = std::lower_bound(second_stages.begin(), second_stages.end(), l,
-                                   [](const SecondStage& s, LaneId x) { return s.lane < x; });
-  return it != second_stages.end() && it->lane == l ? &*it : nullptr;
-}
-
 SignalId Network::add_signal(SignalProgram program) {
   signals.push_back(std::move(program));
   return SignalId(static_cast<int>(signals.size() - 1));

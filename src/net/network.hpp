@@ -162,7 +162,7 @@ struct Network {
   std::vector<SignalProgram> signals;
   std::vector<Obstacle> obstacles;
   std::vector<Detector> detectors;
-  std::vector<SecondStage> second_stages;  // by lane (SUMO networks)
+  std::vector<SecondStage> second_stages;  // (SUMO networks)
 
   NodeId add_node(std::string id, double x, double y);
   LinkId add_link(std::string id, NodeId from = NodeId(), NodeId to = NodeId(), bool internal = false);
@@ -181,8 +181,6 @@ struct Network {
   const Connection& connection(ConnectionId id) const { return connections[id.index()]; }
   // The link's length (its lanes' longest), m.
   double link_length(LinkId id) const;
-  // The second of SUMO's internal lanes that lane l holds, or null.
-  const SecondStage* second_stage(LaneId l) const;
 };
 
 // Checks every reference and value; throws InputError with all problems found.

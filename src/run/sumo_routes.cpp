@@ -87,11 +87,11 @@ std::vector<RouteProblem> read_routes(const SumoNetwork& net, const Router& rout
 void plan_routes(const RoutePlanner& planner, const std::vector<Route>& routes, int threads,
                  std::vector<RoutePlan>& plans, std::vector<RouteProblem>& problems) {
   plans.assign(routes.size(), RoutePlan{});
-  std::vector<char> unread(routes.size(), 0);  // the routes of a text that names a missing edge
-  for (const RouteProblem& p : problems) unread[p.request] = 1;
+  std::vector<char> missing_edge(routes.size(), 0);  // read_routes' problems: their routes are empty
+  for (const RouteProblem& p : problems) missing_edge[p.request] = 1;
   std::vector<RouteProblem> more =
       for_each_route(routes.size(), threads, [&](std::size_t k, std::vector<RouteProblem>& found) {
-        if (unread[k]) return;
+        if (missing_edge[k]) return;
         try {
           plans[k] = planner.plan(routes[k]);
         } catch (const InputError& e) {

@@ -429,8 +429,6 @@ SumoNetwork read_sumo_net(const XmlFile& f, WarningLog& warnings) {
       if (const auto nx = internal_next.find(via_id); nx != internal_next.end()) by_via[nx->second] = cid;
     }
   }
-  std::sort(net.second_stages.begin(), net.second_stages.end(),
-            [](const SecondStage& a, const SecondStage& b) { return a.lane < b.lane; });
   for (const auto& [id, s] : sn.signals) check_link_indices(f, root, sn, s, sink);
 
   // Right of way: request k of a junction is the connection through its k-th internal lane

@@ -24,6 +24,7 @@
 #include "run/from_toml.hpp"
 #include "run/load.hpp"
 #include "run/pipeline.hpp"
+#include "sumo_config.hpp"
 
 namespace psim {
 namespace {
@@ -137,17 +138,12 @@ double off_shape(const std::string& shape, double x, double y) {
 // fcd.xml names its records as SUMO does: on :C_6_0 from its start beyond the internal
 // junction, each position within its lane and the map point on that lane's shape.
 TEST(Fcd, BeyondAnInternalJunctionTheRecordIsOnSumosSecondInternalLane) {
-  const fs::path dir = test::scratch("fcd_internal_junction");
-  fs::create_directories(dir);
-  std::ofstream(dir / "demand.rou.xml")
-      << "<routes><vType id=\"car\" sigma=\"0\" speedDev=\"0\"/>"
-         "<trip id=\"left\" type=\"car\" depart=\"0\" departPos=\"300\" from=\"sc\" to=\"cw\"/></routes>\n";
-  std::ofstream(dir / "run.sumocfg")
-      << "<configuration><input><net-file value=\""
-      << (fs::path(PSIM_SOURCE_DIR) / "tests/data/sumo/left_turn_junction.net.xml").string()
-      << "\"/><route-files value=\"demand.rou.xml\"/></input><time><begin value=\"0\"/>"
-      << "<end value=\"60\"/><step-length value=\"0.1\"/></time></configuration>\n";
-  const Scenario s = load_scenario((dir / "run.sumocfg").string(), {});
+  const fs::path cfg = test::sumo_scene(
+      "fcd_internal_junction", "left_turn_junction.net.xml",
+      "<routes><vType id=\"car\" sigma=\"0\" speedDev=\"0\"/>"
+      "<trip id=\"left\" type=\"car\" depart=\"0\" departPos=\"300\" from=\"sc\" to=\"cw\"/></routes>\n",
+      0.1, 60);
+  const Scenario s = load_scenario(cfg.string(), {});
   std::ostringstream xml;
   {
     FcdOptions every_step;

@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <sstream>
 #include <string>
 
 #include "io/sumo/scenario_reader.hpp"
@@ -94,9 +95,7 @@ TEST(JunctionWaitPoint, ALeftTurnerBehindAnotherYieldsWhereItsLeaderPassed) {
   const double sumo[] = {29.0, 28.5, 27.9, 27.9};
   int k = 0;
   for (double step : {1.0, 0.5, 0.1, 0.05}) {
-    const fs::path dir = test::scratch("turner_behind_turner_" + std::to_string(step));
-    fs::create_directories(dir);
-    std::ofstream rou(dir / "demand.rou.xml");
+    std::ostringstream rou;
     rou << "<routes>\n  <vType id=\"car\" accel=\"2.6\" decel=\"4.5\" sigma=\"0\" speedDev=\"0\" length=\"5\" "
            "minGap=\"2.5\" maxSpeed=\"70\"/>\n"
            "  <trip id=\"L1\" type=\"car\" depart=\"0\" departPos=\"380\" departSpeed=\"0\" from=\"sc\" to=\"cw\"/>\n"
@@ -105,12 +104,9 @@ TEST(JunctionWaitPoint, ALeftTurnerBehindAnotherYieldsWhereItsLeaderPassed) {
       rou << "  <trip id=\"T" << pos << "\" type=\"car\" depart=\"0\" departPos=\"" << pos
           << "\" departSpeed=\"13.89\" from=\"nc\" to=\"cs\"/>\n";
     rou << "</routes>\n";
-    rou.close();
-    std::ofstream(dir / "run.sumocfg")
-        << "<configuration><input><net-file value=\"" << (test::kSumoData / "left_turn_junction.net.xml").string()
-        << "\"/><route-files value=\"demand.rou.xml\"/></input><time><begin value=\"0\"/>"
-        << "<end value=\"120\"/><step-length value=\"" << step << "\"/></time></configuration>\n";
-    const Scenario s = sumo_scenario(read_sumo_scenario((dir / "run.sumocfg").string()));
+    const fs::path cfg = test::sumo_scene("turner_behind_turner_" + std::to_string(step), "left_turn_junction.net.xml",
+                                          rou.str(), step, 120);
+    const Scenario s = sumo_scenario(read_sumo_scenario(cfg.string()));
     LeftTurnPair seen;
     for (std::size_t q = 0; q < s.net.lanes.size(); ++q) {
       const std::string& id = s.net.lanes[q].id;

@@ -15,6 +15,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
 
 #include "io/sumo/scenario_reader.hpp"
@@ -29,25 +30,21 @@ namespace fs = std::filesystem;
 
 // Left turns that arrived in the hour, over seeds 1-3.
 double left_turns(double oncoming, double step) {
-  const fs::path dir = test::scratch("minor_link_" + std::to_string(oncoming) + "_" + std::to_string(step));
-  fs::create_directories(dir);
-  std::ofstream(dir / "demand.rou.xml")
+  std::ostringstream demand;
+  demand
       << "<routes>\n"
          "  <vType id=\"car\" accel=\"2.6\" decel=\"4.5\" sigma=\"0.5\" length=\"5\" minGap=\"1.5\" maxSpeed=\"70\"/>\n"
          "  <flow id=\"left\" type=\"car\" begin=\"0\" end=\"3600\" vehsPerHour=\"1000\" from=\"sc\" to=\"cw\" "
          "departSpeed=\"max\"/>\n"
          "  <flow id=\"through\" type=\"car\" begin=\"0\" end=\"3600\" vehsPerHour=\""
       << oncoming << "\" from=\"nc\" to=\"cs\" departSpeed=\"max\"/>\n</routes>\n";
-  std::ofstream(dir / "run.sumocfg") << "<configuration><input><net-file value=\""
-                                     << (test::kSumoData / "left_turn_junction.net.xml").string()
-                                     << "\"/><route-files value=\"demand.rou.xml\"/></input><time><begin value=\"0\"/>"
-                                     << "<end value=\"3600\"/><step-length value=\"" << step
-                                     << "\"/></time></configuration>\n";
+  const fs::path cfg = test::sumo_scene("minor_link_" + std::to_string(oncoming) + "_" + std::to_string(step),
+                                        "left_turn_junction.net.xml", demand.str(), step, 3600);
   double total = 0.0;
   for (std::uint64_t seed = 1; seed <= 3; ++seed) {
     SumoReadOptions opt;
     opt.seed = seed;
-    const RunResult r = run_scenario(sumo_scenario(read_sumo_scenario((dir / "run.sumocfg").string(), opt)), {});
+    const RunResult r = run_scenario(sumo_scenario(read_sumo_scenario(cfg.string(), opt)), {});
     EXPECT_EQ(r.collisions, 0) << oncoming << " an hour, " << step << " s, seed " << seed;
     for (const TripRecord& t : r.trips) total += t.origin == "sc" ? 1.0 : 0.0;
   }

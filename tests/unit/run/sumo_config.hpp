@@ -22,4 +22,18 @@ inline std::filesystem::path sumo_config(const std::string& name, const std::str
   return dir / "run.sumocfg";
 }
 
+// A scratch folder's run.sumocfg that names a network of tests/data/sumo and the folder's own
+// demand.rou.xml, written with `demand` (a whole route file), from 0 to `end` s at a step length.
+inline std::filesystem::path sumo_scene(const std::string& name, const std::string& net, const std::string& demand,
+                                        double step, double end) {
+  const std::filesystem::path dir = scratch(name);
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "demand.rou.xml") << demand;
+  std::ofstream(dir / "run.sumocfg") << "<configuration><input><net-file value=\"" << (kSumoData / net).string()
+                                     << "\"/><route-files value=\"demand.rou.xml\"/></input><time><begin value=\"0\"/>"
+                                     << "<end value=\"" << end << "\"/><step-length value=\"" << step
+                                     << "\"/></time></configuration>\n";
+  return dir / "run.sumocfg";
+}
+
 }  // namespace psim::test
