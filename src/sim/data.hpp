@@ -82,6 +82,12 @@ struct DetectorLog {
   std::vector<Crossing> crossings;      // of the detectors that are written (not a signal's own)
 };
 
+// Where an insertion try found room: the vehicle's front at x on `lane`, entering at v.
+struct EntrySpot {
+  LaneId lane;
+  double x = 0.0, v = 0.0;
+};
+
 struct InsertionQueue {
   std::vector<Departure> pending;  // sorted by step; [next_pending, end) not yet due
   std::size_t next_pending = 0;
@@ -93,11 +99,13 @@ struct InsertionQueue {
   std::vector<std::uint32_t> attempts;
   std::size_t entered = 0;    // how many of `waiting` have entered
   std::vector<char> blocked;  // per entry point: this step's refusals (all 0 between steps)
-  // (insert.cpp, the dry tries on the threads) per waiting departure: its dry try failed; the
-  // first departure at each entry point, the part of the lanes each lies in, and the firsts
-  // by part; per entry point: a vehicle put in this step changed what a try there reads (all 0
-  // between steps), and which those are
-  std::vector<char> dry_fails;
+  // (insert.cpp, the dry tries on the threads) per waiting departure: its dry try's result (0:
+  // none) and, where it found room, where; the first departure at each entry point, the part of
+  // the lanes each lies in, and the firsts by part; per entry point: a vehicle put in this step
+  // changed what a try there reads (all 0 between steps), and which those are
+  enum DryResult : char { kNotDry = 0, kDryRefused, kDryFound };
+  std::vector<char> dry;
+  std::vector<EntrySpot> dry_spot;
   std::vector<std::size_t> firsts, part_of, part_first, next_of_part, by_part;
   std::vector<char> touched;
   std::vector<std::int32_t> touched_list;
@@ -202,10 +210,11 @@ struct alignas(64) PartBuffers {
 };
 
 // The lanes cut into parts for the phases on threads (sim/lane_parts.hpp): part p is lanes
-// [bounds[p], bounds[p + 1]).
+// [bounds[p], bounds[p + 1]); cut again from step `next_cut` (Engine::cut_lanes).
 struct LaneParts {
   int count = 1;
   std::vector<std::size_t> bounds = {0, 0};
+  Step next_cut = 0;
 };
 
 // Buffers a phase reuses from step to step (their content does not outlive the phase).
@@ -214,7 +223,7 @@ struct Scratch {
   std::vector<PartBuffers> parts;       // at least one per part of the cut (Engine::cut_lanes; in
                                         // the leaders phase part 0 writes straight into batches
                                         // and the counters)
-  LaneParts lane_parts;                 // this step's cut (Engine::step)
+  LaneParts lane_parts;                 // the cut of this step's phases on threads (Engine::cut_lanes)
   int batch_parts = 1;                  // the parts whose situations the leaders phase left
   std::vector<std::size_t> batch_rows;  // per class, where each part's rows start (accelerate)
   std::vector<std::pair<std::size_t, std::size_t>> batch_bad;    // per part, its first non-finite (class, row)

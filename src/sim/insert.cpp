@@ -183,17 +183,9 @@ double entry_speed(const SimModel& m, const VehicleTable& veh, const LaneState& 
 
 namespace {
 
-// Where a try puts the vehicle that may enter; none: a dry try, which only says whether it may.
-struct Placement {
-  VehicleTable& veh;
-  LaneState& lanes;
-  PlatoonData& platoons;
-  std::vector<VehicleId>& stopping;
-};
-
-// Whether the vehicle may enter `lane` now as `d` says, and (with `place`) puts it there.
-bool try_position(const SimModel& m, const StepContext& ctx, const Departure& d, const VehicleTable& veh,
-                  const LaneState& lanes, Placement* place, LaneId lane, RandomStream& draw) {
+// Whether the vehicle may enter `lane` now as `d` says: where (its front) and at what speed.
+bool try_position(const SimModel& m, const Departure& d, const VehicleTable& veh, const LaneState& lanes, LaneId lane,
+                  RandomStream& draw, EntrySpot& spot) {
   const VehicleClass& cls = m.classes[d.cls];
   const ClassProfile& k = m.of(d.cls);
   const Lane& l = m.net.lane(lane);
@@ -212,17 +204,7 @@ bool try_position(const SimModel& m, const StepContext& ctx, const Departure& d,
   auto enter_at = [&](double x) {
     const double v = entry_speed(m, veh, lanes, d.cls, lane, x, want, adapt, d.pos != DepartPos::kBase);
     if (v < 0.0) return false;
-    if (!place) return true;
-    VehicleTable& out = place->veh;
-    const VehicleId id = place_vehicle(m, ctx, out, place->lanes, place->platoons, d.cls, lane, x, v, d.route);
-    out.trip[id.index()] = d.trip;
-    if (!d.stops.empty()) {
-      out.stop_list[id.index()] = d.stops;
-      out.next_stop[id.index()] = 0;
-      place->stopping.push_back(id);
-    }
-    out.speed_factor[id.index()] = d.speed_factor;
-    out.planned_depart[id.index()] = d.step;
+    spot = {lane, x, v};
     return true;
   };
   // the first gap from the lane start that fits the vehicle: behind the last one, then in
@@ -262,12 +244,27 @@ bool try_position(const SimModel& m, const StepContext& ctx, const Departure& d,
   return false;
 }
 
-// Attempt `attempt` of `d`, at entry point `entry` (its random draws are that attempt's stream).
-bool try_insert(const SimModel& m, const StepContext& ctx, const Departure& d, std::int32_t entry,
-                std::uint32_t attempt, const VehicleTable& veh, const LaneState& lanes, Placement* place) {
+// Attempt `attempt` of `d`, at entry point `entry` (its random draws are that attempt's stream):
+// whether it may enter, and where.
+bool try_insert(const SimModel& m, const Departure& d, std::int32_t entry, std::uint32_t attempt,
+                const VehicleTable& veh, const LaneState& lanes, EntrySpot& spot) {
   RandomStream draw(d.draw_key ^ mix64(attempt));
   const LaneId lane = d.lane.valid() ? d.lane : choose_lane(m, veh, lanes, d, entry, draw);
-  return lane.valid() && try_position(m, ctx, d, veh, lanes, place, lane, draw);
+  return lane.valid() && try_position(m, d, veh, lanes, lane, draw, spot);
+}
+
+// Puts the vehicle of `d` where its try found room.
+void enter(const SimModel& m, const StepContext& ctx, const Departure& d, const EntrySpot& spot, VehicleTable& veh,
+           LaneState& lanes, PlatoonData& platoons, std::vector<VehicleId>& stopping) {
+  const VehicleId id = place_vehicle(m, ctx, veh, lanes, platoons, d.cls, spot.lane, spot.x, spot.v, d.route);
+  veh.trip[id.index()] = d.trip;
+  if (!d.stops.empty()) {
+    veh.stop_list[id.index()] = d.stops;
+    veh.next_stop[id.index()] = 0;
+    stopping.push_back(id);
+  }
+  veh.speed_factor[id.index()] = d.speed_factor;
+  veh.planned_depart[id.index()] = d.step;
 }
 
 // A vehicle put on `lane` changes what a try reads at these entry points: the lane's own and
@@ -289,14 +286,14 @@ void mark_touched(const SimModel& m, InsertionQueue& q, LaneId lane) {
 
 // With threads and many waiting, the first departure at each entry point is tried dry on the
 // part of the lanes its entry lies in (the cut of the step before, so that each thread mostly
-// reads what it wrote), against the state at the phase's start. One that fails there fails in
-// the serial loop too, unless a vehicle put in before it changed what it reads (mark_touched);
-// so the loop takes that result instead of trying again, and every result is the one a serial
-// loop gives, for any number of threads. (The waiting departures are not written while they
-// wait: their entry points and attempts are kept beside them, so that the other thread's
-// reads of them stay in its cache.)
-void try_dry(const SimModel& m, const StepContext& ctx, const VehicleTable& veh, const LaneState& lanes,
-             const LaneParts& parts, std::size_t dry_from, InsertionQueue& q, Workers& workers) {
+// reads what it wrote), against the state at the phase's start. A try there gives what it gives
+// in the serial loop (a refusal, or the same place and speed), unless a vehicle put in before
+// it changed what it reads (mark_touched); so the loop takes that result instead of trying
+// again, and every result is the one a serial loop gives, for any number of threads. (The
+// waiting departures are not written while they wait: their entry points and attempts are kept
+// beside them, so that the other thread's reads of them stay in its cache.)
+void try_dry(const SimModel& m, const VehicleTable& veh, const LaneState& lanes, const LaneParts& parts,
+             std::size_t dry_from, InsertionQueue& q, Workers& workers) {
   q.firsts.clear();
   for (std::size_t k = 0; k < q.waiting.size(); ++k) {
     if (q.entry[k] < 0) continue;
@@ -321,13 +318,16 @@ void try_dry(const SimModel& m, const StepContext& ctx, const VehicleTable& veh,
   q.by_part.resize(q.firsts.size());
   q.next_of_part.assign(q.part_first.begin(), q.part_first.end() - 1);
   for (std::size_t f = 0; f < q.firsts.size(); ++f) q.by_part[q.next_of_part[q.part_of[f]]++] = q.firsts[f];
-  q.dry_fails.assign(q.waiting.size(), 0);
+  q.dry.assign(q.waiting.size(), InsertionQueue::kNotDry);
+  if (q.dry_spot.size() < q.waiting.size()) q.dry_spot.resize(q.waiting.size());
   workers.run([&](int part) {
     const std::size_t p = static_cast<std::size_t>(part);
     if (p >= count) return;
     for (std::size_t f = q.part_first[p]; f < q.part_first[p + 1]; ++f) {
       const std::size_t k = q.by_part[f];
-      q.dry_fails[k] = !try_insert(m, ctx, q.waiting[k], q.entry[k], q.attempts[k], veh, lanes, nullptr);
+      q.dry[k] = try_insert(m, q.waiting[k], q.entry[k], q.attempts[k], veh, lanes, q.dry_spot[k])
+                     ? InsertionQueue::kDryFound
+                     : InsertionQueue::kDryRefused;
     }
   });
 }
@@ -354,21 +354,25 @@ void insert_departures(const SimModel& m, const StepContext& ctx, InsertionQueue
   // entry points that refused a vehicle this step (per lane, or per first link); the flags
   // are kept between steps and cleared behind use
   q.blocked.resize(m.net.lanes.size() + m.net.links.size(), 0);
-  q.dry_fails.clear();
+  q.dry.clear();
   if (workers.size() > 1 && parts.count > 1 && q.still_waiting() >= dry_from) {
     q.touched.resize(q.blocked.size(), 0);
-    try_dry(m, ctx, veh, lanes, parts, dry_from, q, workers);
+    try_dry(m, veh, lanes, parts, dry_from, q, workers);
   }
-  const bool dry = !q.dry_fails.empty();
-  Placement place{veh, lanes, platoons, stopping};
+  const bool dry = !q.dry.empty();
+  EntrySpot spot;
   for (std::size_t k = 0; k < q.waiting.size(); ++k) {
     const std::int32_t e = q.entry[k];
     if (e < 0) continue;
     char& blocked = q.blocked[static_cast<std::size_t>(e)];
     if (!blocked) {
-      if (dry && q.dry_fails[k] && !q.touched[static_cast<std::size_t>(e)]) {
-        ++q.attempts[k];  // the attempt its dry try made
-      } else if (try_insert(m, ctx, q.waiting[k], e, q.attempts[k]++, veh, lanes, &place)) {
+      // a dry try's result stands where nothing it read has changed (the attempt was its)
+      const bool dry_stands = dry && q.dry[k] != InsertionQueue::kNotDry && !q.touched[static_cast<std::size_t>(e)];
+      const bool found = dry_stands ? q.dry[k] == InsertionQueue::kDryFound
+                                    : try_insert(m, q.waiting[k], e, q.attempts[k], veh, lanes, spot);
+      ++q.attempts[k];
+      if (found) {
+        enter(m, ctx, q.waiting[k], dry_stands ? q.dry_spot[k] : spot, veh, lanes, platoons, stopping);
         q.entry[k] = -1;
         ++q.entered;
         if (dry) mark_touched(m, q, veh.lane.back());
