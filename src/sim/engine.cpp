@@ -33,6 +33,7 @@ void Engine::set_threads(int threads, int part_vehicles) {
                                  threads, part_vehicles));
   if (threads != workers_->size()) workers_ = std::make_unique<Workers>(threads);
   part_vehicles_ = part_vehicles;
+  data_.scratch.lane_parts.next_cut = data_.ctx.step;  // cut for them at the next step
 }
 
 void Engine::set_renumbering(Step every, std::size_t from_vehicles) {
@@ -42,8 +43,13 @@ void Engine::set_renumbering(Step every, std::size_t from_vehicles) {
 }
 
 void Engine::cut_lanes() {
+  // Any cut gives the same results (sim/lane_parts.hpp), and a cut reads every lane: the lanes
+  // are cut again every few steps, as their vehicles move on, and at once for other threads.
+  constexpr Step kCutEvery = 10;
   Scratch& s = data_.scratch;
+  if (data_.ctx.step < s.lane_parts.next_cut && s.lane_parts.count <= workers_->size()) return;
   split_lanes(data_.lanes, workers_->size(), part_vehicles_, in_network(), s.lane_parts);
+  s.lane_parts.next_cut = data_.ctx.step + kCutEvery;
   const auto count = static_cast<std::size_t>(s.lane_parts.count);
   if (s.parts.size() < count) s.parts.resize(count);
 }

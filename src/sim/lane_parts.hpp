@@ -15,8 +15,8 @@ namespace psim {
 // Cuts the lanes into at most `threads` parts of at least `per_part` vehicles each (one part:
 // fewer); part p is lanes [bounds[p], bounds[p + 1]). `vehicles` bounds the number of vehicles
 // on the lanes from above: below 2 per_part there is one part, found without a look at the lanes.
-// Any cut gives the same results, so the engine cuts once a step (the lane changes in between
-// only move a few vehicles).
+// Any cut gives the same results, so the engine cuts every few steps (Engine::cut_lanes; the
+// vehicles move on slowly between, and the lane changes in between only move a few).
 void split_lanes(const LaneState& lanes, int threads, int per_part, std::size_t vehicles, LaneParts& parts);
 
 // f(part, first lane, end lane) for every part: on the workers when there are several parts.

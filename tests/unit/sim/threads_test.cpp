@@ -114,6 +114,27 @@ TEST(Threads, ASumoNetworkWithJunctionsIsTheSameOnOneTwoAndSevenThreads) {
   }
 }
 
+// The lanes are cut into parts every few steps, and at once when the threads change: a run
+// that goes from seven threads to one and back between steps is the run of one thread (a cut
+// of seven parts kept for one thread would leave six parts' lanes without leaders).
+TEST(Threads, ARunWhoseThreadsChangeBetweenStepsIsTheRunOfOneThread) {
+  const auto cfg = test::sumo_config("threads_change", "spider.net.xml", "spider.rou.xml", 1.0);
+  const Scenario s = sumo_scenario(read_sumo_scenario(cfg.string()));
+  const Outcome one = run_on(s, 1, -1.0);
+  RunOptions opt;
+  opt.threads = 7;
+  opt.part_vehicles = 1;
+  StateDigest d;
+  RunSession run(s, opt, {&d});
+  for (int k = 0; !run.done(); ++k) {
+    if (k % 25 == 0) run.engine().set_threads(k % 50 == 0 ? 7 : 1, 1);
+    run.step();
+  }
+  const RunResult r = run.finish();
+  EXPECT_EQ(r.arrived, one.result.arrived);
+  expect_same(one, {d.digest, r, d.teleported, d.renumbered}, "spider, 7 and 1 threads by turns");
+}
+
 // The lane ends phase on threads: each part moves its own lanes' passed vehicles, then puts
 // those that came onto its lanes in place; the detector crossings found on the way are
 // recorded after the moves. Detectors 0.2 m into every lane are crossed during those moves
