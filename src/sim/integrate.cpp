@@ -31,7 +31,8 @@ double time_to_cover(double v, double a, double d, double dt, bool speed_model) 
 }
 
 void integrate(const SimModel& m, const StepContext& ctx, const LaneState& lanes, VehicleTable& veh,
-               Counters& counters, TeleportData& teleports, Scratch& scratch, Workers& workers) {
+               std::size_t in_network, Counters& counters, TeleportData& teleports, Scratch& scratch,
+               Workers& workers) {
   const double dt = ctx.dt;
   const TripClock clock(m, ctx);
   const int parts = scratch.lane_parts.count;
@@ -100,8 +101,14 @@ void integrate(const SimModel& m, const StepContext& ctx, const LaneState& lanes
       }
     }
   };
-  if (parts == 1) {
+  // One part goes lane by lane where the lanes and their vehicles are fewer than the slots
+  // (most slots are of vehicles that left), else over the slots, which reads each column in
+  // sequence and skips the lanes without vehicles (a city's are most).
+  const bool by_lane = parts == 1 && lanes.order.size() + in_network < veh.size();
+  if (by_lane) {
     part.template operator()<true>(0, 0, lanes.order.size());
+  } else if (parts == 1) {
+    part.template operator()<false>(0, 0, veh.size());
   } else {
     // Each vehicle moves on its own, so the parts are ranges of vehicle ids, cut at whole
     // cache lines: a thread writes no line of a column that another writes (parts of lanes
@@ -124,7 +131,7 @@ void integrate(const SimModel& m, const StepContext& ctx, const LaneState& lanes
     counters.vehicle_updates += own.vehicle_updates;
     if (p > 0) stood.insert(stood.end(), own.stood.begin(), own.stood.end());
   }
-  if (parts > 1 && stood.size() > 1) {
+  if (!by_lane && stood.size() > 1) {
     auto place = [&](VehicleId i) {
       const auto& order = lanes.order[veh.lane[i.index()].index()];
       return std::pair(veh.lane[i.index()].value, std::find(order.begin(), order.end(), i) - order.begin());

@@ -69,9 +69,9 @@ void apply_speed_commands(const SimModel& m, const StepContext& ctx, VehicleTabl
 void slow_down_for_lane_changes(const SimModel& m, const StepContext& ctx, const LaneState& lanes, VehicleTable& veh);
 // 6. integrate (integrate.cpp): every vehicle moves by the one integrator; its odometer, its
 // trip statistics (time loss, waiting, stops) and the gridlock watch (or teleports due), on
-// the workers.
+// the workers. `in_network` bounds the vehicles on the lanes from above.
 void integrate(const SimModel& m, const StepContext& ctx, const LaneState& lanes, VehicleTable& veh,
-               Counters& counters, TeleportData& teleports, Scratch& scratch, Workers& workers);
+               std::size_t in_network, Counters& counters, TeleportData& teleports, Scratch& scratch, Workers& workers);
 // 7. detect (detectors.cpp): the fronts that crossed a detector on their lane this step.
 void detect(const SimModel& m, const StepContext& ctx, const LaneState& lanes, const VehicleTable& veh,
             DetectorLog& detectors);

@@ -58,7 +58,7 @@ void Engine::step() {
   if (!d.commanded.empty()) apply_speed_commands(m, ctx, d.veh, d.commanded);
   if (!d.lanes.slow_downs.empty()) slow_down_for_lane_changes(m, ctx, d.lanes, d.veh);
   clock.lap(PhaseClock::kAccelerate);
-  integrate(m, ctx, d.lanes, d.veh, d.counters, d.teleports, d.scratch, *workers_);
+  integrate(m, ctx, d.lanes, d.veh, in_network(), d.counters, d.teleports, d.scratch, *workers_);
   clock.lap(PhaseClock::kIntegrate);
   detect(m, ctx, d.lanes, d.veh, d.detectors);
   clock.lap(PhaseClock::kDetect);
