@@ -23,8 +23,7 @@ void register_approaches(const SimModel& m, const StepContext& ctx, const Signal
   auto part = [&](int p, std::size_t first, std::size_t end) {
     std::vector<ApproachFound>& found = scratch.parts[static_cast<std::size_t>(p)].approaches;
     found.clear();
-    for (std::size_t l = first; l < end; ++l) {
-      if (lanes.order[l].empty()) continue;
+    for (const std::size_t l : occupied_in(lanes, first, end)) {
       const VehicleId j = lanes.order[l].front();
       const LaneId from(static_cast<int>(l));
       LaneId lane = from;

@@ -41,9 +41,14 @@ struct SlowDown {
 
 // Per lane: the vehicles on it, front first (x descending), a request to make room for a
 // vehicle stuck at the end of a neighbour lane (sim/lane_change.cpp), and, for a merging
-// junction lane, the vehicle approaching it. Besides, the vehicles slowing down for a change.
+// junction lane, the vehicle approaching it. Besides, the lanes that have vehicles, and the
+// vehicles slowing down for a change.
 struct LaneState {
   std::vector<std::vector<VehicleId>> order;
+  // the lanes with vehicles on them, in lane order, for the phases that visit lanes (a city's
+  // are mostly empty): listed anew where insertion or lane changes may have changed them
+  // (list_occupied, sim/lane_parts.hpp)
+  std::vector<std::uint32_t> occupied;
   std::vector<double> yield_pos;  // m, where vehicles stop to let a merger in
   std::vector<Step> yield_until;  // the request holds while step < this
   std::vector<Approach> approach;  // per lane (merging junction lanes only)

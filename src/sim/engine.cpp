@@ -112,6 +112,7 @@ void Engine::run(Step n) {
 }
 
 void Engine::check_final_state() {
+  list_occupied(data_.lanes);
   cut_lanes();
   register_approaches(model_, data_.ctx, data_.signals, data_.veh, data_.lanes, data_.scratch, *workers_);
   store_leaders(model_, data_.ctx, data_.lanes, data_.signals, data_.veh, data_.counters);

@@ -4,11 +4,13 @@
 // trip clock (trip_clock.hpp), in one pass so that each vehicle's columns are read once.
 #include "sim/integrate.hpp"
 
-#include <algorithm>
-#include <cmath>
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "core/diag.hpp"
+#include "sim/lane_parts.hpp"
 #include "sim/phases.hpp"
 #include "sim/trip_clock.hpp"
 
@@ -80,9 +82,8 @@ void integrate(const SimModel& m, const StepContext& ctx, const LaneState& lanes
       if (clock.tick(trip, n, v0, mo.v1, v_allowed)) stood.push_back(VehicleId(static_cast<std::int32_t>(n)));
     };
     if constexpr (kByLane) {
-      for (std::size_t l = first; l < end; ++l) {
+      for (const std::size_t l : occupied_in(lanes, first, end)) {
         const auto& order = lanes.order[l];
-        if (order.empty()) continue;
         const double v_limit = m.lane_speed_limit[l];
         const VehicleId* ord = order.data();
         const std::size_t count = order.size();

@@ -88,7 +88,7 @@ Walk walk(const SimModel& m, VehicleTable& veh, VehicleId i, std::size_t l, doub
 template <class F>
 void each_passed(const SimModel& m, const VehicleTable& veh, LaneState& lanes, std::size_t first, std::size_t end,
                  std::vector<VehicleId>& passed, F&& f) {
-  for (std::size_t l = first; l < end; ++l) {
+  for (const std::size_t l : occupied_in(lanes, first, end)) {
     auto& order = lanes.order[l];
     std::size_t k = 0;
     while (k < order.size() && veh.x[order[k].index()] > m.lane_length[l]) ++k;

@@ -25,4 +25,17 @@ void split_lanes(const LaneState& lanes, int threads, int per_part, std::size_t 
   out.bounds.push_back(n_lanes);
 }
 
+void list_occupied(LaneState& lanes) {
+  // written for every lane, kept for those with vehicles: no branch on each lane
+  const std::size_t n = lanes.order.size();
+  lanes.occupied.resize(n + 1);
+  std::uint32_t* out = lanes.occupied.data();
+  std::size_t count = 0;
+  for (std::size_t l = 0; l < n; ++l) {
+    out[count] = static_cast<std::uint32_t>(l);
+    count += !lanes.order[l].empty();
+  }
+  lanes.occupied.resize(count);
+}
+
 }  // namespace psim

@@ -4,7 +4,10 @@
 // only the columns of the vehicles on its lanes and its own buffers (sim/data.hpp, PartBuffers),
 // which are merged in lane order afterwards; so the results are the same for any number of parts.
 #pragma once
+#include <algorithm>
 #include <cstddef>
+#include <cstdint>
+#include <span>
 #include <vector>
 
 #include "core/workers.hpp"
@@ -18,6 +21,17 @@ namespace psim {
 // Any cut gives the same results, so the engine cuts every few steps (Engine::cut_lanes; the
 // vehicles move on slowly between, and the lane changes in between only move a few).
 void split_lanes(const LaneState& lanes, int threads, int per_part, std::size_t vehicles, LaneParts& parts);
+
+// Lists the lanes with vehicles (LaneState::occupied) anew.
+void list_occupied(LaneState& lanes);
+
+// The lanes with vehicles among lanes [first, end), in lane order.
+inline std::span<const std::uint32_t> occupied_in(const LaneState& lanes, std::size_t first, std::size_t end) {
+  const auto& o = lanes.occupied;
+  const auto from = std::lower_bound(o.begin(), o.end(), first);
+  const auto to = std::lower_bound(from, o.end(), end);
+  return {o.data() + (from - o.begin()), static_cast<std::size_t>(to - from)};
+}
 
 // f(part, first lane, end lane) for every part: on the workers when there are several parts.
 template <class F>

@@ -201,9 +201,8 @@ void find_leaders(const SimModel& m, const StepContext& ctx, const LaneState& la
     for (auto& b : batches) b.clear();
     std::int64_t& collisions = own ? own->collisions : counters.collisions;
     std::vector<CollisionEvent>& events = own ? own->collision_events : counters.collision_events;
-    for (std::size_t l = first; l < end; ++l) {
+    for (const std::size_t l : occupied_in(lanes, first, end)) {
       const auto& order = lanes.order[l];
-      if (order.empty()) continue;
       const double v_limit = m.net.lanes[l].speed_limit;
       const bool yielding = lanes.yield_until[l] > ctx.step;
       // A plain lane (no obstacle, not merging, no wait point, nobody yielding, no platoons):

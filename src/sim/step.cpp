@@ -5,7 +5,8 @@
 //                   teleporting vehicles (SUMO runs) that find room ahead on their route
 //   2. signals      every signal program's state at t (actuated ones by gap control)
 //   2b approaches  the nearest vehicle on its way to each empty junction lane that merges
-//                   (the lanes are cut into parts for the threads first, sim/lane_parts.hpp)
+//                   (the lanes with vehicles are listed, and the lanes cut into parts for the
+//                   threads first, sim/lane_parts.hpp; the list is made again after lane changes)
 //   3. lane change  each vehicle every lc_every steps (staggered): mandatory or MOBIL, applied
 //                   one at a time in lane order so that no two vehicles take the same gap;
 //                   platoon members that left the network split off, leaders broadcast
@@ -27,6 +28,7 @@
 // Invariants are checked on the way: a negative gap (phase 4, and after the last step), a NaN
 // or infinite acceleration (phase 5), a negative speed or non-finite position (phase 6).
 #include "sim/engine.hpp"
+#include "sim/lane_parts.hpp"
 #include "sim/phases.hpp"
 
 namespace psim {
@@ -46,10 +48,13 @@ void Engine::step() {
   clock.lap(PhaseClock::kInsert);
   update_signals(m, ctx, d.lanes, d.veh, d.detectors, d.signals);
   clock.lap(PhaseClock::kSignals);
+  list_occupied(d.lanes);
   cut_lanes();
   register_approaches(m, ctx, d.signals, d.veh, d.lanes, d.scratch, *workers_);
   clock.lap(PhaseClock::kApproaches);
+  const std::int64_t changes = d.counters.lane_changes;
   change_lanes(m, ctx, d.signals, d.platoons, d.veh, d.lanes, d.counters, d.scratch);
+  if (d.counters.lane_changes != changes) list_occupied(d.lanes);
   if (m.cfg.platoons.enabled) manage_platoons(m, ctx, d.veh, d.platoons);
   clock.lap(PhaseClock::kLaneChange);
   find_leaders(m, ctx, d.lanes, d.signals, d.veh, d.platoons, d.counters, d.scratch, *workers_);
