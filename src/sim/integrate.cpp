@@ -104,7 +104,7 @@ void integrate(const SimModel& m, const StepContext& ctx, const LaneState& lanes
   };
   // One part goes lane by lane where the lanes and their vehicles are fewer than the slots
   // (most slots are of vehicles that left), else over the slots, which reads each column in
-  // sequence and skips the lanes without vehicles (a city's are most).
+  // sequence (docs/engine.md, "Threads": the 50k grid's phase 0.057 s so, 0.082 s by lane).
   const bool by_lane = parts == 1 && lanes.order.size() + in_network < veh.size();
   if (by_lane) {
     part.template operator()<true>(0, 0, lanes.order.size());
