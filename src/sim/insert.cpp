@@ -285,8 +285,8 @@ void mark_touched(const SimModel& m, InsertionQueue& q, LaneId lane) {
 }
 
 // With threads and many waiting, the first departure at each entry point is tried dry on the
-// part of the lanes its entry lies in (the cut of the step before, so that each thread mostly
-// reads what it wrote), against the state at the phase's start. A try there gives what it gives
+// part of the lanes its entry lies in (by the last cut, so that each thread mostly reads what
+// it wrote), against the state at the phase's start. A try there gives what it gives
 // in the serial loop (a refusal, or the same place and speed), unless a vehicle put in before
 // it changed what it reads (mark_touched); so the loop takes that result instead of trying
 // again, and every result is the one a serial loop gives, for any number of threads. (The
