@@ -103,9 +103,13 @@ void integrate(const SimModel& m, const StepContext& ctx, const LaneState& lanes
     }
   };
   // One part goes lane by lane where the lanes and their vehicles are fewer than the slots
-  // (most slots are of vehicles that left), else over the slots, which reads each column in
-  // sequence (docs/engine.md, "Threads": the 50k grid's phase 0.057 s so, 0.082 s by lane).
-  const bool by_lane = parts == 1 && lanes.order.size() + in_network < veh.size();
+  // (most slots are of vehicles that left) or where the lanes with vehicles hold many each (a
+  // queue, a ring: the vehicles in lane order, only the front one held by a line), else over
+  // the slots, which reads each column in sequence (docs/engine.md, "Threads": the 50k grid's
+  // phase 0.057 s so, 0.082 s by lane).
+  constexpr std::size_t kManyPerLane = 8;
+  const bool by_lane = parts == 1 && (lanes.order.size() + in_network < veh.size() ||
+                                      in_network >= kManyPerLane * lanes.occupied.size());
   if (by_lane) {
     part.template operator()<true>(0, 0, lanes.order.size());
   } else if (parts == 1) {
