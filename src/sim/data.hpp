@@ -109,7 +109,7 @@ struct InsertionQueue {
   // the lanes each lies in, and the firsts by part; per entry point: a vehicle put in this step
   // changed what a try there reads (all 0 between steps), and which those are
   enum DryResult : char { kNotDry = 0, kDryRefused, kDryFound };
-  std::vector<char> dry;
+  std::vector<DryResult> dry;
   std::vector<EntrySpot> dry_spot;
   std::vector<std::size_t> firsts, part_of, part_first, next_of_part, by_part;
   std::vector<char> touched;
