@@ -206,14 +206,17 @@ Scenario sumo_scenario(SumoScenario raw, const SumoClasses& opt, int threads) {
   cfg.signals_switch_early = true;                     // fixed-time phases on SUMO's steps
   cfg.minor_visibility = true;                         // minor movements approached as SUMO's
   // lane changes: strategic ones from 400 m before the lane leaves the route, considered
-  // every step; discretionary ones (MOBIL) every 2 s, as LC2013 wants a lasting speed gain;
-  // the vehicle behind on the target lane lets an urgent changer in (LC2013's cooperation)
+  // every second; discretionary ones (MOBIL) every 2 s, as LC2013 wants a lasting speed gain,
+  // and, as LC2013, not away from the lanes the route needs where the change could not be
+  // undone in time; the vehicle behind on the target lane lets an urgent changer in (LC2013's
+  // cooperation)
   cfg.lane_change.mandatory_distance = 400;
   cfg.lane_change.interval = 1.0;
   cfg.lane_change.discretionary_interval = 2.0;
   cfg.lane_change.distance_per_lane = true;
   cfg.lane_change.fall_behind_blocker = true;
   cfg.lane_change.followers_help = true;
+  cfg.lane_change.stay_near_best = true;
   // one mix per vType: its own class, nobody equipped unless the run asks (and for cars only)
   for (std::size_t k = 0; k < s.demand.types.size(); ++k) {
     ClassMix m;

@@ -38,6 +38,12 @@ struct LaneChangeConfig {
   // right) or 20 s (to the left) plus twice its length and minimal gap, per lane to cross, as
   // LC2013's strategic urgency. sim/lane_change.cpp
   bool followers_help = false;
+  // A discretionary change away from the lanes that go on farthest on the route is made only
+  // where the target lane still goes on, less the vehicles ahead on it or on the own lane
+  // (their lengths and minimal gaps), at least the urgent distance above times the lanes to
+  // the nearest of those lanes plus 2 (LC2013's rule against changes it could not undo in
+  // time; false: any lane that is kept will do). sim/lane_change.cpp
+  bool stay_near_best = false;
 };
 
 // Platoon management (sim/platoons.hpp, docs/platoons.md).

@@ -233,6 +233,10 @@ struct Scratch {
   std::vector<std::size_t> batch_rows;  // per class, where each part's rows start (accelerate)
   std::vector<std::pair<std::size_t, std::size_t>> batch_bad;    // per part, its first non-finite (class, row)
   std::vector<std::pair<VehicleId, std::size_t>> lc_candidates;  // with each one's place in its lane
+  // per lane, m its vehicles and their minimal gaps take at the start of the lane-change phase
+  // of step lane_taken_at (LaneChangeConfig::stay_near_best; an older step: not summed yet)
+  std::vector<double> lane_taken;
+  std::vector<Step> lane_taken_at;
 };
 
 struct SimData {

@@ -44,17 +44,40 @@ struct LaneNeed {
   int to_cross = 0;                 // lanes to cross to the nearest lane that is kept
 };
 
+// The lanes of a link that go on farthest along a vehicle's route (SUMO's best lanes; beyond
+// 3000 m all do, as SUMO looks no farther), and how many lanes a lane is from the nearest of
+// them (signed: + to the left; 0: it is one).
+struct BestLanes {
+  std::array<bool, kMaxLanes> is{};
+  int lanes = 0;
+  explicit BestLanes(const LaneNeed& need) : lanes(need.lanes) {
+    constexpr double kFar = 3000.0, kSame = 1.0;  // m
+    double best = -std::numeric_limits<double>::infinity();
+    for (int q = 0; q < lanes; ++q) best = std::max(best, std::min(need.rem[static_cast<std::size_t>(q)], kFar));
+    for (int q = 0; q < lanes; ++q)
+      is[static_cast<std::size_t>(q)] = std::min(need.rem[static_cast<std::size_t>(q)], kFar) >= best - kSame;
+  }
+  int offset(int from) const {
+    for (int d = 0; d < lanes; ++d) {
+      if (from - d >= 0 && is[static_cast<std::size_t>(from - d)]) return -d;
+      if (from + d < lanes && is[static_cast<std::size_t>(from + d)]) return d;
+    }
+    return 0;
+  }
+};
+
 // The lane changes of one step: the road, and what a change writes.
 class LaneChanger {
  public:
   LaneChanger(const SimModel& m, const StepContext& ctx, const SignalState& signals, const PlatoonData& platoons,
-              VehicleTable& veh, LaneState& lanes, Counters& counters)
+              VehicleTable& veh, LaneState& lanes, Counters& counters, Scratch& scratch)
       : m_(m),
         ctx_(ctx),
         platoons_(platoons),
         veh_(veh),
         lanes_(lanes),
         counters_(counters),
+        scratch_(scratch),
         road_{m, ctx, veh, lanes, signals},
         round_(ctx.step / m.lc_every) {}
 
@@ -63,6 +86,22 @@ class LaneChanger {
 
  private:
   LaneNeed lane_need(VehicleId i) const;
+  // Whether a discretionary change from lane `from` (i at `k` in its order) to `target` keeps
+  // it near the lanes that go on farthest (LaneChangeConfig::stay_near_best)
+  bool near_best(VehicleId i, std::size_t k, const LaneNeed& need, const BestLanes& best, int from, int target) const;
+  // m of lane order `order` taken, from its front down to position x, by vehicles and their
+  // minimal gaps (counted until the sum is over `limit`)
+  double taken_ahead(const std::vector<VehicleId>& order, double x, double limit) const;
+  // m taken so, at the start of the phase, on the lanes that lane `q` of i's link leads on to
+  // along i's route, up to where that run leaves the route or 3000 m on (SUMO's occupation of
+  // the best lanes' continuation)
+  double taken_beyond(VehicleId i, int q, double limit) const;
+  // What lane l's vehicles take as the phase started: summed when first asked for, or before
+  // a change of this phase moves a vehicle onto or off it (note_change)
+  double taken_at_start(LaneId l) const;
+  void note_change(LaneId a, LaneId b) const {
+    if (m_.cfg.lane_change.stay_near_best) taken_at_start(a), taken_at_start(b);
+  }
   // Within this distance per lane to cross of where its lane leaves the route a change is
   // urgent, to the left or to the right (LC2013's look-ahead distance)
   double urgent_distance(VehicleId i, bool left) const {
@@ -73,7 +112,10 @@ class LaneChanger {
   }
   // `left`: m the vehicle's lane still continues on its route (for a mandatory change), with
   // `to_cross` lanes to cross from it
-  bool try_change(VehicleId i, std::size_t k, int target, bool mandatory, double left, int to_cross = 1);
+  // `need` (i's LaneNeed, for a discretionary change): it must also stay near the lanes its
+  // route needs (near_best, asked last: it is the dearer test)
+  bool try_change(VehicleId i, std::size_t k, int target, bool mandatory, double left, int to_cross = 1,
+                  const LaneNeed* need = nullptr);
   // i, whose mandatory change j blocks, falls behind j: by `short_by` m (what the gap behind j
   // lacks), spread over half the time i's lane still lasts (`left` m at its speed)
   void fall_behind(VehicleId i, VehicleId j, double short_by, double left);
@@ -127,6 +169,7 @@ class LaneChanger {
   VehicleTable& veh_;
   LaneState& lanes_;
   Counters& counters_;
+  Scratch& scratch_;  // the lanes' sums of taken length (taken_beyond)
   const Road road_;
   const Step round_;  // this step's round of considerations (step / lc_every)
 };
@@ -187,7 +230,7 @@ LaneNeed LaneChanger::lane_need(VehicleId i) const {
 void LaneChanger::consider(VehicleId i, std::size_t k_hint) {
   const std::size_t n = i.index();
   // the look-ahead speed: up at once, down by a tenth of the difference a second
-  if (m_.cfg.lane_change.followers_help) {
+  if (m_.cfg.lane_change.followers_help || m_.cfg.lane_change.stay_near_best) {
     double& la = veh_.lc_lookahead[n];
     const double keep = std::max(0.0, 1.0 - 0.1 * m_.cfg.lane_change.interval);
     la = veh_.v[n] > la ? veh_.v[n] : keep * la + (1.0 - keep) * veh_.v[n];
@@ -240,8 +283,67 @@ void LaneChanger::consider(VehicleId i, std::size_t k_hint) {
   const int lanes = need.lanes;
   for (int target : {lane.index + 1, lane.index - 1})
     if (target >= 0 && target < lanes && need.ok[static_cast<std::size_t>(target)] &&
-        try_change(i, k, target, false, 0.0))
+        try_change(i, k, target, false, 0.0, 1, &need))
       return;
+}
+
+double LaneChanger::taken_ahead(const std::vector<VehicleId>& order, double x, double limit) const {
+  double taken = 0.0;
+  for (VehicleId j : order) {
+    const std::size_t o = j.index();
+    if (veh_.x[o] <= x || taken > limit) break;
+    taken += veh_.length[o] + m_.profile[veh_.cls[o].index()].g_min;
+  }
+  return taken;
+}
+
+double LaneChanger::taken_at_start(LaneId l) const {
+  const std::size_t u = l.index();
+  if (scratch_.lane_taken_at[u] != ctx_.step) {
+    scratch_.lane_taken[u] =
+        taken_ahead(lanes_.order[u], -std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity());
+    scratch_.lane_taken_at[u] = ctx_.step;
+  }
+  return scratch_.lane_taken[u];
+}
+
+double LaneChanger::taken_beyond(VehicleId i, int q, double limit) const {
+  constexpr double kLookAhead = 3000.0;  // m, as far as SUMO's best lanes look
+  const std::size_t n = i.index();
+  const RoutePlan& plan = m_.routes.plan(veh_.route[n]);
+  double taken = 0.0, seen = 0.0;
+  std::size_t p = static_cast<std::size_t>(veh_.route_pos[n]);
+  ConnectionId c = plan.at(p)[static_cast<std::size_t>(q)].conn;
+  while (c.valid() && ++p < plan.size() && taken <= limit && seen < kLookAhead) {
+    const LaneId to = m_.net.connection(c).to;
+    taken += taken_at_start(to);
+    seen += m_.net.lane(to).length;
+    c = plan.at(p)[static_cast<std::size_t>(m_.net.lane(to).index)].conn;
+  }
+  return taken;
+}
+
+bool LaneChanger::near_best(VehicleId i, std::size_t k, const LaneNeed& need, const BestLanes& best, int from,
+                            int target) const {
+  if (!m_.cfg.lane_change.stay_near_best || !veh_.route[i.index()].valid() || best.is[static_cast<std::size_t>(target)])
+    return true;
+  const int offset = best.offset(from);
+  if (offset != 0 && (offset > 0) == (target > from)) return true;  // towards them
+  // SUMO's "jam": the vehicles ahead on the own or the target lane and on the lanes each leads
+  // on to, whichever lane holds more, must leave that much of the target lane (each sum
+  // stops once it is over)
+  const double spare =
+      need.rem[static_cast<std::size_t>(target)] - (std::abs(offset) + 2) * urgent_distance(i, target > from);
+  if (spare < 0.0) return false;
+  const auto& lanes = m_.net.link(m_.net.lane(veh_.lane[i.index()]).link).lanes;
+  const double x = veh_.x[i.index()];
+  const auto& own = lanes_.order[veh_.lane[i.index()].index()];
+  double jam = 0.0;
+  for (std::size_t a = 0; a < k && jam <= spare; ++a)
+    jam += veh_.length[own[a].index()] + m_.profile[veh_.cls[own[a].index()].index()].g_min;
+  if (jam + taken_beyond(i, from, spare - jam) > spare) return false;
+  jam = taken_ahead(lanes_.order[lanes[static_cast<std::size_t>(target)].index()], x, spare);
+  return jam + taken_beyond(i, target, spare - jam) <= spare;
 }
 
 // Two standing vehicles side by side that each must move into the other's lane trade
@@ -252,6 +354,7 @@ bool LaneChanger::try_swap(VehicleId i, VehicleId j) {
   if (veh_.v[n] > kStanding || veh_.v[o] > kStanding || veh_.x[o] < veh_.length[o]) return false;
   const LaneId li = veh_.lane[n], lj = veh_.lane[o];
   if (lane_need(j).mandatory_target != m_.net.lane(li).index) return false;
+  note_change(li, lj);
   auto& oi = lanes_.order[li.index()];
   auto& oj = lanes_.order[lj.index()];
   const auto ki = std::find(oi.begin(), oi.end(), i) - oi.begin();
@@ -337,7 +440,8 @@ bool LaneChanger::help_in(VehicleId i, VehicleId f, double gap, double v_limit, 
   return true;
 }
 
-bool LaneChanger::try_change(VehicleId i, std::size_t k, int target, bool mandatory, double left, int to_cross) {
+bool LaneChanger::try_change(VehicleId i, std::size_t k, int target, bool mandatory, double left, int to_cross,
+                             const LaneNeed* need) {
   const std::size_t n = i.index();
   const LaneId cur = veh_.lane[n];
   const Lane& lane = m_.net.lane(cur);
@@ -499,8 +603,10 @@ bool LaneChanger::try_change(VehicleId i, std::size_t k, int target, bool mandat
     return false;
   }
   if (!mandatory && !(mobil_advantage(p, acc) > 0.0)) return false;
+  if (need && !near_best(i, k, *need, BestLanes(*need), lane.index, target)) return false;
 
   // apply: the vehicle moves sideways to the same relative position
+  note_change(cur, to);
   auto& from_order = lanes_.order[cur.index()];
   from_order.erase(from_order.begin() + static_cast<std::ptrdiff_t>(k));
   order_t.insert(order_t.begin() + static_cast<std::ptrdiff_t>(ahead), i);
@@ -534,7 +640,11 @@ void change_lanes(const SimModel& m, const StepContext& ctx, const SignalState& 
   }
   // a slow-down lasts until the vehicle's next consideration, which decides anew
   std::erase_if(lanes.slow_downs, [&](const SlowDown& s) { return s.until <= ctx.step; });
-  LaneChanger changer(m, ctx, signals, platoons, veh, lanes, counters);
+  if (m.cfg.lane_change.stay_near_best && scratch.lane_taken.size() != lanes.order.size()) {
+    scratch.lane_taken.assign(lanes.order.size(), 0.0);
+    scratch.lane_taken_at.assign(lanes.order.size(), -1);
+  }
+  LaneChanger changer(m, ctx, signals, platoons, veh, lanes, counters, scratch);
   for (const auto& [i, k] : candidates) changer.consider(i, k);
 }
 
