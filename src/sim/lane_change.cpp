@@ -342,7 +342,9 @@ bool LaneChanger::near_best(VehicleId i, std::size_t k, const LaneNeed& need, co
   for (std::size_t a = 0; a < k && jam <= spare; ++a)
     jam += veh_.length[own[a].index()] + m_.profile[veh_.cls[own[a].index()].index()].g_min;
   if (jam + taken_beyond(i, from, spare - jam) > spare) return false;
-  jam = taken_ahead(lanes_.order[lanes[static_cast<std::size_t>(target)].index()], x, spare);
+  const LaneId to = lanes[static_cast<std::size_t>(target)];
+  const double len = m_.net.lane(veh_.lane[i.index()]).length, len_t = m_.net.lane(to).length;
+  jam = taken_ahead(lanes_.order[to.index()], len_t == len ? x : x * len_t / len, spare);  // (as lane_need)
   return jam + taken_beyond(i, target, spare - jam) <= spare;
 }
 
