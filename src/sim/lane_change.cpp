@@ -86,9 +86,9 @@ class LaneChanger {
 
  private:
   LaneNeed lane_need(VehicleId i) const;
-  // Whether a discretionary change from lane `from` (i at `k` in its order) to `target` keeps
+  // Whether a discretionary change from lane `from` to `target` keeps
   // it near the lanes that go on farthest (LaneChangeConfig::stay_near_best)
-  bool near_best(VehicleId i, std::size_t k, const LaneNeed& need, const BestLanes& best, int from, int target) const;
+  bool near_best(VehicleId i, const LaneNeed& need, int from, int target) const;
   // m of lane order `order` taken, from its front down to position x, by vehicles and their
   // minimal gaps (counted until the sum is over `limit`)
   double taken_ahead(const std::vector<VehicleId>& order, double x, double limit) const;
@@ -323,10 +323,10 @@ double LaneChanger::taken_beyond(VehicleId i, int q, double limit) const {
   return taken;
 }
 
-bool LaneChanger::near_best(VehicleId i, std::size_t k, const LaneNeed& need, const BestLanes& best, int from,
-                            int target) const {
-  if (!m_.cfg.lane_change.stay_near_best || !veh_.route[i.index()].valid() || best.is[static_cast<std::size_t>(target)])
-    return true;
+bool LaneChanger::near_best(VehicleId i, const LaneNeed& need, int from, int target) const {
+  if (!m_.cfg.lane_change.stay_near_best || !veh_.route[i.index()].valid()) return true;
+  const BestLanes best(need);
+  if (best.is[static_cast<std::size_t>(target)]) return true;
   const int offset = best.offset(from);
   if (offset != 0 && (offset > 0) == (target > from)) return true;  // towards them
   // SUMO's "jam": the vehicles ahead on the own or the target lane and on the lanes each leads
@@ -337,10 +337,7 @@ bool LaneChanger::near_best(VehicleId i, std::size_t k, const LaneNeed& need, co
   if (spare < 0.0) return false;
   const auto& lanes = m_.net.link(m_.net.lane(veh_.lane[i.index()]).link).lanes;
   const double x = veh_.x[i.index()];
-  const auto& own = lanes_.order[veh_.lane[i.index()].index()];
-  double jam = 0.0;
-  for (std::size_t a = 0; a < k && jam <= spare; ++a)
-    jam += veh_.length[own[a].index()] + m_.profile[veh_.cls[own[a].index()].index()].g_min;
+  double jam = taken_ahead(lanes_.order[veh_.lane[i.index()].index()], x, spare);
   if (jam + taken_beyond(i, from, spare - jam) > spare) return false;
   const LaneId to = lanes[static_cast<std::size_t>(target)];
   const double len = m_.net.lane(veh_.lane[i.index()]).length, len_t = m_.net.lane(to).length;
@@ -605,7 +602,7 @@ bool LaneChanger::try_change(VehicleId i, std::size_t k, int target, bool mandat
     return false;
   }
   if (!mandatory && !(mobil_advantage(p, acc) > 0.0)) return false;
-  if (need && !near_best(i, k, *need, BestLanes(*need), lane.index, target)) return false;
+  if (need && !near_best(i, *need, lane.index, target)) return false;
 
   // apply: the vehicle moves sideways to the same relative position
   note_change(cur, to);
