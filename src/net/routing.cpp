@@ -65,14 +65,17 @@ class TimeQueue {
 
 }  // namespace
 
-// The buffers of one search: distances and predecessors of every link (reset after each
-// search on the links it reached only), the queue, and the unsettled targets.
+// The buffers of one search: per link its distance, predecessor and unsettled trips, side by
+// side so that a relaxation reads one cache line (reset after each search on the links it
+// reached only), the queue, and the links reached.
 struct Router::Search {
-  explicit Search(std::size_t links)
-      : dist(links, std::numeric_limits<double>::infinity()), prev(links, -1), target(links, 0) {}
-  std::vector<double> dist;
-  std::vector<int> prev;
-  std::vector<std::int32_t> target;  // per link: how many of this search's trips end there, unsettled
+  struct Node {
+    double dist = std::numeric_limits<double>::infinity();
+    std::int32_t prev = -1;
+    std::int32_t target = 0;  // how many of this search's trips end there, unsettled
+  };
+  explicit Search(std::size_t links) : node(links) {}
+  std::vector<Node> node;
   std::vector<int> touched;
   TimeQueue queue;
 };
@@ -117,26 +120,28 @@ Router::Router(const Network& net) : own_cost_(net.links.size(), 0.0) {
 
 void Router::search(LinkId from, std::span<const std::pair<LinkId, std::size_t>> targets, Search& s,
                     std::vector<Route>& routes) const {
+  // (raw pointers, read once: the queue's pushes would otherwise reload them)
+  Search::Node* node = s.node.data();
+  const std::int32_t* arc_begin = arc_begin_.data();
+  const std::int32_t* arc_to = arc_to_.data();
+  const double* arc_cost = arc_cost_.data();
   std::size_t left = 0;
   for (const auto& [to, _] : targets)
-    if (s.target[to.index()]++ == 0) ++left;
-  auto reach = [&](int u) {
-    if (std::isinf(s.dist[static_cast<std::size_t>(u)])) s.touched.push_back(u);
-  };
-  reach(from.value);
-  s.dist[from.index()] = own_cost_[from.index()];
-  s.queue.push(s.dist[from.index()], from.value);
+    if (node[to.index()].target++ == 0) ++left;
+  s.touched.push_back(from.value);
+  node[from.index()].dist = own_cost_[from.index()];
+  s.queue.push(node[from.index()].dist, from.value);
   // Dijkstra's search; a target's route is taken when it is settled, when a search for it
   // alone would stop, so that it is the route shortest(from, to) finds.
   while (!s.queue.empty() && left > 0) {
     const auto [d, u] = s.queue.pop();
     const auto uu = static_cast<std::size_t>(u);
-    if (d > s.dist[uu]) continue;
-    if (s.target[uu] > 0) {
-      s.target[uu] = 0;
+    if (d > node[uu].dist) continue;
+    if (node[uu].target > 0) {
+      node[uu].target = 0;
       --left;
       Route r;
-      for (int k = u; k != -1; k = (k == from.value) ? -1 : s.prev[static_cast<std::size_t>(k)])
+      for (int k = u; k != -1; k = (k == from.value) ? -1 : node[static_cast<std::size_t>(k)].prev)
         r.links.push_back(LinkId(k));
       std::reverse(r.links.begin(), r.links.end());
       // (targets are sorted by link)
@@ -145,24 +150,21 @@ void Router::search(LinkId from, std::span<const std::pair<LinkId, std::size_t>>
       for (auto it = b; it != e; ++it) routes[it->second] = r;
       if (left == 0) break;
     }
-    for (std::int32_t a = arc_begin_[uu]; a < arc_begin_[uu + 1]; ++a) {
-      const auto v = static_cast<std::size_t>(arc_to_[static_cast<std::size_t>(a)]);
-      const double nd = d + arc_cost_[static_cast<std::size_t>(a)];
+    for (std::int32_t a = arc_begin[uu]; a < arc_begin[uu + 1]; ++a) {
+      Search::Node& v = node[static_cast<std::size_t>(arc_to[a])];
+      const double nd = d + arc_cost[a];
       // ties broken by the lower link index: the same route on every machine
-      if (nd < s.dist[v] || (nd == s.dist[v] && u < s.prev[v])) {
-        reach(static_cast<int>(v));
-        s.dist[v] = nd;
-        s.prev[v] = u;
-        s.queue.push(nd, static_cast<int>(v));
+      if (nd < v.dist || (nd == v.dist && u < v.prev)) {
+        if (std::isinf(v.dist)) s.touched.push_back(arc_to[a]);
+        v.dist = nd;
+        v.prev = u;
+        s.queue.push(nd, arc_to[a]);
       }
     }
   }
   // unreachable targets keep no links; the buffers are left as they were found
-  for (const auto& [to, _] : targets) s.target[to.index()] = 0;
-  for (int u : s.touched) {
-    s.dist[static_cast<std::size_t>(u)] = std::numeric_limits<double>::infinity();
-    s.prev[static_cast<std::size_t>(u)] = -1;
-  }
+  for (const auto& [to, _] : targets) node[to.index()].target = 0;
+  for (int u : s.touched) node[static_cast<std::size_t>(u)] = Search::Node{};
   s.touched.clear();
   s.queue.clear();
 }
