@@ -76,6 +76,9 @@ struct SimConfig {
   // A vehicle that can stop does not enter a junction lane while the lane after it has no
   // room for it (SUMO's junction blocking rule).
   bool keep_clear = true;
+  // How that rule counts the room on the lane after: to the rearmost vehicle's tail when it is
+  // slow (false), or as SUMO counts it (true; docs/engine.md, "Junctions").
+  bool keep_clear_sumo = false;
   // m/s^2: at yellow and red a vehicle stops if it can at max(min(this, b_max), b), else it
   // goes on (SUMO's --tls.yellow.min-decel, default 3).
   double yellow_min_decel = 3.0;

@@ -44,16 +44,35 @@ bool Road::must_stop_first(const Connection& c, VehicleId i) const {
 
 bool Road::exit_blocked(const Connection& c, VehicleId i) const {
   constexpr double kMoving = 1.0;  // m/s, a rearmost vehicle this fast is taken to make room
+  constexpr double kHalting = 0.1;  // m/s, SUMO's halting speed
   const auto& order = lanes.order[c.to.index()];
   if (order.empty()) return false;  // an empty lane has room
-  const VehicleId rear = order.back();
-  if (veh.v[rear.index()] > kMoving) return false;
-  double room = veh.x[rear.index()] - veh.length[rear.index()];
+  const auto with_gap = [&](VehicleId j) {
+    return veh.length[j.index()] + m.profile[veh.cls[j.index()].index()].g_min;
+  };
+  double room = 0.0;
+  if (m.cfg.keep_clear_sumo) {
+    // from the rearmost vehicle on: the first one standing (below SUMO's halting speed), less
+    // the room the moving vehicles behind it will take when they stand; none standing: no block
+    double movers = 0.0;
+    bool standing = false;
+    for (auto it = order.rbegin(); it != order.rend(); ++it) {
+      if (veh.v[it->index()] < kHalting) {
+        room = veh.x[it->index()] - veh.length[it->index()] - movers;
+        standing = true;
+        break;
+      }
+      movers += with_gap(*it);
+    }
+    if (!standing) return false;
+  } else {
+    const VehicleId rear = order.back();
+    if (veh.v[rear.index()] > kMoving) return false;
+    room = veh.x[rear.index()] - veh.length[rear.index()];
+  }
   // the vehicles inside the junction on the way there need their room first
-  for (const VehicleId j : lanes.order[c.via.index()])
-    room -= veh.length[j.index()] + m.profile[veh.cls[j.index()].index()].g_min;
-  const std::size_t n = i.index();
-  return room < veh.length[n] + m.profile[veh.cls[n].index()].g_min;
+  for (const VehicleId j : lanes.order[c.via.index()]) room -= with_gap(j);
+  return room < with_gap(i);
 }
 
 bool Road::wait_point_blocks(const Connection& c, VehicleId i, double dist) const {
