@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <set>
 #include <utility>
@@ -94,6 +95,44 @@ MapPose pose_on(const Lane& lane, double pos, double shape_len) {
     d -= seg;
   }
   return {};
+}
+
+double shared_start(const Lane& a, const Lane& b, double apart) {
+  if (a.shape.size() < 2 || b.shape.size() < 2) return 0.0;
+  constexpr double kStep = 0.25;  // m along a's shape
+  const double apart2 = apart * apart;
+  // whether p is within `apart` of b's centre line: the segment that was last time first
+  // (the two run alongside), then all
+  std::size_t hint = 1;
+  auto near_b = [&](double px, double py) {
+    auto within = [&](std::size_t k) {
+      const Point& u = b.shape[k - 1];
+      const Point& w = b.shape[k];
+      const double dx = w.x - u.x, dy = w.y - u.y, len2 = dx * dx + dy * dy;
+      const double f = len2 > 0.0 ? std::clamp(((px - u.x) * dx + (py - u.y) * dy) / len2, 0.0, 1.0) : 0.0;
+      const double ex = px - (u.x + f * dx), ey = py - (u.y + f * dy);
+      return ex * ex + ey * ey < apart2;
+    };
+    if (within(hint)) return true;
+    for (std::size_t k = 1; k < b.shape.size(); ++k)
+      if (k != hint && within(k)) return hint = k, true;
+    return false;
+  };
+  // walk a's shape, sampling every kStep of it; positions are lane-local (scaled as pose_on)
+  const double len_a = shape_length(a);
+  const double to_lane = len_a > 0.0 ? a.length / len_a : 0.0;
+  double along = 0.0;  // m of a's shape before this segment
+  for (std::size_t k = 1; k < a.shape.size(); ++k) {
+    const Point& u = a.shape[k - 1];
+    const Point& w = a.shape[k];
+    const double seg = std::hypot(w.x - u.x, w.y - u.y);
+    for (double d = std::ceil(along / kStep) * kStep - along; d <= seg; d += kStep) {
+      const double f = seg > 0.0 ? d / seg : 0.0;
+      if (!near_b(u.x + f * (w.x - u.x), u.y + f * (w.y - u.y))) return (along + d) * to_lane;
+    }
+    along += seg;
+  }
+  return a.length;
 }
 
 }  // namespace psim

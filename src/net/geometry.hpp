@@ -28,4 +28,9 @@ double shape_length(const Lane& lane);
 MapPose pose_on(const Lane& lane, double pos, double shape_len);
 inline MapPose pose_on(const Lane& lane, double pos) { return pose_on(lane, pos, shape_length(lane)); }
 
+// How far along lane `a` (m, lane-local) its centre line stays within `apart` m of lane b's:
+// where two junction lanes leave one lane side by side, the part of the junction they share
+// (SUMO's distance to divergence). 0 where either has no shape.
+double shared_start(const Lane& a, const Lane& b, double apart);
+
 }  // namespace psim

@@ -206,6 +206,7 @@ Scenario sumo_scenario(SumoScenario raw, const SumoClasses& opt, int threads) {
   cfg.signals_switch_early = true;                     // fixed-time phases on SUMO's steps
   cfg.minor_visibility = true;                         // minor movements approached as SUMO's
   cfg.keep_clear_sumo = true;                          // junction blocking counted as SUMO's
+  cfg.shared_junction_start = true;                    // diverging junction lanes share their start
   // lane changes: strategic ones from 400 m before the lane leaves the route, considered
   // every second; discretionary ones (MOBIL) every 2 s, as LC2013 wants a lasting speed gain,
   // and, as LC2013, not away from the lanes the route needs where the change could not be

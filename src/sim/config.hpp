@@ -79,6 +79,11 @@ struct SimConfig {
   // How that rule counts the room on the lane after: to the rearmost vehicle's tail when it is
   // slow (false), or as SUMO counts it (true; docs/engine.md, "Junctions").
   bool keep_clear_sumo = false;
+  // Junction lanes that leave one lane side by side share the junction's first metres, as long
+  // as their centre lines are within a lane width (SUMO's distance to divergence): a vehicle
+  // whose tail is still there is in the way of one taking the other (true for SUMO files;
+  // false: only while its tail reaches back over the lane's end).
+  bool shared_junction_start = false;
   // m/s^2: at yellow and red a vehicle stops if it can at max(min(this, b_max), b), else it
   // goes on (SUMO's --tls.yellow.min-decel, default 3).
   double yellow_min_decel = 3.0;

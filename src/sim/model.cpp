@@ -1,12 +1,14 @@
 #include "sim/model.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
-#include <fmt/format.h>
 #include <limits>
 
 #include "core/diag.hpp"
 #include "net/actuation.hpp"
+#include "net/geometry.hpp"
 
 namespace psim {
 
@@ -85,6 +87,21 @@ SimModel::SimModel(const Network& network, const ClassTable& class_table, SimCon
     }
   }
   feeders_first[net.lanes.size()] = static_cast<std::uint32_t>(feeders.size());
+  // Per junction lane: the others that leave the same lane, and what of the junction each
+  // shares with it (a lane width apart at most).
+  siblings_first.assign(net.lanes.size() + 1, 0);
+  for (std::size_t l = 0; l < net.lanes.size(); ++l) {
+    siblings_first[l] = static_cast<std::uint32_t>(siblings.size());
+    const Lane& lane = net.lanes[l];
+    if (!cfg.shared_junction_start || !junction_lane[l] || lane.in.size() != 1) continue;
+    for (const ConnectionId c : net.lane(net.connection(lane.in.front()).from).out) {
+      const LaneId other = net.connection(c).via;
+      if (!other.valid() || other.index() == l) continue;
+      const double shared = shared_start(net.lane(other), lane, kLaneWidth);
+      if (shared > 0.0) siblings.push_back({other, shared});
+    }
+  }
+  siblings_first[net.lanes.size()] = static_cast<std::uint32_t>(siblings.size());
   // The distance from each lane's end to the start of the nearest merging junction lane, by
   // relaxation over the connections up to the look-ahead (the approaches phase skips a lane
   // whose front vehicle cannot get that far).

@@ -65,6 +65,16 @@ struct SimModel {
   };
   std::vector<std::uint32_t> feeders_first;
   std::vector<MergeFeeder> feeders;
+  // Of a junction lane l (SimConfig::shared_junction_start): the other junction lanes that leave
+  // the same lane, at [siblings_first[l], siblings_first[l + 1]) of `siblings`, each with how far
+  // along it the two share the junction (net/geometry.hpp, shared_start): a vehicle there whose
+  // tail is within that is still in the way of one on l (Road::leader_beyond).
+  struct Sibling {
+    LaneId lane;
+    double shared = 0.0;  // m along `lane`
+  };
+  std::vector<std::uint32_t> siblings_first;
+  std::vector<Sibling> siblings;
   std::vector<double> to_merging;        // m from the lane's end to the nearest merging junction lane
                                          // on any way (inf: none within `sight`)
   std::vector<std::uint8_t> stop_signs;  // 1: a connection at its end is a stop sign or all-way stop

@@ -253,21 +253,51 @@ void Road::wait_behind(std::size_t l, VehicleId i, double x, Ahead& a) const {
   if (g < room(i, a.leader, a.gap)) a = {VehicleId(), g, to_wait};
 }
 
+double Road::shared_with(LaneId mine, LaneId other) const {
+  const std::size_t l = mine.index();
+  for (std::uint32_t q = m.siblings_first[l]; q < m.siblings_first[l + 1]; ++q)
+    if (m.siblings[q].lane == other) return m.siblings[q].shared;
+  return 0.0;
+}
+
+void Road::sibling_ahead(LaneId lane_id, VehicleId i, double x, Ahead& a) const {
+  const std::size_t l = lane_id.index();
+  for (std::uint32_t q = m.siblings_first[l]; q < m.siblings_first[l + 1]; ++q) {
+    const auto& order = lanes.order[m.siblings[q].lane.index()];
+    if (order.empty()) continue;
+    const VehicleId j = order.back();
+    const double tail = veh.x[j.index()] - veh.length[j.index()];
+    // still in the shared part and ahead of i there (one beside it is not looked at)
+    if (tail < m.siblings[q].shared && tail >= x && room(i, j, tail - x) < room(i, a.leader, a.gap))
+      a = {j, tail - x, a.line};
+  }
+}
+
 Road::Ahead Road::leader_beyond(LaneId lane_id, VehicleId i, double dist_to_end) const {
   const double g_min = m.profile[veh.cls[i.index()].index()].g_min;
   std::int32_t pos = veh.route_pos[i.index()];
   double offset = dist_to_end;  // distance from the front of i to the end of `lane_id`
+  // the tail of a vehicle that left a lane of the way by another connection and still
+  // reaches back over its end, or is still in the part of the junction the two junction lanes
+  // share, the one that leaves i least room; it counts beside what is found further on
+  Ahead diverging{VehicleId(), kNoGap};
+  auto nearest = [&](Ahead a) {
+    if (room(i, diverging.leader, diverging.gap) < room(i, a.leader, a.gap))
+      a = {diverging.leader, diverging.gap, a.line};
+    return a;
+  };
   // on a junction lane: the vehicles merging from the others come first
   Ahead merging;
   const bool on_junction = m.junction_lane[lane_id.index()] != 0;
   if (on_junction) {
+    sibling_ahead(lane_id, i, m.net.lane(lane_id).length - dist_to_end, diverging);
     // before the wait point of its movement inside the junction
     const double to_wait = wait_point_hold(lane_id, i, m.net.lane(lane_id).length - dist_to_end);
-    if (to_wait != kNoGap) return {VehicleId(), to_wait + g_min, to_wait};
+    if (to_wait != kNoGap) return nearest({VehicleId(), to_wait + g_min, to_wait});
   }
   if (on_junction) {
     merge_leader(lane_id, i, dist_to_end - m.lane_length[lane_id.index()], merging.gap, merging.leader);
-    if (merging.gap != kNoGap) return merging;  // the merge point comes before the lane after it
+    if (merging.gap != kNoGap) return nearest(merging);  // the merge point comes before the lane after it
   }
   // A vehicle that merged from another junction lane may still have its tail behind the
   // merge point (or, over a lane shorter than itself, behind lanes further back): its gap
@@ -275,15 +305,6 @@ Road::Ahead Road::leader_beyond(LaneId lane_id, VehicleId i, double dist_to_end)
   double merge_at = -1.0;  // distance to the end of the first merging junction lane, < 0: none yet
   auto before_merge = [&](Ahead a) {
     if (a.gap < 0.0 && merge_at >= 0.0) a = {VehicleId(), merge_at, a.line};
-    return a;
-  };
-  // the tail of a vehicle that left a lane of the way by another connection and still
-  // reaches back over its end, the one that leaves i least room; it counts beside what is
-  // found further on
-  Ahead diverging{VehicleId(), kNoGap};
-  auto nearest = [&](Ahead a) {
-    if (room(i, diverging.leader, diverging.gap) < room(i, a.leader, a.gap))
-      a = {diverging.leader, diverging.gap, a.line};
     return a;
   };
   for (int hops = 0; hops < 64; ++hops) {
@@ -302,9 +323,25 @@ Road::Ahead Road::leader_beyond(LaneId lane_id, VehicleId i, double dist_to_end)
     // (on the lanes ahead too: a lane may be shorter than a vehicle); one whose tail has
     // passed that end is on its own way
     Ahead here_diverging{VehicleId(), kNoGap};
-    for (ConnectionId other : m.net.lane(lane_id).out)
-      if (other != cid) tail_beyond(m.net.connection(other), i, offset, here_diverging, false);
-    if (here_diverging.gap < offset) diverging = nearest(before_merge(here_diverging));
+    if (!m.cfg.shared_junction_start) {
+      for (ConnectionId other : m.net.lane(lane_id).out)
+        if (other != cid) tail_beyond(m.net.connection(other), i, offset, here_diverging, false);
+      if (here_diverging.gap < offset) diverging = nearest(before_merge(here_diverging));
+    } else {
+      // (SimConfig::shared_junction_start) each counts while its tail is within what its
+      // junction lane shares with i's
+      for (ConnectionId other : m.net.lane(lane_id).out) {
+        if (other == cid) continue;
+        const Connection& o = m.net.connection(other);
+        Ahead t{VehicleId(), kNoGap};
+        tail_beyond(o, i, offset, t, false);
+        if (t.gap == kNoGap || !(room(i, t.leader, t.gap) < room(i, here_diverging.leader, here_diverging.gap)))
+          continue;
+        if (t.gap < offset || (o.via.valid() && c.via.valid() && t.gap < offset + shared_with(c.via, o.via)))
+          here_diverging = t;
+      }
+      if (here_diverging.gap != kNoGap) diverging = nearest(before_merge(here_diverging));
+    }
     if (stop_line_blocks(c, i, offset)) {
       Ahead a{VehicleId(), offset + g_min, offset};
       tail_beyond(c, i, offset, a, true);

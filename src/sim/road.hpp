@@ -103,6 +103,13 @@ struct Road {
   bool must_stop_first(const Connection& c, VehicleId i) const;
   bool must_yield(const Connection& c, VehicleId i, double dist, double rest) const;
   bool exit_blocked(const Connection& c, VehicleId i) const;
+  // What of the junction junction lane `other` shares with `mine` (m along `other`; 0: none or
+  // not SimConfig::shared_junction_start)
+  double shared_with(LaneId mine, LaneId other) const;
+  // The rearmost vehicle of each junction lane that leaves the same lane as `lane_id`, if its
+  // tail is still in the part the two share and ahead of x, the front of i on `lane_id`: into
+  // `a` if it leaves i less room
+  void sibling_ahead(LaneId lane_id, VehicleId i, double x, Ahead& a) const;
   bool wait_point_blocks(const Connection& c, VehicleId i, double dist) const;
 
   // The gap from x on `lane` to the tail of the nearest obstacle ahead (kNoGap: none).
