@@ -290,9 +290,10 @@ Road::Ahead Road::leader_beyond(LaneId lane_id, VehicleId i, double dist_to_end)
   Ahead merging;
   const bool on_junction = m.junction_lane[lane_id.index()] != 0;
   if (on_junction) {
-    sibling_ahead(lane_id, i, m.net.lane(lane_id).length - dist_to_end, diverging);
+    const double x = m.net.lane(lane_id).length - dist_to_end;  // i's front on the junction lane
+    sibling_ahead(lane_id, i, x, diverging);
     // before the wait point of its movement inside the junction
-    const double to_wait = wait_point_hold(lane_id, i, m.net.lane(lane_id).length - dist_to_end);
+    const double to_wait = wait_point_hold(lane_id, i, x);
     if (to_wait != kNoGap) return nearest({VehicleId(), to_wait + g_min, to_wait});
   }
   if (on_junction) {
