@@ -44,6 +44,13 @@ struct LaneChangeConfig {
   // the nearest of those lanes plus 2 (LC2013's rule against changes it could not undo in
   // time; false: any lane that is kept will do). sim/lane_change.cpp
   bool stay_near_best = false;
+  // A lane that leaves the route within mandatory_distance (per lane to cross) is still kept
+  // while it goes on, less the vehicles on the nearest lane the route needs and on the lanes
+  // that lane leads on to (their lengths and minimal gaps), at least the urgent distance above
+  // per lane to cross (LC2013's strategic look-ahead: a slow vehicle changes late, a long queue
+  // on the lane it must reach makes it change early; false: it is left within
+  // mandatory_distance). sim/lane_change.cpp
+  bool strategic_lookahead = false;
 };
 
 // Platoon management (sim/platoons.hpp, docs/platoons.md).

@@ -16,9 +16,11 @@
 // in behind that vehicle (LaneChangeConfig::fall_behind_blocker; 5c in sim/phases.hpp), or,
 // when it is urgent, the would-be follower down to let it in (LaneChangeConfig::followers_help).
 // Changes are instantaneous and applied one at a time in lane order, so each decision sees
-// the ones before it and no two vehicles take the same gap. A change needs room: the gaps to
-// the new leader and to the new follower must be positive, and the follower may also be the
-// first vehicle of a lane that feeds the target lane.
+// the ones before it and no two vehicles take the same gap. A vehicle may change as soon as
+// its front is on the lane, its tail still on the lane behind (as SUMO's; a lane may be
+// shorter than a vehicle). A change needs room: the gaps to the new leader and to the new
+// follower must be positive, and the follower may also be on a lane before the target lane
+// (LaneChanger::follower_upstream).
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -32,6 +34,9 @@
 namespace psim {
 
 namespace {
+
+// Whether lane changes count the room the vehicles take on the lanes ahead (taken_at_start)
+bool counts_taken(const LaneChangeConfig& lc) { return lc.stay_near_best || lc.strategic_lookahead; }
 
 constexpr int kMaxLanes = 20;  // per link: 16 lanes and 4 pocket lanes (net/build.cpp)
 
@@ -86,6 +91,18 @@ class LaneChanger {
 
  private:
   LaneNeed lane_need(VehicleId i) const;
+  // The would-be follower of a changer whose tail would be `behind` m past the start of lane l
+  // when none is behind it on l: the nearest vehicle on a lane before l whose way leads onto
+  // l (or any, on a lane the changer's tail reaches back onto), from the front of each lane
+  // that feeds l and, where that holds none, of the lanes before it (a junction lane may be a
+  // few decimetres long), up to 150 m back or 4 lanes deep.
+  struct Upstream {
+    VehicleId who;
+    LaneId lane;
+    std::size_t k = 0;  // its place in that lane's order
+    double gap = Road::kNoGap;
+  };
+  void follower_upstream(LaneId l, double behind, VehicleId i, int depth, Upstream& best) const;
   // Whether a discretionary change from lane `from` to `target` keeps
   // it near the lanes that go on farthest (LaneChangeConfig::stay_near_best)
   bool near_best(VehicleId i, const LaneNeed& need, int from, int target) const;
@@ -100,7 +117,7 @@ class LaneChanger {
   // a change of this phase moves a vehicle onto or off it (note_change)
   double taken_at_start(LaneId l) const;
   void note_change(LaneId a, LaneId b) const {
-    if (m_.cfg.lane_change.stay_near_best) taken_at_start(a), taken_at_start(b);
+    if (counts_taken(m_.cfg.lane_change)) taken_at_start(a), taken_at_start(b);
   }
   // Within this distance per lane to cross of where its lane leaves the route a change is
   // urgent, to the left or to the right (LC2013's look-ahead distance)
@@ -216,6 +233,21 @@ LaneNeed LaneChanger::lane_need(VehicleId i) const {
   for (int q = 0; q < lanes; ++q)
     need.ok[static_cast<std::size_t>(q)] =
         score[static_cast<std::size_t>(q)] >= std::min(best_score, m_.cfg.lane_change.mandatory_distance);
+  if (per_lane && m_.cfg.lane_change.strategic_lookahead) {
+    const BestLanes best(need);
+    for (int q = 0; q < lanes; ++q) {
+      const std::size_t u = static_cast<std::size_t>(q);
+      const int off = best.offset(q);
+      if (need.ok[u] || off == 0) continue;
+      // kept while the nearest needed lane's jam leaves the urgent distance per lane to cross
+      const int cross = std::max(plan_here[u].cross, 1);
+      const double room = need.rem[u] - urgent_distance(i, off > 0) * cross;
+      if (room <= 0.0) continue;
+      const LaneId to = link.lanes[static_cast<std::size_t>(q + off)];
+      const double here = taken_at_start(to);
+      need.ok[u] = here <= room && here + taken_beyond(i, q + off, room - here) <= room;
+    }
+  }
   if (need.ok[static_cast<std::size_t>(lane.index)]) return need;
   // mandatory: one lane towards the nearest lane that is kept
   for (int d = 1; d < lanes && need.mandatory_target < 0; ++d) {
@@ -230,13 +262,12 @@ LaneNeed LaneChanger::lane_need(VehicleId i) const {
 void LaneChanger::consider(VehicleId i, std::size_t k_hint) {
   const std::size_t n = i.index();
   // the look-ahead speed: up at once, down by a tenth of the difference a second
-  if (m_.cfg.lane_change.followers_help || m_.cfg.lane_change.stay_near_best) {
+  if (m_.cfg.lane_change.followers_help || counts_taken(m_.cfg.lane_change)) {
     double& la = veh_.lc_lookahead[n];
     const double keep = std::max(0.0, 1.0 - 0.1 * m_.cfg.lane_change.interval);
     la = veh_.v[n] > la ? veh_.v[n] : keep * la + (1.0 - keep) * veh_.v[n];
   }
-  if (veh_.x[n] < veh_.length[n]) return;  // its tail is still on the lane behind
-  if (veh_.stop_until[n] >= 0) return;      // standing at a stop
+  if (veh_.stop_until[n] >= 0) return;  // standing at a stop
   const Lane& lane = m_.net.lane(veh_.lane[n]);
   // discretionary changes at every lc_discretionary_every-th consideration (staggered by id)
   const bool discretionary =
@@ -439,6 +470,36 @@ bool LaneChanger::help_in(VehicleId i, VehicleId f, double gap, double v_limit, 
   return true;
 }
 
+void LaneChanger::follower_upstream(LaneId l, double behind, VehicleId i, int depth, Upstream& best) const {
+  constexpr double kLookBack = 150.0;  // m: beyond what a follower at 120 km/h needs to stop at 4 m/s^2
+  constexpr int kLevels = 4;
+  for (const ConnectionId cid : m_.net.lane(l).in) {
+    const LaneId up = m_.net.connection(cid).from;
+    const double up_len = m_.net.lane(up).length;
+    bool seen = false;
+    const auto& order = lanes_.order[up.index()];
+    for (std::size_t k = 0; k < order.size(); ++k) {
+      const VehicleId u = order[k];
+      const double g = up_len - veh_.x[u.index()] + behind;
+      if (g > kLookBack) {
+        seen = true;
+        break;
+      }
+      if (u == i) continue;
+      bool leaves = false;
+      const ConnectionId takes = road_.next_connection(u, up, veh_.route_pos[u.index()], &leaves);
+      // one whose way leaves `up` by another connection is no follower, unless the changer's
+      // tail reaches back over the end of `up`: then it is in the way of everyone there
+      if (behind >= 0.0 && takes.valid() && takes != cid) continue;
+      if (g < best.gap) best = {u, up, k, g};
+      seen = true;
+      break;
+    }
+    if (!seen && depth + 1 < kLevels && behind + up_len < kLookBack)
+      follower_upstream(up, behind + up_len, i, depth + 1, best);
+  }
+}
+
 bool LaneChanger::try_change(VehicleId i, std::size_t k, int target, bool mandatory, double left, int to_cross,
                              const LaneNeed* need) {
   const std::size_t n = i.index();
@@ -480,25 +541,18 @@ bool LaneChanger::try_change(VehicleId i, std::size_t k, int target, bool mandat
     return false;
   }
   VehicleId follower;
-  LaneId follower_up;  // the lane feeding the target lane that the follower is on (invalid: the target lane)
+  Upstream follower_up;  // the follower when it is on a lane before the target lane
   double follower_gap = Road::kNoGap;
   double follower_limit = tl.speed_limit;
   if (ahead < order_t.size()) {
     follower = order_t[ahead];
     follower_gap = x_t - len - veh_.x[follower.index()];
   } else {
-    for (const ConnectionId cid : tl.in) {  // the first vehicle of a lane feeding the target lane
-      const LaneId up = m_.net.connection(cid).from;
-      const auto& order_u = lanes_.order[up.index()];
-      if (order_u.empty() || order_u.front() == i) continue;
-      const VehicleId u = order_u.front();
-      const double g = m_.net.lane(up).length - veh_.x[u.index()] + x_t - len;
-      if (g < follower_gap) {
-        follower = u;
-        follower_gap = g;
-        follower_up = up;
-        follower_limit = m_.net.lane(up).speed_limit;
-      }
+    follower_upstream(to, x_t - len, i, 0, follower_up);
+    if (follower_up.who.valid()) {
+      follower = follower_up.who;
+      follower_gap = follower_up.gap;
+      follower_limit = m_.net.lane(follower_up.lane).speed_limit;
     }
   }
   // or behind its would-be follower on the target lane
@@ -564,8 +618,9 @@ bool LaneChanger::try_change(VehicleId i, std::size_t k, int target, bool mandat
   }
   if (follower.valid()) {
     const std::size_t f = follower.index();
-    const Road::Ahead follower_now = follower_up.valid() ? road_.nearest_ahead(follower_up.index(), 0)
-                                                         : road_.ahead_at(to, veh_.x[f], follower, ahead, veh_.wall[f]);
+    const Road::Ahead follower_now = follower_up.who.valid()
+                                         ? road_.nearest_ahead(follower_up.lane.index(), follower_up.k)
+                                         : road_.ahead_at(to, veh_.x[f], follower, ahead, veh_.wall[f]);
     acc.new_follower_now = accel_behind(follower, follower_now, follower_limit);
   }
   const auto& order = lanes_.order[cur.index()];
@@ -579,7 +634,13 @@ bool LaneChanger::try_change(VehicleId i, std::size_t k, int target, bool mandat
                              (o.valid() ? std::max(0.0, m_.max_a_max - acc.old_follower_now) : 0.0);
     if (!(acc.self_after - acc.self_now + mp.politeness * best_gain - mp.threshold > 0.0)) return false;
   }
-  if (follower.valid()) acc.new_follower_after = accel_behind(follower, {i, follower_gap}, follower_limit);
+  // (a follower on a lane before the target lane keeps what it has ahead on its way, a stop
+  // line or a slower leader: the changer comes on top of that, so the change cannot make it
+  // faster)
+  if (follower.valid()) {
+    acc.new_follower_after = accel_behind(follower, {i, follower_gap}, follower_limit);
+    if (follower_up.who.valid()) acc.new_follower_after = std::min(acc.new_follower_after, acc.new_follower_now);
+  }
   if (o.valid()) {
     const double x_o = veh_.x[o.index()];
     const Road::Ahead o_after =
@@ -639,7 +700,7 @@ void change_lanes(const SimModel& m, const StepContext& ctx, const SignalState& 
   }
   // a slow-down lasts until the vehicle's next consideration, which decides anew
   std::erase_if(lanes.slow_downs, [&](const SlowDown& s) { return s.until <= ctx.step; });
-  if (m.cfg.lane_change.stay_near_best && scratch.lane_taken.size() != lanes.order.size()) {
+  if (counts_taken(m.cfg.lane_change) && scratch.lane_taken.size() != lanes.order.size()) {
     scratch.lane_taken.assign(lanes.order.size(), 0.0);
     scratch.lane_taken_at.assign(lanes.order.size(), -1);
   }

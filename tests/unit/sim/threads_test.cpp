@@ -213,13 +213,13 @@ TEST(Threads, InsertionsWithEveryDepartureRuleAreTheSameOnOneTwoAndSevenThreads)
 }
 
 TEST(Threads, TeleportsOfOneStepComeInLaneOrderOnAnyNumberOfThreads) {
-  // The arterial with SUMO's teleports after 2 s standing: the vehicles that stood that long are
+  // The arterial with SUMO's teleports after 1.5 s standing: the vehicles that stood that long are
   // found in the integrate phase, whose parts on threads are ranges of vehicle ids; the queues
   // at its red lights give many in one step, and they must be teleported in lane order, as on
   // one thread.
   Scenario s = load_scenario("arterial", {});
   s.config.teleport = true;
-  s.config.gridlock_time = 2.0;
+  s.config.gridlock_time = 1.5;
   const Outcome one = run_on(s, 1, 600.0);
   std::map<Step, int> per_step;
   for (const auto& [step, vehicle] : one.teleported) ++per_step[step];
