@@ -207,8 +207,9 @@ Scenario sumo_scenario(SumoScenario raw, const SumoClasses& opt, int threads) {
   cfg.minor_visibility = true;                         // minor movements approached as SUMO's
   cfg.keep_clear_sumo = true;                          // junction blocking counted as SUMO's
   cfg.shared_junction_start = true;                    // diverging junction lanes share their start
-  // lane changes: strategic ones from 400 m before the lane leaves the route, considered
-  // every second; discretionary ones (MOBIL) every 2 s, as LC2013 wants a lasting speed gain,
+  // lane changes: strategic ones from 400 m before the lane leaves the route, or later as
+  // LC2013's look-ahead lets them (its look-ahead distance beyond the queue on the lane the
+  // route needs), considered every second; discretionary ones (MOBIL) every 2 s, as LC2013 wants a lasting speed gain,
   // and, as LC2013, not away from the lanes the route needs where the change could not be
   // undone in time; the vehicle behind on the target lane lets an urgent changer in (LC2013's
   // cooperation)
@@ -219,6 +220,7 @@ Scenario sumo_scenario(SumoScenario raw, const SumoClasses& opt, int threads) {
   cfg.lane_change.fall_behind_blocker = true;
   cfg.lane_change.followers_help = true;
   cfg.lane_change.stay_near_best = true;
+  cfg.lane_change.strategic_lookahead = true;
   // one mix per vType: its own class, nobody equipped unless the run asks (and for cars only)
   for (std::size_t k = 0; k < s.demand.types.size(); ++k) {
     ClassMix m;

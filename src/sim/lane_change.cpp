@@ -233,7 +233,8 @@ LaneNeed LaneChanger::lane_need(VehicleId i) const {
   for (int q = 0; q < lanes; ++q)
     need.ok[static_cast<std::size_t>(q)] =
         score[static_cast<std::size_t>(q)] >= std::min(best_score, m_.cfg.lane_change.mandatory_distance);
-  if (per_lane && m_.cfg.lane_change.strategic_lookahead) {
+  if (per_lane && m_.cfg.lane_change.strategic_lookahead &&
+      !std::all_of(need.ok.begin(), need.ok.begin() + lanes, [](bool ok) { return ok; })) {
     const BestLanes best(need);
     for (int q = 0; q < lanes; ++q) {
       const std::size_t u = static_cast<std::size_t>(q);
