@@ -25,6 +25,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <span>
 
 #include "core/diag.hpp"
@@ -44,7 +45,8 @@ constexpr int kMaxLanes = 20;  // per link: 16 lanes and 4 pocket lanes (net/bui
 struct LaneNeed {
   std::array<double, kMaxLanes> rem;  // per lane of the link: m it continues on the route from here
   int lanes = 0;
-  std::array<bool, kMaxLanes> ok;  // per lane: it continues far enough to be kept
+  std::array<bool, kMaxLanes> ok;   // per lane: it continues far enough to be kept (by the
+                                    // strategic look-ahead: for the lanes lane_need looked at)
   int mandatory_target = -1;        // lane index to move to now, -1: no mandatory change
   int to_cross = 0;                 // lanes to cross to the nearest lane that is kept
 };
@@ -90,7 +92,8 @@ class LaneChanger {
   void consider(VehicleId i, std::size_t k_hint);
 
  private:
-  LaneNeed lane_need(VehicleId i) const;
+  // (`beside`: also whether the two lanes beside its own are kept, for a discretionary change)
+  LaneNeed lane_need(VehicleId i, bool beside) const;
   // The would-be follower of a changer whose tail would be `behind` m past the start of lane l
   // when none is behind it on l: the nearest vehicle on a lane before l whose way leads onto
   // l (or any, on a lane the changer's tail reaches back onto), from the front of each lane
@@ -191,7 +194,7 @@ class LaneChanger {
   const Step round_;  // this step's round of considerations (step / lc_every)
 };
 
-LaneNeed LaneChanger::lane_need(VehicleId i) const {
+LaneNeed LaneChanger::lane_need(VehicleId i, bool beside) const {
   const std::size_t n = i.index();
   const Lane& lane = m_.net.lane(veh_.lane[n]);
   const Link& link = m_.net.link(lane.link);
@@ -227,34 +230,44 @@ LaneNeed LaneChanger::lane_need(VehicleId i) const {
   for (int q = 0; q < lanes; ++q) {
     const std::size_t u = static_cast<std::size_t>(q);
     const int cross = per_lane ? plan_here[u].cross : 1;
-    score[u] = need.rem[u] / std::max(cross, 1);
+    score[u] = cross > 1 ? need.rem[u] / cross : need.rem[u];
     best_score = std::max(best_score, score[u]);
   }
   for (int q = 0; q < lanes; ++q)
     need.ok[static_cast<std::size_t>(q)] =
         score[static_cast<std::size_t>(q)] >= std::min(best_score, m_.cfg.lane_change.mandatory_distance);
-  if (per_lane && m_.cfg.lane_change.strategic_lookahead &&
-      !std::all_of(need.ok.begin(), need.ok.begin() + lanes, [](bool ok) { return ok; })) {
-    const BestLanes best(need);
-    for (int q = 0; q < lanes; ++q) {
-      const std::size_t u = static_cast<std::size_t>(q);
-      const int off = best.offset(q);
-      if (need.ok[u] || off == 0) continue;
-      // kept while the nearest needed lane's jam leaves the urgent distance per lane to cross
-      const int cross = std::max(plan_here[u].cross, 1);
-      const double room = need.rem[u] - urgent_distance(i, off > 0) * cross;
-      if (room <= 0.0) continue;
-      const LaneId to = link.lanes[static_cast<std::size_t>(q + off)];
-      const double here = taken_at_start(to);
-      need.ok[u] = here <= room && here + taken_beyond(i, q + off, room - here) <= room;
-    }
+  // LC2013's strategic look-ahead (LaneChangeConfig::strategic_lookahead) keeps a lane the
+  // rule above leaves while the queue on the nearest lane the route needs leaves it the urgent
+  // distance per lane to cross. It is worked out only for the lanes the decision reads (this
+  // vehicle's lane, then the lanes towards the nearest lane kept, and with `beside` its two
+  // neighbours): each costs the queues on the way.
+  const bool lookahead = per_lane && m_.cfg.lane_change.strategic_lookahead;
+  std::optional<BestLanes> best;
+  std::array<bool, kMaxLanes> looked{};
+  auto kept = [&](int q) {
+    const std::size_t u = static_cast<std::size_t>(q);
+    if (need.ok[u] || !lookahead || looked[u]) return need.ok[u];
+    looked[u] = true;
+    if (!best) best.emplace(need);
+    const int off = best->offset(q);
+    if (off == 0) return false;
+    const int cross = std::max(plan_here[u].cross, 1);
+    const double room = need.rem[u] - urgent_distance(i, off > 0) * cross;
+    if (room <= 0.0) return false;
+    const double here = taken_at_start(link.lanes[static_cast<std::size_t>(q + off)]);
+    need.ok[u] = here <= room && here + taken_beyond(i, q + off, room - here) <= room;
+    return need.ok[u];
+  };
+  if (kept(lane.index)) {
+    if (beside && lane.index + 1 < lanes) kept(lane.index + 1);
+    if (beside && lane.index > 0) kept(lane.index - 1);
+    return need;
   }
-  if (need.ok[static_cast<std::size_t>(lane.index)]) return need;
   // mandatory: one lane towards the nearest lane that is kept
   for (int d = 1; d < lanes && need.mandatory_target < 0; ++d) {
-    if (lane.index + d < lanes && need.ok[static_cast<std::size_t>(lane.index + d)])
+    if (lane.index + d < lanes && kept(lane.index + d))
       need.mandatory_target = lane.index + 1, need.to_cross = d;
-    else if (lane.index - d >= 0 && need.ok[static_cast<std::size_t>(lane.index - d)])
+    else if (lane.index - d >= 0 && kept(lane.index - d))
       need.mandatory_target = lane.index - 1, need.to_cross = d;
   }
   return need;
@@ -303,7 +316,7 @@ void LaneChanger::consider(VehicleId i, std::size_t k_hint) {
     if (want != lane.index && allowed) try_change(i, k, target, true, std::numeric_limits<double>::infinity());
     return;
   }
-  const LaneNeed need = lane_need(i);
+  const LaneNeed need = lane_need(i, discretionary);
   if (!need.ok[static_cast<std::size_t>(lane.index)]) {
     if (need.mandatory_target >= 0)
       try_change(i, k, need.mandatory_target, true, need.rem[static_cast<std::size_t>(lane.index)], need.to_cross);
@@ -384,7 +397,7 @@ bool LaneChanger::try_swap(VehicleId i, VehicleId j) {
   const std::size_t n = i.index(), o = j.index();
   if (veh_.v[n] > kStanding || veh_.v[o] > kStanding || veh_.x[o] < veh_.length[o]) return false;
   const LaneId li = veh_.lane[n], lj = veh_.lane[o];
-  if (lane_need(j).mandatory_target != m_.net.lane(li).index) return false;
+  if (lane_need(j, false).mandatory_target != m_.net.lane(li).index) return false;
   note_change(li, lj);
   auto& oi = lanes_.order[li.index()];
   auto& oj = lanes_.order[lj.index()];
