@@ -648,13 +648,7 @@ bool LaneChanger::try_change(VehicleId i, std::size_t k, int target, bool mandat
                              (o.valid() ? std::max(0.0, m_.max_a_max - acc.old_follower_now) : 0.0);
     if (!(acc.self_after - acc.self_now + mp.politeness * best_gain - mp.threshold > 0.0)) return false;
   }
-  // (a follower on a lane before the target lane keeps what it has ahead on its way, a stop
-  // line or a slower leader: the changer comes on top of that, so the change cannot make it
-  // faster)
-  if (follower.valid()) {
-    acc.new_follower_after = accel_behind(follower, {i, follower_gap}, follower_limit);
-    if (follower_up.who.valid()) acc.new_follower_after = std::min(acc.new_follower_after, acc.new_follower_now);
-  }
+  if (follower.valid()) acc.new_follower_after = accel_behind(follower, {i, follower_gap}, follower_limit);
   if (o.valid()) {
     const double x_o = veh_.x[o.index()];
     const Road::Ahead o_after =
@@ -676,7 +670,14 @@ bool LaneChanger::try_change(VehicleId i, std::size_t k, int target, bool mandat
     behind_follower();
     return false;
   }
-  if (!mandatory && !(mobil_advantage(p, acc) > 0.0)) return false;
+  // The incentive: a follower on a lane before the target lane keeps what it has ahead on its
+  // way (a stop line, a slower leader), the changer coming on top of that, so the change cannot
+  // make it faster; the safety rule above asks only what the changer makes it brake.
+  if (!mandatory) {
+    LaneChangeAccels gain = acc;
+    if (follower_up.who.valid()) gain.new_follower_after = std::min(acc.new_follower_after, acc.new_follower_now);
+    if (!(mobil_advantage(p, gain) > 0.0)) return false;
+  }
   if (need && !near_best(i, *need, lane.index, target)) return false;
 
   // apply: the vehicle moves sideways to the same relative position
