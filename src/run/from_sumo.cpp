@@ -209,10 +209,10 @@ Scenario sumo_scenario(SumoScenario raw, const SumoClasses& opt, int threads) {
   cfg.shared_junction_start = true;                    // diverging junction lanes share their start
   // lane changes: strategic ones from 400 m before the lane leaves the route, or later as
   // LC2013's look-ahead lets them (its look-ahead distance beyond the queue on the lane the
-  // route needs), considered every second; discretionary ones (MOBIL) every 2 s, as LC2013 wants a lasting speed gain,
-  // and, as LC2013, not away from the lanes the route needs where the change could not be
-  // undone in time; the vehicle behind on the target lane lets an urgent changer in (LC2013's
-  // cooperation)
+  // route needs), considered every second; discretionary ones (MOBIL) every 2 s, as LC2013
+  // wants a lasting speed gain, and, as LC2013, not away from the lanes the route needs where
+  // the change could not be undone in time; the vehicle behind on the target lane lets an
+  // urgent changer in (LC2013's cooperation)
   cfg.lane_change.mandatory_distance = 400;
   cfg.lane_change.interval = 1.0;
   cfg.lane_change.discretionary_interval = 2.0;
