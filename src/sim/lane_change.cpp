@@ -86,7 +86,8 @@ class LaneChanger {
         counters_(counters),
         scratch_(scratch),
         road_{m, ctx, veh, lanes, signals},
-        round_(ctx.step / m.lc_every) {}
+        round_(ctx.step / m.lc_every),
+        lookahead_keep_(std::max(0.0, 1.0 - 0.1 * m.cfg.lane_change.interval)) {}
 
   // `k_hint`: i's place in its lane's order, if it has not moved since (checked)
   void consider(VehicleId i, std::size_t k_hint);
@@ -192,6 +193,7 @@ class LaneChanger {
   Scratch& scratch_;  // the lanes' sums of taken length (taken_beyond)
   const Road road_;
   const Step round_;  // this step's round of considerations (step / lc_every)
+  const double lookahead_keep_;  // what the look-ahead speed keeps of itself at a consideration
 };
 
 LaneNeed LaneChanger::lane_need(VehicleId i, bool beside) const {
@@ -208,7 +210,7 @@ LaneNeed LaneChanger::lane_need(VehicleId i, bool beside) const {
     const double x = veh_.x[n];
     for (int q = 0; q < lanes; ++q) {
       // the same relative position on lane q (lanes of a link mostly have one length)
-      const double len_q = m_.net.lane(link.lanes[static_cast<std::size_t>(q)]).length;
+      const double len_q = m_.lane_length[link.lanes[static_cast<std::size_t>(q)].index()];
       const double x_q = len_q == lane.length ? x : x * len_q / lane.length;
       need.rem[static_cast<std::size_t>(q)] = at[static_cast<std::size_t>(q)].run - x_q;
     }
@@ -278,8 +280,7 @@ void LaneChanger::consider(VehicleId i, std::size_t k_hint) {
   // the look-ahead speed: up at once, down by a tenth of the difference a second
   if (m_.cfg.lane_change.followers_help || counts_taken(m_.cfg.lane_change)) {
     double& la = veh_.lc_lookahead[n];
-    const double keep = std::max(0.0, 1.0 - 0.1 * m_.cfg.lane_change.interval);
-    la = veh_.v[n] > la ? veh_.v[n] : keep * la + (1.0 - keep) * veh_.v[n];
+    la = veh_.v[n] > la ? veh_.v[n] : lookahead_keep_ * la + (1.0 - lookahead_keep_) * veh_.v[n];
   }
   if (veh_.stop_until[n] >= 0) return;  // standing at a stop
   const Lane& lane = m_.net.lane(veh_.lane[n]);
@@ -295,9 +296,13 @@ void LaneChanger::consider(VehicleId i, std::size_t k_hint) {
     const auto here = plan.at(p);
     const double own = here[static_cast<std::size_t>(lane.index)].run;
     std::int32_t cross = 1;
-    if (m_.cfg.lane_change.distance_per_lane)
-      for (const LanePlan& q : here) cross = std::max(cross, q.cross);
-    if (own - veh_.x[n] >= m_.cfg.lane_change.mandatory_distance * cross || own >= plan.best_run(p)) return;
+    double best_run = -std::numeric_limits<double>::infinity();
+    for (const LanePlan& q : here) {
+      cross = std::max(cross, q.cross);
+      best_run = std::max(best_run, q.run);
+    }
+    if (!m_.cfg.lane_change.distance_per_lane) cross = 1;
+    if (own - veh_.x[n] >= m_.cfg.lane_change.mandatory_distance * cross || own >= best_run) return;
   }
   const auto& order = lanes_.order[veh_.lane[n].index()];
   std::size_t k = k_hint;
