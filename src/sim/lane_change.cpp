@@ -296,13 +296,9 @@ void LaneChanger::consider(VehicleId i, std::size_t k_hint) {
     const auto here = plan.at(p);
     const double own = here[static_cast<std::size_t>(lane.index)].run;
     std::int32_t cross = 1;
-    double best_run = -std::numeric_limits<double>::infinity();
-    for (const LanePlan& q : here) {
-      cross = std::max(cross, q.cross);
-      best_run = std::max(best_run, q.run);
-    }
-    if (!m_.cfg.lane_change.distance_per_lane) cross = 1;
-    if (own - veh_.x[n] >= m_.cfg.lane_change.mandatory_distance * cross || own >= best_run) return;
+    if (m_.cfg.lane_change.distance_per_lane)
+      for (const LanePlan& q : here) cross = std::max(cross, q.cross);
+    if (own - veh_.x[n] >= m_.cfg.lane_change.mandatory_distance * cross || own >= plan.best_run(p)) return;
   }
   const auto& order = lanes_.order[veh_.lane[n].index()];
   std::size_t k = k_hint;
