@@ -23,6 +23,7 @@
 // (LaneChanger::follower_upstream).
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -87,6 +88,9 @@ class LaneChanger {
         scratch_(scratch),
         road_{m, ctx, veh, lanes, signals},
         round_(ctx.step / m.lc_every),
+        discretionary_mask_(std::has_single_bit(static_cast<std::uint64_t>(m.lc_discretionary_every))
+                                ? m.lc_discretionary_every - 1
+                                : -1),
         lookahead_keep_(std::max(0.0, 1.0 - 0.1 * m.cfg.lane_change.interval)) {}
 
   // `k_hint`: i's place in its lane's order, if it has not moved since (checked)
@@ -161,6 +165,10 @@ class LaneChanger {
     return x_t + p.g_min - (veh_.x[j.index()] - veh_.length[j.index()]);
   }
   bool try_swap(VehicleId i, VehicleId j);
+  // i's route plan on its lane at its route position, as far as a consideration without a
+  // discretionary turn reads it: kept in the vehicle table until i's route, lane or position
+  // changes
+  const LanePlanHere& plan_here(VehicleId i);
   // Courtesy: a vehicle that has waited `force_after` at the end of its lane asks the target
   // lane to make room; vehicles there behind its tail that can stop comfortably stop behind
   // it until it has moved in (or the request lapses; Road::yield_to_merger).
@@ -193,6 +201,8 @@ class LaneChanger {
   Scratch& scratch_;  // the lanes' sums of taken length (taken_beyond)
   const Road road_;
   const Step round_;  // this step's round of considerations (step / lc_every)
+  // lc_discretionary_every - 1 where that is a power of two (a mask for the stagger), else -1
+  const Step discretionary_mask_;
   const double lookahead_keep_;  // what the look-ahead speed keeps of itself at a consideration
 };
 
@@ -205,39 +215,36 @@ LaneNeed LaneChanger::lane_need(VehicleId i, bool beside) const {
   LaneNeed need;
   PSIM_ASSERT(lanes <= kMaxLanes, "too many lanes on a link");
   need.lanes = lanes;
-  if (veh_.route[n].valid()) {
-    const auto at = m_.routes.plan(veh_.route[n]).at(static_cast<std::size_t>(veh_.route_pos[n]));
-    const double x = veh_.x[n];
-    for (int q = 0; q < lanes; ++q) {
-      // the same relative position on lane q (lanes of a link mostly have one length)
-      const double len_q = m_.lane_length[link.lanes[static_cast<std::size_t>(q)].index()];
-      const double x_q = len_q == lane.length ? x : x * len_q / lane.length;
-      need.rem[static_cast<std::size_t>(q)] = at[static_cast<std::size_t>(q)].run - x_q;
-    }
-  } else {
-    std::fill(need.rem.begin(), need.rem.begin() + lanes, std::numeric_limits<double>::infinity());
-  }
-  // a stop ahead on this link: the other lanes end, for this vehicle, at the stop
-  if (const VehicleStop* st = stop_on_link(i); st && st->lane < lanes)
-    for (int q = 0; q < lanes; ++q)
-      if (q != st->lane) need.rem[static_cast<std::size_t>(q)] = std::min(need.rem[static_cast<std::size_t>(q)], st->pos - veh_.x[n]);
+  const bool routed = veh_.route[n].valid();
+  const std::span<const LanePlan> at =
+      routed ? m_.routes.plan(veh_.route[n]).at(static_cast<std::size_t>(veh_.route_pos[n])) : std::span<const LanePlan>();
+  const double x = veh_.x[n];
+  // How far each lane of the link continues on the route from here (infinite: no route), at
+  // the same relative position on lane q (lanes of a link mostly have one length); a stop
+  // ahead on this link ends the other lanes, for this vehicle, at the stop.
+  const VehicleStop* st = stop_on_link(i);
+  const int stop_lane = st && st->lane < lanes ? st->lane : -1;
   // A lane is kept if it continues min(best, mandatory_distance) on the route; with
   // distance_per_lane (SUMO's LC2013), if it continues that much per lane it leaves to cross
   // where it ends (route plan's `cross`), or as much per lane as the best lane of the link.
+  const bool per_lane = routed && m_.cfg.lane_change.distance_per_lane;
   double score[kMaxLanes];
   double best_score = -std::numeric_limits<double>::infinity();
-  const bool per_lane = veh_.route[n].valid() && m_.cfg.lane_change.distance_per_lane;
-  const std::span<const LanePlan> plan_here =
-      per_lane ? m_.routes.plan(veh_.route[n]).at(static_cast<std::size_t>(veh_.route_pos[n])) : std::span<const LanePlan>();
   for (int q = 0; q < lanes; ++q) {
     const std::size_t u = static_cast<std::size_t>(q);
-    const int cross = per_lane ? plan_here[u].cross : 1;
-    score[u] = cross > 1 ? need.rem[u] / cross : need.rem[u];
+    double rem = std::numeric_limits<double>::infinity();
+    if (routed) {
+      const double len_q = m_.lane_length[link.lanes[u].index()];
+      rem = at[u].run - (len_q == lane.length ? x : x * len_q / lane.length);
+    }
+    if (stop_lane >= 0 && q != stop_lane) rem = std::min(rem, st->pos - x);
+    need.rem[u] = rem;
+    const int cross = per_lane ? at[u].cross : 1;
+    score[u] = cross > 1 ? rem / cross : rem;
     best_score = std::max(best_score, score[u]);
   }
-  for (int q = 0; q < lanes; ++q)
-    need.ok[static_cast<std::size_t>(q)] =
-        score[static_cast<std::size_t>(q)] >= std::min(best_score, m_.cfg.lane_change.mandatory_distance);
+  const double keep_from = std::min(best_score, m_.cfg.lane_change.mandatory_distance);
+  for (int q = 0; q < lanes; ++q) need.ok[static_cast<std::size_t>(q)] = score[static_cast<std::size_t>(q)] >= keep_from;
   // LC2013's strategic look-ahead (LaneChangeConfig::strategic_lookahead) keeps a lane the
   // rule above leaves while the queue on the nearest lane the route needs leaves it the urgent
   // distance per lane to cross. It is worked out only for the lanes the decision reads (this
@@ -253,7 +260,7 @@ LaneNeed LaneChanger::lane_need(VehicleId i, bool beside) const {
     if (!best) best.emplace(need);
     const int off = best->offset(q);
     if (off == 0) return false;
-    const int cross = std::max(plan_here[u].cross, 1);
+    const int cross = std::max(at[u].cross, 1);
     const double room = need.rem[u] - urgent_distance(i, off > 0) * cross;
     if (room <= 0.0) return false;
     const double here = taken_at_start(link.lanes[static_cast<std::size_t>(q + off)]);
@@ -285,20 +292,15 @@ void LaneChanger::consider(VehicleId i, std::size_t k_hint) {
   if (veh_.stop_until[n] >= 0) return;  // standing at a stop
   const Lane& lane = m_.net.lane(veh_.lane[n]);
   // discretionary changes at every lc_discretionary_every-th consideration (staggered by id)
-  const bool discretionary =
-      m_.lc_discretionary_every <= 1 || (round_ + static_cast<Step>(veh_.key[n])) % m_.lc_discretionary_every == 0;
+  const Step turn = round_ + static_cast<Step>(veh_.key[n]);
+  const bool discretionary = discretionary_mask_ >= 0 ? (turn & discretionary_mask_) == 0
+                                                      : turn % m_.lc_discretionary_every == 0;
   // without a discretionary turn, only a lane that leaves the route soon, while another lane
   // goes on farther, needs a look (lane_need's mandatory rule, on the plan's best run)
   const bool asked = veh_.lc_want[n] >= 0 && veh_.lc_want_until[n] > ctx_.step;  // a command (change_lane)
   if (!discretionary && !asked && veh_.route[n].valid() && !wrong_lane_for_stop(i)) {
-    const RoutePlan& plan = m_.routes.plan(veh_.route[n]);
-    const std::size_t p = static_cast<std::size_t>(veh_.route_pos[n]);
-    const auto here = plan.at(p);
-    const double own = here[static_cast<std::size_t>(lane.index)].run;
-    std::int32_t cross = 1;
-    if (m_.cfg.lane_change.distance_per_lane)
-      for (const LanePlan& q : here) cross = std::max(cross, q.cross);
-    if (own - veh_.x[n] >= m_.cfg.lane_change.mandatory_distance * cross || own >= plan.best_run(p)) return;
+    const LanePlanHere& here = plan_here(i);
+    if (here.run - veh_.x[n] >= here.calm) return;
   }
   const auto& order = lanes_.order[veh_.lane[n].index()];
   std::size_t k = k_hint;
@@ -331,6 +333,25 @@ void LaneChanger::consider(VehicleId i, std::size_t k_hint) {
     if (target >= 0 && target < lanes && need.ok[static_cast<std::size_t>(target)] &&
         try_change(i, k, target, false, 0.0, 1, &need))
       return;
+}
+
+const LanePlanHere& LaneChanger::plan_here(VehicleId i) {
+  const std::size_t n = i.index();
+  LanePlanHere& kept = veh_.lc_plan_here[n];
+  if (kept.route == veh_.route[n] && kept.lane == veh_.lane[n] && kept.pos == veh_.route_pos[n]) return kept;
+  // its lane needs no look while it goes on mandatory_distance per lane the link's lanes have to
+  // cross (at most), or if it goes on as far as any lane of the link
+  const RoutePlan& plan = m_.routes.plan(veh_.route[n]);
+  const std::size_t p = static_cast<std::size_t>(veh_.route_pos[n]);
+  const auto here = plan.at(p);
+  const double own = here[static_cast<std::size_t>(m_.net.lane(veh_.lane[n]).index)].run;
+  std::int32_t cross = 1;
+  if (m_.cfg.lane_change.distance_per_lane)
+    for (const LanePlan& q : here) cross = std::max(cross, q.cross);
+  const double calm =
+      own >= plan.best_run(p) ? -std::numeric_limits<double>::infinity() : m_.cfg.lane_change.mandatory_distance * cross;
+  kept = {veh_.route[n], veh_.lane[n], veh_.route_pos[n], own, calm};
+  return kept;
 }
 
 double LaneChanger::taken_ahead(const std::vector<VehicleId>& order, double x, double limit) const {

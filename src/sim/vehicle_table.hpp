@@ -36,6 +36,17 @@ struct NextConnection {
   std::uint8_t leaves = 0;
 };
 
+// What the lane changes read of a vehicle's route plan on its lane at its route position, kept
+// while it stays there (sim/lane_change.cpp reads it every step, the plan itself seldom).
+struct LanePlanHere {
+  RouteId route;
+  LaneId lane;
+  std::int32_t pos = -1;  // -1: nothing kept
+  double run = 0.0;       // m its lane goes on along the route from the lane's start (LanePlan::run)
+  double calm = 0.0;      // m: while run - x is at least this, no look for a mandatory change is
+                          // needed (-inf: no lane of the link goes on farther)
+};
+
 struct VehicleTable {
   // Hot state, read and written every step.
   std::vector<double> x;       // m, front bumper, lane-local position
@@ -91,6 +102,7 @@ struct VehicleTable {
   std::vector<Step> last_lane_change;        // step of the last lane change, -1: none
   std::vector<double> lc_lookahead;  // m/s, the speed its strategic lane-change distance counts on (LC2013)
   std::vector<Step> next_lane_change_check;  // first step of its next lane-change consideration
+  std::vector<LanePlanHere> lc_plan_here;
 
   // Scheduled stops (sim/stops.cpp).
   std::vector<std::vector<VehicleStop>> stop_list;  // in route order
@@ -139,7 +151,7 @@ struct VehicleTable {
     f(active), f(trip), f(planned_depart), f(depart_step), f(arrive_step), f(distance), f(depart_lane), f(arrive_lane),
         f(depart_pos), f(depart_speed), f(arrive_pos), f(arrive_speed), f(time_loss), f(waiting), f(stops), f(standing),
         f(contact), f(stopped_at);
-    f(last_lane_change), f(lc_lookahead), f(next_lane_change_check);
+    f(last_lane_change), f(lc_lookahead), f(next_lane_change_check), f(lc_plan_here);
     f(stop_list), f(next_stop), f(stop_until), f(stop_time);
     f(plat_state), f(plat_id), f(plat_since), f(plat_target), f(plat_hold);
     f(max_speed), f(cmd_speed), f(cmd_from), f(cmd_start), f(cmd_end), f(lc_want), f(lc_want_until), f(removed);
@@ -197,6 +209,7 @@ struct VehicleTable {
     last_lane_change.push_back(-1);
     lc_lookahead.push_back(speed);
     next_lane_change_check.push_back(now);
+    lc_plan_here.emplace_back();
     stop_list.emplace_back();
     next_stop.push_back(-1);
     stop_until.push_back(-1);
