@@ -728,6 +728,10 @@ void change_lanes(const SimModel& m, const StepContext& ctx, const SignalState& 
   candidates.clear();
   for (const LaneId lane : m.changing_lanes) {
     const auto& order = lanes.order[lane.index()];
+    if (m.lc_every == 1) {  // every vehicle at every step (no check is ever due later)
+      for (std::size_t k = 0; k < order.size(); ++k) candidates.emplace_back(order[k], k);
+      continue;
+    }
     for (std::size_t k = 0; k < order.size(); ++k) {
       Step& next = veh.next_lane_change_check[order[k].index()];
       if (next > ctx.step) continue;

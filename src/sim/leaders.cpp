@@ -247,7 +247,14 @@ void find_leaders(const SimModel& m, const StepContext& ctx, const LaneState& la
     counters.collision_events.insert(counters.collision_events.end(), own.collision_events.begin(),
                                      own.collision_events.end());
   }
-  if (m.has_foes) veh.gap_last = veh.gap;  // (only right of way reads it)
+  // What right of way reads of the vehicles on the lanes in the next leaders phase: the gaps
+  // of this one, from the first slot of a vehicle that has not left for good
+  if (m.has_foes) {
+    std::size_t& from = scratch.gone_below;
+    while (from < veh.size() && !veh.active[from] && (veh.arrive_step[from] >= 0 || veh.removed[from])) ++from;
+    std::copy(veh.gap.begin() + static_cast<std::ptrdiff_t>(from), veh.gap.end(),
+              veh.gap_last.begin() + static_cast<std::ptrdiff_t>(from));
+  }
   if (with_platoons) check_platoons(m, veh, platoons);
 }
 

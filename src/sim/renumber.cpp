@@ -47,6 +47,7 @@ void renumber_vehicles(SimData& d, Workers& workers) {
     for (const VehicleId i : order) take(i.index());
   for (std::size_t k = 0; k < n; ++k)
     if (renamed[k] < 0) take(k);
+  d.scratch.gone_below = 0;  // (the slots are numbered anew)
   std::size_t first = 0;  // slots below it stay
   while (first < n && perm[first] == static_cast<std::int32_t>(first)) ++first;
   if (first == n) return;
