@@ -217,7 +217,8 @@ LaneNeed LaneChanger::lane_need(VehicleId i, bool beside) const {
   need.lanes = lanes;
   const bool routed = veh_.route[n].valid();
   const std::span<const LanePlan> at =
-      routed ? m_.routes.plan(veh_.route[n]).at(static_cast<std::size_t>(veh_.route_pos[n])) : std::span<const LanePlan>();
+      routed ? m_.routes.plan(veh_.route[n]).at(static_cast<std::size_t>(veh_.route_pos[n]))
+             : std::span<const LanePlan>();
   const double x = veh_.x[n];
   // How far each lane of the link continues on the route from here (infinite: no route), at
   // the same relative position on lane q (lanes of a link mostly have one length); a stop
@@ -244,7 +245,8 @@ LaneNeed LaneChanger::lane_need(VehicleId i, bool beside) const {
     best_score = std::max(best_score, score[u]);
   }
   const double keep_from = std::min(best_score, m_.cfg.lane_change.mandatory_distance);
-  for (int q = 0; q < lanes; ++q) need.ok[static_cast<std::size_t>(q)] = score[static_cast<std::size_t>(q)] >= keep_from;
+  for (int q = 0; q < lanes; ++q)
+    need.ok[static_cast<std::size_t>(q)] = score[static_cast<std::size_t>(q)] >= keep_from;
   // LC2013's strategic look-ahead (LaneChangeConfig::strategic_lookahead) keeps a lane the
   // rule above leaves while the queue on the nearest lane the route needs leaves it the urgent
   // distance per lane to cross. It is worked out only for the lanes the decision reads (this
@@ -293,8 +295,8 @@ void LaneChanger::consider(VehicleId i, std::size_t k_hint) {
   const Lane& lane = m_.net.lane(veh_.lane[n]);
   // discretionary changes at every lc_discretionary_every-th consideration (staggered by id)
   const Step turn = round_ + static_cast<Step>(veh_.key[n]);
-  const bool discretionary = discretionary_mask_ >= 0 ? (turn & discretionary_mask_) == 0
-                                                      : turn % m_.lc_discretionary_every == 0;
+  const bool discretionary =
+      discretionary_mask_ >= 0 ? (turn & discretionary_mask_) == 0 : turn % m_.lc_discretionary_every == 0;
   // without a discretionary turn, only a lane that leaves the route soon, while another lane
   // goes on farther, needs a look (lane_need's mandatory rule, on the plan's best run)
   const bool asked = veh_.lc_want[n] >= 0 && veh_.lc_want_until[n] > ctx_.step;  // a command (change_lane)
@@ -348,8 +350,8 @@ const LanePlanHere& LaneChanger::plan_here(VehicleId i) {
   std::int32_t cross = 1;
   if (m_.cfg.lane_change.distance_per_lane)
     for (const LanePlan& q : here) cross = std::max(cross, q.cross);
-  const double calm =
-      own >= plan.best_run(p) ? -std::numeric_limits<double>::infinity() : m_.cfg.lane_change.mandatory_distance * cross;
+  const double calm = own >= plan.best_run(p) ? -std::numeric_limits<double>::infinity()
+                                              : m_.cfg.lane_change.mandatory_distance * cross;
   kept = {veh_.route[n], veh_.lane[n], veh_.route_pos[n], own, calm};
   return kept;
 }
