@@ -127,8 +127,10 @@ struct Road {
   // A leader it touches or overlaps always counts (the no-collision check sees it).
   double room(VehicleId i, VehicleId leader, double gap) const {
     if (!leader.valid() || !(gap > 0.0)) return gap;
-    const double v = veh.v[leader.index()];
-    return gap + v * v / (2.0 * m.profile[veh.cls[i.index()].index()].b);
+    // the leader's stopping distance at i's b, as i's model counts it (a speed model such as
+    // Krauss moves v(t + dt) dt per step: from 3.3 m/s at 1 s steps and b = 4.5 it stops at once)
+    const ClassProfile& p = m.profile[veh.cls[i.index()].index()];
+    return gap + stop_distance(veh.v[leader.index()], p.b, ctx.dt, p.update);
   }
   // A vehicle on another junction lane into the same lane, nearer to the merge point than i
   // (which is `offset` from the start of junction lane `via`), becomes i's leader if it
