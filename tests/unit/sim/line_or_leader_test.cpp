@@ -8,7 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <cstdio>
+#include <cstdint>
 #include <vector>
 
 #include "io/class_file.hpp"
@@ -58,7 +58,6 @@ Outcome run(double dt) {
     // the leader's tail on the approach's coordinates: its position on the junction lane past
     // the approach's end
     const double tail = 100.0 + veh.x[leader.index()] - veh.length[leader.index()];
-    if (dt == 1.0) std::fprintf(stderr, "s %d F lane %d x %.3f v %.3f  L lane %d x %.3f v %.3f gapF %.3f leaderF %d\n", s, veh.lane[follower.index()].value, veh.x[follower.index()], veh.v[follower.index()], veh.lane[leader.index()].value, veh.x[leader.index()], veh.v[leader.index()], veh.gap[follower.index()], veh.leader[follower.index()].value);
     if (veh.lane[follower.index()] == approach) out.least_gap = std::min(out.least_gap, tail - veh.x[follower.index()]);
   }
   out.collisions = w.counters().collisions;
