@@ -237,8 +237,9 @@ struct Scratch {
   // of step lane_taken_at (LaneChangeConfig::stay_near_best; an older step: not summed yet)
   std::vector<double> lane_taken;
   std::vector<Step> lane_taken_at;
-  // the slots below it hold vehicles that have left the network for good (the leaders phase keeps
-  // the gaps of the others; renumbering starts it again at 0)
+  // Not a buffer, kept from step to step: the slots below it hold vehicles that have left the
+  // network for good (the leaders phase keeps the gaps of the others; renumbering starts it
+  // again at 0)
   std::size_t gone_below = 0;
 };
 
