@@ -5,22 +5,22 @@
 
 namespace psim {
 
-void SituationBatch::grow() {
-  const std::size_t cap = std::max<std::size_t>(64, 2 * vehicle.size());
+void SituationBatch::grow(std::size_t rows) {
+  const std::size_t cap = std::max({std::size_t{64}, 2 * vehicle.size(), rows});
   vehicle.resize(cap);
   for (auto* col : {&v, &v_l, &g, &a_l, &v_limit, &xi}) col->resize(cap);
 }
 
 void SituationBatch::resize(std::size_t n) {
-  while (n > vehicle.size()) grow();
+  if (n > vehicle.size()) grow(n);
   n_ = n;
 }
 
 void SituationBatch::place(const SituationBatch& o, std::size_t at) {
   const auto to_row = static_cast<std::ptrdiff_t>(at);
   std::copy_n(o.vehicle.begin(), o.n_, vehicle.begin() + to_row);
-  const std::vector<double>* from[] = {&o.v, &o.v_l, &o.g, &o.a_l, &o.v_limit, &o.xi};
-  std::vector<double>* to[] = {&v, &v_l, &g, &a_l, &v_limit, &xi};
+  const BatchColumn<double>* from[] = {&o.v, &o.v_l, &o.g, &o.a_l, &o.v_limit, &o.xi};
+  BatchColumn<double>* to[] = {&v, &v_l, &g, &a_l, &v_limit, &xi};
   for (std::size_t c = 0; c < 6; ++c) std::copy_n(from[c]->begin(), o.n_, to[c]->begin() + to_row);
 }
 

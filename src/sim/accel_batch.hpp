@@ -7,6 +7,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <memory>
+#include <new>
+#include <utility>
 #include <vector>
 
 #include "core/ids.hpp"
@@ -14,12 +17,36 @@
 
 namespace psim {
 
+// An allocator whose vectors leave the rows they grow by as default-initialization leaves them
+// (a double unset): a batch writes each row before it reads it, so growing need not zero them.
+template <class T>
+struct UnsetRows : std::allocator<T> {
+  template <class U>
+  struct rebind {
+    using other = UnsetRows<U>;
+  };
+  UnsetRows() = default;
+  template <class U>
+  UnsetRows(const UnsetRows<U>&) noexcept {}
+  template <class U>
+  void construct(U* p) {
+    ::new (static_cast<void*>(p)) U;
+  }
+  template <class U, class... A>
+  void construct(U* p, A&&... a) {
+    ::new (static_cast<void*>(p)) U(std::forward<A>(a)...);
+  }
+};
+template <class T>
+using BatchColumn = std::vector<T, UnsetRows<T>>;
+
 // The situations of the vehicles that use one model, as columns (model/cf/situation.hpp units).
-// The columns only grow: size() is the number in use this step. All are 8 bytes wide (no
-// vehicle has a leader where g is infinite), so the loop vectorizes 8 at a time, not 64.
+// The columns only grow, at once to what is asked for: size() is the number in use this step.
+// All are 8 bytes wide (no vehicle has a leader where g is infinite), so the loop vectorizes 8
+// at a time, not 64.
 struct SituationBatch {
-  std::vector<VehicleId> vehicle;
-  std::vector<double> v, v_l, g, a_l, v_limit, xi;
+  BatchColumn<VehicleId> vehicle;
+  BatchColumn<double> v, v_l, g, a_l, v_limit, xi;
 
   std::size_t size() const { return n_; }
   void clear() { n_ = 0; }
@@ -29,7 +56,7 @@ struct SituationBatch {
   // order); the rows must exist (resize).
   void place(const SituationBatch& o, std::size_t at);
   void push(VehicleId id, const Situation& s) {  // s.has_leader must be s.g < infinity
-    if (n_ == vehicle.size()) grow();
+    if (n_ == vehicle.size()) grow(n_ + 1);
     columns().put(n_, id, s);
     ++n_;
   }
@@ -57,14 +84,14 @@ struct SituationBatch {
   Columns columns() {
     return {vehicle.data(), v.data(), v_l.data(), g.data(), a_l.data(), v_limit.data(), xi.data()};
   }
-  void grow();
+  void grow(std::size_t rows);  // room for at least that many rows
   std::size_t n_ = 0;
 };
 
 class SituationBatch::Tail {
  public:
   void open(SituationBatch& b, std::size_t room) {
-    while (b.n_ + room > b.vehicle.size()) b.grow();
+    if (b.n_ + room > b.vehicle.size()) b.grow(b.n_ + room);
     b_ = &b;
     n_ = b.n_;
     c_ = b.columns();

@@ -81,5 +81,42 @@ TEST(AccelBatch, RangesCutAtMultiplesOf64GiveTheBitsOfOneCall) {
   }
 }
 
+// A batch grows at once to the rows asked for, leaving new rows unset (sim/accel_batch.hpp):
+// the rows written before a growth keep their values, whether it grows by one push or for a
+// tail's room, and each row read is the one written there.
+TEST(AccelBatch, GrowingKeepsTheRowsWritten) {
+  SituationBatch b;
+  auto row = [](std::size_t k) {
+    Situation s;
+    s.v = 0.25 * static_cast<double>(k);
+    s.v_l = 1.0 + s.v;
+    s.g = 2.0 + s.v;
+    s.a_l = -s.v;
+    s.v_limit = 3.0 + s.v;
+    s.xi = 4.0 + s.v;
+    s.has_leader = true;
+    return s;
+  };
+  std::size_t n = 0;
+  for (; n < 100; ++n) b.push(VehicleId(static_cast<int>(n)), row(n));  // grows from 64 rows by a push
+  SituationBatch::Tail tail;
+  tail.open(b, 10000);  // one growth for all of the tail's rows
+  for (; n < 10100; ++n) tail.push(VehicleId(static_cast<int>(n)), row(n));
+  tail.close();
+  for (; n < 20300; ++n) b.push(VehicleId(static_cast<int>(n)), row(n));  // and again by pushes
+  ASSERT_EQ(b.size(), n);
+  b.resize(n + 5000);  // rows kept below the old size
+  for (std::size_t k = 0; k < n; ++k) {
+    const Situation s = row(k);
+    ASSERT_EQ(b.vehicle[k], VehicleId(static_cast<int>(k))) << "row " << k;
+    ASSERT_EQ(b.v[k], s.v) << "row " << k;
+    ASSERT_EQ(b.v_l[k], s.v_l) << "row " << k;
+    ASSERT_EQ(b.g[k], s.g) << "row " << k;
+    ASSERT_EQ(b.a_l[k], s.a_l) << "row " << k;
+    ASSERT_EQ(b.v_limit[k], s.v_limit) << "row " << k;
+    ASSERT_EQ(b.xi[k], s.xi) << "row " << k;
+  }
+}
+
 }  // namespace
 }  // namespace psim
