@@ -34,7 +34,7 @@ void check_in_network(const SimData& d, VehicleId i, const char* what) {
   const VehicleTable& veh = d.veh;
   if (!i.valid() || i.index() >= veh.size())
     throw InputError(fmt::format("{}: no vehicle slot {}", what, i.value));
-  if (veh.arrive_step[i.index()] >= 0 || veh.removed[i.index()])
+  if (veh.gone(i.index()))
     throw InputError(fmt::format("{}: vehicle slot {} is no longer in the network", what, i.value));
 }
 
@@ -62,7 +62,7 @@ void apply_speed_commands(const SimModel& m, const StepContext& ctx, VehicleTabl
     const std::size_t n = i.index();
     if (std::isnan(veh.cmd_speed[n])) continue;  // released
     if (!veh.active[n]) {
-      if (veh.arrive_step[n] < 0 && !veh.removed[n]) commanded[kept++] = i;  // teleporting: kept
+      if (!veh.gone(n)) commanded[kept++] = i;  // teleporting: kept
       continue;
     }
     // the speed asked for at t + dt: the command, or the ramp's value then

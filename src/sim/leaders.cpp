@@ -251,7 +251,7 @@ void find_leaders(const SimModel& m, const StepContext& ctx, const LaneState& la
   // of this one, from the first slot of a vehicle that has not left for good
   if (m.has_foes) {
     std::size_t& from = scratch.gone_below;
-    while (from < veh.size() && !veh.active[from] && (veh.arrive_step[from] >= 0 || veh.removed[from])) ++from;
+    while (from < veh.size() && !veh.active[from] && veh.gone(from)) ++from;
     std::copy(veh.gap.begin() + static_cast<std::ptrdiff_t>(from), veh.gap.end(),
               veh.gap_last.begin() + static_cast<std::ptrdiff_t>(from));
   }

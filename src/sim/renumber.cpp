@@ -42,7 +42,7 @@ void renumber_vehicles(SimData& d, Workers& workers) {
     perm.push_back(static_cast<std::int32_t>(k));
   };
   for (std::size_t k = 0; k < n; ++k)
-    if (!veh.active[k] && (veh.arrive_step[k] >= 0 || veh.removed[k])) take(k);
+    if (!veh.active[k] && veh.gone(k)) take(k);
   for (const auto& order : d.lanes.order)
     for (const VehicleId i : order) take(i.index());
   for (std::size_t k = 0; k < n; ++k)

@@ -139,6 +139,9 @@ struct VehicleTable {
   std::vector<VehicleId> slot_of_key;
 
   std::size_t size() const { return x.size(); }
+  // Slot k's vehicle has left the network for good: it arrived or was removed by a command (a
+  // teleporting vehicle is off its lanes too, but comes back).
+  bool gone(std::size_t k) const { return arrive_step[k] >= 0 || removed[k]; }
 
   // f(column) for every per-vehicle column (not the leader information rings, not
   // slot_of_key): what renumbering permutes. A column added above must be added here
